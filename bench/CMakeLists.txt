@@ -1,0 +1,7 @@
+foreach(bench_file IN ITEMS render_bench.cpp)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${bench_file})
+    get_filename_component(name ${bench_file} NAME_WE)
+    add_executable(${name} ${bench_file})
+    target_link_libraries(${name} PRIVATE semloc::sim benchmark::benchmark)
+  endif()
+endforeach()

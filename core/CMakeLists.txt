@@ -1,0 +1,18 @@
+add_library(semloc_core
+  angles.h
+  annotations.cpp annotations.h
+  bearing_heatmap.cpp bearing_heatmap.h
+  error.cpp error.h
+  image.h
+  image_io.cpp image_io.h
+  internal/opencv.h
+  object_map.cpp object_map.h
+  panorama.cpp panorama.h
+  panorama_camera.cpp panorama_camera.h
+  pose2.cpp pose2.h
+)
+add_library(semloc::core ALIAS semloc_core)
+target_include_directories(semloc_core PUBLIC ${SEMLOC_SOURCE_DIR})
+target_link_libraries(semloc_core
+  PUBLIC Eigen3::Eigen
+  PRIVATE opencv_core opencv_imgproc opencv_imgcodecs nlohmann_json::nlohmann_json)

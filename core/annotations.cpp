@@ -1,0 +1,70 @@
+#include "core/annotations.h"
+
+#include <nlohmann/json.hpp>
+
+#include "core/angles.h"
+#include "core/error.h"
+
+namespace semloc {
+
+std::string AnnotationsToJson(const FrameAnnotations& a) {
+  nlohmann::ordered_json j;
+  j["pose"] = {{"x", a.pose.x}, {"y", a.pose.y}, {"yaw_deg", RadToDeg(a.pose.yaw)}};
+  j["camera_height"] = a.camera_height;
+  j["width"] = a.camera.width;
+  j["height"] = a.camera.height;
+  j["model"] = ToString(a.camera.model);
+  j["min_elevation_deg"] = RadToDeg(a.camera.min_elevation);
+  j["max_elevation_deg"] = RadToDeg(a.camera.max_elevation);
+  nlohmann::ordered_json landmarks = nlohmann::ordered_json::array();
+  for (const LandmarkAnnotation& l : a.landmarks) {
+    nlohmann::ordered_json e;
+    e["instance"] = l.instance_id;
+    e["class"] = l.class_name;
+    e["bearing_deg"] = RadToDeg(l.bearing);
+    e["elevation_deg"] = RadToDeg(l.elevation);
+    e["range_m"] = l.range_m;
+    e["box"] = l.box;
+    e["visible_fraction"] = l.visible_fraction;
+    e["visible_pixels"] = l.visible_pixels;
+    landmarks.push_back(std::move(e));
+  }
+  j["landmarks"] = std::move(landmarks);
+  return j.dump(1) + "\n";
+}
+
+FrameAnnotations AnnotationsFromJson(const std::string& json_text, const std::string& source) {
+  FrameAnnotations a;
+  try {
+    const nlohmann::json j = nlohmann::json::parse(json_text);
+    a.pose.x = j.at("pose").at("x").get<double>();
+    a.pose.y = j.at("pose").at("y").get<double>();
+    a.pose.yaw = WrapAngle(DegToRad(j.at("pose").at("yaw_deg").get<double>()));
+    a.camera_height = j.at("camera_height").get<double>();
+    a.camera.width = j.at("width").get<int>();
+    a.camera.height = j.at("height").get<int>();
+    a.camera.model = ParsePanoramaModel(j.at("model").get<std::string>(), "model");
+    if (j.contains("min_elevation_deg")) {
+      a.camera.min_elevation = DegToRad(j["min_elevation_deg"].get<double>());
+      a.camera.max_elevation = DegToRad(j.at("max_elevation_deg").get<double>());
+    }
+    for (const nlohmann::json& e : j.at("landmarks")) {
+      LandmarkAnnotation l;
+      l.instance_id = e.at("instance").get<int>();
+      l.class_name = e.at("class").get<std::string>();
+      l.bearing = DegToRad(e.at("bearing_deg").get<double>());
+      l.elevation = DegToRad(e.at("elevation_deg").get<double>());
+      l.range_m = e.at("range_m").get<double>();
+      l.box = e.at("box").get<std::array<int, 4>>();
+      l.visible_fraction = e.at("visible_fraction").get<double>();
+      l.visible_pixels = e.value("visible_pixels", 0);
+      a.landmarks.push_back(std::move(l));
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(Problem{.file = source, .expected = std::string("malformed annotations: ") +
+                                                         e.what()});
+  }
+  return a;
+}
+
+}  // namespace semloc

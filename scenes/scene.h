@@ -1,0 +1,148 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <filesystem>
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/object_map.h"
+#include "core/panorama_camera.h"
+#include "core/pose2.h"
+
+namespace semloc::scenes {
+
+// Which axis of a mesh file points up. Meshes are turned so that their up axis becomes the
+// world's z (DESIGN.md: `up: z | y`).
+enum class UpAxis { kZ, kY };
+
+// Where a scene entry came from, for error messages ("file:line").
+struct SourceLocation {
+  std::string file;
+  int line = 0;  // 1-based; 0 if unknown.
+  std::string ToString() const;  // "file:line".
+};
+
+// A mesh file with its import conventions. `path` is absolute (resolved against the folder of
+// the scene file that named it).
+struct MeshRef {
+  std::filesystem::path path;
+  double scale = 1.0;  // uniform factor applied in the mesh's own frame; > 0.
+  UpAxis up = UpAxis::kZ;
+};
+
+// Per-instance appearance variation (scene extension, documented in scenes/README.md).
+struct Variation {
+  double color_jitter = 0.0;  // max relative change of each diffuse RGB channel, [0, 1].
+  int texture_variant = 0;    // index into the mesh's texture variants; 0 = the mesh's own.
+  std::uint64_t seed = 0;     // seeds the jitter; same seed -> same colours.
+};
+
+// Where a mesh origin goes in the world frame W: translated to xyz, turned by yaw about z,
+// scaled uniformly (the entry's scale multiplies its mesh's).
+struct Placement {
+  Eigen::Vector3d xyz = Eigen::Vector3d::Zero();  // metres.
+  double yaw = 0.0;                               // radians.
+  double scale = 1.0;                             // > 0.
+};
+
+// Static geometry: a mesh or an axis-aligned (before yaw) box centred at xyz.
+struct StructureElement {
+  std::optional<MeshRef> mesh;
+  std::optional<Eigen::Vector3d> box_size;  // metres, all > 0; exactly one of mesh, box_size.
+  std::string material;                     // box colour/material name; "" = default.
+  Placement placement;
+  Variation variation;
+  SourceLocation source;
+};
+
+struct LandmarkClass {
+  std::string name;
+  int class_id = 0;  // 1-based, in order of first appearance (included files first).
+  MeshRef mesh;
+  SourceLocation source;
+};
+
+struct ObjectInstance {
+  std::string class_name;
+  int class_id = 0;
+  int instance_id = 0;  // 1-based, in order of `objects` after include merging.
+  Placement placement;
+  Variation variation;
+  SourceLocation source;
+};
+
+struct Distractor {
+  MeshRef mesh;
+  Placement placement;
+  Variation variation;
+  SourceLocation source;
+};
+
+struct RobotSpec {
+  double camera_height = 1.6;  // metres above the floor; > 0.
+  Pose2 start;                 // used when there is no trajectory and by `semloc render`.
+};
+
+struct TrajectorySpec {
+  std::vector<Eigen::Vector2d> waypoints;  // world frame, metres; >= 2 when present.
+  double speed = 1.0;                      // m/s; > 0.
+  double frame_spacing = 2.0;              // metres between frames along the path; > 0.
+};
+
+// Sensor settings of a scene (`sensors:`); more sensors come with later issues.
+struct SensorsSpec {
+  PanoramaCamera panorama;
+};
+
+// Lighting (scene extension): one directional sun plus ambient.
+struct LightingSpec {
+  Eigen::Vector3d sun_direction = Eigen::Vector3d(0.3, 0.2, -1.0);  // towards the ground.
+  double sun_intensity = 0.7;
+  double ambient = 0.45;
+};
+
+// A fully resolved scene: includes merged, paths absolute, ids assigned. Produced only by
+// LoadScene, which guarantees every invariant stated on the members.
+struct SceneDescription {
+  std::string name;
+  std::filesystem::path source_file;  // the top-level scene file.
+  Eigen::Vector2d floor_min = Eigen::Vector2d::Zero();  // metres; floor_min < floor_max.
+  Eigen::Vector2d floor_max = Eigen::Vector2d::Zero();
+  double ceiling_height = 0.0;  // metres; > 0.
+  std::vector<StructureElement> structure;
+  std::vector<LandmarkClass> classes;  // class_id == index + 1.
+  std::vector<ObjectInstance> objects;  // instance_id == index + 1.
+  std::vector<Distractor> distractors;
+  RobotSpec robot;
+  std::optional<TrajectorySpec> trajectory;
+  SensorsSpec sensors;
+  LightingSpec lighting;
+
+  // The object map (classes and landmarks) that localization uses.
+  ObjectMap MakeObjectMap() const;
+  // The pose the robot starts at: the first waypoint heading to the second, else robot.start.
+  Pose2 StartPose() const;
+  // Poses along the trajectory every frame_spacing metres from the first waypoint (heading
+  // along the current segment), including the first; empty without a trajectory.
+  std::vector<Pose2> TrajectoryFramePoses() const;
+};
+
+// Options for LoadScene.
+struct LoadSceneOptions {
+  // Open every referenced mesh with assimp and report files it cannot import.
+  bool check_meshes = true;
+};
+
+// Parses, validates and resolves a `semloc-scene/1` file (DESIGN.md, scenes/README.md).
+// Throws semloc::InputError listing every problem of the file (and its includes), each with
+// file:line, key, value and what was expected.
+SceneDescription LoadScene(const std::filesystem::path& path, const LoadSceneOptions& options = {});
+
+// The resolved scene as `semloc-scene/1` YAML with includes expanded and absolute paths
+// (used by datasets as scene.yaml). LoadScene of the text gives back an equal scene.
+std::string SceneToYaml(const SceneDescription& scene);
+
+}  // namespace semloc::scenes
