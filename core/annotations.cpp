@@ -61,8 +61,8 @@ FrameAnnotations AnnotationsFromJson(const std::string& json_text, const std::st
       a.landmarks.push_back(std::move(l));
     }
   } catch (const nlohmann::json::exception& e) {
-    throw InputError(Problem{.file = source, .expected = std::string("malformed annotations: ") +
-                                                         e.what()});
+    throw InputError(
+        Problem{.file = source, .expected = std::string("malformed annotations: ") + e.what()});
   }
   return a;
 }

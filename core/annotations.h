@@ -26,7 +26,7 @@ struct LandmarkAnnotation {
 };
 
 struct FrameAnnotations {
-  Pose2 pose;  // robot in W.
+  Pose2 pose;                  // robot in W.
   double camera_height = 0.0;  // metres above the floor.
   PanoramaCamera camera;
   std::vector<LandmarkAnnotation> landmarks;

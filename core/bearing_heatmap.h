@@ -16,7 +16,7 @@ struct BearingHeatmap {
   BearingHeatmap(int class_id_in, int num_bins) : class_id(class_id_in), values(num_bins, 0.0) {}
 
   int num_bins() const { return static_cast<int>(values.size()); }
-  double BearingOfBin(int bin) const;   // radians, bin centre.
+  double BearingOfBin(int bin) const;      // radians, bin centre.
   int BinOfBearing(double bearing) const;  // any finite radians -> [0, N).
   std::string Validate() const;
 };

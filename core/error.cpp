@@ -39,8 +39,7 @@ InputError::InputError(std::vector<Problem> problems)
 
 InputError::InputError(Problem problem) : InputError(std::vector<Problem>{std::move(problem)}) {}
 
-InputError::InputError(const std::string& message)
-    : InputError(Problem{.expected = message}) {}
+InputError::InputError(const std::string& message) : InputError(Problem{.expected = message}) {}
 
 void ThrowIfInvalid(const std::string& violations, const std::string& context) {
   if (violations.empty()) return;

@@ -10,8 +10,8 @@ namespace semloc {
 // for identical images. Writers throw std::runtime_error if the file cannot be written;
 // readers throw InputError naming the path if it is missing, unreadable or of the wrong kind.
 
-void WriteRgbPng(const std::filesystem::path& path, const ImageRgb8& rgb);  // 8-bit RGB PNG.
-void WriteU16Png(const std::filesystem::path& path, const ImageU16& ids);   // 16-bit grey PNG.
+void WriteRgbPng(const std::filesystem::path& path, const ImageRgb8& rgb);      // 8-bit RGB PNG.
+void WriteU16Png(const std::filesystem::path& path, const ImageU16& ids);       // 16-bit grey PNG.
 void WriteRangeTiff(const std::filesystem::path& path, const ImageF32& range);  // float32 TIFF.
 
 ImageRgb8 ReadRgbPng(const std::filesystem::path& path);

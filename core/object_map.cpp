@@ -27,8 +27,7 @@ std::string ObjectMap::Validate() const {
       out << "ObjectMap.landmarks[" << i << "].instance_id = " << l.instance_id
           << ": must be >= 1\n";
     } else if (!ids.insert(l.instance_id).second) {
-      out << "ObjectMap.landmarks[" << i << "].instance_id = " << l.instance_id
-          << ": duplicate\n";
+      out << "ObjectMap.landmarks[" << i << "].instance_id = " << l.instance_id << ": duplicate\n";
     }
     if (!l.xyz_world.allFinite() || !std::isfinite(l.yaw)) {
       out << "ObjectMap.landmarks[" << i << "]: position and yaw must be finite\n";

@@ -9,10 +9,10 @@ namespace semloc {
 
 // One landmark of the map: a class instance at a known place in the world frame W.
 struct Landmark {
-  int instance_id = 0;      // >= 1, unique in the map; 0 is reserved for "not a landmark".
-  int class_id = 0;         // 1-based index into ObjectMap::class_names.
+  int instance_id = 0;  // >= 1, unique in the map; 0 is reserved for "not a landmark".
+  int class_id = 0;     // 1-based index into ObjectMap::class_names.
   Eigen::Vector3d xyz_world = Eigen::Vector3d::Zero();  // metres; where the mesh origin sits.
-  double yaw = 0.0;         // radians about z.
+  double yaw = 0.0;                                     // radians about z.
 };
 
 // The object map used by localization: landmark classes and instances.

@@ -8,8 +8,7 @@ namespace {
 template <typename T>
 void CheckChannel(const Image<T>& image, const char* name, const PanoramaCamera& camera,
                   int channels, std::ostringstream& out) {
-  if (image.width != camera.width || image.height != camera.height ||
-      image.channels != channels ||
+  if (image.width != camera.width || image.height != camera.height || image.channels != channels ||
       image.data.size() != static_cast<size_t>(image.width) * image.height * image.channels) {
     out << "Panorama." << name << " is " << image.width << "x" << image.height << "x"
         << image.channels << ": expected " << camera.width << "x" << camera.height << "x"

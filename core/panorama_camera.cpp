@@ -15,7 +15,8 @@ std::string ToString(PanoramaModel model) {
 PanoramaModel ParsePanoramaModel(const std::string& text, const std::string& key) {
   if (text == "cylindrical") return PanoramaModel::kCylindrical;
   if (text == "equirectangular") return PanoramaModel::kEquirectangular;
-  throw InputError(Problem{.key = key, .value = text, .expected = "cylindrical or equirectangular"});
+  throw InputError(
+      Problem{.key = key, .value = text, .expected = "cylindrical or equirectangular"});
 }
 
 std::string PanoramaCamera::Validate() const {
@@ -24,8 +25,7 @@ std::string PanoramaCamera::Validate() const {
   if (height <= 0) out << "PanoramaCamera.height = " << height << ": must be > 0\n";
   const double limit = DegToRad(89.0);
   if (!(std::isfinite(min_elevation) && min_elevation > -limit)) {
-    out << "PanoramaCamera.min_elevation_deg = " << RadToDeg(min_elevation)
-        << ": must be > -89\n";
+    out << "PanoramaCamera.min_elevation_deg = " << RadToDeg(min_elevation) << ": must be > -89\n";
   }
   if (!(std::isfinite(max_elevation) && max_elevation < limit)) {
     out << "PanoramaCamera.max_elevation_deg = " << RadToDeg(max_elevation) << ": must be < 89\n";

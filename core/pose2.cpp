@@ -32,9 +32,7 @@ double Pose2::BearingTo(const Eigen::Vector2d& point_parent) const {
   return WrapAngle(std::atan2(point_parent.y() - y, point_parent.x() - x) - yaw);
 }
 
-bool Pose2::IsFinite() const {
-  return std::isfinite(x) && std::isfinite(y) && std::isfinite(yaw);
-}
+bool Pose2::IsFinite() const { return std::isfinite(x) && std::isfinite(y) && std::isfinite(yaw); }
 
 std::string Pose2::ToString() const {
   char buffer[96];

@@ -40,6 +40,10 @@ struct MeshAsset {
   std::vector<MeshPart> parts;
   std::vector<Material> materials;  // at least one.
   Eigen::AlignedBox3f bounds;       // of all positions.
+  // Texture files the mesh names that could not be found or decoded; their materials use
+  // the diffuse colour instead. Not an error (real-world models often ship without some), but
+  // reported by `semloc validate` as warnings.
+  std::vector<std::string> missing_textures;
 
   std::size_t NumTriangles() const;
 };

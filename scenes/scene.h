@@ -1,8 +1,8 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <filesystem>
 #include <cstdint>
+#include <filesystem>
 #include <map>
 #include <optional>
 #include <string>
@@ -21,7 +21,7 @@ enum class UpAxis { kZ, kY };
 // Where a scene entry came from, for error messages ("file:line").
 struct SourceLocation {
   std::string file;
-  int line = 0;  // 1-based; 0 if unknown.
+  int line = 0;                  // 1-based; 0 if unknown.
   std::string ToString() const;  // "file:line".
 };
 
@@ -108,12 +108,12 @@ struct LightingSpec {
 // LoadScene, which guarantees every invariant stated on the members.
 struct SceneDescription {
   std::string name;
-  std::filesystem::path source_file;  // the top-level scene file.
+  std::filesystem::path source_file;                    // the top-level scene file.
   Eigen::Vector2d floor_min = Eigen::Vector2d::Zero();  // metres; floor_min < floor_max.
   Eigen::Vector2d floor_max = Eigen::Vector2d::Zero();
   double ceiling_height = 0.0;  // metres; > 0.
   std::vector<StructureElement> structure;
-  std::vector<LandmarkClass> classes;  // class_id == index + 1.
+  std::vector<LandmarkClass> classes;   // class_id == index + 1.
   std::vector<ObjectInstance> objects;  // instance_id == index + 1.
   std::vector<Distractor> distractors;
   RobotSpec robot;
