@@ -1,31 +1,41 @@
 #include "core/annotations.h"
 
+#include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "core/angles.h"
 #include "core/error.h"
 
 namespace semloc {
+namespace {
+
+// User-facing numbers keep 6 decimals (micro-degrees, micrometres): exact enough for ground
+// truth, and free of float noise like 29.999999999999996 so files read well and re-serialise
+// identically.
+double Round6(double value) { return std::round(value * 1e6) / 1e6; }
+
+}  // namespace
 
 std::string AnnotationsToJson(const FrameAnnotations& a) {
   nlohmann::ordered_json j;
-  j["pose"] = {{"x", a.pose.x}, {"y", a.pose.y}, {"yaw_deg", RadToDeg(a.pose.yaw)}};
-  j["camera_height"] = a.camera_height;
+  j["pose"] = {
+      {"x", Round6(a.pose.x)}, {"y", Round6(a.pose.y)}, {"yaw_deg", Round6(RadToDeg(a.pose.yaw))}};
+  j["camera_height"] = Round6(a.camera_height);
   j["width"] = a.camera.width;
   j["height"] = a.camera.height;
   j["model"] = ToString(a.camera.model);
-  j["min_elevation_deg"] = RadToDeg(a.camera.min_elevation);
-  j["max_elevation_deg"] = RadToDeg(a.camera.max_elevation);
+  j["min_elevation_deg"] = Round6(RadToDeg(a.camera.min_elevation));
+  j["max_elevation_deg"] = Round6(RadToDeg(a.camera.max_elevation));
   nlohmann::ordered_json landmarks = nlohmann::ordered_json::array();
   for (const LandmarkAnnotation& l : a.landmarks) {
     nlohmann::ordered_json e;
     e["instance"] = l.instance_id;
     e["class"] = l.class_name;
-    e["bearing_deg"] = RadToDeg(l.bearing);
-    e["elevation_deg"] = RadToDeg(l.elevation);
-    e["range_m"] = l.range_m;
+    e["bearing_deg"] = Round6(RadToDeg(l.bearing));
+    e["elevation_deg"] = Round6(RadToDeg(l.elevation));
+    e["range_m"] = Round6(l.range_m);
     e["box"] = l.box;
-    e["visible_fraction"] = l.visible_fraction;
+    e["visible_fraction"] = Round6(l.visible_fraction);
     e["visible_pixels"] = l.visible_pixels;
     landmarks.push_back(std::move(e));
   }

@@ -1,0 +1,11 @@
+semloc_add_test(core_test
+  SOURCES
+    angles_test.cpp
+    annotations_test.cpp
+    bearing_heatmap_test.cpp
+    error_test.cpp
+    image_io_test.cpp
+    object_map_test.cpp
+    panorama_camera_test.cpp
+    pose2_test.cpp
+  LIBS semloc::core)
