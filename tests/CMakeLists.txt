@@ -4,11 +4,13 @@ function(semloc_add_test name)
   cmake_parse_arguments(ARG "" "LABELS" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gmock GTest::gtest_main)
+  # Tests find shipped scenes, assets and their data through the source tree.
+  target_compile_definitions(${name} PRIVATE SEMLOC_SOURCE_DIR="${SEMLOC_SOURCE_DIR}")
   gtest_discover_tests(${name} WORKING_DIRECTORY ${SEMLOC_SOURCE_DIR}
     PROPERTIES LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(module core scenes sim apps)
+foreach(module core scenes scenes_generator sim apps)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

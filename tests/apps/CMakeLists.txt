@@ -1,0 +1,4 @@
+semloc_add_test(apps_test
+  SOURCES cli_test.cpp
+  LIBS semloc::cli semloc::core
+  LABELS gl)
