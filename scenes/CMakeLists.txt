@@ -1,6 +1,9 @@
 add_library(semloc_scenes
   mesh.cpp mesh.h
   scene.cpp scene.h
+  internal/field_reader.cpp internal/field_reader.h
+  internal/scene_emitter.cpp
+  internal/yaml_tree.cpp internal/yaml_tree.h
 )
 add_library(semloc::scenes ALIAS semloc_scenes)
 target_link_libraries(semloc_scenes

@@ -120,6 +120,9 @@ struct SceneDescription {
   std::optional<TrajectorySpec> trajectory;
   SensorsSpec sensors;
   LightingSpec lighting;
+  // Scene-wide `variation:`: the defaults every entry's variation starts from (already applied
+  // to the entries; kept so SceneToYaml writes the scene back as it was given).
+  Variation variation;
 
   // The object map (classes and landmarks) that localization uses.
   ObjectMap MakeObjectMap() const;

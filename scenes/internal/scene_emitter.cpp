@@ -1,0 +1,171 @@
+// SceneToYaml (declared in scenes/scene.h): the resolved scene written back as
+// `semloc-scene/1`, every key explicit, so a dataset's scene.yaml re-simulates exactly.
+#include <yaml-cpp/yaml.h>
+
+#include "core/angles.h"
+#include "scenes/internal/field_reader.h"
+#include "scenes/internal/yaml_tree.h"
+#include "scenes/scene.h"
+
+namespace semloc::scenes {
+namespace {
+
+using internal::FormatNumber;
+
+// Numbers go out as the shortest text that reads back exactly; yaml-cpp's own formatting
+// either loses digits or prints 17 of them.
+void Number(YAML::Emitter& out, double value) { out << FormatNumber(value); }
+
+void Degrees(YAML::Emitter& out, double radians) { Number(out, RadToDeg(radians)); }
+
+template <typename Vector>
+void Numbers(YAML::Emitter& out, const Vector& values) {
+  out << YAML::Flow << YAML::BeginSeq;
+  for (int i = 0; i < values.size(); ++i) Number(out, values[i]);
+  out << YAML::EndSeq;
+}
+
+const char* UpText(UpAxis up) { return up == UpAxis::kY ? "y" : "z"; }
+
+void EmitVariation(YAML::Emitter& out, const Variation& variation) {
+  out << YAML::Key << "variation" << YAML::Value << YAML::Flow << YAML::BeginMap;
+  out << YAML::Key << "color_jitter" << YAML::Value;
+  Number(out, variation.color_jitter);
+  out << YAML::Key << "texture_variant" << YAML::Value << variation.texture_variant;
+  out << YAML::Key << "seed" << YAML::Value << variation.seed;
+  out << YAML::EndMap;
+}
+
+void EmitPlacement(YAML::Emitter& out, const Placement& placement, bool with_scale) {
+  out << YAML::Key << "xyz" << YAML::Value;
+  Numbers(out, placement.xyz);
+  out << YAML::Key << "yaw_deg" << YAML::Value;
+  Degrees(out, placement.yaw);
+  if (with_scale) {
+    out << YAML::Key << "scale" << YAML::Value;
+    Number(out, placement.scale);
+  }
+}
+
+void EmitStructure(YAML::Emitter& out, const StructureElement& element) {
+  out << YAML::BeginMap;
+  if (element.box_size) {
+    out << YAML::Key << "box" << YAML::Value;
+    Numbers(out, *element.box_size);
+    EmitPlacement(out, element.placement, /*with_scale=*/false);
+    out << YAML::Key << "material" << YAML::Value << element.material;
+  } else if (element.mesh) {
+    out << YAML::Key << "mesh" << YAML::Value << element.mesh->path.string();
+    EmitPlacement(out, element.placement, /*with_scale=*/true);
+    out << YAML::Key << "up" << YAML::Value << UpText(element.mesh->up);
+  }
+  EmitVariation(out, element.variation);
+  out << YAML::EndMap;
+}
+
+void EmitSensors(YAML::Emitter& out, const SensorsSpec& sensors) {
+  const PanoramaCamera& panorama = sensors.panorama;
+  out << YAML::Key << "sensors" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "panorama" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "width" << YAML::Value << panorama.width;
+  out << YAML::Key << "height" << YAML::Value << panorama.height;
+  out << YAML::Key << "model" << YAML::Value << ToString(panorama.model);
+  out << YAML::Key << "min_elevation_deg" << YAML::Value;
+  Degrees(out, panorama.min_elevation);
+  out << YAML::Key << "max_elevation_deg" << YAML::Value;
+  Degrees(out, panorama.max_elevation);
+  out << YAML::EndMap << YAML::EndMap;
+}
+
+}  // namespace
+
+std::string SceneToYaml(const SceneDescription& scene) {
+  YAML::Emitter out;
+  out << YAML::BeginMap;
+  out << YAML::Key << "format" << YAML::Value << internal::kSceneFormat;
+  out << YAML::Key << "name" << YAML::Value << scene.name;
+
+  out << YAML::Key << "floor" << YAML::Value << YAML::Flow << YAML::BeginMap;
+  out << YAML::Key << "min" << YAML::Value;
+  Numbers(out, scene.floor_min);
+  out << YAML::Key << "max" << YAML::Value;
+  Numbers(out, scene.floor_max);
+  out << YAML::EndMap;
+  out << YAML::Key << "ceiling_height" << YAML::Value;
+  Number(out, scene.ceiling_height);
+  EmitVariation(out, scene.variation);
+
+  out << YAML::Key << "structure" << YAML::Value << YAML::BeginSeq;
+  for (const StructureElement& element : scene.structure) EmitStructure(out, element);
+  out << YAML::EndSeq;
+
+  out << YAML::Key << "classes" << YAML::Value << YAML::BeginMap;
+  for (const LandmarkClass& landmark_class : scene.classes) {
+    out << YAML::Key << landmark_class.name << YAML::Value << YAML::Flow << YAML::BeginMap;
+    out << YAML::Key << "mesh" << YAML::Value << landmark_class.mesh.path.string();
+    out << YAML::Key << "scale" << YAML::Value;
+    Number(out, landmark_class.mesh.scale);
+    out << YAML::Key << "up" << YAML::Value << UpText(landmark_class.mesh.up);
+    out << YAML::EndMap;
+  }
+  out << YAML::EndMap;
+
+  out << YAML::Key << "objects" << YAML::Value << YAML::BeginSeq;
+  for (const ObjectInstance& object : scene.objects) {
+    out << YAML::BeginMap;
+    out << YAML::Key << "class" << YAML::Value << object.class_name;
+    EmitPlacement(out, object.placement, /*with_scale=*/true);
+    EmitVariation(out, object.variation);
+    out << YAML::EndMap;
+  }
+  out << YAML::EndSeq;
+
+  out << YAML::Key << "distractors" << YAML::Value << YAML::BeginSeq;
+  for (const Distractor& distractor : scene.distractors) {
+    out << YAML::BeginMap;
+    out << YAML::Key << "mesh" << YAML::Value << distractor.mesh.path.string();
+    EmitPlacement(out, distractor.placement, /*with_scale=*/true);
+    out << YAML::Key << "up" << YAML::Value << UpText(distractor.mesh.up);
+    EmitVariation(out, distractor.variation);
+    out << YAML::EndMap;
+  }
+  out << YAML::EndSeq;
+
+  out << YAML::Key << "robot" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "camera_height" << YAML::Value;
+  Number(out, scene.robot.camera_height);
+  out << YAML::Key << "start" << YAML::Value << YAML::Flow << YAML::BeginMap;
+  out << YAML::Key << "xy" << YAML::Value;
+  Numbers(out, Eigen::Vector2d(scene.robot.start.x, scene.robot.start.y));
+  out << YAML::Key << "yaw_deg" << YAML::Value;
+  Degrees(out, scene.robot.start.yaw);
+  out << YAML::EndMap << YAML::EndMap;
+
+  if (scene.trajectory) {
+    out << YAML::Key << "trajectory" << YAML::Value << YAML::BeginMap;
+    out << YAML::Key << "waypoints" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+    for (const Eigen::Vector2d& waypoint : scene.trajectory->waypoints) Numbers(out, waypoint);
+    out << YAML::EndSeq;
+    out << YAML::Key << "speed" << YAML::Value;
+    Number(out, scene.trajectory->speed);
+    out << YAML::Key << "frame_spacing" << YAML::Value;
+    Number(out, scene.trajectory->frame_spacing);
+    out << YAML::EndMap;
+  }
+
+  EmitSensors(out, scene.sensors);
+
+  out << YAML::Key << "lighting" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "sun_direction" << YAML::Value;
+  Numbers(out, scene.lighting.sun_direction);
+  out << YAML::Key << "sun_intensity" << YAML::Value;
+  Number(out, scene.lighting.sun_intensity);
+  out << YAML::Key << "ambient" << YAML::Value;
+  Number(out, scene.lighting.ambient);
+  out << YAML::EndMap;
+
+  out << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
+}
+
+}  // namespace semloc::scenes

@@ -1,0 +1,325 @@
+#include "scenes/internal/yaml_tree.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+#include <system_error>
+#include <utility>
+
+namespace semloc::scenes::internal {
+namespace fs = std::filesystem;
+namespace {
+
+constexpr std::size_t kMaxFlowTextChars = 80;
+
+// Top-level lists that `include` appends to rather than replaces.
+bool IsAppendedList(const std::string& key) {
+  return key == "structure" || key == "objects" || key == "distractors";
+}
+
+void AppendFlowText(const TreeNode& node, std::string& out) {
+  switch (node.kind) {
+    case TreeNode::Kind::kNull:
+      out += "null";
+      break;
+    case TreeNode::Kind::kScalar:
+      out += node.quoted ? "\"" + node.text + "\"" : node.text;
+      break;
+    case TreeNode::Kind::kSequence:
+      out += '[';
+      for (std::size_t i = 0; i < node.items.size() && out.size() <= kMaxFlowTextChars; ++i) {
+        if (i > 0) out += ", ";
+        AppendFlowText(node.items[i], out);
+      }
+      out += ']';
+      break;
+    case TreeNode::Kind::kMap:
+      out += '{';
+      for (std::size_t i = 0; i < node.entries.size() && out.size() <= kMaxFlowTextChars; ++i) {
+        if (i > 0) out += ", ";
+        out += node.entries[i].key + ": ";
+        AppendFlowText(node.entries[i].value, out);
+      }
+      out += '}';
+      break;
+  }
+}
+
+// Per-file context while copying a yaml-cpp document.
+struct FileContext {
+  std::string display;  // file as shown in messages.
+  fs::path folder;      // absolute.
+};
+
+int LineOf(const YAML::Node& node) { return node.Mark().is_null() ? 0 : node.Mark().line + 1; }
+
+TreeNode Convert(const YAML::Node& node, const FileContext& file, const std::string& key_path,
+                 std::vector<Problem>& problems) {
+  TreeNode out;
+  out.source = SourceLocation{file.display, LineOf(node)};
+  out.folder = file.folder;
+  out.key_path = key_path;
+  switch (node.Type()) {
+    case YAML::NodeType::Scalar:
+      out.kind = TreeNode::Kind::kScalar;
+      out.text = node.Scalar();
+      // yaml-cpp gives quoted scalars the non-specific tag "!", plain ones "?".
+      out.quoted = node.Tag() == "!";
+      break;
+    case YAML::NodeType::Sequence: {
+      out.kind = TreeNode::Kind::kSequence;
+      std::size_t index = 0;
+      for (const YAML::Node& item : node) {
+        out.items.push_back(
+            Convert(item, file, key_path + "[" + std::to_string(index) + "]", problems));
+        ++index;
+      }
+      break;
+    }
+    case YAML::NodeType::Map:
+      out.kind = TreeNode::Kind::kMap;
+      for (const auto& key_value : node) {
+        const YAML::Node key = key_value.first;
+        const YAML::Node value = key_value.second;
+        const SourceLocation key_source{file.display, LineOf(key)};
+        if (!key.IsScalar()) {
+          problems.push_back(Problem{.file = file.display,
+                                     .line = key_source.line,
+                                     .key = key_path,
+                                     .expected = "expected plain text keys in a map"});
+          continue;
+        }
+        const std::string name = key.Scalar();
+        const std::string child_path = key_path.empty() ? name : key_path + "." + name;
+        if (out.Find(name) != nullptr) {
+          problems.push_back(Problem{.file = file.display,
+                                     .line = key_source.line,
+                                     .key = child_path,
+                                     .expected = "duplicate key"});
+          continue;
+        }
+        out.entries.push_back(
+            TreeNode::Entry{name, key_source, Convert(value, file, child_path, problems)});
+      }
+      break;
+    case YAML::NodeType::Null:
+    case YAML::NodeType::Undefined:
+      out.kind = TreeNode::Kind::kNull;
+      break;
+  }
+  return out;
+}
+
+// Merges `over` (the including file) into `base` (what it includes): maps key by key, the
+// including file winning; at the top level (`top`) appends the listed sequences and replaces
+// `trajectory` whole.
+void MergeInto(TreeNode& base, TreeNode over, bool top) {
+  if (!(base.IsMap() && over.IsMap())) {
+    base = std::move(over);
+    return;
+  }
+  base.source = over.source;
+  base.folder = over.folder;
+  base.key_path = over.key_path;
+  for (TreeNode::Entry& entry : over.entries) {
+    auto it = std::find_if(base.entries.begin(), base.entries.end(),
+                           [&](const TreeNode::Entry& e) { return e.key == entry.key; });
+    if (it == base.entries.end()) {
+      base.entries.push_back(std::move(entry));
+      continue;
+    }
+    it->key_source = entry.key_source;
+    if (top && IsAppendedList(entry.key) && it->value.IsSequence() && entry.value.IsSequence()) {
+      for (TreeNode& item : entry.value.items) it->value.items.push_back(std::move(item));
+      it->value.source = entry.value.source;
+    } else if (top && entry.key == "trajectory") {
+      it->value = std::move(entry.value);
+    } else {
+      MergeInto(it->value, std::move(entry.value), /*top=*/false);
+    }
+  }
+}
+
+// Removes and returns the entry `key` of a map node, if present.
+std::optional<TreeNode::Entry> TakeEntry(TreeNode& map, const std::string& key) {
+  auto it = std::find_if(map.entries.begin(), map.entries.end(),
+                         [&](const TreeNode::Entry& e) { return e.key == key; });
+  if (it == map.entries.end()) return std::nullopt;
+  TreeNode::Entry entry = std::move(*it);
+  map.entries.erase(it);
+  return entry;
+}
+
+fs::path Identity(const fs::path& path) {
+  std::error_code error;
+  fs::path canonical = fs::weakly_canonical(path, error);
+  return error ? path.lexically_normal() : canonical;
+}
+
+class SceneTreeLoader {
+ public:
+  explicit SceneTreeLoader(std::vector<Problem>& problems) : problems_(problems) {}
+
+  // Loads `absolute` (shown as `display`) with its includes; nullopt if nothing usable.
+  std::optional<TreeNode> Load(const fs::path& absolute, const std::string& display) {
+    std::ifstream in(absolute, std::ios::binary);
+    std::error_code error;
+    if (!in || !fs::is_regular_file(absolute, error)) {
+      problems_.push_back(Problem{.file = display, .expected = "cannot read scene file"});
+      return std::nullopt;
+    }
+    std::stringstream text;
+    text << in.rdbuf();
+
+    YAML::Node document;
+    try {
+      document = YAML::Load(text.str());
+    } catch (const YAML::Exception& e) {
+      problems_.push_back(Problem{.file = display,
+                                  .line = e.mark.is_null() ? 0 : e.mark.line + 1,
+                                  .expected = "invalid YAML: " + e.msg});
+      return std::nullopt;
+    }
+    if (!document.IsMap()) {
+      problems_.push_back(Problem{
+          .file = display,
+          .line = document.IsDefined() && !document.IsNull() ? LineOf(document) : 0,
+          .expected =
+              std::string("expected a map of scene keys starting with format: ") + kSceneFormat});
+      return std::nullopt;
+    }
+
+    const FileContext file{display, absolute.parent_path()};
+    TreeNode own = Convert(document, file, "", problems_);
+    CheckFormat(own, display);
+
+    chain_.push_back({Identity(absolute), display});
+    std::optional<TreeNode> merged;
+    if (std::optional<TreeNode::Entry> include = TakeEntry(own, "include")) {
+      for (const TreeNode* item : IncludeItems(include->value)) {
+        if (std::optional<TreeNode> included = LoadInclude(*item, file)) {
+          if (merged) {
+            MergeInto(*merged, std::move(*included), /*top=*/true);
+          } else {
+            merged = std::move(included);
+          }
+        }
+      }
+    }
+    chain_.pop_back();
+
+    if (!merged) return own;
+    MergeInto(*merged, std::move(own), /*top=*/true);
+    return merged;
+  }
+
+ private:
+  struct ChainLink {
+    fs::path identity;
+    std::string display;
+  };
+
+  void CheckFormat(TreeNode& own, const std::string& display) {
+    std::optional<TreeNode::Entry> format = TakeEntry(own, "format");
+    if (!format) {
+      problems_.push_back(Problem{.file = display,
+                                  .line = own.source.line,
+                                  .key = "format",
+                                  .expected = std::string("missing; expected ") + kSceneFormat});
+    } else if (!format->value.IsScalar() || format->value.text != kSceneFormat) {
+      problems_.push_back(Problem{.file = display,
+                                  .line = format->value.source.line,
+                                  .key = "format",
+                                  .value = format->value.FlowText(),
+                                  .expected = std::string("expected ") + kSceneFormat});
+    }
+  }
+
+  // The file names of an `include` value (one name or a list of names); reports other shapes.
+  std::vector<const TreeNode*> IncludeItems(const TreeNode& value) {
+    std::vector<const TreeNode*> items;
+    if (value.IsScalar()) {
+      items.push_back(&value);
+    } else if (value.IsSequence()) {
+      for (const TreeNode& item : value.items) items.push_back(&item);
+    }
+    const bool all_names = !items.empty() && std::all_of(items.begin(), items.end(), [](auto* i) {
+      return i->IsScalar() && !i->text.empty();
+    });
+    if (!all_names && !(value.IsSequence() && value.items.empty())) {
+      problems_.push_back(Problem{.file = value.source.file,
+                                  .line = value.source.line,
+                                  .key = "include",
+                                  .value = value.FlowText(),
+                                  .expected = "expected a file name or a list of file names"});
+      return {};
+    }
+    return items;
+  }
+
+  std::optional<TreeNode> LoadInclude(const TreeNode& item, const FileContext& including) {
+    const fs::path named(item.text);
+    const fs::path absolute = (named.is_absolute() ? named : including.folder / named);
+    const std::string display =
+        named.is_absolute()
+            ? named.string()
+            : (fs::path(including.display).parent_path() / named).lexically_normal().string();
+    const auto problem = [&](std::string expected) {
+      problems_.push_back(Problem{.file = including.display,
+                                  .line = item.source.line,
+                                  .key = "include",
+                                  .value = item.text,
+                                  .expected = std::move(expected)});
+    };
+
+    const fs::path identity = Identity(absolute);
+    const auto in_chain = std::find_if(chain_.begin(), chain_.end(), [&](const ChainLink& link) {
+      return link.identity == identity;
+    });
+    if (in_chain != chain_.end()) {
+      std::string cycle;
+      for (auto it = in_chain; it != chain_.end(); ++it) cycle += it->display + " includes ";
+      problem(cycle + display + ": include cycle");
+      return std::nullopt;
+    }
+    std::error_code error;
+    if (!fs::exists(absolute, error)) {
+      problem("included file not found: " + absolute.lexically_normal().string());
+      return std::nullopt;
+    }
+    if (!fs::is_regular_file(absolute, error)) {
+      problem("included path is not a regular file: " + absolute.lexically_normal().string());
+      return std::nullopt;
+    }
+    return Load(absolute.lexically_normal(), display);
+  }
+
+  std::vector<Problem>& problems_;
+  std::vector<ChainLink> chain_;  // files being loaded, outermost first.
+};
+
+}  // namespace
+
+const TreeNode* TreeNode::Find(const std::string& key) const {
+  for (const Entry& entry : entries) {
+    if (entry.key == key) return &entry.value;
+  }
+  return nullptr;
+}
+
+std::string TreeNode::FlowText() const {
+  std::string out;
+  AppendFlowText(*this, out);
+  if (out.size() > kMaxFlowTextChars) out = out.substr(0, kMaxFlowTextChars) + "...";
+  return out;
+}
+
+std::optional<TreeNode> LoadSceneTree(const fs::path& path, std::vector<Problem>& problems) {
+  std::error_code error;
+  const fs::path absolute = fs::absolute(path, error).lexically_normal();
+  return SceneTreeLoader(problems).Load(error ? path : absolute, path.string());
+}
+
+}  // namespace semloc::scenes::internal

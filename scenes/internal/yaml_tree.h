@@ -1,0 +1,56 @@
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/error.h"
+#include "scenes/scene.h"
+
+namespace semloc::scenes::internal {
+
+// A YAML document copied out of yaml-cpp into plain values that remember, node by node, which
+// file and line they came from. Include merging mixes nodes of several files in one tree, and
+// every error message must still name the file and line where the offending text is written.
+struct TreeNode {
+  enum class Kind { kNull, kScalar, kSequence, kMap };
+  struct Entry;
+
+  Kind kind = Kind::kNull;
+  std::string text;              // scalar text as written (kScalar only).
+  bool quoted = false;           // scalar was quoted, so it is a string and never a number.
+  std::vector<TreeNode> items;   // kSequence.
+  std::vector<Entry> entries;    // kMap, in file order (merging keeps first-seen order).
+  SourceLocation source;         // file as displayed in messages, 1-based line.
+  std::filesystem::path folder;  // absolute folder of that file: base of relative paths.
+  std::string key_path;          // dotted key within its file, e.g. "objects[3].xyz".
+
+  bool IsMap() const { return kind == Kind::kMap; }
+  bool IsSequence() const { return kind == Kind::kSequence; }
+  bool IsScalar() const { return kind == Kind::kScalar; }
+  // The entry's value for `key`, or nullptr (kMap only; nullptr for other kinds).
+  const TreeNode* Find(const std::string& key) const;
+  // The value as written, in YAML flow style ("[.nan, 2, 0.5]"), shortened when long.
+  std::string FlowText() const;
+};
+
+struct TreeNode::Entry {
+  std::string key;
+  SourceLocation key_source;
+  TreeNode value;
+};
+
+// Reads the scene file at `path` (shown in messages as written) and every file it includes,
+// and merges them into one map per the `include` rules of scenes/README.md: maps merge key by
+// key with the including file winning, top-level `structure`, `objects` and `distractors`
+// append (included files first), `trajectory` is replaced as a whole. Checks `format` in every
+// file. Problems (unreadable files, YAML syntax, include cycles, ...) are appended to
+// `problems`; returns nullopt when no tree could be built at all.
+std::optional<TreeNode> LoadSceneTree(const std::filesystem::path& path,
+                                      std::vector<Problem>& problems);
+
+// The `format` value every scene file must declare.
+inline constexpr const char* kSceneFormat = "semloc-scene/1";
+
+}  // namespace semloc::scenes::internal

@@ -1,0 +1,3 @@
+semloc_add_test(scenes_test
+  SOURCES scene_test.cpp
+  LIBS semloc::scenes)

@@ -1,0 +1,3 @@
+format: semloc-scene/1
+name: cycle-a
+include: cycle_b.yaml

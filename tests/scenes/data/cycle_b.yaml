@@ -1,0 +1,3 @@
+format: semloc-scene/1
+name: cycle-b
+include: [cycle_a.yaml]

@@ -1,0 +1,3 @@
+format: semloc-scene/1
+name: missing-include
+include: [../minimal.yaml, no_such_base.yaml]

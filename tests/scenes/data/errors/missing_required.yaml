@@ -1,0 +1,2 @@
+format: semloc-scene/1
+classes: {}
