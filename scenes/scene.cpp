@@ -250,17 +250,20 @@ class SceneParser {
     }
     for (const TreeNode::Entry& entry : classes.entries) {
       if (!IsClassName(entry.key)) {
-        read_.Report(entry.value,
-                     "a class name made of a lowercase letter, then lowercase letters, digits "
-                     "or _");
+        read_.ReportKey(entry,
+                        "a class name: a lowercase letter, then lowercase letters, digits or _");
       }
-      if (!read_.CheckMap(entry.value, "a map {mesh, scale, up}", "a class", kClassKeys)) {
-        continue;
-      }
+      // A malformed class still gets its id, so its objects are not reported as unknown too.
+      const bool is_map =
+          read_.CheckMap(entry.value, "a map {mesh, scale, up}", "a class", kClassKeys);
       LandmarkClass landmark_class;
       landmark_class.name = entry.key;
       landmark_class.class_id = static_cast<int>(scene_.classes.size()) + 1;
       landmark_class.source = entry.key_source;
+      if (!is_map) {
+        scene_.classes.push_back(std::move(landmark_class));
+        continue;
+      }
       ReadNumber(entry.value, "scale", Bound::kPositive, "", landmark_class.mesh.scale);
       ReadUp(entry.value, landmark_class.mesh.up);
       if (auto path = ReadMesh(entry.value)) {

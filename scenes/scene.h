@@ -37,7 +37,9 @@ struct MeshRef {
 struct Variation {
   double color_jitter = 0.0;  // max relative change of each diffuse RGB channel, [0, 1].
   int texture_variant = 0;    // index into the mesh's texture variants; 0 = the mesh's own.
-  std::uint64_t seed = 0;     // seeds the jitter; same seed -> same colours.
+  // Seeds the jitter; same seed -> same colours. An entry that gives no seed gets one derived
+  // from the scene's variation.seed and its list and index, so look-alikes still differ.
+  std::uint64_t seed = 0;
 };
 
 // Where a mesh origin goes in the world frame W: translated to xyz, turned by yaw about z,
@@ -48,18 +50,22 @@ struct Placement {
   double scale = 1.0;                             // > 0.
 };
 
-// Static geometry: a mesh or an axis-aligned (before yaw) box centred at xyz.
+// Static geometry: a mesh or an axis-aligned (before yaw) box centred at xyz. A mesh entry's
+// `scale` is placement.scale (mesh->scale stays 1, so equal meshes share one MeshCache entry);
+// a box has placement.scale 1.
 struct StructureElement {
   std::optional<MeshRef> mesh;
   std::optional<Eigen::Vector3d> box_size;  // metres, all > 0; exactly one of mesh, box_size.
-  std::string material;                     // box colour/material name; "" = default.
+  std::string material;  // box material from BoxMaterialNames(); "concrete" if not given.
   Placement placement;
   Variation variation;
   SourceLocation source;
 };
 
+// A landmark class; the class's `scale` is mesh.scale (objects multiply it by their own
+// placement.scale).
 struct LandmarkClass {
-  std::string name;
+  std::string name;  // [a-z][a-z0-9_]*.
   int class_id = 0;  // 1-based, in order of first appearance (included files first).
   MeshRef mesh;
   SourceLocation source;
@@ -74,6 +80,8 @@ struct ObjectInstance {
   SourceLocation source;
 };
 
+// A rendered, collidable mesh that is not in the object map. Its `scale` is placement.scale
+// (mesh.scale stays 1).
 struct Distractor {
   MeshRef mesh;
   Placement placement;
@@ -83,7 +91,9 @@ struct Distractor {
 
 struct RobotSpec {
   double camera_height = 1.6;  // metres above the floor; > 0.
-  Pose2 start;                 // used when there is no trajectory and by `semloc render`.
+  // Used when there is no trajectory and by `semloc render`; the middle of the floor facing +x
+  // when the scene does not give robot.start.
+  Pose2 start;
 };
 
 struct TrajectorySpec {

@@ -96,6 +96,14 @@ void FieldReader::Report(const TreeNode& node, const std::string& expected) {
                               .expected = "expected " + expected});
 }
 
+void FieldReader::ReportKey(const TreeNode::Entry& entry, const std::string& expected) {
+  problems_.push_back(Problem{.file = entry.key_source.file,
+                              .line = entry.key_source.line,
+                              .key = entry.value.key_path,
+                              .value = entry.key,
+                              .expected = "expected " + expected});
+}
+
 void FieldReader::ReportMissing(const TreeNode& map, const std::string& key,
                                 const std::string& expected) {
   problems_.push_back(Problem{.file = map.source.file,

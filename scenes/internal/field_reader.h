@@ -30,6 +30,8 @@ class FieldReader {
 
   // Reports `node` with what was expected instead ("expected ..." is prepended).
   void Report(const TreeNode& node, const std::string& expected);
+  // Reports a problem with a map key itself (the key is the value as written).
+  void ReportKey(const TreeNode::Entry& entry, const std::string& expected);
   // Reports a missing required `key` of `map`.
   void ReportMissing(const TreeNode& map, const std::string& key, const std::string& expected);
 

@@ -128,6 +128,41 @@ TEST(SceneParser, UsesAbsolutePathsAsTheyAre) {
   EXPECT_EQ(scene.classes[0].mesh.path, fs::path(mesh).lexically_normal());
 }
 
+TEST(SceneParser, DerivesDistinctReproducibleSeedsForEntriesWithoutOne) {
+  const SceneDescription scene = LoadScene(Data("full.yaml"));
+  EXPECT_EQ(scene.structure[0].variation.seed, 7u);  // given.
+  EXPECT_NE(scene.objects[0].variation.seed, scene.objects[2].variation.seed);
+  EXPECT_EQ(scene.objects[0].variation.seed,
+            LoadScene(Data("full.yaml")).objects[0].variation.seed);
+  EXPECT_DOUBLE_EQ(scene.objects[0].variation.color_jitter, 0.1);  // scene-wide default.
+  EXPECT_DOUBLE_EQ(scene.objects[1].variation.color_jitter, 0.5);  // the entry's own.
+  EXPECT_EQ(scene.objects[1].variation.texture_variant, 1);
+}
+
+TEST(SceneParser, ReadsBoxStructureWithDefaultMaterial) {
+  const SceneDescription scene = LoadScene(Data("full.yaml"));
+  ASSERT_EQ(scene.structure.size(), 3u);
+  ASSERT_TRUE(scene.structure[1].box_size.has_value());
+  EXPECT_FALSE(scene.structure[1].mesh.has_value());
+  EXPECT_EQ(scene.structure[1].material, "stone");
+  EXPECT_EQ(scene.structure[2].material, "concrete");
+  EXPECT_NEAR(scene.structure[1].placement.xyz.z(), 3.25, kMetre);  // the box centre.
+  ASSERT_TRUE(scene.structure[0].mesh.has_value());
+  EXPECT_DOUBLE_EQ(scene.structure[0].placement.scale, 3.0);
+  EXPECT_DOUBLE_EQ(scene.structure[0].mesh->scale, 1.0);
+}
+
+TEST(SceneParser, RobotStartsInTheMiddleOfTheFloorWhenNotGiven) {
+  TempDir dir;
+  const fs::path file = dir.Write("no_start.yaml",
+                                  "format: semloc-scene/1\nname: x\n"
+                                  "floor: {min: [0, 2], max: [10, 6]}\nceiling_height: 3\n");
+  const Pose2 start = LoadScene(file).StartPose();
+  EXPECT_NEAR(start.x, 5.0, kMetre);
+  EXPECT_NEAR(start.y, 4.0, kMetre);
+  EXPECT_NEAR(start.yaw, 0.0, kAngle);
+}
+
 TEST(SceneParser, StartPoseIsRobotStartWithoutTrajectory) {
   const SceneDescription scene = LoadScene(Data("minimal.yaml"));
   const Pose2 start = scene.StartPose();
@@ -365,6 +400,43 @@ TEST(SceneErrors, ReportsMeshThatAssimpRejects) {
   EXPECT_THAT(LoadError("errors/broken_mesh.yaml"),
               HasSubstr("broken_mesh.yaml:6: structure[0].mesh = ../meshes/broken.obj: "));
   EXPECT_THAT(LoadError("errors/broken_mesh.yaml"), HasSubstr("broken.obj)"));
+}
+
+TEST(SceneErrors, ReportsDuplicateKeys) {
+  EXPECT_THAT(LoadError("errors/duplicate_key.yaml"),
+              HasSubstr("duplicate_key.yaml:5: ceiling_height: duplicate key"));
+}
+
+TEST(SceneErrors, ReportsStructureWithBothMeshAndBox) {
+  EXPECT_THAT(LoadError("errors/mesh_and_box.yaml"),
+              HasSubstr("mesh_and_box.yaml:6: structure[0] = {mesh: ../meshes/tiny.obj, box: "
+                        "[1, 1, 1], xyz: [1, 1, 0.5]}: expected either mesh or box, not both"));
+}
+
+TEST(SceneErrors, ReportsUnknownBoxMaterialAndMeshKeysOnABox) {
+  const std::string message = LoadError("errors/mesh_and_box.yaml");
+  EXPECT_THAT(message, HasSubstr("mesh_and_box.yaml:7: structure[1].material = gold: expected "
+                                 "brick, concrete"));
+  EXPECT_THAT(message, HasSubstr("mesh_and_box.yaml:7: structure[1].up: unknown key; known keys "
+                                 "of a box structure element: box, xyz, yaw_deg, material, "
+                                 "variation"));
+}
+
+TEST(SceneErrors, ReportsClassNamesThatAreNotLowercaseIdentifiers) {
+  EXPECT_THAT(LoadError("errors/bad_class_name.yaml"),
+              HasSubstr("bad_class_name.yaml:6: classes.Ticket-Machine = Ticket-Machine: "
+                        "expected a class name: a lowercase letter"));
+}
+
+TEST(SceneErrors, ChecksTheFormatOfIncludedFiles) {
+  EXPECT_THAT(LoadError("errors/include_wrong_format.yaml"),
+              HasSubstr("old_format.yaml:1: format = semloc-scene/0: expected semloc-scene/1"));
+}
+
+TEST(SceneErrors, ReportsCameraAboveTheCeiling) {
+  EXPECT_THAT(LoadError("errors/camera_above_ceiling.yaml"),
+              HasSubstr("camera_above_ceiling.yaml:5: robot.camera_height = 2.5: expected a "
+                        "number > 0 and below ceiling_height (2) (metres)"));
 }
 
 TEST(SceneErrors, ReportsEveryProblemOfAFileInOneMessage) {

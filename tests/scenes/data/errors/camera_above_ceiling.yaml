@@ -1,0 +1,5 @@
+format: semloc-scene/1
+name: broken
+floor: {min: [0, 0], max: [20, 10]}
+ceiling_height: 2
+robot: {camera_height: 2.5}
