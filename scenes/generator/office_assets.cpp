@@ -1,0 +1,7 @@
+#include "scenes/generator/assets.h"
+
+namespace semloc::scenes::generator {
+
+void AddOfficeAssets(AssetSet& assets) {}
+
+}  // namespace semloc::scenes::generator
