@@ -599,44 +599,43 @@ TEST(SceneToYaml, WritesAbsoluteMeshPathsAndNoInclude) {
 
 // --- shipped scenes ----------------------------------------------------------------------------
 
-struct ShippedScene {
-  const char* file;
-  std::vector<std::pair<std::string, int>> min_landmarks;  // DESIGN.md / seed papers.
-};
+// Loads a shipped scene with its meshes and checks that it has at least `min_landmarks` of each
+// class. DESIGN.md names the classes but no counts, so every class needs at least one landmark.
+void ExpectShippedScene(const std::string& file,
+                        const std::vector<std::pair<std::string, int>>& min_landmarks) {
+  const SceneDescription scene = LoadScene(fs::path(SEMLOC_SOURCE_DIR) / file);
+  const ObjectMap map = scene.MakeObjectMap();
+  EXPECT_EQ(map.Validate(), "");
+  for (const auto& [name, min_count] : min_landmarks) {
+    const std::optional<int> id = map.ClassId(name);
+    ASSERT_TRUE(id.has_value()) << name;
+    EXPECT_GE(static_cast<int>(map.OfClass(*id).size()), min_count) << name;
+  }
+}
 
-TEST(ShippedScenes, LoadWithMeshesAndHaveTheDesignLandmarks) {
-  const std::vector<ShippedScene> scenes = {
-      {"scenes/station.yaml",
-       {{"clock", 1}, {"trashcan", 1}, {"payphone", 1}, {"ticket_machine", 1}}},
-      {"scenes/office.yaml",
-       {{"bookshelf", 1},
-        {"pc_table", 1},
-        {"air_cleaner", 1},
-        {"wash_stand", 1},
-        {"printer", 1},
-        {"mug", 1},
-        {"cup", 1},
-        {"monitor", 1},
-        {"clock", 1},
-        {"door_handle", 1},
-        {"ski_boot", 1}}},
-  };
-  for (const ShippedScene& shipped : scenes) {
-    if (!fs::exists(fs::path(SEMLOC_SOURCE_DIR) / shipped.file)) {
-      GTEST_SKIP() << shipped.file << " is not written yet";
-    }
+TEST(ShippedScenes, StationLoadsWithMeshesAndHasTheDesignLandmarks) {
+  if (!fs::exists(fs::path(SEMLOC_SOURCE_DIR) / "scenes/station.yaml")) {
+    GTEST_SKIP() << "scenes/station.yaml is not written yet";
   }
-  for (const ShippedScene& shipped : scenes) {
-    SCOPED_TRACE(shipped.file);
-    const SceneDescription scene = LoadScene(fs::path(SEMLOC_SOURCE_DIR) / shipped.file);
-    const ObjectMap map = scene.MakeObjectMap();
-    EXPECT_EQ(map.Validate(), "");
-    for (const auto& [name, min_count] : shipped.min_landmarks) {
-      const std::optional<int> id = map.ClassId(name);
-      ASSERT_TRUE(id.has_value()) << name;
-      EXPECT_GE(static_cast<int>(map.OfClass(*id).size()), min_count) << name;
-    }
+  ExpectShippedScene("scenes/station.yaml",
+                     {{"clock", 1}, {"trashcan", 1}, {"payphone", 1}, {"ticket_machine", 1}});
+}
+
+TEST(ShippedScenes, OfficeLoadsWithMeshesAndHasTheDesignLandmarks) {
+  if (!fs::exists(fs::path(SEMLOC_SOURCE_DIR) / "scenes/office.yaml")) {
+    GTEST_SKIP() << "scenes/office.yaml is not written yet";
   }
+  ExpectShippedScene("scenes/office.yaml", {{"bookshelf", 1},
+                                            {"pc_table", 1},
+                                            {"air_cleaner", 1},
+                                            {"wash_stand", 1},
+                                            {"printer", 1},
+                                            {"mug", 1},
+                                            {"cup", 1},
+                                            {"monitor", 1},
+                                            {"clock", 1},
+                                            {"door_handle", 1},
+                                            {"ski_boot", 1}});
 }
 
 }  // namespace
