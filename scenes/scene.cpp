@@ -476,7 +476,8 @@ class SceneParser {
     const TreeNode* max = read_elevation("max_elevation_deg", camera.max_elevation);
     if (!(camera.min_elevation < camera.max_elevation)) {
       const TreeNode& at = min != nullptr ? *min : (max != nullptr ? *max : node);
-      read_.Report(at, "min_elevation_deg < max_elevation_deg");
+      read_.Report(at, "min_elevation_deg < max_elevation_deg (" +
+                           FormatNumber(RadToDeg(camera.max_elevation)) + ")");
     }
   }
 
@@ -607,7 +608,9 @@ std::vector<Pose2> SceneDescription::TrajectoryFramePoses() const {
     const Eigen::Vector2d& a = points[segment];
     const Eigen::Vector2d& b = points[segment + 1];
     const double segment_length = starts[segment + 1] - starts[segment];
-    const double t = std::clamp((s - starts[segment]) / segment_length, 0.0, 1.0);
+    // LoadScene rejects repeated waypoints, but a hand-made scene may have them.
+    const double t =
+        segment_length > 0.0 ? std::clamp((s - starts[segment]) / segment_length, 0.0, 1.0) : 0.0;
     const Eigen::Vector2d xy = a + t * (b - a);
     const Eigen::Vector2d direction = b - a;
     poses.push_back(Pose2{xy.x(), xy.y(), WrapAngle(std::atan2(direction.y(), direction.x()))});
