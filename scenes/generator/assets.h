@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <set>
 #include <vector>
 
 #include "scenes/generator/asset.h"
@@ -19,6 +20,9 @@ struct StationLayout {
   double width = 41.0;   // y, metres.
   double height = 29.0;  // metres.
   std::vector<double> pillar_x = {0, 11, 22, 33, 44, 55, 66, 77, 88};
+  // Bays (between pillar_x[i] and pillar_x[i + 1]) whose ground-level arch is a doorway on
+  // both long walls; the others are blind arches. Symmetric (i <-> 7 - i) like the hall.
+  std::set<int> doorway_bays = {1, 3, 4, 6};
 };
 
 StationLayout DefaultStationLayout();

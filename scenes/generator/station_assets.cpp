@@ -26,10 +26,11 @@ AssetMesh Hall(const StationLayout& layout) {
   m.Material("glass", Vector3d::Ones(), "window.png", Vector3d(0.55, 0.6, 0.66));
   m.Material("doorway", Rgb(22, 20, 20));
   m.Material("door_bronze", Rgb(92, 70, 40));
+  m.Material("blind_arch", Rgb(176, 164, 140));
 
   const double length = layout.length, width = layout.width, height = layout.height;
   const double wall = 1.0;  // thickness, outside the floor rectangle.
-  m.Add("floor", "floor", BoxSpan(-wall, length + wall, -wall, width + wall, -0.3, 0.0, {2.0}));
+  m.Add("floor", "floor", BoxSpan(-wall, length + wall, -wall, width + wall, -0.3, 0.0, {4.0}));
   m.Add("walls", "stone", BoxSpan(-wall, length + wall, -wall, 0.0, 0.0, height, {2.0}));
   m.Add("walls", "stone", BoxSpan(-wall, length + wall, width, width + wall, 0.0, height, {2.0}));
   m.Add("walls", "stone", BoxSpan(-wall, 0.0, 0.0, width, 0.0, height, {2.0}));
@@ -61,7 +62,9 @@ AssetMesh Hall(const StationLayout& layout) {
   auto add_arch = [&](const Eigen::Affine3d& frame, double opening_w, double spring, double base,
                       const std::string& fill_material, double band) {
     const Eigen::Affine3d at = frame * Eigen::Translation3d(0, base, 0);
-    const std::string fill_part = fill_material == "glass" ? "windows" : "doorways";
+    const std::string fill_part = fill_material == "glass"     ? "windows"
+                                  : fill_material == "doorway" ? "doorways"
+                                                               : "blind_arches";
     m.Add(fill_part, fill_material,
           Transformed(Extrusion(ArchOutline(opening_w, spring, 16), 0.0, 0.04), at));
     m.Add("arch_frames", "stone_trim",
@@ -74,8 +77,13 @@ AssetMesh Hall(const StationLayout& layout) {
       const double xc = (layout.pillar_x[i] + layout.pillar_x[i + 1]) / 2;
       const Eigen::Affine3d frame = WallFrame(Vector3d(xc, y, 0.0), normal);
       add_arch(frame, 6.0, 8.0, 11.5, "glass", 0.6);
-      add_arch(frame, 3.6, 4.2, 0.0, "doorway", 0.45);
-      m.Add("doors", "door_bronze", Transformed(BoxSpan(-1.7, 1.7, 0.0, 3.2, 0.04, 0.10), frame));
+      // Doorways only in some bays (the same ones on both walls, so the hall keeps its
+      // symmetry); the other bays have blind arches where machines and phones can stand.
+      const bool doorway = layout.doorway_bays.count(static_cast<int>(i)) > 0;
+      add_arch(frame, 3.6, 4.2, 0.0, doorway ? "doorway" : "blind_arch", 0.45);
+      if (doorway) {
+        m.Add("doors", "door_bronze", Transformed(BoxSpan(-1.7, 1.7, 0.0, 3.2, 0.04, 0.10), frame));
+      }
     }
   }
   // End walls: one great arched window over three doorways, as in a classic concourse.

@@ -131,14 +131,14 @@ cv::Mat Stone(std::mt19937_64& rng) {
   return img;
 }
 
-// Marble floor: 2 m tile of 4 x 4 squares (0.5 m) in a cream/rust checkerboard with a diamond
-// inlay at every other crossing and thin joints.
+// Marble floor: a 4 m tile of 4 x 4 squares (1 m) in a cream/rose checkerboard with a dark
+// diamond inlay at every other crossing and thin joints. Low contrast, like worn marble.
 cv::Mat FloorTiles(std::mt19937_64& rng) {
   const int n = 512, t = n / 4;
-  cv::Mat img = Canvas(n, n, Rgb(222, 212, 190));
+  cv::Mat img = Canvas(n, n, Rgb(226, 216, 196));
   for (int y = 0; y < 4; ++y) {
     for (int x = 0; x < 4; ++x) {
-      if ((x + y) % 2) img(cv::Rect(x * t, y * t, t, t)).setTo(Rgb(150, 84, 62));
+      if ((x + y) % 2) img(cv::Rect(x * t, y * t, t, t)).setTo(Rgb(186, 150, 130));
     }
   }
   Modulate(img, ValueNoise(n, n, 16, rng), 0.16);
@@ -397,7 +397,8 @@ cv::Mat Person(const Outfit& outfit) {
   return img;
 }
 
-cv::Mat Wood(std::mt19937_64& rng, const cv::Scalar& base) {
+// Wood grain; `planks` adds the joints of four planks per tile (benches, panelling).
+cv::Mat Wood(std::mt19937_64& rng, const cv::Scalar& base, bool planks = true) {
   const int n = 256;
   cv::Mat img = Canvas(n, n, base);
   Modulate(img, ValueNoise(n, n, 4, rng), 0.2);
@@ -405,7 +406,9 @@ cv::Mat Wood(std::mt19937_64& rng, const cv::Scalar& base) {
     const double d = (Uniform01(rng) - 0.5) * 24;
     cv::line(img, {0, y}, {n, y + UniformInt(rng, -2, 2)}, base * (1.0 + d / 255.0), 1);
   }
-  for (int y = 0; y <= n; y += n / 4) cv::line(img, {0, y}, {n, y}, base * 0.5, 3);
+  if (planks) {
+    for (int y = 0; y <= n; y += n / 4) cv::line(img, {0, y}, {n, y}, base * 0.5, 3);
+  }
   return img;
 }
 
@@ -678,7 +681,7 @@ std::map<std::string, cv::Mat> DrawTextures(std::mt19937_64& rng) {
   t["mug_v2.png"] = Mug(Rgb(245, 245, 240), "");
   t["cup.png"] = PaperCup();
   t["whiteboard.png"] = Whiteboard(rng);
-  t["desk_wood.png"] = Wood(rng, Rgb(196, 160, 118));
+  t["desk_wood.png"] = Wood(rng, Rgb(196, 160, 118), /*planks=*/false);
   return t;
 }
 
