@@ -85,9 +85,9 @@ distractors:
 
 robot: {camera_height: 1.2, start: {xy: [2, 2], yaw_deg: 0}}
 
-# A loop around the desk islands, then through the aisle between them; 31 m, 63 frames.
+# A loop around the desk islands, then through the aisle between them; 27.5 m, 56 frames.
 trajectory:
-  waypoints: [[2, 2], [8, 2], [8, 8.2], [2, 8.2], [2, 5], [8.5, 5]]
+  waypoints: [[2, 2], [8, 2], [8, 8], [2, 8], [2, 5], [8.5, 5]]
   speed: 0.5
   frame_spacing: 0.5
 
