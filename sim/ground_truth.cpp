@@ -1,0 +1,101 @@
+#include "sim/ground_truth.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace semloc::sim {
+
+std::optional<std::pair<int, int>> CircularColumnSpan(const std::vector<bool>& occupied) {
+  const int n = static_cast<int>(occupied.size());
+  int first = -1;
+  for (int u = 0; u < n; ++u) {
+    if (occupied[u]) {
+      first = u;
+      break;
+    }
+  }
+  if (first < 0) return std::nullopt;
+  // The complement of the longest circular run of empty columns. Walk once around the circle
+  // starting just after an occupied column so every empty run is seen whole.
+  int best_gap = 0, best_gap_start = -1;
+  int gap = 0, gap_start = -1;
+  for (int step = 1; step <= n; ++step) {
+    const int u = (first + step) % n;
+    if (!occupied[u]) {
+      if (gap == 0) gap_start = u;
+      ++gap;
+    } else {
+      if (gap > best_gap) {
+        best_gap = gap;
+        best_gap_start = gap_start;
+      }
+      gap = 0;
+    }
+  }
+  if (best_gap == 0) return std::make_pair(0, n - 1);
+  const int u0 = (best_gap_start + best_gap) % n;
+  const int u1 = (best_gap_start + n - 1) % n;
+  return std::make_pair(u0, u1);
+}
+
+FrameAnnotations ComputeAnnotations(const ObjectMap& map, const Panorama& panorama,
+                                    const Pose2& T_world_robot, double camera_height,
+                                    const std::map<int, long>& unoccluded_pixels) {
+  FrameAnnotations annotations;
+  annotations.pose = T_world_robot;
+  annotations.camera_height = camera_height;
+  annotations.camera = panorama.camera;
+
+  // One scan of the instance image collects per-instance pixel counts, rows and columns.
+  struct Coverage {
+    long pixels = 0;
+    int min_row = 0, max_row = -1;
+    std::vector<bool> columns;
+  };
+  int max_id = 0;
+  for (const Landmark& landmark : map.landmarks) max_id = std::max(max_id, landmark.instance_id);
+  std::vector<Coverage> coverage(static_cast<size_t>(max_id) + 1);
+  const ImageU16& ids = panorama.instance_id;
+  for (int v = 0; v < ids.height; ++v) {
+    const std::uint16_t* row = &ids.data[static_cast<size_t>(v) * ids.width];
+    for (int u = 0; u < ids.width; ++u) {
+      const int id = row[u];
+      if (id == 0 || id > max_id) continue;
+      Coverage& c = coverage[id];
+      if (c.pixels == 0) {
+        c.columns.assign(ids.width, false);
+        c.min_row = v;
+      }
+      ++c.pixels;
+      c.max_row = v;
+      c.columns[u] = true;
+    }
+  }
+
+  const Eigen::Vector3d centre(T_world_robot.x, T_world_robot.y, camera_height);
+  for (const Landmark& landmark : map.landmarks) {
+    LandmarkAnnotation annotation;
+    annotation.instance_id = landmark.instance_id;
+    annotation.class_name = map.ClassName(landmark.class_id);
+    const Eigen::Vector3d offset = landmark.xyz_world - centre;
+    annotation.bearing = T_world_robot.BearingTo(landmark.xyz_world.head<2>());
+    annotation.elevation = std::atan2(offset.z(), offset.head<2>().norm());
+    annotation.range_m = offset.norm();
+    const Coverage& c = coverage[landmark.instance_id];
+    annotation.visible_pixels = static_cast<int>(c.pixels);
+    if (c.pixels > 0) {
+      const auto span = CircularColumnSpan(c.columns);
+      annotation.box = {span->first, c.min_row, span->second, c.max_row};
+    }
+    const auto it = unoccluded_pixels.find(landmark.instance_id);
+    const long unoccluded = it == unoccluded_pixels.end() ? 0 : it->second;
+    if (c.pixels > 0 && unoccluded > 0) {
+      annotation.visible_fraction =
+          std::min(1.0, static_cast<double>(c.pixels) / static_cast<double>(unoccluded));
+    }
+    annotations.landmarks.push_back(std::move(annotation));
+  }
+  return annotations;
+}
+
+}  // namespace semloc::sim

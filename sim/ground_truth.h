@@ -1,0 +1,33 @@
+#pragma once
+
+#include <map>
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "core/annotations.h"
+#include "core/object_map.h"
+#include "core/panorama.h"
+#include "core/pose2.h"
+
+namespace semloc::sim {
+
+// Ground truth of one rendered panorama (DESIGN.md annotations schema): every landmark of
+// `map`, in map order, listed even when invisible, with
+//  - bearing, elevation and range of its map position seen from the camera centre
+//    (T_world_robot's x, y at camera_height);
+//  - box and visible_pixels from panorama.instance_id (the box is the smallest circular
+//    column interval holding all its pixels, so u1 < u0 when it wraps across the seam);
+//  - visible_fraction = visible_pixels / unoccluded_pixels[instance id] (the pixels it would
+//    cover with nothing in front, see PanoramaRenderer::UnoccludedPixels), 0 when either is 0.
+// Landmarks missing from `unoccluded_pixels` count as covering nothing.
+FrameAnnotations ComputeAnnotations(const ObjectMap& map, const Panorama& panorama,
+                                    const Pose2& T_world_robot, double camera_height,
+                                    const std::map<int, long>& unoccluded_pixels);
+
+// The smallest circular interval [u0, u1] of columns that holds every column with
+// occupied[u]; u1 < u0 when the interval wraps from the last column to the first. nullopt if
+// no column is occupied; [0, n - 1] if all are.
+std::optional<std::pair<int, int>> CircularColumnSpan(const std::vector<bool>& occupied);
+
+}  // namespace semloc::sim

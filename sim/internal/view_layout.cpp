@@ -1,0 +1,134 @@
+#include "sim/internal/view_layout.h"
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+#include <stdexcept>
+#include <string>
+
+#include "core/angles.h"
+
+namespace semloc::sim::internal {
+namespace {
+
+// Views at or above this elevation limit belong to the up/down views (their 90-degree square
+// frustum covers every bearing from 45 degrees on).
+constexpr double kCapElevation = kPi / 4.0;
+
+// Rows of a rotation from camera axes to eye axes, given the eye's right, up and -forward.
+Eigen::Matrix3d EyeRotation(const Eigen::Vector3d& right, const Eigen::Vector3d& up,
+                            const Eigen::Vector3d& forward) {
+  Eigen::Matrix3d rotation;
+  rotation.row(0) = right.transpose();
+  rotation.row(1) = up.transpose();
+  rotation.row(2) = -forward.transpose();
+  return rotation;
+}
+
+// Sizes a view to cover [left, right] x [bottom, top] (tan units) at `focal_px`, plus margins.
+PerspectiveView SizedView(const Eigen::Matrix3d& R_eye_camera, double focal_px, double left,
+                          double right, double bottom, double top, int margin_px) {
+  PerspectiveView view;
+  view.R_eye_camera = R_eye_camera;
+  view.focal_px = focal_px;
+  const double core_width = (right - left) * focal_px;
+  const double core_height = (top - bottom) * focal_px;
+  view.width = static_cast<int>(std::ceil(core_width - 1e-9)) + 2 * margin_px;
+  view.height = static_cast<int>(std::ceil(core_height - 1e-9)) + 2 * margin_px;
+  view.cx = 0.5 * (view.width - core_width) - left * focal_px;
+  view.cy = 0.5 * (view.height - core_height) - bottom * focal_px;
+  return view;
+}
+
+}  // namespace
+
+ViewLayout MakeViewLayout(const PanoramaCamera& camera, const ViewLayoutOptions& options) {
+  const int n = options.side_views;
+  if (n != 4 && n != 6 && n != 8) throw std::invalid_argument("side_views must be 4, 6 or 8");
+  ViewLayout layout;
+
+  // Match the panorama's sampling density at the view centre in both directions.
+  const double horizontal_density = camera.width / kTwoPi;  // px per radian at the horizon.
+  const double vertical_density =
+      camera.model == PanoramaModel::kCylindrical
+          ? camera.height / (std::tan(camera.max_elevation) - std::tan(camera.min_elevation))
+          : camera.height / (camera.max_elevation - camera.min_elevation);
+  const double focal_px = options.resolution_scale * std::max(horizontal_density, vertical_density);
+
+  const bool up_view = camera.max_elevation > kCapElevation;
+  const bool down_view = camera.min_elevation < -kCapElevation;
+  const double half_sector = kPi / n;
+  const double edge = 1.0 / std::cos(half_sector);  // tan grows by this at the sector edges.
+  const double top = (up_view ? 1.0 : std::tan(camera.max_elevation)) * edge;
+  const double bottom = (down_view ? -1.0 : std::tan(camera.min_elevation)) * edge;
+  const double half_width = std::tan(half_sector);
+
+  const Eigen::Vector3d z_up = Eigen::Vector3d::UnitZ();
+  for (int k = 0; k < n; ++k) {
+    const double bearing = kTwoPi * k / n;
+    const Eigen::Vector3d forward(std::cos(bearing), std::sin(bearing), 0.0);
+    const Eigen::Vector3d right(std::sin(bearing), -std::cos(bearing), 0.0);
+    layout.views.push_back(SizedView(EyeRotation(right, z_up, forward), focal_px, -half_width,
+                                     half_width, bottom, top, options.margin_px));
+  }
+  const Eigen::Vector3d x_forward = Eigen::Vector3d::UnitX();
+  const Eigen::Vector3d y_left = Eigen::Vector3d::UnitY();
+  if (up_view) {  // looking up, forward at the top of the view.
+    layout.views.push_back(
+        SizedView(EyeRotation(y_left, x_forward, z_up), focal_px, -1, 1, -1, 1, options.margin_px));
+  }
+  if (down_view) {  // looking down, forward at the top of the view.
+    layout.views.push_back(SizedView(EyeRotation(-y_left, x_forward, -z_up), focal_px, -1, 1, -1, 1,
+                                     options.margin_px));
+  }
+  for (PerspectiveView& view : layout.views) {
+    view.atlas_x = layout.atlas_width;
+    layout.atlas_width += view.width;
+    layout.atlas_height = std::max(layout.atlas_height, view.height);
+  }
+  if (layout.atlas_width > 16384 || layout.atlas_height > 16384) {
+    throw std::invalid_argument("panorama of " + std::to_string(camera.width) + " x " +
+                                std::to_string(camera.height) + " px needs a view atlas of " +
+                                std::to_string(layout.atlas_width) + " x " +
+                                std::to_string(layout.atlas_height) +
+                                " px, more than 16384 (reduce the size or resolution_scale)");
+  }
+
+  // Resampling tables: the panorama pixel centre's ray, into the view that owns it.
+  cv::Mat bilinear(camera.height, camera.width, CV_32FC2);
+  layout.nearest_xy.create(camera.height, camera.width, CV_16SC2);
+  layout.atlas_weights.assign(static_cast<size_t>(layout.atlas_width) * layout.atlas_height, 0);
+  for (int v = 0; v < camera.height; ++v) {
+    const double elevation = camera.ElevationOfRow(v);
+    for (int u = 0; u < camera.width; ++u) {
+      const double bearing = camera.BearingOfColumn(u);
+      const Eigen::Vector3d ray = camera.RayOfPixel(u + 0.5, v + 0.5);
+      int index;
+      if (up_view && elevation > kCapElevation) {
+        index = n;
+      } else if (down_view && elevation < -kCapElevation) {
+        index = n + (up_view ? 1 : 0);
+      } else {
+        // Sector k is centred at bearing 2 pi k / n.
+        const double turns = std::floor(bearing / (2.0 * half_sector) + 0.5);
+        index = static_cast<int>(turns) % n;
+        if (index < 0) index += n;
+      }
+      const PerspectiveView& view = layout.views[index];
+      const Eigen::Vector3d eye = view.R_eye_camera * ray;
+      const double x = view.cx + view.focal_px * eye.x() / -eye.z();
+      const double y = view.cy + view.focal_px * eye.y() / -eye.z();
+      bilinear.at<cv::Vec2f>(v, u) =
+          cv::Vec2f(static_cast<float>(view.atlas_x + x - 0.5), static_cast<float>(y - 0.5));
+      const int column = std::clamp(static_cast<int>(std::floor(x)), 0, view.width - 1);
+      const int row = std::clamp(static_cast<int>(std::floor(y)), 0, view.height - 1);
+      layout.nearest_xy.at<cv::Vec2s>(v, u) =
+          cv::Vec2s(static_cast<short>(view.atlas_x + column), static_cast<short>(row));
+      ++layout.atlas_weights[static_cast<size_t>(row) * layout.atlas_width + view.atlas_x + column];
+    }
+  }
+  cv::convertMaps(bilinear, cv::Mat(), layout.bilinear_xy, layout.bilinear_fraction, CV_16SC2);
+  return layout;
+}
+
+}  // namespace semloc::sim::internal

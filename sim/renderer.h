@@ -1,0 +1,71 @@
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+
+#include "core/panorama.h"
+#include "core/panorama_camera.h"
+#include "core/pose2.h"
+#include "sim/world.h"
+
+namespace semloc::sim {
+
+// Knobs of PanoramaRenderer. Defaults are the fastest setting that keeps every ground-truth
+// channel exact (measured in bench/render_bench.cpp on a 2-core machine).
+struct RendererOptions {
+  // Perspective views around the horizon: 4, 6 or 8. Views above +45 / below -45 degrees are
+  // added only when the camera sees that far up or down.
+  int side_views = 4;
+  // View pixels per panorama pixel at each view's centre, in (0, 4]. Below 1 the colour
+  // image gets softer; range and ids stay exact per sample but coarser.
+  double resolution_scale = 1.0;
+  double near_m = 0.05;  // nearest distance drawn, metres; > 0.
+  // Skip back faces of instances whose mesh is closed and consistently wound outwards, when
+  // the camera is outside them (never changes what is visible).
+  bool cull_back_faces = true;
+  std::array<std::uint8_t, 3> background_rgb = {0, 0, 0};  // where nothing is hit.
+
+  // Every violated constraint, one per line, or "" if valid.
+  std::string Validate() const;
+};
+
+// Renders 360-degree panoramas of a World with OSMesa (llvmpipe): colour with the scene's
+// lighting, range in metres along each pixel's ray (+inf where nothing is hit), and exact
+// class and instance ids, drawn in one multi-target pass into perspective views around the
+// camera centre and resampled into the PanoramaCamera (bilinear for colour, nearest for range
+// and ids).
+//
+// The camera frame is the robot frame R at (x, y, camera_height) turned by the pose's yaw, so
+// column u looks at bearing pi - 2 pi (u + 0.5) / width of R.
+//
+// Owns one OpenGL context; all calls must come from one thread at a time (the context is made
+// current on the calling thread). The World must outlive the renderer.
+class PanoramaRenderer {
+ public:
+  // Uploads every mesh and texture once. Throws InputError for invalid options and
+  // std::runtime_error if the GL context or GL resources cannot be created.
+  explicit PanoramaRenderer(const World& world, const RendererOptions& options = {});
+  ~PanoramaRenderer();
+  PanoramaRenderer(const PanoramaRenderer&) = delete;
+  PanoramaRenderer& operator=(const PanoramaRenderer&) = delete;
+
+  // The panorama seen from T_world_robot with the camera `camera_height` metres above the
+  // floor. Throws InputError if `camera` is invalid. Deterministic: the same arguments give
+  // byte-identical images.
+  Panorama Render(const Pose2& T_world_robot, double camera_height, const PanoramaCamera& camera);
+
+  // For each landmark (instance id -> pixels): how many panorama pixels it would cover from
+  // this pose if nothing occluded it, counted through the same resampling as Render's
+  // instance image. Landmarks covering nothing are listed with 0.
+  std::map<int, long> UnoccludedPixels(const Pose2& T_world_robot, double camera_height,
+                                       const PanoramaCamera& camera);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace semloc::sim

@@ -1,0 +1,55 @@
+// The shipped station scene: annotations agree with the map along the trajectory.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "core/angles.h"
+#include "scenes/scene.h"
+#include "sim/simulator.h"
+#include "tests/sim/test_scenes.h"
+
+namespace semloc::sim {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(StationScene, AnnotatedBearingsMatchTheMapAtTrajectoryPoses) {
+  const fs::path path = fs::path(SEMLOC_SOURCE_DIR) / "scenes" / "station.yaml";
+  if (!fs::exists(path)) GTEST_SKIP() << path << " does not exist yet";
+  const scenes::SceneDescription scene = scenes::LoadScene(path);
+  Simulator simulator(scene);
+  std::vector<Pose2> poses = {scene.StartPose()};
+  const std::vector<Pose2> trajectory = scene.TrajectoryFramePoses();
+  for (size_t i = trajectory.size() / 4; i < trajectory.size() && poses.size() < 4;
+       i += std::max<size_t>(1, trajectory.size() / 4)) {
+    poses.push_back(trajectory[i]);
+  }
+  const PanoramaCamera camera = scene.sensors.panorama;
+  int visible = 0;
+  for (const Pose2& pose : poses) {
+    const RenderedFrame frame = simulator.Render(pose, camera);
+    testing::MaybeDump(frame.panorama, "station_" + std::to_string(&pose - poses.data()));
+    ASSERT_EQ(frame.annotations.landmarks.size(), simulator.object_map().landmarks.size());
+    for (const LandmarkAnnotation& annotation : frame.annotations.landmarks) {
+      const Landmark* landmark = simulator.object_map().FindInstance(annotation.instance_id);
+      ASSERT_NE(landmark, nullptr);
+      const double expected = pose.BearingTo(landmark->xyz_world.head<2>());
+      EXPECT_LE(std::abs(AngleDifference(annotation.bearing, expected)), DegToRad(0.5))
+          << "landmark " << annotation.instance_id << " at pose " << pose.ToString();
+      if (annotation.visible_fraction < 0.5) continue;
+      ++visible;
+      // A mostly visible landmark's map bearing lies within (or just beside) its pixel box.
+      const double x = camera.XOfBearing(expected);
+      const int u0 = annotation.box[0], u1 = annotation.box[2];
+      const bool inside = u0 <= u1 ? (x >= u0 - 2 && x <= u1 + 3) : (x >= u0 - 2 || x <= u1 + 3);
+      EXPECT_TRUE(inside) << "landmark " << annotation.instance_id << " (" << annotation.class_name
+                          << ") at column " << x << ", box columns " << u0 << ".." << u1
+                          << ", pose " << pose.ToString();
+    }
+  }
+  EXPECT_GT(visible, 0);
+}
+
+}  // namespace
+}  // namespace semloc::sim
