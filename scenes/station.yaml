@@ -3,8 +3,10 @@
 #
 # The layout is deliberately ambiguous, as real stations are: the landmarks are placed with
 # 180-degree rotational symmetry about the hall centre (44, 20.5), so that every clock +
-# trashcan pair on the south wall has a twin on the north wall, the two ticket-machine groups
-# mirror each other across the hall, and the payphones come in symmetric pairs. Only
+# trashcan pair on the south wall has a twin on the north wall (and the three pairs on a wall
+# look alike), the two ticket-machine groups mirror each other across the hall, and the
+# payphones come in symmetric pairs. Pilaster bases hide wall-hugging things from grazing
+# views, as in a real hall. Only
 # distractors (kiosk signs, the departure board, people) and the hidden trashcan break the
 # symmetry.
 #
@@ -12,7 +14,7 @@
 # information booth in the middle of the hall (6 m x 4 m, 3.2 m high, its only doorway in the
 # east wall at y 18.9..20.1). From the start pose (8, 12) and every frame west of the booth its
 # visible fraction is 0; it shows only through the doorway, from the leg that runs south past
-# the booth at x = 49.3.
+# the booth at x = 49.3 (fully at the frame near (49.3, 18.7)).
 #
 # Meshes come from the asset generator (scenes/generator, see scenes/assets/README.md): z up,
 # metres, front +x. Wall-mounted meshes (clock, poster, departure board) have their origin at
@@ -57,14 +59,14 @@ objects:
   - {class: clock, xyz: [22, 39.94, 5.5], yaw_deg: 270}
   - {class: clock, xyz: [44, 39.94, 5.5], yaw_deg: 270}
   - {class: clock, xyz: [66, 39.94, 5.5], yaw_deg: 270}
-  # A trashcan at the foot of every clock pilaster: east of it on the south wall, west of it on
-  # the north wall (the 180-degree twin).
-  - {class: trashcan, xyz: [23.8, 0.45, 0], yaw_deg: 90}
-  - {class: trashcan, xyz: [45.8, 0.45, 0], yaw_deg: 90, variation: {texture_variant: 1}}
-  - {class: trashcan, xyz: [67.8, 0.45, 0], yaw_deg: 90}
-  - {class: trashcan, xyz: [20.2, 40.55, 0], yaw_deg: 270}
-  - {class: trashcan, xyz: [42.2, 40.55, 0], yaw_deg: 270, variation: {texture_variant: 1}}
-  - {class: trashcan, xyz: [64.2, 40.55, 0], yaw_deg: 270}
+  # A trashcan in front of every clock pilaster, under its clock: the repeated clock +
+  # trashcan pair along both long walls.
+  - {class: trashcan, xyz: [22, 1.65, 0], yaw_deg: 90}
+  - {class: trashcan, xyz: [44, 1.65, 0], yaw_deg: 90, variation: {texture_variant: 1}}
+  - {class: trashcan, xyz: [66, 1.65, 0], yaw_deg: 90}
+  - {class: trashcan, xyz: [22, 39.35, 0], yaw_deg: 270}
+  - {class: trashcan, xyz: [44, 39.35, 0], yaw_deg: 270, variation: {texture_variant: 1}}
+  - {class: trashcan, xyz: [66, 39.35, 0], yaw_deg: 270}
   # Beside the ticket-machine groups and by the end-wall doors.
   - {class: trashcan, xyz: [30.0, 40.55, 0], yaw_deg: 270, variation: {texture_variant: 2}}
   - {class: trashcan, xyz: [58.0, 0.45, 0], yaw_deg: 90, variation: {texture_variant: 2}}

@@ -100,7 +100,9 @@ AssetMesh DoorHandle() {
 // two variants). Origin at the base centre, back against a wall at x = -0.175, open front +x.
 AssetMesh Bookshelf() {
   AssetMesh m("bookshelf");
-  m.Material("wood", Vector3d::Ones(), "desk_wood.png");
+  // Only the books are textured: `texture_variant` swaps every texture of a mesh, and the
+  // spines are the part that has variants.
+  m.Material("wood", Rgb(170, 128, 84));
   m.Material("books", Vector3d::Ones(), "book_spines.png");
   const double d0 = -0.175, d1 = 0.175, hw = 0.5, h = 1.9, t = 0.02;
   m.Add("carcass", "wood", BoxSpan(d0, d1, -hw, -hw + t, 0.0, h));
