@@ -122,6 +122,11 @@ distractors:
   # Kiosks at both ends of the bench area: a newsstand and a cafe.
   - {mesh: assets/kiosk.obj, xyz: [16, 20.5, 0]}
   - {mesh: assets/kiosk.obj, xyz: [72, 20.5, 0], yaw_deg: 180, variation: {texture_variant: 1}}
+  # Four chandeliers on the hall's long axis, hung from the middle ceiling beam (28 m).
+  - {mesh: assets/chandelier.obj, xyz: [16.5, 20.5, 28]}
+  - {mesh: assets/chandelier.obj, xyz: [38.5, 20.5, 28]}
+  - {mesh: assets/chandelier.obj, xyz: [49.5, 20.5, 28]}
+  - {mesh: assets/chandelier.obj, xyz: [71.5, 20.5, 28]}
   # Departure board over the middle east doorway.
   - {mesh: assets/departure_board.obj, xyz: [88, 20.5, 7.8], yaw_deg: 180}
   # Posters on the pilasters without clocks, and on the booth.

@@ -28,7 +28,7 @@ struct StationLayout {
 StationLayout DefaultStationLayout();
 
 // Appends the station meshes (hall, pillar, clock, trashcan, payphone, ticket_machine, bench,
-// kiosk, poster, departure_board, info_booth, person) to `assets`.
+// kiosk, poster, departure_board, info_booth, person, chandelier) to `assets`.
 void AddStationAssets(AssetSet& assets);
 
 // Appends the office meshes (office_room, door, door_handle, bookshelf, pc_table, air_cleaner,

@@ -368,6 +368,36 @@ AssetMesh Person() {
   return m;
 }
 
+// Great bronze chandelier of a classic concourse: a bowl with a ring of glowing globes, hung
+// 8 m below its ceiling mount on a rod. Origin at the mounting point (top), hanging along -z.
+AssetMesh Chandelier() {
+  AssetMesh m("chandelier");
+  m.Material("bronze", Rgb(120, 90, 50));
+  m.Material("glow", Rgb(255, 240, 200), "", Vector3d(0.7, 0.65, 0.5));
+  const double top = -8.0;
+  m.Add("rod", "bronze", Rod(Vector3d(0, 0, top), Vector3d(0, 0, 0), 0.06, 8));
+  m.Add("bowl", "bronze",
+        Lathe({{0, top - 2.0},
+               {0.35, top - 2.0},
+               {1.3, top - 1.3},
+               {1.7, top - 1.0},
+               {1.7, top - 0.9},
+               {0.4, top - 0.5},
+               {0.12, top},
+               {0, top}},
+              24));
+  m.Add("finial", "glow", Transformed(Sphere(0.3, 12, 6), Pose(Vector3d(0, 0, top - 2.2))));
+  for (int k = 0; k < 12; ++k) {
+    const double a = 2 * kPi * k / 12;
+    const Vector3d c(1.95 * std::cos(a), 1.95 * std::sin(a), top - 0.7);
+    m.Add("globes", "glow", Transformed(Sphere(0.2, 8, 5), Pose(c)));
+    m.Add("arms", "bronze",
+          Rod(Vector3d(1.6 * std::cos(a), 1.6 * std::sin(a), top - 0.95), c - Vector3d(0, 0, 0.18),
+              0.03, 6));
+  }
+  return m;
+}
+
 }  // namespace
 
 StationLayout DefaultStationLayout() { return StationLayout{}; }
@@ -386,6 +416,7 @@ void AddStationAssets(AssetSet& assets) {
   assets.meshes.push_back(DepartureBoard());
   assets.meshes.push_back(InfoBooth());
   assets.meshes.push_back(Person());
+  assets.meshes.push_back(Chandelier());
 }
 
 }  // namespace semloc::scenes::generator

@@ -386,14 +386,14 @@ struct Outfit {
 // Atlas for people: 2 x 2 regions (face/skin top-left, hair top-right, top garment
 // bottom-left, trousers/skirt bottom-right). Rows run top to bottom; the mesh maps v up.
 cv::Mat Person(const Outfit& outfit) {
-  const int n = 128, q = n / 2;
+  const int n = 256, q = n / 2;
   cv::Mat img = Canvas(n, n, outfit.skin);
   img(cv::Rect(q, 0, q, q)).setTo(outfit.hair);
   img(cv::Rect(0, q, q, q)).setTo(outfit.top);
   img(cv::Rect(q, q, q, q)).setTo(outfit.bottom);
   // A zip/placket line and a collar make the torso read as clothing.
-  cv::line(img, {q / 2, q}, {q / 2, n}, outfit.top * 0.6, 2);
-  cv::line(img, {0, q + 4}, {q, q + 4}, outfit.top * 0.7, 3);
+  cv::line(img, {q / 2, q}, {q / 2, n}, outfit.top * 0.6, 4);
+  cv::line(img, {0, q + 8}, {q, q + 8}, outfit.top * 0.7, 6);
   return img;
 }
 
