@@ -1,6 +1,7 @@
 #include "sim/renderer.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -264,6 +265,7 @@ struct PanoramaRenderer::Impl {
   GLuint weight_texture = 0;
   GLuint count_storage = 0;
   cv::Mat atlas_rgba, atlas_range, atlas_ids, panorama_rgba, panorama_ids;
+  RenderStats stats;
 
   Impl(const World& world_in, const RendererOptions& options_in)
       : world(world_in), options(options_in) {
@@ -586,6 +588,10 @@ struct PanoramaRenderer::Impl {
     ThrowIfInvalid(camera.Validate());
     context.MakeCurrent();
     PrepareLayout(camera);
+    const auto start = std::chrono::steady_clock::now();
+    stats = RenderStats{};
+    stats.atlas_width = layout.atlas_width;
+    stats.atlas_height = layout.atlas_height;
     const Eigen::Vector3d centre(pose.x, pose.y, camera_height);
     const std::vector<FrameInstance> frame = FrameInstances(centre);
 
@@ -610,6 +616,7 @@ struct PanoramaRenderer::Impl {
     bool culling = false;
     glDisable(GL_CULL_FACE);
     GLuint bound_texture = 0;
+    std::vector<std::pair<double, size_t>> order;
     for (size_t v = 0; v < layout.views.size(); ++v) {
       const PerspectiveView& view = layout.views[v];
       const Eigen::Matrix3d R_eye_world = EyeFromWorld(view, pose.yaw);
@@ -618,9 +625,19 @@ struct PanoramaRenderer::Impl {
       view_projection = projections[v] * view_projection;
       glViewport(view.atlas_x, 0, view.width, view.height);
       glUniformMatrix4fv(scene_uniforms.view_projection, 1, GL_FALSE, view_projection.data());
+      // Front to back, so early depth tests skip shading hidden fragments; instances around
+      // the camera (the hall itself) last, as they are behind everything else.
+      order.clear();
       for (size_t i = 0; i < instances.size(); ++i) {
+        const WorldInstance& instance = *instances[i].instance;
+        if (!InFrustum(view, R_eye_world, centre, instance)) continue;
+        const double distance = (instance.sphere_centre - centre).norm();
+        const bool around = instance.world_box.contains(centre);
+        order.emplace_back(around ? std::numeric_limits<double>::infinity() : distance, i);
+      }
+      std::sort(order.begin(), order.end());
+      for (const auto& [distance, i] : order) {
         const GpuInstance& gpu = instances[i];
-        if (!InFrustum(view, R_eye_world, centre, *gpu.instance)) continue;
         SetMatrixUniforms(scene_uniforms.model, scene_uniforms.normal_matrix, frame[i]);
         SetCulling(frame[i].cull_back_faces, culling);
         glUniform2ui(scene_uniforms.ids, static_cast<GLuint>(gpu.instance->class_id),
@@ -635,13 +652,25 @@ struct PanoramaRenderer::Impl {
           glUniform3fv(scene_uniforms.emissive, 1, draw.emissive.data());
           glBindVertexArray(draw.part->vao);
           glDrawElements(GL_TRIANGLES, draw.part->index_count, GL_UNSIGNED_INT, nullptr);
+          ++stats.draw_calls;
+          stats.triangles += draw.part->index_count / 3;
         }
       }
     }
     glBindVertexArray(0);
+    // Waiting here costs nothing extra (glReadPixels would wait) and separates the timings.
+    glFinish();
+    const auto drawn = std::chrono::steady_clock::now();
     ReadBack();
     CheckGl("panorama rendering");
-    return Resample(camera);
+    const auto read = std::chrono::steady_clock::now();
+    Panorama panorama = Resample(camera);
+    const auto resampled = std::chrono::steady_clock::now();
+    using Ms = std::chrono::duration<double, std::milli>;
+    stats.draw_ms = Ms(drawn - start).count();
+    stats.read_back_ms = Ms(read - drawn).count();
+    stats.resample_ms = Ms(resampled - read).count();
+    return panorama;
   }
 
   // Reads every target of the whole atlas (all views at once).
@@ -812,5 +841,7 @@ std::map<int, long> PanoramaRenderer::UnoccludedPixels(const Pose2& T_world_robo
                                                        const PanoramaCamera& camera) {
   return impl_->UnoccludedPixels(T_world_robot, camera_height, camera);
 }
+
+const RenderStats& PanoramaRenderer::last_stats() const { return impl_->stats; }
 
 }  // namespace semloc::sim

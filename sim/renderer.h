@@ -32,6 +32,16 @@ struct RendererOptions {
   std::string Validate() const;
 };
 
+// Where the time of the last PanoramaRenderer::Render went (wall clock, milliseconds).
+struct RenderStats {
+  double draw_ms = 0.0;       // issuing the views' draws and waiting for them to finish.
+  double read_back_ms = 0.0;  // glReadPixels of colour, range and ids for the whole atlas.
+  double resample_ms = 0.0;   // cv::remap of the atlas into the panorama.
+  int draw_calls = 0;
+  long triangles = 0;                     // submitted after frustum culling, summed over views.
+  int atlas_width = 0, atlas_height = 0;  // pixels of all views together.
+};
+
 // Renders 360-degree panoramas of a World with OSMesa (llvmpipe): colour with the scene's
 // lighting, range in metres along each pixel's ray (+inf where nothing is hit), and exact
 // class and instance ids, drawn in one multi-target pass into perspective views around the
@@ -62,6 +72,9 @@ class PanoramaRenderer {
   // instance image. Landmarks covering nothing are listed with 0.
   std::map<int, long> UnoccludedPixels(const Pose2& T_world_robot, double camera_height,
                                        const PanoramaCamera& camera);
+
+  // Timings of the last Render (zeros before the first).
+  const RenderStats& last_stats() const;
 
  private:
   struct Impl;

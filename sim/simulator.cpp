@@ -48,6 +48,7 @@ RenderedFrame Simulator::Render(const Pose2& T_world_robot, const PanoramaCamera
 }
 
 const ObjectMap& Simulator::object_map() const { return impl_->world.object_map(); }
+const RenderStats& Simulator::last_render_stats() const { return impl_->renderer.last_stats(); }
 const World& Simulator::world() const { return impl_->world; }
 double Simulator::camera_height() const { return impl_->camera_height; }
 

@@ -46,6 +46,8 @@ class Simulator {
   RenderedFrame Render(const Pose2& T_world_robot, const PanoramaCamera& camera);
 
   const ObjectMap& object_map() const;
+  // Timings of the panorama part of the last Render.
+  const RenderStats& last_render_stats() const;
   const World& world() const;
   double camera_height() const;
 
