@@ -35,6 +35,10 @@ find_package(spdlog REQUIRED)
 find_package(assimp REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+# Laser scans: PCL for PCD files, Embree for fast batched ray casts, Bullet for collision.
+find_package(PCL REQUIRED COMPONENTS common io)
+find_package(embree 3 REQUIRED)
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
 
 # Shipped data (scenes, assets) is read from the source tree by tests and the CLI defaults.
 set(SEMLOC_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")

@@ -6,13 +6,17 @@ add_library(semloc_core
   image.h
   image_io.cpp image_io.h
   internal/opencv.h
+  laser_model.cpp laser_model.h
+  laser_scan.cpp laser_scan.h
   object_map.cpp object_map.h
   panorama.cpp panorama.h
   panorama_camera.cpp panorama_camera.h
+  pcd_io.cpp pcd_io.h
   pose2.cpp pose2.h
 )
 add_library(semloc::core ALIAS semloc_core)
 target_include_directories(semloc_core PUBLIC ${SEMLOC_SOURCE_DIR})
 target_link_libraries(semloc_core
   PUBLIC Eigen3::Eigen
-  PRIVATE opencv_core opencv_imgproc opencv_imgcodecs nlohmann_json::nlohmann_json)
+  PRIVATE opencv_core opencv_imgproc opencv_imgcodecs nlohmann_json::nlohmann_json
+          pcl_common pcl_io)

@@ -1,8 +1,11 @@
 add_library(semloc_sim
+  collision_world.cpp collision_world.h
   ground_truth.cpp ground_truth.h
   internal/gl.h
   internal/gl_context.cpp internal/gl_context.h
   internal/view_layout.cpp internal/view_layout.h
+  laser.cpp laser.h
+  ray_caster.cpp ray_caster.h
   renderer.cpp renderer.h
   simulator.cpp simulator.h
   world.cpp world.h
@@ -10,4 +13,4 @@ add_library(semloc_sim
 add_library(semloc::sim ALIAS semloc_sim)
 target_link_libraries(semloc_sim
   PUBLIC semloc::core semloc::scenes
-  PRIVATE PkgConfig::OSMESA opencv_core opencv_imgproc Threads::Threads)
+  PRIVATE PkgConfig::OSMESA PkgConfig::BULLET opencv_core opencv_imgproc Threads::Threads embree)
