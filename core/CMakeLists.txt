@@ -9,6 +9,7 @@ add_library(semloc_core
   laser_model.cpp laser_model.h
   laser_scan.cpp laser_scan.h
   object_map.cpp object_map.h
+  odometry.cpp odometry.h
   panorama.cpp panorama.h
   panorama_camera.cpp panorama_camera.h
   pcd_io.cpp pcd_io.h

@@ -3,10 +3,13 @@ add_library(semloc_sim
   ground_truth.cpp ground_truth.h
   internal/gl.h
   internal/gl_context.cpp internal/gl_context.h
+  internal/physics_scene.cpp internal/physics_scene.h
   internal/view_layout.cpp internal/view_layout.h
   laser.cpp laser.h
+  odometry.cpp odometry.h
   ray_caster.cpp ray_caster.h
   renderer.cpp renderer.h
+  robot.cpp robot.h
   simulator.cpp simulator.h
   world.cpp world.h
 )

@@ -76,8 +76,8 @@ PhysicsScene::PhysicsScene(const scenes::SceneDescription& scene, scenes::MeshCa
   }
   for (std::size_t i = 0; i < scene.distractors.size(); ++i) {
     const scenes::Distractor& distractor = scene.distractors[i];
-    const std::string name = EntryName("distractors", i, distractor.mesh.path.filename().string(),
-                                       distractor.source);
+    const std::string name =
+        EntryName("distractors", i, distractor.mesh.path.filename().string(), distractor.source);
     assets_.push_back(Load(cache, distractor.mesh, name));
     AddStatic(*assets_.back(), distractor.placement, name);
   }

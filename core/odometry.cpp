@@ -1,0 +1,37 @@
+#include "core/odometry.h"
+
+#include <cmath>
+#include <string>
+
+#include "core/angles.h"
+#include "core/error.h"
+
+namespace semloc {
+
+Pose2 PredictMotion(const Pose2& T_world_robot, double v, double w, double dt) {
+  const double turn = w * dt;
+  const double heading = T_world_robot.yaw + 0.5 * turn;
+  return Pose2{T_world_robot.x + v * dt * std::cos(heading),
+               T_world_robot.y + v * dt * std::sin(heading), WrapAngle(T_world_robot.yaw + turn)};
+}
+
+std::vector<Pose2> DeadReckon(const Pose2& start, const std::vector<OdometrySample>& samples) {
+  std::vector<Pose2> poses;
+  if (samples.empty()) return poses;
+  poses.reserve(samples.size());
+  poses.push_back(start);
+  for (std::size_t i = 1; i < samples.size(); ++i) {
+    const OdometrySample& sample = samples[i];
+    const double dt = sample.timestamp - samples[i - 1].timestamp;
+    if (!(dt > 0.0) || !std::isfinite(dt) || !std::isfinite(sample.v) || !std::isfinite(sample.w)) {
+      throw InputError("odometry[" + std::to_string(i) + "] = (t " +
+                       std::to_string(sample.timestamp) + ", v " + std::to_string(sample.v) +
+                       ", w " + std::to_string(sample.w) +
+                       "): expected finite values and a timestamp after the previous one");
+    }
+    poses.push_back(PredictMotion(poses.back(), sample.v, sample.w, dt));
+  }
+  return poses;
+}
+
+}  // namespace semloc

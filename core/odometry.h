@@ -1,0 +1,31 @@
+#pragma once
+
+#include <vector>
+
+#include "core/pose2.h"
+
+namespace semloc {
+
+// One odometry reading (DESIGN.md dataset `odometry.txt: timestamp v w`): the forward speed v
+// (m/s, robot frame x) and turn rate w (rad/s, counter-clockwise about z) the robot held over
+// the interval that ends at `timestamp` (seconds) and starts at the previous reading's
+// timestamp. The first reading of a log marks where the log starts; its v and w are not used.
+struct OdometrySample {
+  double timestamp = 0.0;  // seconds.
+  double v = 0.0;          // m/s.
+  double w = 0.0;          // rad/s.
+};
+
+// The differential-drive motion model of seed 000 eq. 5 without its noise terms: drives
+// `v * dt` metres along the heading at the middle of the turn `w * dt`. Exact for a straight
+// drive (w = 0) and for a turn on the spot (v = 0); a second-order approximation of the arc
+// otherwise. Seed 000 writes the translation as (v_t + dV) without dt, i.e. v per step; here
+// v is a speed and dt the step's duration, so a log at any rate integrates to the same path.
+Pose2 PredictMotion(const Pose2& T_world_robot, double v, double w, double dt);
+
+// Dead reckoning: integrates `samples` with PredictMotion from `start` (the pose at
+// samples[0].timestamp). Returns one pose per sample, result[0] == start.
+// Throws semloc::InputError if the timestamps are not increasing or a value is not finite.
+std::vector<Pose2> DeadReckon(const Pose2& start, const std::vector<OdometrySample>& samples);
+
+}  // namespace semloc
