@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/laser_model.h"
 #include "core/object_map.h"
 #include "core/panorama_camera.h"
 #include "core/pose2.h"
@@ -105,6 +106,10 @@ struct TrajectorySpec {
 // Sensor settings of a scene (`sensors:`); more sensors come with later issues.
 struct SensorsSpec {
   PanoramaCamera panorama;
+  // Laser scanners the robot carries; absent if the scene does not configure one.
+  std::optional<PlanarLaserModel> laser_2d;
+  std::optional<SpinningLaserModel> laser_3d;
+  std::optional<TiltingLaserModel> tilting_laser;  // seed 002's pan/tilt line scanner.
 };
 
 // Lighting (scene extension): one directional sun plus ambient.

@@ -63,6 +63,86 @@ void EmitStructure(YAML::Emitter& out, const StructureElement& element) {
   out << YAML::EndMap;
 }
 
+void Key(YAML::Emitter& out, const char* key) { out << YAML::Key << key << YAML::Value; }
+
+void EmitLaserRangeAndNoise(YAML::Emitter& out, const LaserRangeLimits& range,
+                            const LaserNoise& noise) {
+  Key(out, "min_range");
+  Number(out, range.min_range_m);
+  Key(out, "max_range");
+  Number(out, range.max_range_m);
+  Key(out, "noise");
+  out << YAML::Flow << YAML::BeginMap;
+  Key(out, "range_sigma");
+  Number(out, noise.range_sigma_m);
+  Key(out, "dropout_probability");
+  Number(out, noise.dropout_probability);
+  Key(out, "max_range_probability");
+  Number(out, noise.max_range_probability);
+  Key(out, "angular_jitter_deg");
+  Degrees(out, noise.angular_jitter_sigma);
+  Key(out, "no_return_as_max_range");
+  out << (noise.no_return_as_max_range ? "true" : "false");
+  out << YAML::EndMap;
+}
+
+void EmitLasers(YAML::Emitter& out, const SensorsSpec& sensors) {
+  if (const auto& laser = sensors.laser_2d) {
+    Key(out, "laser_2d");
+    out << YAML::BeginMap;
+    Key(out, "fov_deg");
+    Degrees(out, laser->fov);
+    Key(out, "resolution_deg");
+    Degrees(out, laser->angular_resolution);
+    Key(out, "mount_height");
+    Number(out, laser->mount_height_m);
+    Key(out, "scan_rate_hz");
+    Number(out, laser->scan_rate_hz);
+    EmitLaserRangeAndNoise(out, laser->range, laser->noise);
+    out << YAML::EndMap;
+  }
+  if (const auto& laser = sensors.laser_3d) {
+    Key(out, "laser_3d");
+    out << YAML::BeginMap;
+    Key(out, "beams");
+    out << laser->beams;
+    Key(out, "columns");
+    out << laser->columns;
+    Key(out, "min_elevation_deg");
+    Degrees(out, laser->min_elevation);
+    Key(out, "max_elevation_deg");
+    Degrees(out, laser->max_elevation);
+    Key(out, "mount_height");
+    Number(out, laser->mount_height_m);
+    Key(out, "rotation_rate_hz");
+    Number(out, laser->rotation_rate_hz);
+    EmitLaserRangeAndNoise(out, laser->range, laser->noise);
+    out << YAML::EndMap;
+  }
+  if (const auto& laser = sensors.tilting_laser) {
+    Key(out, "tilting_laser");
+    out << YAML::BeginMap;
+    Key(out, "resolution_deg");
+    Degrees(out, laser->vertical_resolution);
+    Key(out, "line_rate_hz");
+    Number(out, laser->line_rate_hz);
+    Key(out, "pan_rate_deg_s");
+    Degrees(out, laser->pan_rate);
+    Key(out, "pan_min_deg");
+    Degrees(out, laser->pan_min);
+    Key(out, "pan_max_deg");
+    Degrees(out, laser->pan_max);
+    Key(out, "min_elevation_deg");
+    Degrees(out, laser->min_elevation);
+    Key(out, "max_elevation_deg");
+    Degrees(out, laser->max_elevation);
+    Key(out, "mount_height");
+    Number(out, laser->mount_height_m);
+    EmitLaserRangeAndNoise(out, laser->range, laser->noise);
+    out << YAML::EndMap;
+  }
+}
+
 void EmitSensors(YAML::Emitter& out, const SensorsSpec& sensors) {
   const PanoramaCamera& panorama = sensors.panorama;
   out << YAML::Key << "sensors" << YAML::Value << YAML::BeginMap;
@@ -74,7 +154,9 @@ void EmitSensors(YAML::Emitter& out, const SensorsSpec& sensors) {
   Degrees(out, panorama.min_elevation);
   out << YAML::Key << "max_elevation_deg" << YAML::Value;
   Degrees(out, panorama.max_elevation);
-  out << YAML::EndMap << YAML::EndMap;
+  out << YAML::EndMap;
+  EmitLasers(out, sensors);
+  out << YAML::EndMap;
 }
 
 }  // namespace

@@ -1,0 +1,99 @@
+// The laser and the camera see the same geometry: rays cast by the laser's RayCaster through
+// the centres of panorama pixels, from the camera centre, agree with the renderer's range
+// image (DESIGN.md: issue 3, "camera vs laser").
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "core/angles.h"
+#include "scenes/scene.h"
+#include "sim/ray_caster.h"
+#include "sim/simulator.h"
+
+namespace semloc::sim {
+namespace {
+
+struct Agreement {
+  long rays = 0;
+  long agree = 0;
+  double worst_disagreement_m = 0.0;
+  double Fraction() const { return rays == 0 ? 0.0 : static_cast<double>(agree) / rays; }
+};
+
+// Compares the range image of `frame` with rays cast through every pixel centre. A pair agrees
+// if both miss, or both hit within max(1 cm, the pixel's footprint at that range).
+Agreement Compare(const RayCaster& caster, const Panorama& panorama, const Pose2& pose,
+                  double camera_height) {
+  const PanoramaCamera& camera = panorama.camera;
+  const double c = std::cos(pose.yaw);
+  const double s = std::sin(pose.yaw);
+  const Eigen::Vector3f centre(static_cast<float>(pose.x), static_cast<float>(pose.y),
+                               static_cast<float>(camera_height));
+  const double column_angle = kTwoPi / camera.width;
+  Agreement result;
+  std::vector<Ray> rays(camera.width);
+  std::vector<RayHit> hits(camera.width);
+  for (int v = 0; v < camera.height; ++v) {
+    const double row_angle = std::abs(camera.ElevationOfY(v + 1.0) - camera.ElevationOfY(v));
+    const double pixel_angle = std::max(column_angle, row_angle);
+    for (int u = 0; u < camera.width; ++u) {
+      const Eigen::Vector3d d = camera.RayOfPixel(u + 0.5, v + 0.5);
+      rays[u].origin = centre;
+      rays[u].direction =
+          Eigen::Vector3d(c * d.x() - s * d.y(), s * d.x() + c * d.y(), d.z()).cast<float>();
+    }
+    caster.Cast(rays, hits);
+    for (int u = 0; u < camera.width; ++u) {
+      const float rendered = panorama.range.at(u, v);
+      const float cast = hits[u].distance;
+      ++result.rays;
+      if (std::isinf(rendered) && std::isinf(cast)) {
+        ++result.agree;
+        continue;
+      }
+      const double difference = std::abs(static_cast<double>(rendered) - cast);
+      const double tolerance = std::max(0.01, std::min<double>(rendered, cast) * pixel_angle);
+      if (difference <= tolerance) {
+        ++result.agree;
+      } else if (std::isfinite(difference)) {
+        result.worst_disagreement_m = std::max(result.worst_disagreement_m, difference);
+      }
+    }
+  }
+  return result;
+}
+
+void ExpectCameraAndLaserAgree(const std::string& scene_file) {
+  const scenes::SceneDescription scene =
+      scenes::LoadScene(std::filesystem::path(SEMLOC_SOURCE_DIR) / "scenes" / scene_file);
+  SimulatorOptions options;
+  options.compute_visible_fraction = false;  // not compared here.
+  Simulator simulator(scene, options);
+  const RayCaster caster(simulator.world());
+  std::vector<Pose2> poses = {scene.StartPose()};
+  const std::vector<Pose2> path = scene.TrajectoryFramePoses();
+  if (path.size() > 2) poses.push_back(path[path.size() / 2]);
+  for (const Pose2& pose : poses) {
+    const RenderedFrame frame = simulator.Render(pose, scene.sensors.panorama);
+    const Agreement agreement = Compare(caster, frame.panorama, pose, simulator.camera_height());
+    ::testing::Test::RecordProperty(scene_file + " " + pose.ToString(),
+                                    std::to_string(agreement.Fraction()));
+    EXPECT_GE(agreement.Fraction(), 0.99)
+        << scene_file << " at " << pose.ToString() << ": " << agreement.agree << " of "
+        << agreement.rays << " rays agree; worst disagreement " << agreement.worst_disagreement_m
+        << " m";
+    std::printf("%s at %s: %.4f %% of %ld rays agree\n", scene_file.c_str(),
+                pose.ToString().c_str(), 100.0 * agreement.Fraction(), agreement.rays);
+  }
+}
+
+TEST(CameraVsLaser, RangesAgreeOnTheStation) { ExpectCameraAndLaserAgree("station.yaml"); }
+
+TEST(CameraVsLaser, RangesAgreeInTheOffice) { ExpectCameraAndLaserAgree("office.yaml"); }
+
+}  // namespace
+}  // namespace semloc::sim

@@ -1,0 +1,133 @@
+#include "core/pcd_io.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <random>
+
+#include "core/error.h"
+#include "sim/laser.h"
+#include "tests/sim_laser/box_room.h"
+
+namespace semloc {
+namespace {
+
+using sim::testing::TempDir;
+using ::testing::HasSubstr;
+
+bool SameBits(float a, float b) { return std::memcmp(&a, &b, sizeof(float)) == 0; }
+
+// A scan with hits on structure, dropouts (NaN points), spurious max-range readings and beams
+// out of range (+inf), fired while moving so that origins and times vary.
+LaserScan MixedScan() {
+  const sim::World world(sim::testing::BoxRoomScene());
+  const sim::LaserScanner scanner(world);
+  TiltingLaserModel model;
+  model.range.max_range_m = 3.0;
+  model.noise = LaserNoise{.range_sigma_m = 0.01,
+                           .dropout_probability = 0.1,
+                           .max_range_probability = 0.05,
+                           .angular_jitter_sigma = 0.001};
+  std::mt19937_64 rng(9);
+  return scanner.Scan(model, Pose2{.x = 1.0, .y = 1.0, .yaw = 0.2},
+                      Pose2{.x = 1.5, .y = 1.2, .yaw = 0.4}, rng);
+}
+
+TEST(LaserScanPcd, RoundTripsEveryFieldBitForBit) {
+  const LaserScan scan = MixedScan();
+  int statuses[4] = {0, 0, 0, 0};
+  for (const LaserPoint& p : scan.points) ++statuses[static_cast<int>(p.status)];
+  for (int count : statuses) ASSERT_GT(count, 0);  // every kind of beam is present.
+
+  const std::filesystem::path path = TempDir("pcd") / "scan.pcd";
+  WriteLaserScanPcd(path, scan);
+  const LaserScan read = ReadLaserScanPcd(path);
+  ASSERT_EQ(read.width, scan.width);
+  ASSERT_EQ(read.height, scan.height);
+  ASSERT_EQ(read.points.size(), scan.points.size());
+  int differing = 0;
+  for (std::size_t i = 0; i < scan.points.size(); ++i) {
+    const LaserPoint& p = scan.points[i];
+    const LaserPoint& q = read.points[i];
+    bool same = SameBits(p.range, q.range) && SameBits(p.true_range, q.true_range) &&
+                SameBits(p.time, q.time) && p.instance_id == q.instance_id &&
+                p.class_id == q.class_id && p.status == q.status;
+    for (int axis = 0; axis < 3; ++axis) {
+      same = same && SameBits(p.xyz[axis], q.xyz[axis]) &&
+             SameBits(p.origin[axis], q.origin[axis]) &&
+             SameBits(p.direction[axis], q.direction[axis]);
+    }
+    differing += same ? 0 : 1;
+  }
+  EXPECT_EQ(differing, 0);
+}
+
+TEST(LaserScanPcd, KeepsLandmarkLabels) {
+  LaserScan scan;
+  scan.width = 2;
+  scan.height = 1;
+  scan.points.resize(2);
+  scan.points[0] = LaserPoint{.xyz = {1, 0, 0.5f},
+                              .range = 1.0f,
+                              .true_range = 1.0f,
+                              .origin = {0, 0, 0.5f},
+                              .direction = {1, 0, 0},
+                              .instance_id = 17,
+                              .class_id = 3,
+                              .time = 0.25f,
+                              .status = LaserReturn::kHit};
+  const std::filesystem::path path = TempDir("labels") / "scan.pcd";
+  WriteLaserScanPcd(path, scan);
+  const LaserScan read = ReadLaserScanPcd(path);
+  EXPECT_EQ(read.points[0].instance_id, 17u);
+  EXPECT_EQ(read.points[0].class_id, 3u);
+  EXPECT_EQ(read.points[1].status, LaserReturn::kNoHit);
+  std::ifstream file(path, std::ios::binary);
+  std::string header((std::istreambuf_iterator<char>(file)), {});
+  EXPECT_THAT(header, HasSubstr("FIELDS x y z label class_id range true_range"));
+  EXPECT_THAT(header, HasSubstr("DATA binary"));
+}
+
+TEST(LaserScanPcd, OpensWithPclsOwnPcd2Ply) {
+  const char* tool = "/usr/bin/pcl_pcd2ply";
+  if (!std::filesystem::exists(tool)) GTEST_SKIP() << tool << " not installed (pcl-tools)";
+  const std::filesystem::path dir = TempDir("pcd2ply");
+  WriteLaserScanPcd(dir / "scan.pcd", MixedScan());
+  const std::string command = std::string(tool) + " " + (dir / "scan.pcd").string() + " " +
+                              (dir / "scan.ply").string() + " > " + (dir / "log.txt").string() +
+                              " 2>&1";
+  ASSERT_EQ(std::system(command.c_str()), 0);
+  std::ifstream ply(dir / "scan.ply", std::ios::binary);
+  std::string text((std::istreambuf_iterator<char>(ply)), {});
+  EXPECT_EQ(text.rfind("ply", 0), 0u);
+  EXPECT_THAT(text, HasSubstr("property uint label"));
+}
+
+TEST(LaserScanPcd, RejectsAFileWithoutTheLaserFields) {
+  const std::filesystem::path path = TempDir("plain") / "plain.pcd";
+  std::ofstream(path) << "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\n"
+                         "COUNT 1 1 1\nWIDTH 1\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 1\n"
+                         "DATA ascii\n1 2 3\n";
+  try {
+    ReadLaserScanPcd(path);
+    FAIL() << "expected InputError";
+  } catch (const InputError& error) {
+    EXPECT_THAT(error.what(), HasSubstr("plain.pcd"));
+    EXPECT_THAT(error.what(), HasSubstr("a PCD field `label`"));
+  }
+  EXPECT_THROW(ReadLaserScanPcd(path.parent_path() / "missing.pcd"), InputError);
+}
+
+TEST(LaserScanPcd, RefusesAnInconsistentScan) {
+  LaserScan scan;
+  scan.width = 3;
+  scan.height = 1;
+  scan.points.resize(2);
+  EXPECT_THROW(WriteLaserScanPcd(TempDir("bad") / "bad.pcd", scan), InputError);
+}
+
+}  // namespace
+}  // namespace semloc
