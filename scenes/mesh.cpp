@@ -305,6 +305,14 @@ Eigen::Affine3d PlacementTransform(const Placement& placement) {
   Eigen::Affine3d transform = Eigen::Affine3d::Identity();
   transform.translate(placement.xyz);
   transform.rotate(Eigen::AngleAxisd(placement.yaw, Eigen::Vector3d::UnitZ()));
+  // Most placements are upright; skipping the identity keeps their transforms bit-identical
+  // to the yaw-only ones.
+  if (placement.pitch != 0.0) {
+    transform.rotate(Eigen::AngleAxisd(placement.pitch, Eigen::Vector3d::UnitY()));
+  }
+  if (placement.roll != 0.0) {
+    transform.rotate(Eigen::AngleAxisd(placement.roll, Eigen::Vector3d::UnitX()));
+  }
   transform.scale(placement.scale);
   return transform;
 }

@@ -75,8 +75,8 @@ const std::vector<std::string>& BoxMaterialNames();
 // BoxMaterialNames() ("" = "concrete"). Throws semloc::InputError for an unknown material.
 MeshAsset MakeBoxAsset(const Eigen::Vector3d& size_m, const std::string& material);
 
-// The 4x4 transform from a mesh's frame to the world frame for a placement (translation, yaw
-// about z, uniform scale). MeshRef scale and up are already applied by LoadMeshAsset.
+// The 4x4 transform from a mesh's frame to the world frame for a placement (translation,
+// rotation Rz(yaw) Ry(pitch) Rx(roll), uniform scale). MeshRef scale and up are already applied by LoadMeshAsset.
 Eigen::Affine3d PlacementTransform(const Placement& placement);
 
 }  // namespace semloc::scenes

@@ -43,12 +43,15 @@ struct Variation {
   std::uint64_t seed = 0;
 };
 
-// Where a mesh origin goes in the world frame W: translated to xyz, turned by yaw about z,
-// scaled uniformly (the entry's scale multiplies its mesh's).
+// Where a mesh origin goes in the world frame W: translated to xyz, turned by
+// R = Rz(yaw) Ry(pitch) Rx(roll), scaled uniformly (the entry's scale multiplies its mesh's).
+// Roll and pitch are 0 except for things that lie tilted (clutter settled by sim/settling.h).
 struct Placement {
   Eigen::Vector3d xyz = Eigen::Vector3d::Zero();  // metres.
   double yaw = 0.0;                               // radians.
   double scale = 1.0;                             // > 0.
+  double roll = 0.0;                              // radians, about the mesh's x.
+  double pitch = 0.0;                             // radians, about the mesh's y.
 };
 
 // Static geometry: a mesh or an axis-aligned (before yaw) box centred at xyz. A mesh entry's
@@ -90,11 +93,21 @@ struct Distractor {
   SourceLocation source;
 };
 
+// Odometry readings and their noise (seed 000 eq. 5; see sim/odometry.h).
+struct OdometrySpec {
+  double rate_hz = 10.0;  // readings per second; > 0.
+  double sigma_v = 0.02;  // m/s, >= 0: Gaussian error of each reading's forward speed.
+  double sigma_w = 0.01745329251994;  // rad/s (1 deg/s), >= 0: error of each turn rate.
+};
+
 struct RobotSpec {
   double camera_height = 1.6;  // metres above the floor; > 0.
   // Used when there is no trajectory and by `semloc render`; the middle of the floor facing +x
   // when the scene does not give robot.start.
   Pose2 start;
+  double footprint_radius = 0.3;  // metres, > 0: the disc checked against the geometry.
+  double wheel_base = 0.5;        // metres, > 0: sets the turn rate on the spot.
+  OdometrySpec odometry;
 };
 
 struct TrajectorySpec {
@@ -119,6 +132,24 @@ struct LightingSpec {
   double ambient = 0.45;
 };
 
+// Clutter to drop and settle with rigid-body physics (`clutter:`, sim/settling.h): `count`
+// copies of a landmark class (they become objects) or of a mesh (they become distractors).
+struct ClutterItem {
+  std::string class_name;       // a class of the scene, or "" when `mesh` is given.
+  int class_id = 0;             // its id, 0 for a mesh.
+  std::optional<MeshRef> mesh;  // exactly one of class_name, mesh.
+  double scale = 1.0;           // > 0; multiplies the class's or mesh's scale.
+  int count = 1;                // >= 1.
+  // Drop region: each copy's bounding-box centre starts uniformly within min..max (world xy,
+  // metres, on the floor) at height drop_z (metres, > 0).
+  Eigen::Vector2d region_min = Eigen::Vector2d::Zero();
+  Eigen::Vector2d region_max = Eigen::Vector2d::Zero();
+  double drop_z = 0.5;
+  bool upright = false;  // true: random yaw only; false: uniformly random 3D orientation.
+  Variation variation;   // copies get seeds derived from this one.
+  SourceLocation source;
+};
+
 // A fully resolved scene: includes merged, paths absolute, ids assigned. Produced only by
 // LoadScene, which guarantees every invariant stated on the members.
 struct SceneDescription {
@@ -133,6 +164,7 @@ struct SceneDescription {
   std::vector<Distractor> distractors;
   RobotSpec robot;
   std::optional<TrajectorySpec> trajectory;
+  std::vector<ClutterItem> clutter;  // not yet settled; sim::SettleClutter empties it.
   SensorsSpec sensors;
   LightingSpec lighting;
   // Scene-wide `variation:`: the defaults every entry's variation starts from (already applied

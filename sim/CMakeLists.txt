@@ -10,6 +10,7 @@ add_library(semloc_sim
   ray_caster.cpp ray_caster.h
   renderer.cpp renderer.h
   robot.cpp robot.h
+  settling.cpp settling.h
   simulator.cpp simulator.h
   world.cpp world.h
 )

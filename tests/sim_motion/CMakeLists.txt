@@ -2,4 +2,5 @@ semloc_add_test(sim_motion_test
   SOURCES
     odometry_test.cpp
     robot_test.cpp
+    settling_test.cpp
   LIBS semloc::sim)
