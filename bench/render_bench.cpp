@@ -11,6 +11,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -118,7 +119,10 @@ void Register(const std::shared_ptr<Setup>& setup, const RendererOptions& option
                                                         benchmark::Counter::kIsRate);
                                })
       ->Unit(benchmark::kMillisecond)
-      ->UseRealTime();
+      ->UseRealTime()
+      ->ComputeStatistics("min", [](const std::vector<double>& v) {
+        return *std::min_element(v.begin(), v.end());
+      });
 }
 
 void RegisterAll(const fs::path& scene_path) {
@@ -129,6 +133,14 @@ void RegisterAll(const fs::path& scene_path) {
     RendererOptions options;
     options.side_views = views;
     Register(setup, options, "/side_views:" + std::to_string(views));
+  }
+  for (int views : {4, 8}) {
+    RendererOptions options;
+    options.side_views = views;
+    options.resolution_scale = 0.5;
+    Register(setup, options, "/side_views:" + std::to_string(views) + "/resolution_scale:0.5");
+    options.resolution_scale = 0.8;
+    Register(setup, options, "/side_views:" + std::to_string(views) + "/resolution_scale:0.8");
   }
   RendererOptions no_culling;
   no_culling.cull_back_faces = false;

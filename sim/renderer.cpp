@@ -74,7 +74,9 @@ uniform float u_sun_intensity;
 uniform float u_ambient;
 layout(location = 0) out vec4 o_colour;
 layout(location = 1) out float o_range;
-layout(location = 2) out uvec2 o_ids;
+// Class id, instance id, and the range's change per pixel along x and y as two halves: the
+// resampling moves each nearest sample to its panorama ray's exact position with them.
+layout(location = 2) out uvec4 o_ids;
 void main() {
   vec3 normal = normalize(v_normal);
   if (!gl_FrontFacing) normal = -normal;  // open meshes are lit from whichever side is seen.
@@ -83,8 +85,10 @@ void main() {
   if (u_textured) base *= texture(u_texture, vec2(v_uv.x, 1.0 - v_uv.y)).rgb;
   float light = u_ambient + u_sun_intensity * max(dot(normal, u_towards_sun), 0.0);
   o_colour = vec4(min(base * light + u_emissive, vec3(1.0)), 1.0);
-  o_range = length(v_offset);
-  o_ids = u_ids;
+  float range = length(v_offset);
+  o_range = range;
+  uint gradient = packHalf2x16(clamp(vec2(dFdx(range), dFdy(range)), -1000.0, 1000.0));
+  o_ids = uvec4(u_ids, gradient & 0xFFFFu, gradient >> 16);
 }
 )";
 
@@ -264,7 +268,8 @@ struct PanoramaRenderer::Impl {
   GLuint colour_buffer = 0, range_buffer = 0, ids_buffer = 0, depth_buffer = 0, stencil_buffer = 0;
   GLuint weight_texture = 0;
   GLuint count_storage = 0;
-  cv::Mat atlas_rgba, atlas_range, atlas_ids, panorama_rgba, panorama_ids;
+  cv::Mat atlas_rgba, atlas_range, atlas_ids, panorama_rgba, panorama_ids, gradient_halves,
+      gradient;
   RenderStats stats;
 
   Impl(const World& world_in, const RendererOptions& options_in)
@@ -492,7 +497,7 @@ struct PanoramaRenderer::Impl {
     }
     colour_buffer = Renderbuffer(GL_RGBA8, width, height);
     range_buffer = Renderbuffer(GL_R32F, width, height);
-    ids_buffer = Renderbuffer(GL_RG16UI, width, height);
+    ids_buffer = Renderbuffer(GL_RGBA16UI, width, height);
     depth_buffer = Renderbuffer(GL_DEPTH_COMPONENT32F, width, height);
     glGenFramebuffers(1, &scene_framebuffer);
     glBindFramebuffer(GL_FRAMEBUFFER, scene_framebuffer);
@@ -527,7 +532,7 @@ struct PanoramaRenderer::Impl {
 
     atlas_rgba.create(height, width, CV_8UC4);
     atlas_range.create(height, width, CV_32FC1);
-    atlas_ids.create(height, width, CV_16UC2);
+    atlas_ids.create(height, width, CV_16UC4);
     CheckGl("atlas set-up");
     layout_camera = camera;
   }
@@ -681,7 +686,7 @@ struct PanoramaRenderer::Impl {
     glReadBuffer(GL_COLOR_ATTACHMENT1);
     glReadPixels(0, 0, width, height, GL_RED, GL_FLOAT, atlas_range.data);
     glReadBuffer(GL_COLOR_ATTACHMENT2);
-    glReadPixels(0, 0, width, height, GL_RG_INTEGER, GL_UNSIGNED_SHORT, atlas_ids.data);
+    glReadPixels(0, 0, width, height, GL_RGBA_INTEGER, GL_UNSIGNED_SHORT, atlas_ids.data);
   }
 
   Panorama Resample(const PanoramaCamera& camera) {
@@ -698,10 +703,22 @@ struct PanoramaRenderer::Impl {
     cv::Mat range = semloc::internal::AsMat(panorama.range);
     cv::remap(atlas_range, range, layout.nearest_xy, cv::Mat(), cv::INTER_NEAREST);
     cv::remap(atlas_ids, panorama_ids, layout.nearest_xy, cv::Mat(), cv::INTER_NEAREST);
-    cv::Mat ids[2] = {semloc::internal::AsMat(panorama.class_id),
-                      semloc::internal::AsMat(panorama.instance_id)};
-    const int from_to[] = {0, 0, 1, 1};
-    cv::mixChannels(&panorama_ids, 1, ids, 2, from_to, 2);
+    gradient_halves.create(camera.height, camera.width, CV_16UC2);
+    cv::Mat outputs[3] = {semloc::internal::AsMat(panorama.class_id),
+                          semloc::internal::AsMat(panorama.instance_id), gradient_halves};
+    const int from_to[] = {0, 0, 1, 1, 2, 2, 3, 3};
+    cv::mixChannels(&panorama_ids, 1, outputs, 3, from_to, 4);
+    // First-order move of each range sample from its atlas pixel centre to the panorama ray:
+    // exact to well under a millimetre on surfaces, whatever the views' resolution.
+    cv::Mat(gradient_halves.rows, gradient_halves.cols, CV_16FC2, gradient_halves.data)
+        .convertTo(gradient, CV_32F);
+    const auto* offsets = reinterpret_cast<const cv::Vec2f*>(layout.nearest_offset.data);
+    const auto* slopes = reinterpret_cast<const cv::Vec2f*>(gradient.data);
+    float* ranges = panorama.range.data.data();
+    const size_t n = panorama.range.data.size();
+    for (size_t i = 0; i < n; ++i) {
+      ranges[i] += offsets[i][0] * slopes[i][0] + offsets[i][1] * slopes[i][1];
+    }
     return panorama;
   }
 

@@ -18,10 +18,10 @@ namespace semloc::sim {
 struct RendererOptions {
   // Perspective views around the horizon: 4, 6 or 8. Views above +45 / below -45 degrees are
   // added only when the camera sees that far up or down.
-  int side_views = 4;
+  int side_views = 8;
   // View pixels per panorama pixel at each view's centre, in (0, 4]. Below 1 the colour
   // image gets softer; range and ids stay exact per sample but coarser.
-  double resolution_scale = 1.0;
+  double resolution_scale = 0.8;
   double near_m = 0.05;  // nearest distance drawn, metres; > 0.
   // Skip back faces of instances whose mesh is closed and consistently wound outwards, when
   // the camera is outside them (never changes what is visible).

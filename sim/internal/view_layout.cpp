@@ -97,6 +97,7 @@ ViewLayout MakeViewLayout(const PanoramaCamera& camera, const ViewLayoutOptions&
   // Resampling tables: the panorama pixel centre's ray, into the view that owns it.
   cv::Mat bilinear(camera.height, camera.width, CV_32FC2);
   layout.nearest_xy.create(camera.height, camera.width, CV_16SC2);
+  layout.nearest_offset.create(camera.height, camera.width, CV_32FC2);
   layout.atlas_weights.assign(static_cast<size_t>(layout.atlas_width) * layout.atlas_height, 0);
   for (int v = 0; v < camera.height; ++v) {
     const double elevation = camera.ElevationOfRow(v);
@@ -124,6 +125,8 @@ ViewLayout MakeViewLayout(const PanoramaCamera& camera, const ViewLayoutOptions&
       const int row = std::clamp(static_cast<int>(std::floor(y)), 0, view.height - 1);
       layout.nearest_xy.at<cv::Vec2s>(v, u) =
           cv::Vec2s(static_cast<short>(view.atlas_x + column), static_cast<short>(row));
+      layout.nearest_offset.at<cv::Vec2f>(v, u) =
+          cv::Vec2f(static_cast<float>(x - column - 0.5), static_cast<float>(y - row - 0.5));
       ++layout.atlas_weights[static_cast<size_t>(row) * layout.atlas_width + view.atlas_x + column];
     }
   }

@@ -51,6 +51,9 @@ struct ViewLayout {
   // integer nearest (CV_16SC2).
   cv::Mat bilinear_xy, bilinear_fraction;
   cv::Mat nearest_xy;
+  // Per panorama pixel (CV_32FC2): where its ray meets the atlas, minus the centre of the
+  // nearest pixel (atlas pixels, x right, y up), in [-0.5, 0.5].
+  cv::Mat nearest_offset;
   // For each atlas pixel (row-major, row 0 at the bottom): how many panorama pixels take
   // their nearest-neighbour value from it. Summing it over a landmark's atlas pixels gives
   // the panorama pixels the landmark covers, exactly as the nearest resampling would.

@@ -87,7 +87,7 @@ TEST_P(RendererModelTest, RangeEqualsAnalyticRayBoxDistanceWithinOneCentimetre) 
   const Eigen::Matrix3d R_world_camera =
       Eigen::AngleAxisd(pose.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   const Eigen::Vector3d half = Eigen::Vector3d::Constant(0.5);
-  long hits = 0, within = 0, background_wrong = 0;
+  long hits = 0, within = 0, within_mm = 0, background_wrong = 0;
   for (int v = 0; v < camera.height; ++v) {
     for (int u = 0; u < camera.width; ++u) {
       const Eigen::Vector3d ray = R_world_camera * camera.RayOfPixel(u + 0.5, v + 0.5);
@@ -96,6 +96,7 @@ TEST_P(RendererModelTest, RangeEqualsAnalyticRayBoxDistanceWithinOneCentimetre) 
       if (std::isfinite(expected)) {
         ++hits;
         if (std::abs(range - expected) <= 0.01) ++within;
+        if (std::abs(range - expected) <= 0.001) ++within_mm;
       } else if (std::isfinite(range)) {
         ++background_wrong;
       }
@@ -103,6 +104,9 @@ TEST_P(RendererModelTest, RangeEqualsAnalyticRayBoxDistanceWithinOneCentimetre) 
   }
   ASSERT_GT(hits, 1000);
   EXPECT_GE(static_cast<double>(within) / hits, 0.99) << within << " of " << hits;
+  // Away from the silhouette the range is exact to a millimetre (the resampling moves each
+  // sample along the surface to the panorama pixel's own ray).
+  EXPECT_GE(static_cast<double>(within_mm) / hits, 0.98) << within_mm << " of " << hits;
   // Only silhouette pixels may disagree about hitting the cube at all.
   EXPECT_LT(background_wrong, hits / 100);
 }
@@ -234,9 +238,7 @@ TEST(PanoramaRenderer, WideElevationRangeUsesUpAndDownViewsWithExactRange) {
   long checked = 0, within = 0;
   for (int v = 0; v < camera.height; ++v) {
     const double elevation = camera.ElevationOfRow(v);
-    // Only the up and down views' rows (and the seam to the side views at 45 deg): there the
-    // range changes slowly enough with the ray for nearest resampling to stay within 1 cm.
-    if (std::abs(elevation) < DegToRad(40)) continue;
+    if (std::abs(elevation) < DegToRad(30)) continue;  // walls are 10 m away, floor is near.
     const double height = elevation > 0 ? 4.0 - kCameraHeight : kCameraHeight;
     const double expected = height / std::abs(std::sin(elevation));
     for (int u = 0; u < camera.width; ++u) {
