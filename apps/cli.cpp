@@ -86,10 +86,7 @@ int Validate(const std::string& scene_path, std::ostream& out) {
   auto count = [&](const scenes::MeshRef& ref, std::size_t instances) {
     const auto asset = meshes.Get(ref);
     triangles += asset->NumTriangles() * instances;
-    for (const std::string& t : asset->missing_textures) {
-      warnings.push_back(ref.path.string() + ": texture " + t +
-                         " not found or unreadable; its material uses the diffuse colour");
-    }
+    for (const std::string& w : asset->warnings) warnings.push_back(ref.path.string() + ": " + w);
   };
   for (const auto& s : scene.structure) {
     if (s.mesh) count(*s.mesh, 1);

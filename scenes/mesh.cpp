@@ -4,11 +4,17 @@
 #include <assimp/scene.h>
 
 #include <algorithm>
+#include <assimp/DefaultLogger.hpp>
 #include <assimp/Importer.hpp>
+#include <assimp/LogStream.hpp>
 #include <cmath>
+#include <fstream>
 #include <map>
+#include <mutex>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <optional>
+#include <sstream>
 
 #include "core/error.h"
 #include "core/internal/opencv.h"
@@ -64,7 +70,10 @@ class TextureLoader {
       std::error_code ec;
       if (fs::is_regular_file(path, ec)) image = ToRgb(cv::imread(path.string(), cv::IMREAD_COLOR));
     }
-    if (!image) missing_->push_back(path.empty() ? name : path.string());
+    if (!image) {
+      missing_->push_back("texture " + (path.empty() ? name : path.string()) +
+                          " not found or unreadable; its material uses the diffuse colour");
+    }
     cache_[name] = {image, path};
     *resolved = path;
     return image;
@@ -94,6 +103,90 @@ class TextureLoader {
   std::vector<std::string>* missing_;
   std::map<std::string, std::pair<std::shared_ptr<const ImageRgb8>, fs::path>> cache_;
 };
+
+// Collects what assimp logs at error severity during one import. Assimp recovers from many
+// malformations (an empty face, a missing material) and reports them only to its logger; a
+// simulator must not silently draw a repaired mesh, so these become errors (or warnings, see
+// IsRecoverable). Assimp's logger is process-wide, hence the mutex around every import.
+class ImportLog : public Assimp::LogStream {
+ public:
+  ImportLog() {
+    if (!Assimp::DefaultLogger::isNullLogger())
+      owned_logger_ = false;
+    else
+      Assimp::DefaultLogger::create("", Assimp::Logger::NORMAL, 0);
+    Assimp::DefaultLogger::get()->attachStream(this, Assimp::Logger::Err);
+  }
+  ~ImportLog() override {
+    Assimp::DefaultLogger::get()->detachStream(this, Assimp::Logger::Err);
+    if (owned_logger_) Assimp::DefaultLogger::kill();
+  }
+  void write(const char* message) override {
+    std::string text(message);
+    while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
+    // Assimp prefixes "Error, T0: ".
+    if (const auto colon = text.find(": "); colon != std::string::npos && colon < 16) {
+      text = text.substr(colon + 2);
+    }
+    messages_.push_back(text);
+  }
+  const std::vector<std::string>& messages() const { return messages_; }
+
+ private:
+  bool owned_logger_ = true;
+  std::vector<std::string> messages_;
+};
+
+// A material referenced without a definition gets assimp's default material: the geometry is
+// intact, so that is a warning. Everything else assimp logs as an error means lost geometry.
+bool IsRecoverable(const std::string& message) {
+  return message.find("failed to locate material") != std::string::npos;
+}
+
+// Formats whose header declares element counts (OFF, ASCII PLY) make assimp reserve memory for
+// them before reading: assimp's own invalid/OutOfMemory.off claims 353 billion vertices and
+// keeps the importer busy for minutes. A count larger than the file's byte size cannot be
+// honest, so such files are rejected before assimp sees them.
+std::optional<std::string> CheckDeclaredCounts(const fs::path& path) {
+  std::string extension = path.extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(), ::tolower);
+  if (extension != ".off" && extension != ".ply") return std::nullopt;
+  std::error_code ec;
+  const auto size = static_cast<double>(fs::file_size(path, ec));
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  for (int n = 0; n < 64 && std::getline(in, line); ++n) {
+    std::istringstream words(line);
+    std::string first;
+    words >> first;
+    std::vector<double> counts;
+    if (extension == ".ply") {
+      if (first == "end_header") break;
+      std::string kind;
+      double count = 0;
+      if (first == "element" && (words >> kind >> count)) counts.push_back(count);
+    } else if (!first.empty() && first[0] != '#' && first.find("OFF") == std::string::npos) {
+      // The first line that is not the OFF keyword or a comment: "vertices faces edges".
+      words.clear();
+      words.str(line);
+      for (double count = 0; words >> count;) counts.push_back(count);
+      n = 64;
+    }
+    for (double count : counts) {
+      if (count > size) {
+        return "header declares " + std::to_string(static_cast<long long>(count)) +
+               " elements but the file has only " + std::to_string(static_cast<long long>(size)) +
+               " bytes";
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+std::mutex& ImportMutex() {
+  static std::mutex mutex;
+  return mutex;
+}
 
 Material ConvertMaterial(const aiMaterial& source, TextureLoader& textures) {
   Material material;
@@ -145,6 +238,10 @@ MeshAsset LoadMeshAsset(const MeshRef& mesh) {
     throw MeshError(path, "mesh scale " + std::to_string(mesh.scale) + " must be finite and > 0");
   }
 
+  if (const auto problem = CheckDeclaredCounts(path)) throw MeshError(path, *problem);
+
+  const std::lock_guard<std::mutex> lock(ImportMutex());
+  ImportLog log;
   Assimp::Importer importer;
   // Points and lines are of no use to a renderer or a collision world: drop them.
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
@@ -153,18 +250,34 @@ MeshAsset LoadMeshAsset(const MeshRef& mesh) {
                          aiProcess_JoinIdenticalVertices | aiProcess_ValidateDataStructure |
                          aiProcess_SortByPType | aiProcess_PreTransformVertices |
                          aiProcess_FindDegenerates | aiProcess_FindInvalidData;
-  const aiScene* scene = importer.ReadFile(path.string(), flags);
+  // Read first, post-process second: errors the reader logs mean the file is broken, while
+  // what post-processing logs (FindInvalidData dropping a constant UV channel, say) is repair
+  // of a valid file and only worth a warning.
+  const aiScene* scene = importer.ReadFile(path.string(), aiProcess_ValidateDataStructure);
   if (scene == nullptr) {
     throw MeshError(path,
                     std::string("assimp cannot import the mesh: ") + importer.GetErrorString());
+  }
+  MeshAsset asset;
+  asset.path = path;
+  for (const std::string& message : log.messages()) {
+    if (!IsRecoverable(message)) throw MeshError(path, "malformed mesh: " + message);
+    asset.warnings.push_back(message);
+  }
+  const std::size_t read_messages = log.messages().size();
+  scene = importer.ApplyPostProcessing(flags);
+  if (scene == nullptr) {
+    throw MeshError(path,
+                    std::string("assimp cannot import the mesh: ") + importer.GetErrorString());
+  }
+  for (std::size_t i = read_messages; i < log.messages().size(); ++i) {
+    asset.warnings.push_back(log.messages()[i]);
   }
   if ((scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) != 0 || scene->mNumMeshes == 0) {
     throw MeshError(path, "mesh file has no triangles");
   }
 
-  MeshAsset asset;
-  asset.path = path;
-  TextureLoader textures(*scene, path.parent_path(), &asset.missing_textures);
+  TextureLoader textures(*scene, path.parent_path(), &asset.warnings);
   for (unsigned m = 0; m < scene->mNumMaterials; ++m) {
     asset.materials.push_back(ConvertMaterial(*scene->mMaterials[m], textures));
   }

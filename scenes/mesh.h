@@ -40,10 +40,11 @@ struct MeshAsset {
   std::vector<MeshPart> parts;
   std::vector<Material> materials;  // at least one.
   Eigen::AlignedBox3f bounds;       // of all positions.
-  // Texture files the mesh names that could not be found or decoded; their materials use
-  // the diffuse colour instead. Not an error (real-world models often ship without some), but
-  // reported by `semloc validate` as warnings.
-  std::vector<std::string> missing_textures;
+  // What the import had to make up, one message each: texture files the mesh names that could
+  // not be found or decoded (their materials use the diffuse colour), materials it references
+  // but does not define (assimp's default material). Not errors — real-world models often
+  // ship without some — but `semloc validate` prints them as warnings.
+  std::vector<std::string> warnings;
 
   std::size_t NumTriangles() const;
 };
@@ -51,7 +52,9 @@ struct MeshAsset {
 // Imports `mesh` with assimp (any format assimp reads: OBJ, PLY, glTF2, FBX, Collada, ...),
 // triangulated, with generated normals where the file has none, and loads its textures
 // (external files next to the mesh, or embedded). Throws semloc::InputError naming the file if
-// it is missing, unreadable, malformed, or has no triangles.
+// it is missing, unreadable, malformed (assimp fails, or reports an error it recovered from,
+// such as an empty face), declares more elements than it has bytes, or has no triangles.
+// Thread-safe: imports are serialised because assimp's logger is process-wide.
 MeshAsset LoadMeshAsset(const MeshRef& mesh);
 
 // Loads each distinct (path, scale, up) once; later requests return the same asset.
@@ -76,7 +79,8 @@ const std::vector<std::string>& BoxMaterialNames();
 MeshAsset MakeBoxAsset(const Eigen::Vector3d& size_m, const std::string& material);
 
 // The 4x4 transform from a mesh's frame to the world frame for a placement (translation,
-// rotation Rz(yaw) Ry(pitch) Rx(roll), uniform scale). MeshRef scale and up are already applied by LoadMeshAsset.
+// rotation Rz(yaw) Ry(pitch) Rx(roll), uniform scale). MeshRef scale and up are already applied by
+// LoadMeshAsset.
 Eigen::Affine3d PlacementTransform(const Placement& placement);
 
 }  // namespace semloc::scenes
