@@ -1,4 +1,4 @@
-foreach(bench_file IN ITEMS render_bench.cpp)
+foreach(bench_file IN ITEMS laser_bench.cpp render_bench.cpp)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${bench_file})
     get_filename_component(name ${bench_file} NAME_WE)
     add_executable(${name} ${bench_file})

@@ -17,6 +17,7 @@ constexpr std::uint64_t kGolden = 0x9e3779b97f4a7c15ULL;
 constexpr int kDrawsPerBeam = 5;
 // Beams cast per RayCaster call: long enough for full packets, short enough to stay in cache.
 constexpr int kBatch = 256;
+constexpr int kMinBeamsPerThread = 8192;
 
 std::uint64_t SplitMix(std::uint64_t z) {
   z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
@@ -35,20 +36,28 @@ struct BeamRandom {
   double failure = 0.5;           // uniform (0, 1).
 };
 
-BeamRandom DrawBeam(std::uint64_t seed, std::uint64_t beam) {
-  std::uint64_t state = seed + kGolden * (kDrawsPerBeam * beam);
-  double u[kDrawsPerBeam];
-  for (double& value : u) {
-    state += kGolden;
-    value = Uniform(SplitMix(state));
-  }
+// Only the values `noise` uses are computed (the stream positions stay fixed, so enabling one
+// noise never changes the draws of another).
+BeamRandom DrawBeam(std::uint64_t seed, std::uint64_t beam, const LaserNoise& noise) {
+  BeamRandom random;
+  const std::uint64_t base = seed + kGolden * (kDrawsPerBeam * beam);
+  const auto u = [base](int i) {
+    return Uniform(SplitMix(base + kGolden * static_cast<std::uint64_t>(i + 1)));
+  };
   // Box-Muller from raw bits, so values do not depend on the standard library's distributions.
-  const double r1 = std::sqrt(-2.0 * std::log(u[0]));
-  const double r2 = std::sqrt(-2.0 * std::log(u[2]));
-  return BeamRandom{.jitter_azimuth = r1 * std::cos(kTwoPi * u[1]),
-                    .jitter_elevation = r1 * std::sin(kTwoPi * u[1]),
-                    .range = r2 * std::cos(kTwoPi * u[3]),
-                    .failure = u[4]};
+  if (noise.angular_jitter_sigma > 0.0) {
+    const double r = std::sqrt(-2.0 * std::log(u(0)));
+    const double phi = kTwoPi * u(1);
+    random.jitter_azimuth = r * std::cos(phi);
+    random.jitter_elevation = r * std::sin(phi);
+  }
+  if (noise.range_sigma_m > 0.0) {
+    random.range = std::sqrt(-2.0 * std::log(u(2))) * std::cos(kTwoPi * u(3));
+  }
+  if (noise.dropout_probability > 0.0 || noise.max_range_probability > 0.0) {
+    random.failure = u(4);
+  }
+  return random;
 }
 
 Eigen::Vector3d Direction(double azimuth, double elevation) {
@@ -73,6 +82,9 @@ struct LaserScanner::Pattern {
   LaserRangeLimits range;
   LaserNoise noise;
   std::function<Beam(int row, int column)> beam;
+  // Azimuth and time depend on the column only, elevation on the row only (planar, spinning):
+  // directions then come from per-row and per-column tables instead of trigonometry per beam.
+  bool separable = false;
 };
 
 std::string LaserScannerOptions::Validate() const {
@@ -110,11 +122,13 @@ LaserScan LaserScanner::Scan(const PlanarLaserModel& model, const Pose2& T_world
                   .duration = model.ScanDuration(),
                   .range = model.range,
                   .noise = model.noise,
-                  .beam = [&model](int, int column) {
-                    return Pattern::Beam{.azimuth = model.BeamBearing(column),
-                                         .elevation = 0.0,
-                                         .time = model.BeamTime(column)};
-                  }};
+                  .beam =
+                      [&model](int, int column) {
+                        return Pattern::Beam{.azimuth = model.BeamBearing(column),
+                                             .elevation = 0.0,
+                                             .time = model.BeamTime(column)};
+                      },
+                  .separable = true};
   return CastPattern(pattern, T_world_robot_start, T_world_robot_end, rng());
 }
 
@@ -127,11 +141,13 @@ LaserScan LaserScanner::Scan(const SpinningLaserModel& model, const Pose2& T_wor
                   .duration = model.ScanDuration(),
                   .range = model.range,
                   .noise = model.noise,
-                  .beam = [&model](int row, int column) {
-                    return Pattern::Beam{.azimuth = model.ColumnBearing(column),
-                                         .elevation = model.BeamElevation(row),
-                                         .time = model.ColumnTime(column)};
-                  }};
+                  .beam =
+                      [&model](int row, int column) {
+                        return Pattern::Beam{.azimuth = model.ColumnBearing(column),
+                                             .elevation = model.BeamElevation(row),
+                                             .time = model.ColumnTime(column)};
+                      },
+                  .separable = true};
   return CastPattern(pattern, T_world_robot_start, T_world_robot_end, rng());
 }
 
@@ -168,7 +184,30 @@ LaserScan LaserScanner::CastPattern(const Pattern& pattern, const Pose2& start, 
       noise.no_return_as_max_range ? max_range : std::numeric_limits<float>::infinity();
   const double h = pattern.mount_height_m;
   const Pose2 start_inverse = start.Inverse();
-  const bool moving = start.x != end.x || start.y != end.y || start.yaw != end.yaw;
+  const bool moving =
+      (start.x != end.x || start.y != end.y || start.yaw != end.yaw) && pattern.duration > 0.0;
+  const double start_cos = std::cos(start.yaw);
+  const double start_sin = std::sin(start.yaw);
+
+  struct Angle {
+    double radians = 0.0;
+    double cos = 1.0;
+    double sin = 0.0;
+  };
+  std::vector<Angle> column_azimuth;
+  std::vector<double> column_time;
+  std::vector<Angle> row_elevation;
+  if (pattern.separable) {
+    for (int column = 0; column < pattern.width; ++column) {
+      const Pattern::Beam beam = pattern.beam(0, column);
+      column_azimuth.push_back({beam.azimuth, std::cos(beam.azimuth), std::sin(beam.azimuth)});
+      column_time.push_back(beam.time);
+    }
+    for (int row = 0; row < pattern.height; ++row) {
+      const double elevation = pattern.beam(row, 0).elevation;
+      row_elevation.push_back({elevation, std::cos(elevation), std::sin(elevation)});
+    }
+  }
 
   // Casts beams [begin, end_index) into scan.points. Pure per beam, so any split of the index
   // range over threads gives the same scan.
@@ -182,38 +221,56 @@ LaserScan LaserScanner::CastPattern(const Pattern& pattern, const Pose2& start, 
         const int k = batch + i;
         const int row = k / pattern.width;
         const int column = k % pattern.width;
-        const Pattern::Beam beam = pattern.beam(row, column);
-        const BeamRandom& random = randoms[i] = DrawBeam(seed, static_cast<std::uint64_t>(k));
-        const Pose2 pose =
-            moving && pattern.duration > 0.0
-                ? InterpolatePose(start, end, std::clamp(beam.time / pattern.duration, 0.0, 1.0))
-                : start;
-        const Eigen::Vector3d nominal = Direction(beam.azimuth, beam.elevation);
+        Pattern::Beam beam;
+        Eigen::Vector3d nominal;
+        if (pattern.separable) {
+          const Angle& azimuth = column_azimuth[column];
+          const Angle& elevation = row_elevation[row];
+          beam = {.azimuth = azimuth.radians,
+                  .elevation = elevation.radians,
+                  .time = column_time[column]};
+          nominal = Eigen::Vector3d(elevation.cos * azimuth.cos, elevation.cos * azimuth.sin,
+                                    elevation.sin);
+        } else {
+          beam = pattern.beam(row, column);
+          nominal = Direction(beam.azimuth, beam.elevation);
+        }
+        const BeamRandom& random = randoms[i] =
+            DrawBeam(seed, static_cast<std::uint64_t>(k), noise);
         const Eigen::Vector3d cast_robot =
             noise.angular_jitter_sigma > 0.0
                 ? Direction(beam.azimuth + noise.angular_jitter_sigma * random.jitter_azimuth,
                             beam.elevation + noise.angular_jitter_sigma * random.jitter_elevation)
                 : nominal;
-        const double c = std::cos(pose.yaw);
-        const double s = std::sin(pose.yaw);
+        LaserPoint& point = scan.points[static_cast<std::size_t>(k)];
+        // The robot's pose when this beam fires; origin and nominal direction go into the scan
+        // frame (the robot at the start), where a still robot needs no transform.
+        Pose2 pose = start;
+        double c = start_cos;
+        double s = start_sin;
+        if (moving) {
+          pose = InterpolatePose(start, end, std::clamp(beam.time / pattern.duration, 0.0, 1.0));
+          c = std::cos(pose.yaw);
+          s = std::sin(pose.yaw);
+          const Eigen::Vector2d origin_xy = start_inverse.TransformPoint({pose.x, pose.y});
+          point.origin = Eigen::Vector3f(static_cast<float>(origin_xy.x()),
+                                         static_cast<float>(origin_xy.y()), static_cast<float>(h));
+          const double turn = AngleDifference(pose.yaw, start.yaw);
+          const double ct = std::cos(turn);
+          const double st = std::sin(turn);
+          point.direction = Eigen::Vector3d(ct * nominal.x() - st * nominal.y(),
+                                            st * nominal.x() + ct * nominal.y(), nominal.z())
+                                .cast<float>();
+        } else {
+          point.origin = Eigen::Vector3f(0.0f, 0.0f, static_cast<float>(h));
+          point.direction = nominal.cast<float>();
+        }
         rays[i].origin = Eigen::Vector3f(static_cast<float>(pose.x), static_cast<float>(pose.y),
                                          static_cast<float>(h));
         rays[i].direction = Eigen::Vector3d(c * cast_robot.x() - s * cast_robot.y(),
                                             s * cast_robot.x() + c * cast_robot.y(), cast_robot.z())
                                 .cast<float>();
         rays[i].max_distance = max_range;
-
-        // Origin and nominal direction in the scan frame (the robot at the start).
-        LaserPoint& point = scan.points[static_cast<std::size_t>(k)];
-        const Eigen::Vector2d origin_xy = start_inverse.TransformPoint({pose.x, pose.y});
-        point.origin = Eigen::Vector3f(static_cast<float>(origin_xy.x()),
-                                       static_cast<float>(origin_xy.y()), static_cast<float>(h));
-        const double turn = AngleDifference(pose.yaw, start.yaw);
-        const double ct = std::cos(turn);
-        const double st = std::sin(turn);
-        point.direction = Eigen::Vector3d(ct * nominal.x() - st * nominal.y(),
-                                          st * nominal.x() + ct * nominal.y(), nominal.z())
-                              .cast<float>();
         point.time = static_cast<float>(beam.time);
       }
       caster_->Cast(std::span<const Ray>(rays, count), std::span<RayHit>(hits, count));
@@ -252,7 +309,8 @@ LaserScan LaserScanner::CastPattern(const Pattern& pattern, const Pose2& start, 
     }
   };
 
-  const int threads = std::max(1, std::min(options_.num_threads, total / kBatch));
+  // Starting a thread costs tens of microseconds: a 1080-beam scan is faster on one.
+  const int threads = std::max(1, std::min(options_.num_threads, total / kMinBeamsPerThread));
   if (threads == 1) {
     cast_range(0, total);
     return scan;
