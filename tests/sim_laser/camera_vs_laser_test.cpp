@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/angles.h"
@@ -20,10 +21,16 @@ namespace {
 struct Agreement {
   long rays = 0;
   long agree = 0;
+  long one_side_missed = 0;  // disagreements where only one of the two hit something.
+  long at_depth_edge = 0;    // disagreements next to a jump of > 10 % in the rendered range.
   double worst_disagreement_m = 0.0;
   double Fraction() const { return rays == 0 ? 0.0 : static_cast<double>(agree) / rays; }
 };
 
+// With the default renderer about 99.1 % (station) and 99.6 % (office) of rays agree. Almost no
+// disagreement is at a depth edge or a hit on one side only. The rest are surfaces seen at
+// grazing angles, such as the far floor: there the renderer's nearest-sample resampling reads
+// a ray up to half a view pixel off the pixel centre. With resolution_scale 2 it is 99.7-99.9 %.
 // Compares the range image of `frame` with rays cast through every pixel centre. A pair agrees
 // if both miss, or both hit within max(1 cm, the pixel's footprint at that range).
 Agreement Compare(const RayCaster& caster, const Panorama& panorama, const Pose2& pose,
@@ -59,9 +66,22 @@ Agreement Compare(const RayCaster& caster, const Panorama& panorama, const Pose2
       const double tolerance = std::max(0.01, std::min<double>(rendered, cast) * pixel_angle);
       if (difference <= tolerance) {
         ++result.agree;
-      } else if (std::isfinite(difference)) {
-        result.worst_disagreement_m = std::max(result.worst_disagreement_m, difference);
+        continue;
       }
+      if (!std::isfinite(difference)) {
+        ++result.one_side_missed;
+        continue;
+      }
+      result.worst_disagreement_m = std::max(result.worst_disagreement_m, difference);
+      bool edge = false;
+      for (const auto& [du, dv] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}}) {
+        const int nu = (u + du + camera.width) % camera.width;
+        const int nv = v + dv;
+        if (nv < 0 || nv >= camera.height) continue;
+        const float neighbour = panorama.range.at(nu, nv);
+        edge = edge || !(std::abs(neighbour - rendered) <= 0.1f * rendered);
+      }
+      result.at_depth_edge += edge ? 1 : 0;
     }
   }
   return result;
@@ -86,8 +106,11 @@ void ExpectCameraAndLaserAgree(const std::string& scene_file) {
         << scene_file << " at " << pose.ToString() << ": " << agreement.agree << " of "
         << agreement.rays << " rays agree; worst disagreement " << agreement.worst_disagreement_m
         << " m";
-    std::printf("%s at %s: %.4f %% of %ld rays agree\n", scene_file.c_str(),
-                pose.ToString().c_str(), 100.0 * agreement.Fraction(), agreement.rays);
+    std::printf(
+        "%s at %s: %.4f %% of %ld rays agree; of %ld disagreeing, %ld hit on one side only and "
+        "%ld sit at a depth edge\n",
+        scene_file.c_str(), pose.ToString().c_str(), 100.0 * agreement.Fraction(), agreement.rays,
+        agreement.rays - agreement.agree, agreement.one_side_missed, agreement.at_depth_edge);
   }
 }
 
