@@ -5,9 +5,11 @@
 
 #include <cmath>
 #include <random>
+#include <set>
 #include <thread>
 
 #include "scenes/scene.h"
+#include "sim/laser.h"
 #include "sim/ray_caster.h"
 #include "sim/world.h"
 #include "tests/sim_laser/box_room.h"
@@ -67,6 +69,54 @@ TEST_F(Station, EmbreeAndBulletFindTheSameFirstSurface) {
   }
   EXPECT_GT(hits, 19000);  // the hall is closed.
   EXPECT_GE(agree, 0.999 * rays.size()) << agree << " of " << rays.size();
+}
+
+TEST(Office, EmbreeAndBulletFindTheSameFirstSurface) {
+  const World world(scenes::LoadScene(Shipped("office.yaml")));
+  const RayCaster embree(world);
+  const CollisionWorld bullet(world);
+  const std::vector<Ray> rays = RandomRays(world, 20000, 3);
+  std::vector<RayHit> a(rays.size());
+  std::vector<RayHit> b(rays.size());
+  embree.Cast(rays, a);
+  bullet.Cast(rays, b);
+  int agree = 0;
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    const bool same_distance =
+        (!a[i].IsHit() && !b[i].IsHit()) || std::abs(a[i].distance - b[i].distance) < 1e-3f;
+    agree += a[i].instance_index == b[i].instance_index && same_distance ? 1 : 0;
+  }
+  EXPECT_GE(agree, 0.999 * rays.size()) << agree << " of " << rays.size();
+}
+
+TEST_F(Station, EveryLaserPointCarriesTheLandmarkItHit) {
+  const LaserScanner scanner(*world_);
+  const ObjectMap& map = world_->object_map();
+  std::mt19937_64 rng(1);
+  int labelled = 0;
+  std::set<int> seen;
+  // A spinning scan from every 10th frame of the trajectory.
+  const std::vector<Pose2> poses =
+      scenes::LoadScene(Shipped("station.yaml")).TrajectoryFramePoses();
+  for (std::size_t f = 0; f < poses.size(); f += 10) {
+    const LaserScan scan = scanner.Scan(SpinningLaserModel{}, poses[f], rng);
+    for (const LaserPoint& point : scan.points) {
+      if (point.instance_id == 0) continue;
+      ++labelled;
+      seen.insert(static_cast<int>(point.instance_id));
+      const Landmark* landmark = map.FindInstance(static_cast<int>(point.instance_id));
+      ASSERT_NE(landmark, nullptr);
+      EXPECT_EQ(static_cast<int>(point.class_id), landmark->class_id);
+      // The point lies on that landmark's mesh: inside its world bounds (1 mm slack).
+      const Eigen::Vector2d xy = poses[f].TransformPoint(point.xyz.cast<double>().head<2>());
+      const Eigen::Vector3d world_point(xy.x(), xy.y(), point.xyz.z());
+      const WorldInstance& instance =
+          world_->instances()[world_->LandmarkIndex(static_cast<int>(point.instance_id))];
+      EXPECT_LT(instance.world_box.exteriorDistance(world_point), 1e-3);
+    }
+  }
+  EXPECT_GT(labelled, 100);
+  EXPECT_GE(seen.size(), 5u);
 }
 
 TEST_F(Station, CollisionObjectsCarryInstanceIndexAndLandmarkIds) {

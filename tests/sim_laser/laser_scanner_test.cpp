@@ -188,7 +188,9 @@ TEST_F(BoxRoom, AngularJitterMovesTheCastBeamButNotTheReportedDirection) {
 }
 
 TEST_F(BoxRoom, TheSameSeedGivesTheSameScanOnAnyNumberOfThreads) {
-  PlanarLaserModel model = DenseRing();
+  // 65,536 beams: enough for the scanner to use both threads.
+  SpinningLaserModel model;
+  model.mount_height_m = 1.5;
   model.noise = LaserNoise{.range_sigma_m = 0.01,
                            .dropout_probability = 0.05,
                            .max_range_probability = 0.01,
@@ -205,9 +207,9 @@ TEST_F(BoxRoom, TheSameSeedGivesTheSameScanOnAnyNumberOfThreads) {
   const LaserScan c = two_threads.Scan(model, kRoomPose, rng_c);
   int different = 0;
   for (std::size_t i = 0; i < a.points.size(); ++i) {
-    if (a.points[i].range != c.points[i].range) ++different;
+    if (!SameBits(a.points[i].range, c.points[i].range)) ++different;
   }
-  EXPECT_GT(different, 9000);
+  EXPECT_GT(different, 0.9 * a.points.size());
 }
 
 TEST_F(BoxRoom, SpinningRangesEqualTheAnalyticValuesWithinAMillimetre) {
