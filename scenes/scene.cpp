@@ -21,19 +21,25 @@ using internal::FieldReader;
 using internal::FormatNumber;
 using internal::TreeNode;
 
-const std::vector<std::string> kSceneKeys = {
-    "format",  "name",        "include", "floor",      "ceiling_height", "structure", "classes",
-    "objects", "distractors", "robot",   "trajectory", "sensors",        "lighting",  "variation"};
+const std::vector<std::string> kSceneKeys = {"format",         "name",      "include",    "floor",
+                                             "ceiling_height", "structure", "classes",    "objects",
+                                             "distractors",    "robot",     "trajectory", "sensors",
+                                             "lighting",       "variation", "clutter"};
 const std::vector<std::string> kFloorKeys = {"min", "max"};
 const std::vector<std::string> kMeshStructureKeys = {"mesh",  "xyz", "yaw_deg",
                                                      "scale", "up",  "variation"};
 const std::vector<std::string> kBoxStructureKeys = {"box", "xyz", "yaw_deg", "material",
                                                     "variation"};
 const std::vector<std::string> kClassKeys = {"mesh", "scale", "up"};
-const std::vector<std::string> kObjectKeys = {"class", "xyz", "yaw_deg", "scale", "variation"};
-const std::vector<std::string> kDistractorKeys = {"mesh",  "xyz", "yaw_deg",
-                                                  "scale", "up",  "variation"};
-const std::vector<std::string> kRobotKeys = {"camera_height", "start"};
+const std::vector<std::string> kObjectKeys = {"class",     "xyz",   "yaw_deg",  "roll_deg",
+                                              "pitch_deg", "scale", "variation"};
+const std::vector<std::string> kDistractorKeys = {"mesh",      "xyz",   "yaw_deg", "roll_deg",
+                                                  "pitch_deg", "scale", "up",      "variation"};
+const std::vector<std::string> kRobotKeys = {"camera_height", "start", "footprint_radius",
+                                             "wheel_base", "odometry"};
+const std::vector<std::string> kOdometryKeys = {"rate_hz", "sigma_v", "sigma_w_deg"};
+const std::vector<std::string> kClutterKeys = {
+    "class", "mesh", "scale", "up", "count", "region", "drop_z", "orientation", "variation"};
 const std::vector<std::string> kStartKeys = {"xy", "yaw_deg"};
 const std::vector<std::string> kTrajectoryKeys = {"waypoints", "speed", "frame_spacing"};
 const std::vector<std::string> kPanoramaKeys = {"width", "height", "model", "min_elevation_deg",
@@ -59,7 +65,7 @@ const std::vector<std::string> kVariationKeys = {"color_jitter", "texture_varian
 constexpr double kMaxElevationDeg = 89.0;
 
 // Which list an entry belongs to; mixed into the seeds of entries that do not give one.
-enum class Section : std::uint64_t { kStructure = 1, kObjects = 2, kDistractors = 3 };
+enum class Section : std::uint64_t { kStructure = 1, kObjects = 2, kDistractors = 3, kClutter = 4 };
 
 // SplitMix64 finaliser: decorrelates seeds derived from (scene seed, section, index).
 std::uint64_t MixSeed(std::uint64_t x) {
@@ -120,6 +126,10 @@ class SceneParser {
     }
     ParseRobot(root.Find("robot"));
     if (const TreeNode* trajectory = root.Find("trajectory")) ParseTrajectory(*trajectory);
+    if (const TreeNode* list = root.Find("clutter")) {
+      ForEachItem(*list, "a list of clutter items",
+                  [this](const TreeNode& item) { ParseClutter(item); });
+    }
     if (const TreeNode* sensors = root.Find("sensors")) ParseSensors(*sensors);
     if (const TreeNode* lighting = root.Find("lighting")) ParseLighting(*lighting);
     return scene_;
@@ -181,6 +191,9 @@ class SceneParser {
       if (auto value = read_.Numbers(*xyz, 3, Bound::kAny, "metres")) placement.xyz = *value;
     }
     ReadYaw(map, "yaw_deg", placement.yaw);
+    // Only objects and distractors list these keys, so CheckMap rejects them elsewhere.
+    ReadYaw(map, "roll_deg", placement.roll);
+    ReadYaw(map, "pitch_deg", placement.pitch);
     if (with_scale) ReadNumber(map, "scale", Bound::kPositive, "", placement.scale);
     return placement;
   }
@@ -379,8 +392,24 @@ class SceneParser {
     scene_.robot.start = Pose2{0.5 * (scene_.floor_min.x() + scene_.floor_max.x()),
                                0.5 * (scene_.floor_min.y() + scene_.floor_max.y()), 0.0};
     if (robot == nullptr ||
-        !read_.CheckMap(*robot, "a map {camera_height, start}", "robot", kRobotKeys)) {
+        !read_.CheckMap(*robot,
+                        "a map {camera_height, start, footprint_radius, wheel_base, odometry}",
+                        "robot", kRobotKeys)) {
       return;
+    }
+    ReadNumber(*robot, "footprint_radius", Bound::kPositive, "metres",
+               scene_.robot.footprint_radius);
+    ReadNumber(*robot, "wheel_base", Bound::kPositive, "metres", scene_.robot.wheel_base);
+    if (const TreeNode* odometry = robot->Find("odometry")) {
+      if (read_.CheckMap(*odometry, "a map {rate_hz, sigma_v, sigma_w_deg}", "robot.odometry",
+                         kOdometryKeys)) {
+        OdometrySpec& spec = scene_.robot.odometry;
+        ReadNumber(*odometry, "rate_hz", Bound::kPositive, "Hz", spec.rate_hz);
+        ReadNumber(*odometry, "sigma_v", Bound::kNonNegative, "m/s", spec.sigma_v);
+        double sigma_w_deg = RadToDeg(spec.sigma_w);
+        ReadNumber(*odometry, "sigma_w_deg", Bound::kNonNegative, "degrees/s", sigma_w_deg);
+        spec.sigma_w = DegToRad(sigma_w_deg);
+      }
     }
     if (const TreeNode* height = robot->Find("camera_height")) {
       if (auto value = read_.Number(*height, Bound::kPositive, "metres")) {
@@ -406,6 +435,89 @@ class SceneParser {
       }
     }
     ReadYaw(*start, "yaw_deg", scene_.robot.start.yaw);
+  }
+
+  void ParseClutter(const TreeNode& item) {
+    if (!read_.CheckMap(item,
+                        "a map {class or mesh, scale, up, count, region, drop_z, orientation, "
+                        "variation}",
+                        "a clutter item", kClutterKeys)) {
+      return;
+    }
+    ClutterItem clutter;
+    clutter.source = item.source;
+    const TreeNode* class_node = item.Find("class");
+    const TreeNode* mesh_node = item.Find("mesh");
+    if ((class_node == nullptr) == (mesh_node == nullptr)) {
+      read_.Report(item, "exactly one of class: NAME or mesh: FILE");
+    } else if (class_node != nullptr) {
+      if (item.Find("up") != nullptr)
+        read_.Report(*item.Find("up"), "no up with class (the class's mesh has it)");
+      if (auto text = read_.Text(*class_node, "a class name")) {
+        const auto it = std::find_if(scene_.classes.begin(), scene_.classes.end(),
+                                     [&](const LandmarkClass& c) { return c.name == *text; });
+        if (it == scene_.classes.end()) {
+          std::string known;
+          for (const LandmarkClass& c : scene_.classes)
+            known += (known.empty() ? "" : ", ") + c.name;
+          read_.Report(*class_node,
+                       "one of the classes: " + (known.empty() ? std::string("(none)") : known));
+        } else {
+          clutter.class_name = it->name;
+          clutter.class_id = it->class_id;
+        }
+      }
+    } else {
+      MeshRef mesh;
+      ReadUp(item, mesh.up);
+      if (auto path = ReadMesh(item)) {
+        mesh.path = *path;
+        RememberMesh(item, mesh);
+      }
+      clutter.mesh = mesh;
+    }
+    ReadNumber(item, "scale", Bound::kPositive, "", clutter.scale);
+    if (const TreeNode* count = item.Find("count")) {
+      if (auto value = read_.Integer(*count, 1)) clutter.count = static_cast<int>(*value);
+    }
+    const std::string region_text = "{min: [x, y], max: [x, y]} (metres, on the floor)";
+    if (const TreeNode* region = read_.Get(item, "region", /*required=*/true, region_text)) {
+      if (read_.CheckMap(*region, region_text, "clutter region", kFloorKeys)) {
+        const std::string expected = "a list of two numbers (metres)";
+        const TreeNode* min = read_.Get(*region, "min", /*required=*/true, expected);
+        const TreeNode* max = read_.Get(*region, "max", /*required=*/true, expected);
+        std::optional<Eigen::VectorXd> min_xy, max_xy;
+        if (min != nullptr) min_xy = read_.Numbers(*min, 2, Bound::kAny, "metres");
+        if (max != nullptr) max_xy = read_.Numbers(*max, 2, Bound::kAny, "metres");
+        if (min_xy && max_xy) {
+          CheckOnFloor(*min, *min_xy);
+          CheckOnFloor(*max, *max_xy);
+          if (!((*min_xy).array() <= (*max_xy).array()).all()) {
+            read_.Report(*min, "x and y each at most region.max = " + max->FlowText());
+          }
+          clutter.region_min = *min_xy;
+          clutter.region_max = *max_xy;
+        }
+      }
+    }
+    if (const TreeNode* drop_z = read_.Get(item, "drop_z", /*required=*/true,
+                                           DescribeNumber(Bound::kPositive, "metres"))) {
+      if (auto value = read_.Number(*drop_z, Bound::kPositive, "metres")) {
+        if (scene_.ceiling_height > 0.0 && *value >= scene_.ceiling_height) {
+          read_.Report(*drop_z, "a number > 0 and below ceiling_height (" +
+                                    FormatNumber(scene_.ceiling_height) + ") (metres)");
+        } else {
+          clutter.drop_z = *value;
+        }
+      }
+    }
+    if (const TreeNode* orientation = item.Find("orientation")) {
+      if (auto value = read_.Choice<bool>(*orientation, {{"random", false}, {"upright", true}})) {
+        clutter.upright = *value;
+      }
+    }
+    clutter.variation = ReadVariation(item, Section::kClutter, scene_.clutter.size());
+    scene_.clutter.push_back(std::move(clutter));
   }
 
   void ParseTrajectory(const TreeNode& node) {

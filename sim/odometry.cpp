@@ -19,6 +19,11 @@ std::string OdometryNoiseOptions::Validate() const {
   return violations;
 }
 
+OdometryNoiseOptions OdometryNoiseOptionsOf(const scenes::SceneDescription& scene) {
+  return OdometryNoiseOptions{.sigma_v = scene.robot.odometry.sigma_v,
+                              .sigma_w = scene.robot.odometry.sigma_w};
+}
+
 std::vector<OdometrySample> MeasureOdometry(const std::vector<OdometrySample>& truth,
                                             const OdometryNoiseOptions& options,
                                             std::mt19937_64& rng) {

@@ -7,6 +7,7 @@
 
 #include "core/odometry.h"
 #include "core/pose2.h"
+#include "scenes/scene.h"
 
 namespace semloc::sim {
 
@@ -22,6 +23,9 @@ struct OdometryNoiseOptions {
   // Every violated constraint, one per line, or "" if valid.
   std::string Validate() const;
 };
+
+// The odometry noise a scene asks for (robot.odometry.sigma_v, sigma_w_deg).
+OdometryNoiseOptions OdometryNoiseOptionsOf(const scenes::SceneDescription& scene);
 
 // The readings an odometer reports while the robot follows `truth` (true speeds, see
 // OdometrySample): same timestamps, v and w with the noise of `options` drawn from `rng` in

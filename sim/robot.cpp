@@ -134,6 +134,11 @@ std::string RobotOptions::Validate() const {
 
 RobotOptions RobotOptionsOf(const scenes::SceneDescription& scene) {
   RobotOptions options;
+  options.footprint_radius = scene.robot.footprint_radius;
+  options.wheel_base = scene.robot.wheel_base;
+  options.odometry_rate_hz = scene.robot.odometry.rate_hz;
+  // A scene may ask for a footprint smaller than the default check spacing.
+  options.collision_step = std::min(options.collision_step, options.footprint_radius);
   return options;
 }
 

@@ -34,8 +34,8 @@ struct RobotOptions {
   std::string Validate() const;
 };
 
-// The robot options a scene asks for (its `robot:` section); the other fields keep their
-// defaults.
+// The robot options a scene asks for (robot.footprint_radius, robot.wheel_base,
+// robot.odometry.rate_hz); the other fields keep their defaults.
 RobotOptions RobotOptionsOf(const scenes::SceneDescription& scene);
 
 // One frame (panorama, scan) along the path.

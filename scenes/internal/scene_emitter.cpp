@@ -41,6 +41,15 @@ void EmitPlacement(YAML::Emitter& out, const Placement& placement, bool with_sca
   Numbers(out, placement.xyz);
   out << YAML::Key << "yaw_deg" << YAML::Value;
   Degrees(out, placement.yaw);
+  // Only tilted things (settled clutter) have roll or pitch; upright scenes stay as they were.
+  if (placement.roll != 0.0) {
+    out << YAML::Key << "roll_deg" << YAML::Value;
+    Degrees(out, placement.roll);
+  }
+  if (placement.pitch != 0.0) {
+    out << YAML::Key << "pitch_deg" << YAML::Value;
+    Degrees(out, placement.pitch);
+  }
   if (with_scale) {
     out << YAML::Key << "scale" << YAML::Value;
     Number(out, placement.scale);
@@ -159,6 +168,30 @@ void EmitSensors(YAML::Emitter& out, const SensorsSpec& sensors) {
   out << YAML::EndMap;
 }
 
+void EmitClutter(YAML::Emitter& out, const ClutterItem& item) {
+  out << YAML::BeginMap;
+  if (item.mesh) {
+    out << YAML::Key << "mesh" << YAML::Value << item.mesh->path.string();
+    out << YAML::Key << "up" << YAML::Value << UpText(item.mesh->up);
+  } else {
+    out << YAML::Key << "class" << YAML::Value << item.class_name;
+  }
+  out << YAML::Key << "scale" << YAML::Value;
+  Number(out, item.scale);
+  out << YAML::Key << "count" << YAML::Value << item.count;
+  out << YAML::Key << "region" << YAML::Value << YAML::Flow << YAML::BeginMap;
+  out << YAML::Key << "min" << YAML::Value;
+  Numbers(out, item.region_min);
+  out << YAML::Key << "max" << YAML::Value;
+  Numbers(out, item.region_max);
+  out << YAML::EndMap;
+  out << YAML::Key << "drop_z" << YAML::Value;
+  Number(out, item.drop_z);
+  out << YAML::Key << "orientation" << YAML::Value << (item.upright ? "upright" : "random");
+  EmitVariation(out, item.variation);
+  out << YAML::EndMap;
+}
+
 }  // namespace
 
 std::string SceneToYaml(const SceneDescription& scene) {
@@ -221,6 +254,18 @@ std::string SceneToYaml(const SceneDescription& scene) {
   Numbers(out, Eigen::Vector2d(scene.robot.start.x, scene.robot.start.y));
   out << YAML::Key << "yaw_deg" << YAML::Value;
   Degrees(out, scene.robot.start.yaw);
+  out << YAML::EndMap;
+  out << YAML::Key << "footprint_radius" << YAML::Value;
+  Number(out, scene.robot.footprint_radius);
+  out << YAML::Key << "wheel_base" << YAML::Value;
+  Number(out, scene.robot.wheel_base);
+  out << YAML::Key << "odometry" << YAML::Value << YAML::Flow << YAML::BeginMap;
+  out << YAML::Key << "rate_hz" << YAML::Value;
+  Number(out, scene.robot.odometry.rate_hz);
+  out << YAML::Key << "sigma_v" << YAML::Value;
+  Number(out, scene.robot.odometry.sigma_v);
+  out << YAML::Key << "sigma_w_deg" << YAML::Value;
+  Degrees(out, scene.robot.odometry.sigma_w);
   out << YAML::EndMap << YAML::EndMap;
 
   if (scene.trajectory) {
@@ -233,6 +278,12 @@ std::string SceneToYaml(const SceneDescription& scene) {
     out << YAML::Key << "frame_spacing" << YAML::Value;
     Number(out, scene.trajectory->frame_spacing);
     out << YAML::EndMap;
+  }
+
+  if (!scene.clutter.empty()) {
+    out << YAML::Key << "clutter" << YAML::Value << YAML::BeginSeq;
+    for (const ClutterItem& item : scene.clutter) EmitClutter(out, item);
+    out << YAML::EndSeq;
   }
 
   EmitSensors(out, scene.sensors);

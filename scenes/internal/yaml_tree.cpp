@@ -16,7 +16,7 @@ constexpr std::size_t kMaxFlowTextChars = 80;
 
 // Top-level lists that `include` appends to rather than replaces.
 bool IsAppendedList(const std::string& key) {
-  return key == "structure" || key == "objects" || key == "distractors";
+  return key == "structure" || key == "objects" || key == "distractors" || key == "clutter";
 }
 
 void AppendFlowText(const TreeNode& node, std::string& out) {

@@ -43,9 +43,9 @@ struct TreeNode::Entry {
 
 // Reads the scene file at `path` (shown in messages as written) and every file it includes,
 // and merges them into one map per the `include` rules of scenes/README.md: maps merge key by
-// key with the including file winning, top-level `structure`, `objects` and `distractors`
-// append (included files first), `trajectory` is replaced as a whole. Checks `format` in every
-// file. Problems (unreadable files, YAML syntax, include cycles, ...) are appended to
+// key with the including file winning, top-level `structure`, `objects`, `distractors` and
+// `clutter` append (included files first), `trajectory` is replaced as a whole. Checks `format` in
+// every file. Problems (unreadable files, YAML syntax, include cycles, ...) are appended to
 // `problems`; returns nullopt when no tree could be built at all.
 std::optional<TreeNode> LoadSceneTree(const std::filesystem::path& path,
                                       std::vector<Problem>& problems);
