@@ -5,13 +5,15 @@
 // prints panoramas/s beside the cost of the read-back alone: the same glReadPixels calls on an
 // empty scene, measured in the same run.
 //
-//   build/bench/render_bench [--scene=scenes/station.yaml] [google-benchmark flags]
+//   build/bench/render_bench [--scene=scenes/station.yaml] [--summary_rounds=40]
+//                            [google-benchmark flags]
 //
 // Run it from the repository root (the default scene path is relative to it).
 
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -96,6 +98,18 @@ struct StatsSum {
   }
 };
 
+long SceneTriangles(const World& world) {
+  long triangles = 0;
+  for (const WorldInstance& instance : world.instances()) {
+    triangles += static_cast<long>(instance.asset->NumTriangles());
+  }
+  return triangles;
+}
+
+double Min(const std::vector<double>& values) {
+  return *std::min_element(values.begin(), values.end());
+}
+
 void Register(const std::shared_ptr<Setup>& setup, const RendererOptions& options,
               const std::string& suffix) {
   auto world = std::make_shared<World>(setup->scene);
@@ -103,44 +117,118 @@ void Register(const std::shared_ptr<Setup>& setup, const RendererOptions& option
   // The first frame builds the view layout and resampling tables for the camera; time the
   // steady state.
   renderer->Render(setup->poses[0], setup->scene.robot.camera_height, setup->camera);
-  benchmark::RegisterBenchmark(("panorama/" + setup->scene.name + suffix).c_str(),
-                               [setup, world, renderer](benchmark::State& state) {
-                                 StatsSum sum;
-                                 size_t k = 0;
-                                 for (auto _ : state) {
-                                   const Pose2& pose = setup->poses[k++ % setup->poses.size()];
-                                   benchmark::DoNotOptimize(renderer->Render(
-                                       pose, setup->scene.robot.camera_height, setup->camera));
-                                   sum.Add(renderer->last_stats());
-                                 }
-                                 sum.Report(state);
-                                 state.counters["panoramas_per_s"] =
-                                     benchmark::Counter(static_cast<double>(state.iterations()),
-                                                        benchmark::Counter::kIsRate);
-                               })
+  const long scene_triangles = SceneTriangles(*world);
+  auto run = [setup, world, renderer, scene_triangles](benchmark::State& state) {
+    StatsSum sum;
+    size_t k = 0;
+    for (auto _ : state) {
+      const Pose2& pose = setup->poses[k++ % setup->poses.size()];
+      benchmark::DoNotOptimize(
+          renderer->Render(pose, setup->scene.robot.camera_height, setup->camera));
+      sum.Add(renderer->last_stats());
+    }
+    sum.Report(state);
+    state.counters["scene_triangles"] = static_cast<double>(scene_triangles);
+    state.counters["panoramas_per_s"] =
+        benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  };
+  benchmark::RegisterBenchmark(("panorama/" + setup->scene.name + suffix).c_str(), run)
       ->Unit(benchmark::kMillisecond)
       ->UseRealTime()
-      ->ComputeStatistics("min", [](const std::vector<double>& v) {
-        return *std::min_element(v.begin(), v.end());
-      });
+      ->ComputeStatistics("min", Min);
 }
 
-void RegisterAll(const fs::path& scene_path) {
-  auto setup = std::make_shared<Setup>(LoadSetup(scene_path));
-
-  Register(setup, RendererOptions{}, "");
-  for (int views : {6, 8}) {
+// The figures the brief asks for, measured robustly on a shared machine: rounds alternate
+// between every configuration and the empty scene, and medians are taken, so load from other
+// processes hits all of them alike.
+void PrintSummary(const Setup& setup, int rounds) {
+  struct Config {
+    std::string name;
     RendererOptions options;
-    options.side_views = views;
-    Register(setup, options, "/side_views:" + std::to_string(views));
+    std::unique_ptr<World> world;
+    std::unique_ptr<PanoramaRenderer> renderer;
+    std::vector<double> frame_ms, draw_ms, read_back_ms, resample_ms;
+  };
+  std::vector<Config> configs;
+  auto add = [&](std::string name, RendererOptions options) {
+    configs.push_back(Config{std::move(name), options});
+  };
+  add("default", RendererOptions{});
+  RendererOptions trilinear;
+  trilinear.trilinear_filtering = true;
+  add("trilinear_filtering", trilinear);
+  RendererOptions full;
+  full.resolution_scale = 1.0;
+  add("resolution_scale 1", full);
+  RendererOptions cube_like;
+  cube_like.side_views = 4;
+  cube_like.resolution_scale = 1.0;
+  add("4 side views, resolution_scale 1", cube_like);
+  RendererOptions no_culling;
+  no_culling.cull_back_faces = false;
+  add("no back-face culling", no_culling);
+
+  const double height = setup.scene.robot.camera_height;
+  for (Config& config : configs) {
+    config.world = std::make_unique<World>(setup.scene);
+    config.renderer = std::make_unique<PanoramaRenderer>(*config.world, config.options);
+    config.renderer->Render(setup.poses[0], height, setup.camera);
   }
+  scenes::SceneDescription empty_scene;
+  empty_scene.robot.camera_height = height;
+  World empty_world(empty_scene);
+  PanoramaRenderer empty(empty_world);
+  empty.Render(setup.poses[0], height, setup.camera);
+  std::vector<double> empty_read_back_ms;
+
+  for (int round = 0; round < rounds; ++round) {
+    const Pose2& pose = setup.poses[round % setup.poses.size()];
+    for (Config& config : configs) {
+      const auto start = std::chrono::steady_clock::now();
+      benchmark::DoNotOptimize(config.renderer->Render(pose, height, setup.camera));
+      config.frame_ms.push_back(
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+              .count());
+      const RenderStats& stats = config.renderer->last_stats();
+      config.draw_ms.push_back(stats.draw_ms);
+      config.read_back_ms.push_back(stats.read_back_ms);
+      config.resample_ms.push_back(stats.resample_ms);
+    }
+    benchmark::DoNotOptimize(empty.Render(pose, height, setup.camera));
+    empty_read_back_ms.push_back(empty.last_stats().read_back_ms);
+  }
+  auto median = [](std::vector<double> values) {
+    std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+    return values[values.size() / 2];
+  };
+  std::printf(
+      "\nsummary: %s, %ld scene triangles, %d x %d %s, RGB + range + class + instance, "
+      "%d interleaved rounds, medians\n",
+      setup.scene.name.c_str(), SceneTriangles(*configs[0].world), setup.camera.width,
+      setup.camera.height, ToString(setup.camera.model).c_str(), rounds);
+  for (const Config& config : configs) {
+    const RenderStats& stats = config.renderer->last_stats();
+    std::printf(
+        "  %-34s %5.1f panoramas/s  (%5.1f ms: draw %5.1f, read-back %4.2f, resample %4.1f; "
+        "atlas %d x %d, %ld triangles drawn, %d draws)\n",
+        config.name.c_str(), 1000.0 / median(config.frame_ms), median(config.frame_ms),
+        median(config.draw_ms), median(config.read_back_ms), median(config.resample_ms),
+        stats.atlas_width, stats.atlas_height, stats.triangles, stats.draw_calls);
+  }
+  std::printf(
+      "  read-back alone (the same glReadPixels on an empty scene): %.2f ms = %.1f%% of "
+      "a default frame\n",
+      median(empty_read_back_ms), 100.0 * median(empty_read_back_ms) / median(configs[0].frame_ms));
+}
+
+std::shared_ptr<Setup> RegisterAll(const fs::path& scene_path) {
+  auto setup = std::make_shared<Setup>(LoadSetup(scene_path));
+  Register(setup, RendererOptions{}, "");
   for (int views : {4, 8}) {
     RendererOptions options;
     options.side_views = views;
-    options.resolution_scale = 0.5;
-    Register(setup, options, "/side_views:" + std::to_string(views) + "/resolution_scale:0.5");
-    options.resolution_scale = 0.8;
-    Register(setup, options, "/side_views:" + std::to_string(views) + "/resolution_scale:0.8");
+    options.resolution_scale = 1.0;
+    Register(setup, options, "/side_views:" + std::to_string(views) + "/resolution_scale:1");
   }
   RendererOptions no_culling;
   no_culling.cull_back_faces = false;
@@ -161,7 +249,8 @@ void RegisterAll(const fs::path& scene_path) {
                                                         benchmark::Counter::kIsRate);
                                })
       ->Unit(benchmark::kMillisecond)
-      ->UseRealTime();
+      ->UseRealTime()
+      ->ComputeStatistics("min", Min);
 
   // An empty scene: clears, the same glReadPixels of the same atlas, and the resampling; its
   // read_back_ms counter is the read-back alone.
@@ -170,20 +259,31 @@ void RegisterAll(const fs::path& scene_path) {
   empty->scene.name = "empty";
   empty->scene.robot.camera_height = setup->scene.robot.camera_height;
   Register(empty, RendererOptions{}, "");
+  return setup;
 }
 
 }  // namespace
 }  // namespace semloc::sim
 
 int main(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
   std::filesystem::path scene_path = "scenes/station.yaml";
-  for (int i = 1; i < argc; ++i) {
+  int rounds = 40;
+  std::vector<char*> rest;
+  for (int i = 0; i < argc; ++i) {
     const std::string arg = argv[i];
-    if (arg.rfind("--scene=", 0) == 0) scene_path = arg.substr(8);
+    if (arg.rfind("--scene=", 0) == 0) {
+      scene_path = arg.substr(8);
+    } else if (arg.rfind("--summary_rounds=", 0) == 0) {
+      rounds = std::max(1, std::stoi(arg.substr(17)));
+    } else {
+      rest.push_back(argv[i]);
+    }
   }
-  semloc::sim::RegisterAll(scene_path);
+  int rest_count = static_cast<int>(rest.size());
+  benchmark::Initialize(&rest_count, rest.data());
+  const auto setup = semloc::sim::RegisterAll(scene_path);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
+  semloc::sim::PrintSummary(*setup, rounds);
   return 0;
 }

@@ -189,10 +189,80 @@ bool IsClosedOutwards(const scenes::MeshAsset& asset) {
   return volume > 0.0;
 }
 
+// A spatially coherent run of a part's triangles with its own bounding sphere, so the views
+// draw only the pieces of a large mesh (the hall) they see: vertex work runs on one thread.
+struct Chunk {
+  GLsizei first_index = 0;
+  GLsizei index_count = 0;
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // mesh frame.
+  double radius = 0.0;
+};
+
+// Triangles per chunk: small enough that a view skips most of a hall, large enough that draw
+// calls stay few.
+constexpr size_t kChunkTriangles = 1024;
+
+// Splits the part's triangles at the median centroid along the widest axis until each piece
+// has at most kChunkTriangles, and returns the pieces with the indices reordered to match.
+std::vector<Chunk> ChunkTriangles(const scenes::MeshPart& part,
+                                  std::vector<std::uint32_t>& reordered) {
+  const size_t n = part.indices.size() / 3;
+  std::vector<std::uint32_t> triangles(n);
+  std::vector<Eigen::Vector3f> centroids(n);
+  for (size_t t = 0; t < n; ++t) {
+    triangles[t] = static_cast<std::uint32_t>(t);
+    centroids[t] = (part.positions[part.indices[3 * t]] + part.positions[part.indices[3 * t + 1]] +
+                    part.positions[part.indices[3 * t + 2]]) /
+                   3.0f;
+  }
+  std::vector<Chunk> chunks;
+  reordered.clear();
+  reordered.reserve(part.indices.size());
+  std::vector<std::pair<size_t, size_t>> pending = {{0, n}};
+  while (!pending.empty()) {
+    const auto [begin, end] = pending.back();
+    pending.pop_back();
+    if (end - begin > kChunkTriangles) {
+      Eigen::AlignedBox3f box;
+      for (size_t t = begin; t < end; ++t) box.extend(centroids[triangles[t]]);
+      int axis = 0;
+      box.sizes().maxCoeff(&axis);
+      const size_t middle = begin + (end - begin) / 2;
+      std::nth_element(triangles.begin() + begin, triangles.begin() + middle,
+                       triangles.begin() + end, [&](std::uint32_t a, std::uint32_t b) {
+                         return centroids[a][axis] < centroids[b][axis] ||
+                                (centroids[a][axis] == centroids[b][axis] && a < b);
+                       });
+      pending.emplace_back(middle, end);
+      pending.emplace_back(begin, middle);
+      continue;
+    }
+    Chunk chunk;
+    chunk.first_index = static_cast<GLsizei>(reordered.size());
+    Eigen::AlignedBox3d box;
+    for (size_t t = begin; t < end; ++t) {
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t index = part.indices[3 * triangles[t] + k];
+        reordered.push_back(index);
+        box.extend(part.positions[index].cast<double>());
+      }
+    }
+    chunk.index_count = static_cast<GLsizei>(reordered.size()) - chunk.first_index;
+    chunk.centre = box.center();
+    for (size_t i = chunk.first_index; i < reordered.size(); ++i) {
+      chunk.radius = std::max(chunk.radius,
+                              (part.positions[reordered[i]].cast<double>() - chunk.centre).norm());
+    }
+    chunks.push_back(chunk);
+  }
+  return chunks;
+}
+
 struct GpuPart {
   GLuint vao = 0, vertex_buffer = 0, index_buffer = 0;
   GLsizei index_count = 0;
   int material = 0;
+  std::vector<Chunk> chunks;  // cover [0, index_count) in order.
 };
 
 struct GpuMesh {
@@ -203,6 +273,9 @@ struct GpuMesh {
 // One draw call of an instance: a part with its material resolved for that instance.
 struct DrawItem {
   const GpuPart* part = nullptr;
+  // The part's chunks' bounding spheres in the world frame (the world is static).
+  std::vector<Eigen::Vector3d> chunk_centres;
+  std::vector<double> chunk_radii;
   GLuint texture = 0;  // 0 = untextured.
   Eigen::Vector3f diffuse = Eigen::Vector3f::Ones();
   Eigen::Vector3f emissive = Eigen::Vector3f::Zero();
@@ -353,7 +426,9 @@ struct PanoramaRenderer::Impl {
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, image->width, image->height, 0, GL_RGB,
                  GL_UNSIGNED_BYTE, image->data.data());
     glGenerateMipmap(GL_TEXTURE_2D);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    glTexParameteri(
+        GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER,
+        options.trilinear_filtering ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR_MIPMAP_NEAREST);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
@@ -380,6 +455,8 @@ struct PanoramaRenderer::Impl {
       GpuPart gpu;
       gpu.material = part.material;
       gpu.index_count = static_cast<GLsizei>(part.indices.size());
+      std::vector<std::uint32_t> indices;
+      gpu.chunks = ChunkTriangles(part, indices);
       glGenVertexArrays(1, &gpu.vao);
       glBindVertexArray(gpu.vao);
       glGenBuffers(1, &gpu.vertex_buffer);
@@ -389,8 +466,8 @@ struct PanoramaRenderer::Impl {
       glGenBuffers(1, &gpu.index_buffer);
       glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, gpu.index_buffer);
       glBufferData(GL_ELEMENT_ARRAY_BUFFER,
-                   static_cast<GLsizeiptr>(part.indices.size() * sizeof(std::uint32_t)),
-                   part.indices.data(), GL_STATIC_DRAW);
+                   static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)), indices.data(),
+                   GL_STATIC_DRAW);
       const GLsizei stride = 8 * sizeof(float);
       glEnableVertexAttribArray(0);
       glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, nullptr);
@@ -420,6 +497,11 @@ struct PanoramaRenderer::Impl {
       for (const GpuPart& part : gpu.mesh->parts) {
         DrawItem draw;
         draw.part = &part;
+        const double scale = instance.T_world_mesh.linear().col(0).norm();  // uniform.
+        for (const Chunk& chunk : part.chunks) {
+          draw.chunk_centres.push_back(instance.T_world_mesh * chunk.centre);
+          draw.chunk_radii.push_back(chunk.radius * scale);
+        }
         if (part.material >= 0 && part.material < static_cast<int>(materials.size())) {
           const scenes::Material& material = materials[part.material];
           const auto& override_texture =
@@ -564,8 +646,14 @@ struct PanoramaRenderer::Impl {
   // Whether the instance's bounding sphere reaches into the view's frustum.
   bool InFrustum(const PerspectiveView& view, const Eigen::Matrix3d& R_eye_world,
                  const Eigen::Vector3d& centre, const WorldInstance& instance) const {
-    const Eigen::Vector3d c = R_eye_world * (instance.sphere_centre - centre);
-    const double radius = instance.sphere_radius;
+    return SphereInFrustum(view, R_eye_world, centre, instance.sphere_centre,
+                           instance.sphere_radius);
+  }
+
+  bool SphereInFrustum(const PerspectiveView& view, const Eigen::Matrix3d& R_eye_world,
+                       const Eigen::Vector3d& centre, const Eigen::Vector3d& sphere_centre,
+                       double radius) const {
+    const Eigen::Vector3d c = R_eye_world * (sphere_centre - centre);
     if (-c.z() < options.near_m - radius) return false;
     // Side planes through the eye; inward normals (unnormalised) and signed distances.
     const Eigen::Vector3d normals[4] = {{1.0, 0.0, view.left()},
@@ -656,9 +744,29 @@ struct PanoramaRenderer::Impl {
           glUniform3fv(scene_uniforms.diffuse, 1, draw.diffuse.data());
           glUniform3fv(scene_uniforms.emissive, 1, draw.emissive.data());
           glBindVertexArray(draw.part->vao);
-          glDrawElements(GL_TRIANGLES, draw.part->index_count, GL_UNSIGNED_INT, nullptr);
-          ++stats.draw_calls;
-          stats.triangles += draw.part->index_count / 3;
+          // Visible chunks, consecutive ones merged into one draw call.
+          const std::vector<Chunk>& chunks = draw.part->chunks;
+          const bool single = chunks.size() == 1;
+          size_t c = 0;
+          while (c < chunks.size()) {
+            if (!single && !SphereInFrustum(view, R_eye_world, centre, draw.chunk_centres[c],
+                                            draw.chunk_radii[c])) {
+              ++c;
+              continue;
+            }
+            const GLsizei first = chunks[c].first_index;
+            GLsizei count = 0;
+            while (c < chunks.size() &&
+                   (single || SphereInFrustum(view, R_eye_world, centre, draw.chunk_centres[c],
+                                              draw.chunk_radii[c]))) {
+              count += chunks[c].index_count;
+              ++c;
+            }
+            glDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT,
+                           reinterpret_cast<const void*>(first * sizeof(std::uint32_t)));
+            ++stats.draw_calls;
+            stats.triangles += count / 3;
+          }
         }
       }
     }

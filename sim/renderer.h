@@ -23,6 +23,10 @@ struct RendererOptions {
   // image gets softer; range and ids stay exact per sample but coarser.
   double resolution_scale = 0.8;
   double near_m = 0.05;  // nearest distance drawn, metres; > 0.
+  // Blend between mipmap levels (GL_LINEAR_MIPMAP_LINEAR). Off, textures sample the nearest
+  // level bilinearly: llvmpipe shades textured halls markedly faster, at the price of visible
+  // steps in sharpness where the level changes on receding floors.
+  bool trilinear_filtering = false;
   // Skip back faces of instances whose mesh is closed and consistently wound outwards, when
   // the camera is outside them (never changes what is visible).
   bool cull_back_faces = true;
