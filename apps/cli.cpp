@@ -1,21 +1,26 @@
 #include "apps/cli.h"
 
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <optional>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "core/angles.h"
 #include "core/annotations.h"
 #include "core/error.h"
 #include "core/image_io.h"
+#include "harness/dataset_job.h"
 #include "scenes/mesh.h"
 #include "scenes/scene.h"
 #include "sim/simulator.h"
@@ -172,6 +177,52 @@ int Render(const RenderFlags& flags, std::ostream& out) {
   return kExitOk;
 }
 
+struct DatasetFlags {
+  std::string scene;
+  std::string out;
+  std::optional<int> frames;
+  std::uint64_t seed = 1;
+  std::optional<std::string> shard;
+  std::optional<int> width;
+  std::optional<int> height;
+  bool force = false;
+};
+
+int Dataset(const DatasetFlags& flags, std::ostream& out, std::ostream& err) {
+  harness::DatasetJobOptions options;
+  options.num_frames = flags.frames.value_or(0);
+  options.seed = flags.seed;
+  if (flags.shard) {
+    std::tie(options.shard_index, options.shard_count) = harness::ParseShard(*flags.shard);
+  }
+  options.width = flags.width;
+  options.height = flags.height;
+  options.force = flags.force;
+  options.semloc_version = SEMLOC_VERSION;
+  // A progress bar only on a terminal; logs and pipes stay quiet.
+  const bool bar = ::isatty(STDERR_FILENO) == 1;
+  if (bar) {
+    options.progress = [&err](int done, int total) {
+      constexpr int kWidth = 30;
+      const int filled = total > 0 ? done * kWidth / total : kWidth;
+      err << "\r[" << std::string(filled, '#') << std::string(kWidth - filled, '.') << "] " << done
+          << "/" << total << " frames" << (done == total ? "\n" : "") << std::flush;
+    };
+  }
+  const scenes::SceneDescription scene = scenes::LoadScene(flags.scene);
+  const harness::DatasetJobSummary s = harness::RunDatasetJob(scene, flags.out, options);
+  out << "wrote " << s.dir.string() << ": " << s.frames_written << " of " << s.frames_total
+      << " frames";
+  if (s.shard_count > 1) out << " (shard " << s.shard_index << "/" << s.shard_count << ")";
+  out << " of " << scene.name << " in " << std::fixed << std::setprecision(1) << s.seconds << " s, "
+      << std::setprecision(1) << static_cast<double>(s.bytes) / 1e6 << " MB; lasers: ";
+  if (s.laser_folders.empty()) out << "none";
+  for (size_t i = 0; i < s.laser_folders.size(); ++i) out << (i ? ", " : "") << s.laser_folders[i];
+  out << (s.settled_clutter ? "; clutter settled" : "")
+      << (s.degraded ? "; images degraded" : "; images not degraded") << "\n";
+  return kExitOk;
+}
+
 }  // namespace
 
 int Run(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
@@ -199,6 +250,36 @@ int Run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
                      "cylindrical | equirectangular (default: scene, else cylindrical)");
   render->add_option("--out", render_flags.out, "output folder (created if missing)")->required();
 
+  DatasetFlags dataset_flags;
+  CLI::App* dataset = app.add_subcommand(
+      "dataset",
+      "Record a semloc-dataset/1 dataset along the scene's trajectory: panoramas, laser scans, "
+      "odometry, ground truth. Written into DIR.partial-PID and renamed to DIR when complete. "
+      "Shards write frames with index % N == I plus identical per-dataset files into their own "
+      "DIR; copying the shard folders into one (cp -r A/. B/. DIR/) gives the unsharded dataset "
+      "byte for byte");
+  dataset->add_option("SCENE", dataset_flags.scene, "semloc-scene/1 YAML file")->required();
+  dataset
+      ->add_option("--out", dataset_flags.out,
+                   "output folder; must be missing or empty unless --force")
+      ->required();
+  dataset
+      ->add_option("--frames", dataset_flags.frames,
+                   "first N frames of the trajectory (default: all)")
+      ->check(CLI::PositiveNumber);
+  dataset
+      ->add_option("--seed", dataset_flags.seed,
+                   "seeds every random draw (odometry, laser noise, settling, degradations)")
+      ->capture_default_str();
+  dataset->add_option("--shard", dataset_flags.shard,
+                      "I/N: write only frames with index % N == I (0 <= I < N)");
+  dataset->add_option("--width", dataset_flags.width, "panorama width in pixels (default: scene)")
+      ->check(CLI::PositiveNumber);
+  dataset
+      ->add_option("--height", dataset_flags.height, "panorama height in pixels (default: scene)")
+      ->check(CLI::PositiveNumber);
+  dataset->add_flag("--force", dataset_flags.force, "replace a non-empty output folder");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -215,6 +296,7 @@ int Run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   try {
     if (*validate) return Validate(validate_scene, out);
     if (*render) return Render(render_flags, out);
+    if (*dataset) return Dataset(dataset_flags, out, err);
   } catch (const InputError& e) {
     err << "semloc: " << e.what() << "\n";
     return kExitBadInput;

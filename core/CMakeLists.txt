@@ -2,6 +2,7 @@ add_library(semloc_core
   angles.h
   annotations.cpp annotations.h
   bearing_heatmap.cpp bearing_heatmap.h
+  dataset.cpp dataset.h
   error.cpp error.h
   image.h
   image_io.cpp image_io.h

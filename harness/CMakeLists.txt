@@ -1,5 +1,9 @@
-# Present but empty until its issue lands (see DESIGN.md). Interface target so dependants can
-# already name it.
-add_library(semloc_harness INTERFACE)
+# The harness: jobs that drive the simulator and write results (datasets; closed-loop runs and
+# sweeps come with later issues).
+add_library(semloc_harness
+  dataset_job.cpp dataset_job.h
+)
 add_library(semloc::harness ALIAS semloc_harness)
-target_link_libraries(semloc_harness INTERFACE semloc::core)
+target_link_libraries(semloc_harness
+  PUBLIC semloc::core semloc::scenes
+  PRIVATE semloc::sim)
