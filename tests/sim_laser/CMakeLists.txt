@@ -6,7 +6,7 @@ semloc_add_test(sim_laser_test
     laser_scanner_test.cpp
     laser_scene_test.cpp
     pcd_io_test.cpp
-  LIBS semloc::sim PkgConfig::BULLET)
+  LIBS semloc::sim PkgConfig::BULLET pcl_common pcl_io)
 # Camera against laser needs an OSMesa context.
 semloc_add_test(sim_laser_gl_test
   SOURCES camera_vs_laser_test.cpp

@@ -2,6 +2,9 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <pcl/io/pcd_io.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
 
 #include <cstdlib>
 #include <cstring>
@@ -89,6 +92,26 @@ TEST(LaserScanPcd, KeepsLandmarkLabels) {
   std::string header((std::istreambuf_iterator<char>(file)), {});
   EXPECT_THAT(header, HasSubstr("FIELDS x y z label class_id range true_range"));
   EXPECT_THAT(header, HasSubstr("DATA binary"));
+}
+
+TEST(LaserScanPcd, ReadsAsAPclPointXyzlCloud) {
+  const LaserScan scan = MixedScan();
+  const std::filesystem::path path = TempDir("xyzl") / "scan.pcd";
+  WriteLaserScanPcd(path, scan);
+  pcl::PointCloud<pcl::PointXYZL> cloud;
+  ASSERT_EQ(pcl::io::loadPCDFile(path.string(), cloud), 0);
+  ASSERT_EQ(cloud.width, static_cast<std::uint32_t>(scan.width));
+  ASSERT_EQ(cloud.height, static_cast<std::uint32_t>(scan.height));
+  EXPECT_FALSE(cloud.is_dense);  // dropouts are NaN points.
+  int differing = 0;
+  for (std::size_t i = 0; i < scan.points.size(); ++i) {
+    const LaserPoint& p = scan.points[i];
+    const pcl::PointXYZL& q = cloud.points[i];
+    const bool same = SameBits(p.xyz.x(), q.x) && SameBits(p.xyz.y(), q.y) &&
+                      SameBits(p.xyz.z(), q.z) && p.instance_id == q.label;
+    differing += same ? 0 : 1;
+  }
+  EXPECT_EQ(differing, 0);
 }
 
 TEST(LaserScanPcd, OpensWithPclsOwnPcd2Ply) {
