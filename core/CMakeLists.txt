@@ -7,6 +7,7 @@ add_library(semloc_core
   image.h
   image_io.cpp image_io.h
   internal/opencv.h
+  labelled_bearing.h
   laser_model.cpp laser_model.h
   laser_scan.cpp laser_scan.h
   object_map.cpp object_map.h

@@ -1,0 +1,433 @@
+#include "localization/grid_localizer.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "core/error.h"
+#include "localization/bearings.h"
+#include "localization/internal/fast_math.h"
+
+namespace semloc::localization {
+namespace {
+
+using internal::FastAtan2;
+
+std::string Num(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%g", value);
+  return buffer;
+}
+
+// Minimum-cost assignment of every row to a distinct column (rows <= cols), O(rows^2 cols)
+// (Hungarian method with potentials). Returns the column of each row.
+std::vector<int> AssignRows(const std::vector<std::vector<double>>& cost) {
+  const int n = static_cast<int>(cost.size());
+  if (n == 0) return {};
+  const int m = static_cast<int>(cost[0].size());
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> u(n + 1, 0.0), v(m + 1, 0.0);
+  std::vector<int> p(m + 1, 0), way(m + 1, 0);
+  for (int i = 1; i <= n; ++i) {
+    p[0] = i;
+    int j0 = 0;
+    std::vector<double> minv(m + 1, inf);
+    std::vector<char> used(m + 1, 0);
+    do {
+      used[j0] = 1;
+      const int i0 = p[j0];
+      double delta = inf;
+      int j1 = 0;
+      for (int j = 1; j <= m; ++j) {
+        if (used[j]) continue;
+        const double cur = cost[i0 - 1][j - 1] - u[i0] - v[j];
+        if (cur < minv[j]) {
+          minv[j] = cur;
+          way[j] = j0;
+        }
+        if (minv[j] < delta) {
+          delta = minv[j];
+          j1 = j;
+        }
+      }
+      for (int j = 0; j <= m; ++j) {
+        if (used[j]) {
+          u[p[j]] += delta;
+          v[j] -= delta;
+        } else {
+          minv[j] -= delta;
+        }
+      }
+      j0 = j1;
+    } while (p[j0] != 0);
+    do {
+      const int j1 = way[j0];
+      p[j0] = p[j1];
+      j0 = j1;
+    } while (j0 != 0);
+  }
+  std::vector<int> column(n, -1);
+  for (int j = 1; j <= m; ++j) {
+    if (p[j] != 0) column[p[j] - 1] = j - 1;
+  }
+  return column;
+}
+
+}  // namespace
+
+std::string GridLocalizerOptions::Validate() const {
+  std::ostringstream out;
+  const std::string p = "GridLocalizerOptions.";
+  if (!(cell_m > 0.0) || !std::isfinite(cell_m)) {
+    out << p << "cell_m = " << Num(cell_m) << ": must be > 0 (metres)\n";
+  }
+  if (!(heading_step > 0.0 && heading_step <= 0.5 * kPi)) {
+    out << p << "heading_step = " << Num(heading_step) << ": must be in (0, pi/2] (radians)\n";
+  }
+  if (!(truncation > 0.0 && truncation <= kPi)) {
+    out << p << "truncation = " << Num(truncation) << ": must be in (0, pi] (radians)\n";
+  }
+  if (!(max_range_m > 0.0)) {
+    out << p << "max_range_m = " << Num(max_range_m) << ": must be > 0 (metres)\n";
+  }
+  if (!(min_confidence >= 0.0 && min_confidence <= 1.0)) {
+    out << p << "min_confidence = " << Num(min_confidence) << ": must be in [0, 1]\n";
+  }
+  if (num_candidates < 1) out << p << "num_candidates = " << num_candidates << ": must be >= 1\n";
+  if (num_runner_ups < 0) out << p << "num_runner_ups = " << num_runner_ups << ": must be >= 0\n";
+  if (!(runner_up_separation_m >= 0.0)) {
+    out << p << "runner_up_separation_m = " << Num(runner_up_separation_m)
+        << ": must be >= 0 (metres)\n";
+  }
+  return out.str();
+}
+
+GridLocalizer::GridLocalizer(const GridLocalizerOptions& options, const ObjectMap& map,
+                             const Eigen::Vector2d& floor_min, const Eigen::Vector2d& floor_max,
+                             std::optional<FloorPlan> floor_plan)
+    : options_(options),
+      map_(map),
+      floor_min_(floor_min),
+      floor_max_(floor_max),
+      floor_plan_(std::move(floor_plan)) {
+  std::string violations = options.Validate() + map.Validate();
+  if (map.landmarks.empty()) {
+    violations += "ObjectMap: no landmarks: the grid localizer needs at least one\n";
+  }
+  if (!floor_min.allFinite() || !floor_max.allFinite() || !(floor_min.x() < floor_max.x()) ||
+      !(floor_min.y() < floor_max.y())) {
+    violations += "GridLocalizer floor: expected finite corners with floor_min below floor_max\n";
+  }
+  ThrowIfInvalid(violations);
+  cols_ = std::max(
+      1, static_cast<int>(std::ceil((floor_max.x() - floor_min.x()) / options.cell_m - 1e-9)));
+  rows_ = std::max(
+      1, static_cast<int>(std::ceil((floor_max.y() - floor_min.y()) / options.cell_m - 1e-9)));
+  headings_ = static_cast<int>(std::lround(kTwoPi / options.heading_step));
+  landmarks_of_class_.assign(map_.class_names.size(), {});
+  for (std::size_t i = 0; i < map_.landmarks.size(); ++i) {
+    landmarks_of_class_[map_.landmarks[i].class_id - 1].push_back(static_cast<int>(i));
+  }
+}
+
+double GridLocalizer::Loss(double residual) const {
+  const double r2 = residual * residual;
+  return options_.loss == BearingLoss::kTruncated
+             ? std::min(r2, options_.truncation * options_.truncation)
+             : r2;
+}
+
+double GridLocalizer::MissCost() const {
+  return options_.loss == BearingLoss::kTruncated ? options_.truncation * options_.truncation
+                                                  : kPi * kPi;
+}
+
+GridPose GridLocalizer::Evaluate(const Pose2& T_world_robot,
+                                 const LabelledBearings& bearings) const {
+  GridPose result;
+  result.pose = T_world_robot;
+  result.association.assign(bearings.size(), 0);
+  const double miss = MissCost();
+  const double range2 = options_.max_range_m * options_.max_range_m;
+  for (std::size_t c = 0; c < landmarks_of_class_.size(); ++c) {
+    std::vector<int> rows;
+    for (std::size_t k = 0; k < bearings.size(); ++k) {
+      if (bearings[k].class_id == static_cast<int>(c) + 1) rows.push_back(static_cast<int>(k));
+    }
+    if (rows.empty()) continue;
+    std::vector<int> columns;
+    for (int l : landmarks_of_class_[c]) {
+      const Eigen::Vector2d d =
+          map_.landmarks[l].xyz_world.head<2>() - Eigen::Vector2d(T_world_robot.x, T_world_robot.y);
+      if (d.squaredNorm() <= range2) columns.push_back(l);
+    }
+    // Columns: the instances, then one "unassociated" column per measurement.
+    const std::size_t width = columns.size() + rows.size();
+    std::vector<std::vector<double>> cost(rows.size(), std::vector<double>(width, miss));
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      for (std::size_t j = 0; j < columns.size(); ++j) {
+        const double predicted =
+            T_world_robot.BearingTo(map_.landmarks[columns[j]].xyz_world.head<2>());
+        cost[i][j] = Loss(AngleDifference(bearings[rows[i]].bearing, predicted));
+      }
+    }
+    const std::vector<int> assigned = AssignRows(cost);
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      const int j = assigned[i];
+      result.cost += cost[i][j];
+      if (j < static_cast<int>(columns.size()) && cost[i][j] < miss) {
+        result.association[rows[i]] = map_.landmarks[columns[j]].instance_id;
+        ++result.num_inliers;
+      }
+    }
+  }
+  for (std::size_t k = 0; k < bearings.size(); ++k) {
+    if (bearings[k].class_id < 1 ||
+        bearings[k].class_id > static_cast<int>(map_.class_names.size())) {
+      result.cost += miss;
+    }
+  }
+  return result;
+}
+
+GridPose GridLocalizer::Refine(const GridPose& start, const LabelledBearings& bearings) const {
+  GridPose best = start;
+  const double max_shift = std::sqrt(2.0) * options_.cell_m;
+  Pose2 pose = start.pose;
+  std::vector<int> association = start.association;
+  for (int round = 0; round < 2; ++round) {
+    for (int iteration = 0; iteration < 6; ++iteration) {
+      std::vector<Eigen::Vector3d> rows;
+      std::vector<double> residuals;
+      for (std::size_t k = 0; k < bearings.size(); ++k) {
+        if (association[k] == 0) continue;
+        const Landmark* l = map_.FindInstance(association[k]);
+        const double dx = l->xyz_world.x() - pose.x, dy = l->xyz_world.y() - pose.y;
+        const double d2 = std::max(dx * dx + dy * dy, 1e-6);
+        residuals.push_back(AngleDifference(bearings[k].bearing,
+                                            pose.BearingTo({l->xyz_world.x(), l->xyz_world.y()})));
+        rows.emplace_back(-dy / d2, dx / d2, 1.0);
+      }
+      if (residuals.empty()) break;
+      Eigen::Vector3d step = Eigen::Vector3d::Zero();
+      if (residuals.size() >= 3) {
+        Eigen::Matrix3d jtj = Eigen::Matrix3d::Zero();
+        Eigen::Vector3d jtr = Eigen::Vector3d::Zero();
+        for (std::size_t i = 0; i < rows.size(); ++i) {
+          jtj += rows[i] * rows[i].transpose();
+          jtr += rows[i] * residuals[i];
+        }
+        jtj.diagonal() += Eigen::Vector3d::Constant(1e-9);
+        step = -jtj.ldlt().solve(jtr);
+      } else {
+        double mean = 0.0;
+        for (double r : residuals) mean += r;
+        step.z() = -mean / residuals.size();
+      }
+      if (!step.allFinite()) break;
+      pose = Pose2{pose.x + step.x(), pose.y + step.y(), WrapAngle(pose.yaw + step.z())};
+      if (step.norm() < 1e-9) break;
+    }
+    if (std::hypot(pose.x - start.pose.x, pose.y - start.pose.y) > max_shift) break;
+    if (floor_plan_ && !floor_plan_->IsFree({pose.x, pose.y})) break;
+    const GridPose candidate = Evaluate(pose, bearings);
+    if (candidate.cost > best.cost) break;
+    best = candidate;
+    association = candidate.association;
+  }
+  return best;
+}
+
+GridLocalizerResult GridLocalizer::Locate(const std::vector<BearingHeatmap>& heatmaps,
+                                          double peak_threshold, double min_separation) const {
+  LabelledBearings bearings;
+  for (const BearingHeatmap& heatmap : heatmaps) {
+    const LabelledBearings peaks = PeaksOfHeatmap(heatmap, peak_threshold, min_separation);
+    bearings.insert(bearings.end(), peaks.begin(), peaks.end());
+  }
+  return Locate(bearings);
+}
+
+GridLocalizerResult GridLocalizer::Locate(const LabelledBearings& bearings) const {
+  const auto start_time = std::chrono::steady_clock::now();
+  std::vector<Problem> problems;
+  for (std::size_t k = 0; k < bearings.size(); ++k) {
+    const LabelledBearing& b = bearings[k];
+    if (b.class_id < 1 || b.class_id > static_cast<int>(map_.class_names.size()) ||
+        !std::isfinite(b.bearing)) {
+      problems.push_back({"", 0, "bearings[" + std::to_string(k) + "]",
+                          "class " + std::to_string(b.class_id) + ", bearing " + Num(b.bearing),
+                          "a class of the map in [1, " + std::to_string(map_.class_names.size()) +
+                              "] and a finite bearing (radians)"});
+    }
+  }
+  if (!problems.empty()) throw InputError(std::move(problems));
+
+  GridLocalizerResult result;
+  for (const LabelledBearing& b : bearings) {
+    if (b.confidence >= options_.min_confidence) result.used.push_back(b);
+  }
+  result.num_measurements = static_cast<int>(result.used.size());
+  result.cols = cols_;
+  result.rows = rows_;
+  result.origin = floor_min_;
+  result.cell_m = options_.cell_m;
+  const LabelledBearings& used = result.used;
+  if (used.empty()) {
+    result.best.pose = Pose2{0.5 * (floor_min_.x() + floor_max_.x()),
+                             0.5 * (floor_min_.y() + floor_max_.y()), 0.0};
+    result.cost_map.assign(static_cast<std::size_t>(cols_) * rows_, 0.0f);
+    result.ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_time)
+            .count();
+    return result;
+  }
+
+  // Landmarks of the measured classes, and per measurement the candidates' offsets into it.
+  const int H = headings_;
+  const double step = kTwoPi / H;
+  const bool truncated = options_.loss == BearingLoss::kTruncated;
+  const double cap = truncated ? options_.truncation : kPi;
+  const double cap2 = MissCost();
+  const int window = truncated ? static_cast<int>(std::ceil(cap / step)) : H / 2;
+  std::vector<int> relevant;  // landmark indices.
+  std::vector<std::vector<int>> candidates(used.size());
+  for (std::size_t c = 0; c < landmarks_of_class_.size(); ++c) {
+    bool measured = false;
+    for (const LabelledBearing& b : used)
+      measured = measured || b.class_id == static_cast<int>(c) + 1;
+    if (!measured) continue;
+    for (int l : landmarks_of_class_[c]) {
+      for (std::size_t k = 0; k < used.size(); ++k) {
+        if (used[k].class_id == static_cast<int>(c) + 1)
+          candidates[k].push_back(static_cast<int>(relevant.size()));
+      }
+      relevant.push_back(l);
+    }
+  }
+  const double range2 = options_.max_range_m * options_.max_range_m;
+  std::vector<double> lx, ly;
+  for (int l : relevant) {
+    lx.push_back(map_.landmarks[l].xyz_world.x());
+    ly.push_back(map_.landmarks[l].xyz_world.y());
+  }
+  std::vector<double> world_bearing(relevant.size());
+  std::vector<char> in_range(relevant.size());
+  std::vector<double> total(H), scratch(H, 0.0);
+  std::vector<int> touched;
+  touched.reserve(H);
+  std::vector<int> best_heading(static_cast<std::size_t>(cols_) * rows_, 0);
+  result.cost_map.assign(static_cast<std::size_t>(cols_) * rows_,
+                         std::numeric_limits<float>::infinity());
+  const double base = cap2 * static_cast<double>(used.size());
+  for (int r = 0; r < rows_; ++r) {
+    const double y = floor_min_.y() + (r + 0.5) * options_.cell_m;
+    for (int c = 0; c < cols_; ++c) {
+      const double x = floor_min_.x() + (c + 0.5) * options_.cell_m;
+      if (floor_plan_ && !floor_plan_->IsFree({x, y})) continue;
+      for (std::size_t i = 0; i < relevant.size(); ++i) {
+        const double dx = lx[i] - x, dy = ly[i] - y;
+        in_range[i] = dx * dx + dy * dy <= range2;
+        world_bearing[i] = FastAtan2(dy, dx);
+      }
+      std::fill(total.begin(), total.end(), base);
+      for (std::size_t k = 0; k < used.size(); ++k) {
+        // Heading theta makes instance l appear at beta_l - theta; the residual of measurement
+        // k is phi_k - (beta_l - theta) = theta - (beta_l - phi_k).
+        for (int i : candidates[k]) {
+          if (!in_range[i]) continue;
+          const double theta = WrapAngle(world_bearing[i] - used[k].bearing);
+          // Grid heading h is -pi + h * step.
+          const double u = (theta + kPi) / step;
+          const int centre = static_cast<int>(std::lround(u));
+          for (int o = -window; o <= window; ++o) {
+            int h = centre + o;
+            const double residual = (h - u) * step;
+            if (std::abs(residual) >= cap) continue;
+            h = ((h % H) + H) % H;
+            const double value = residual * residual - cap2;
+            if (scratch[h] == 0.0) touched.push_back(h);
+            if (value < scratch[h]) scratch[h] = value;
+          }
+        }
+        for (int h : touched) {
+          total[h] += scratch[h];
+          scratch[h] = 0.0;
+        }
+        touched.clear();
+      }
+      int best = 0;
+      for (int h = 1; h < H; ++h) {
+        if (total[h] < total[best]) best = h;
+      }
+      const std::size_t index = static_cast<std::size_t>(r) * cols_ + c;
+      result.cost_map[index] = static_cast<float>(total[best]);
+      best_heading[index] = best;
+    }
+  }
+
+  // Local minima of the cost map, lowest first, re-scored exactly.
+  std::vector<int> minima;
+  for (int r = 0; r < rows_; ++r) {
+    for (int c = 0; c < cols_; ++c) {
+      const int index = r * cols_ + c;
+      const float value = result.cost_map[index];
+      if (!std::isfinite(value)) continue;
+      bool is_min = true;
+      for (int dr = -1; dr <= 1 && is_min; ++dr) {
+        for (int dc = -1; dc <= 1; ++dc) {
+          const int rr = r + dr, cc = c + dc;
+          if ((dr == 0 && dc == 0) || rr < 0 || cc < 0 || rr >= rows_ || cc >= cols_) continue;
+          const int other = rr * cols_ + cc;
+          const float v = result.cost_map[other];
+          if (v < value || (v == value && other < index)) {
+            is_min = false;
+            break;
+          }
+        }
+      }
+      if (is_min) minima.push_back(index);
+    }
+  }
+  std::sort(minima.begin(), minima.end(), [&](int a, int b) {
+    return result.cost_map[a] < result.cost_map[b] ||
+           (result.cost_map[a] == result.cost_map[b] && a < b);
+  });
+  const std::size_t keep =
+      std::min<std::size_t>(minima.size(), options_.num_candidates + options_.num_runner_ups);
+  std::vector<GridPose> scored;
+  for (std::size_t i = 0; i < keep; ++i) {
+    const int index = minima[i];
+    const Pose2 pose{floor_min_.x() + (index % cols_ + 0.5) * options_.cell_m,
+                     floor_min_.y() + (index / cols_ + 0.5) * options_.cell_m,
+                     WrapAngle(-kPi + best_heading[index] * step)};
+    GridPose candidate = Evaluate(pose, used);
+    if (options_.refine) candidate = Refine(candidate, used);
+    scored.push_back(std::move(candidate));
+  }
+  std::stable_sort(scored.begin(), scored.end(),
+                   [](const GridPose& a, const GridPose& b) { return a.cost < b.cost; });
+  if (!scored.empty()) result.best = scored.front();
+  for (std::size_t i = 1;
+       i < scored.size() && static_cast<int>(result.runner_ups.size()) < options_.num_runner_ups;
+       ++i) {
+    bool far = true;
+    auto distance = [&](const GridPose& a) {
+      return std::hypot(a.pose.x - scored[i].pose.x, a.pose.y - scored[i].pose.y);
+    };
+    far = distance(result.best) >= options_.runner_up_separation_m;
+    for (const GridPose& other : result.runner_ups) {
+      far = far && distance(other) >= options_.runner_up_separation_m;
+    }
+    if (far) result.runner_ups.push_back(scored[i]);
+  }
+  result.ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_time)
+          .count();
+  return result;
+}
+
+}  // namespace semloc::localization

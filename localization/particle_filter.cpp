@@ -1,0 +1,786 @@
+#include "localization/particle_filter.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <numeric>
+#include <sstream>
+#include <unordered_set>
+
+#include "core/error.h"
+#include "localization/internal/fast_math.h"
+
+namespace semloc::localization {
+namespace {
+
+using internal::FastAtan2;
+using internal::WrapNear;
+using Clock = std::chrono::steady_clock;
+
+double MsSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+std::string Num(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%g", value);
+  return buffer;
+}
+
+// Sub-samples per bin of the correlation tables; linear interpolation between them is exact to
+// ~1e-5 of the peak for sigma >= 1 bin.
+constexpr int kSubsamples = 16;
+// Bumps are evaluated within this many sigmas (exp(-12.5) ~ 4e-6 beyond).
+constexpr double kBumpSigmas = 5.0;
+
+}  // namespace
+
+std::string ParticleFilterOptions::Validate() const {
+  std::ostringstream out;
+  const std::string p = "ParticleFilterOptions.";
+  auto positive = [&](const char* name, double value, const char* unit) {
+    if (!(value > 0.0) || !std::isfinite(value)) {
+      out << p << name << " = " << Num(value) << ": must be > 0" << unit << "\n";
+    }
+  };
+  auto non_negative = [&](const char* name, double value, const char* unit) {
+    if (!(value >= 0.0) || !std::isfinite(value)) {
+      out << p << name << " = " << Num(value) << ": must be >= 0" << unit << "\n";
+    }
+  };
+  if (num_particles <= 0) out << p << "num_particles = " << num_particles << ": must be > 0\n";
+  positive("sigma", sigma, " (radians)");
+  positive("visibility_range_m", visibility_range_m, " (metres)");
+  positive("visibility_cell_m", visibility_cell_m, " (metres)");
+  non_negative("occlusion_end_clearance_m", occlusion_end_clearance_m, " (metres)");
+  non_negative("occupied_log_penalty", occupied_log_penalty, "");
+  positive("likelihood_gain", likelihood_gain, "");
+  non_negative("tempering_exponent", tempering_exponent, "");
+  positive("inner_product_floor", inner_product_floor, "");
+  non_negative("sigma_v", sigma_v, " (m/s)");
+  non_negative("sigma_w", sigma_w, " (rad/s)");
+  if (!(resample_ess_fraction > 0.0 && resample_ess_fraction <= 1.0)) {
+    out << p << "resample_ess_fraction = " << Num(resample_ess_fraction) << ": must be in (0, 1]\n";
+  }
+  if (!(injection_fraction >= 0.0 && injection_fraction < 1.0)) {
+    out << p << "injection_fraction = " << Num(injection_fraction) << ": must be in [0, 1)\n";
+  }
+  for (const auto& [name, value] : {std::pair{"injection_alpha_slow", injection_alpha_slow},
+                                    {"injection_alpha_fast", injection_alpha_fast}}) {
+    if (!(value >= 0.0 && value <= 1.0)) {
+      out << p << name << " = " << Num(value) << ": must be in [0, 1]\n";
+    }
+  }
+  if (injection_alpha_slow > 0.0 && !(injection_alpha_fast > injection_alpha_slow)) {
+    out << p << "injection_alpha_fast = " << Num(injection_alpha_fast)
+        << ": must be > injection_alpha_slow (" << Num(injection_alpha_slow) << ")\n";
+  }
+  positive("kld_epsilon", kld_epsilon, "");
+  positive("kld_z", kld_z, "");
+  positive("kld_bin_xy_m", kld_bin_xy_m, " (metres)");
+  positive("kld_bin_yaw", kld_bin_yaw, " (radians)");
+  if (kld_min_particles < 1 || (num_particles > 0 && kld_min_particles > num_particles)) {
+    out << p << "kld_min_particles = " << kld_min_particles << ": must be in [1, num_particles ("
+        << num_particles << ")]\n";
+  }
+  positive("mode_cell_m", mode_cell_m, " (metres)");
+  if (!(min_mode_mass > 0.0 && min_mode_mass <= 1.0)) {
+    out << p << "min_mode_mass = " << Num(min_mode_mass) << ": must be in (0, 1]\n";
+  }
+  non_negative("mode_separation_m", mode_separation_m, " (metres)");
+  return out.str();
+}
+
+// One observed heatmap prepared for per-particle lookups.
+struct ParticleFilter::ObservedClass {
+  int class_id = 0;
+  int num_bins = 0;
+  double bin_width = 0.0;
+  int half_bins = 0;  // bump support, bins either side of the centre bin.
+  const std::vector<double>* values = nullptr;
+  std::vector<double> correlation;  // <z, g_delta> at delta = -pi + m * bin_width / kSubsamples.
+  std::vector<double> energy;       // |g_delta|^2 at the same offsets within one bin (periodic).
+  double unit_energy = 1.0;         // E: |g|^2 of a bump centred on a bin.
+};
+
+ParticleFilter::ParticleFilter(const ParticleFilterOptions& options, const ObjectMap& map,
+                               std::mt19937_64 rng, std::optional<FloorPlan> floor_plan)
+    : options_(options), map_(map), rng_(std::move(rng)), floor_plan_(std::move(floor_plan)) {
+  std::string violations = options.Validate() + map.Validate();
+  if (map.landmarks.empty()) {
+    violations += "ObjectMap: no landmarks: the particle filter needs at least one\n";
+  }
+  ThrowIfInvalid(violations);
+
+  landmarks_of_class_.assign(map_.class_names.size(), {});
+  for (std::size_t i = 0; i < map_.landmarks.size(); ++i) {
+    const Landmark& l = map_.landmarks[i];
+    landmarks_of_class_[l.class_id - 1].push_back(static_cast<int>(i));
+    landmark_x_.push_back(l.xyz_world.x());
+    landmark_y_.push_back(l.xyz_world.y());
+  }
+  if (floor_plan_) {
+    sample_min_ = floor_plan_->floor_min();
+    sample_max_ = floor_plan_->floor_max();
+    if (options_.occlusion_aware) BuildVisibility();
+  } else {
+    sample_min_ = sample_max_ = map_.landmarks.front().xyz_world.head<2>();
+    for (const Landmark& l : map_.landmarks) {
+      sample_min_ = sample_min_.cwiseMin(l.xyz_world.head<2>());
+      sample_max_ = sample_max_.cwiseMax(l.xyz_world.head<2>());
+    }
+    sample_min_ -= Eigen::Vector2d::Constant(1.0);
+    sample_max_ += Eigen::Vector2d::Constant(1.0);
+  }
+  InitializeUniform();
+}
+
+void ParticleFilter::BuildVisibility() {
+  const double cell = options_.visibility_cell_m;
+  vis_cols_ = std::max(1, static_cast<int>(std::ceil((sample_max_.x() - sample_min_.x()) / cell)));
+  vis_rows_ = std::max(1, static_cast<int>(std::ceil((sample_max_.y() - sample_min_.y()) / cell)));
+  const int num_landmarks = static_cast<int>(map_.landmarks.size());
+  visible_.assign(static_cast<std::size_t>(vis_cols_) * vis_rows_ * num_landmarks, 1);
+  const double range = options_.visibility_range_m + cell;  // beyond range Phi is 0 anyway.
+  for (int r = 0; r < vis_rows_; ++r) {
+    for (int c = 0; c < vis_cols_; ++c) {
+      const Eigen::Vector2d centre(sample_min_.x() + (c + 0.5) * cell,
+                                   sample_min_.y() + (r + 0.5) * cell);
+      for (int l = 0; l < num_landmarks; ++l) {
+        const Eigen::Vector2d target(landmark_x_[l], landmark_y_[l]);
+        if ((target - centre).norm() > range) continue;
+        visible_[(static_cast<std::size_t>(r) * vis_cols_ + c) * num_landmarks + l] =
+            floor_plan_->LineOfSight(centre, target, options_.occlusion_end_clearance_m) ? 1 : 0;
+      }
+    }
+  }
+}
+
+bool ParticleFilter::IsVisible(const Eigen::Vector2d& position, int landmark_index) const {
+  const double dx = landmark_x_[landmark_index] - position.x();
+  const double dy = landmark_y_[landmark_index] - position.y();
+  const double range = options_.visibility_range_m;
+  if (dx * dx + dy * dy > range * range) return false;
+  if (visible_.empty()) return true;
+  const double cell = options_.visibility_cell_m;
+  const int c =
+      std::clamp(static_cast<int>((position.x() - sample_min_.x()) / cell), 0, vis_cols_ - 1);
+  const int r =
+      std::clamp(static_cast<int>((position.y() - sample_min_.y()) / cell), 0, vis_rows_ - 1);
+  return visible_[(static_cast<std::size_t>(r) * vis_cols_ + c) * map_.landmarks.size() +
+                  landmark_index] != 0;
+}
+
+Eigen::Vector2d ParticleFilter::SamplePosition() {
+  if (floor_plan_) return floor_plan_->SampleFree(rng_);
+  std::uniform_real_distribution<double> ux(sample_min_.x(), sample_max_.x());
+  std::uniform_real_distribution<double> uy(sample_min_.y(), sample_max_.y());
+  const double x = ux(rng_);
+  return {x, uy(rng_)};
+}
+
+void ParticleFilter::InitializeUniform() {
+  const int n = options_.num_particles;
+  x_.resize(n);
+  y_.resize(n);
+  yaw_.resize(n);
+  log_w_.assign(n, 0.0);
+  std::uniform_real_distribution<double> heading(-kPi, kPi);
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector2d p = SamplePosition();
+    x_[i] = p.x();
+    y_[i] = p.y();
+    yaw_[i] = heading(rng_);
+  }
+  w_slow_ = w_fast_ = 0.0;
+}
+
+void ParticleFilter::InitializeGaussian(const Pose2& T_world_robot, double sigma_xy_m,
+                                        double sigma_yaw) {
+  const int n = options_.num_particles;
+  x_.resize(n);
+  y_.resize(n);
+  yaw_.resize(n);
+  log_w_.assign(n, 0.0);
+  std::normal_distribution<double> xy(0.0, std::max(0.0, sigma_xy_m));
+  std::normal_distribution<double> turn(0.0, std::max(0.0, sigma_yaw));
+  for (int i = 0; i < n; ++i) {
+    x_[i] = T_world_robot.x + xy(rng_);
+    y_[i] = T_world_robot.y + xy(rng_);
+    yaw_[i] = WrapAngle(T_world_robot.yaw + turn(rng_));
+  }
+  w_slow_ = w_fast_ = 0.0;
+}
+
+void ParticleFilter::Predict(double v, double w, double dt) {
+  if (!std::isfinite(v) || !std::isfinite(w) || !std::isfinite(dt) || dt < 0.0) {
+    throw InputError("ParticleFilter::Predict(v " + Num(v) + ", w " + Num(w) + ", dt " + Num(dt) +
+                     "): expected finite values and dt >= 0");
+  }
+  std::normal_distribution<double> noise(0.0, 1.0);
+  const double sv = options_.sigma_v, sw = options_.sigma_w;
+  for (int i = 0; i < num_particles(); ++i) {
+    // Eq. 5 with v and w speeds over dt (see core/odometry.h).
+    const double speed = v + sv * noise(rng_);
+    const double turn = (w + sw * noise(rng_)) * dt;
+    const double heading = yaw_[i] + 0.5 * turn;
+    x_[i] += speed * dt * std::cos(heading);
+    y_[i] += speed * dt * std::sin(heading);
+    yaw_[i] = WrapAngle(yaw_[i] + turn);
+  }
+}
+
+void ParticleFilter::PredictOdometry(const std::vector<OdometrySample>& readings) {
+  for (std::size_t i = 1; i < readings.size(); ++i) {
+    Predict(readings[i].v, readings[i].w, readings[i].timestamp - readings[i - 1].timestamp);
+  }
+}
+
+std::vector<ParticleFilter::ObservedClass> ParticleFilter::Prepare(
+    const std::vector<BearingHeatmap>& heatmaps) const {
+  std::vector<Problem> problems;
+  std::vector<bool> seen(map_.class_names.size(), false);
+  for (std::size_t h = 0; h < heatmaps.size(); ++h) {
+    const BearingHeatmap& heatmap = heatmaps[h];
+    const std::string key = "heatmaps[" + std::to_string(h) + "]";
+    if (heatmap.class_id < 1 || heatmap.class_id > static_cast<int>(map_.class_names.size())) {
+      problems.push_back(
+          {"", 0, key + ".class_id", std::to_string(heatmap.class_id),
+           "a class of the map, in [1, " + std::to_string(map_.class_names.size()) + "]"});
+      continue;
+    }
+    if (seen[heatmap.class_id - 1]) {
+      problems.push_back({"", 0, key + ".class_id", std::to_string(heatmap.class_id),
+                          "at most one heatmap per class"});
+    }
+    seen[heatmap.class_id - 1] = true;
+    if (heatmap.num_bins() != heatmaps.front().num_bins() || heatmap.num_bins() < 1) {
+      problems.push_back({"", 0, key + ".values", std::to_string(heatmap.num_bins()) + " bins",
+                          "the same number of bins as heatmaps[0] (" +
+                              std::to_string(heatmaps.front().num_bins()) + "), at least 1"});
+    }
+    for (double value : heatmap.values) {
+      if (!(value >= 0.0 && value <= 1.0)) {
+        problems.push_back({"", 0, key + ".values", Num(value), "every value in [0, 1]"});
+        break;
+      }
+    }
+  }
+  if (!problems.empty()) throw InputError(std::move(problems));
+
+  std::vector<ObservedClass> observed;
+  const double sigma = options_.sigma;
+  const double inv_two_sigma2 = 0.5 / (sigma * sigma);
+  for (const BearingHeatmap& heatmap : heatmaps) {
+    ObservedClass oc;
+    oc.class_id = heatmap.class_id;
+    oc.num_bins = heatmap.num_bins();
+    oc.bin_width = kTwoPi / oc.num_bins;
+    oc.half_bins =
+        std::min(oc.num_bins / 2, static_cast<int>(std::ceil(kBumpSigmas * sigma / oc.bin_width)));
+    oc.values = &heatmap.values;
+    const int n = oc.num_bins;
+    const double step = oc.bin_width / kSubsamples;
+    // Energy within one bin's offsets (the same for every bin).
+    oc.energy.resize(kSubsamples + 1);
+    for (int m = 0; m <= kSubsamples; ++m) {
+      const double delta = -kPi + 0.5 * oc.bin_width + m * step;  // from bin 0's centre.
+      double e = 0.0;
+      for (int k = -oc.half_bins - 1; k <= oc.half_bins + 1; ++k) {
+        const double d = (0.5 + k) * oc.bin_width - kPi - delta;
+        const double g = std::exp(-d * d * inv_two_sigma2);
+        e += g * g;
+      }
+      oc.energy[m] = e;
+    }
+    oc.unit_energy = oc.energy[0];
+    oc.correlation.assign(static_cast<std::size_t>(n) * kSubsamples, 0.0);
+    // Sparse heatmaps (hard detections) are mostly zero: scatter each non-zero bin instead of
+    // gathering every table entry.
+    const int reach = (oc.half_bins + 1) * kSubsamples;
+    for (int b = 0; b < n; ++b) {
+      const double z = heatmap.values[b];
+      if (z == 0.0) continue;
+      const int centre = b * kSubsamples + kSubsamples / 2;  // table index of bin b's centre.
+      for (int o = -reach; o <= reach; ++o) {
+        const double d = o * step;
+        const int m = ((centre + o) % (n * kSubsamples) + n * kSubsamples) % (n * kSubsamples);
+        oc.correlation[m] += z * std::exp(-d * d * inv_two_sigma2);
+      }
+    }
+    observed.push_back(std::move(oc));
+  }
+  return observed;
+}
+
+double ParticleFilter::Combine(double s, double e, int n) const {
+  if (options_.weight_model == WeightModel::kInnerProduct) {
+    return std::log(options_.inner_product_floor + s);
+  }
+  const double tempering =
+      options_.tempering_exponent > 0.0
+          ? std::pow(std::max(1.0, static_cast<double>(n)), options_.tempering_exponent)
+          : 1.0;
+  return options_.likelihood_gain * (2.0 * s - e) / tempering;
+}
+
+double ParticleFilter::FastLogLikelihood(double x, double y, double yaw,
+                                         const std::vector<ObservedClass>& observed) const {
+  const double range2 = options_.visibility_range_m * options_.visibility_range_m;
+  const double inv_two_sigma2 = 0.5 / (options_.sigma * options_.sigma);
+  const std::size_t num_landmarks = map_.landmarks.size();
+  const unsigned char* vis_row = nullptr;
+  if (!visible_.empty()) {
+    const double cell = options_.visibility_cell_m;
+    const int c = std::clamp(static_cast<int>((x - sample_min_.x()) / cell), 0, vis_cols_ - 1);
+    const int r = std::clamp(static_cast<int>((y - sample_min_.y()) / cell), 0, vis_rows_ - 1);
+    vis_row = &visible_[(static_cast<std::size_t>(r) * vis_cols_ + c) * num_landmarks];
+  }
+  double s = 0.0, e = 0.0;
+  int n = 0;
+  double bearings[64];
+  for (const ObservedClass& oc : observed) {
+    const std::vector<int>& members = landmarks_of_class_[oc.class_id - 1];
+    int count = 0;
+    // More than 64 instances of a class: the rest are ignored; no shipped map comes close.
+    for (std::size_t k = 0; k < members.size() && count < 64; ++k) {
+      const int l = members[k];
+      const double dx = landmark_x_[l] - x, dy = landmark_y_[l] - y;
+      if (dx * dx + dy * dy > range2) continue;
+      if (vis_row && !vis_row[l]) continue;
+      bearings[count++] = WrapNear(FastAtan2(dy, dx) - yaw);
+    }
+    if (count == 0) continue;
+    n += count;
+    const double table_scale = kSubsamples / oc.bin_width;
+    const int table_size = oc.num_bins * kSubsamples;
+    auto lookup = [&](double bearing) {
+      const double t = (bearing + kPi) * table_scale;
+      const int i = static_cast<int>(std::floor(t));
+      const double f = t - i;
+      const int i0 = ((i % table_size) + table_size) % table_size;
+      const int i1 = i0 + 1 == table_size ? 0 : i0 + 1;
+      s += (1.0 - f) * oc.correlation[i0] + f * oc.correlation[i1];
+      // Offset within a bin relative to the bin centre: table index i covers that, shifted by
+      // half a bin.
+      const double u = std::fmod(t - 0.5 * kSubsamples + 2.0 * table_size, kSubsamples);
+      const int j = std::min(kSubsamples - 1, static_cast<int>(u));
+      const double g = u - j;
+      e += (1.0 - g) * oc.energy[j] + g * oc.energy[j + 1];
+    };
+    if (count == 1) {
+      lookup(bearings[0]);
+      continue;
+    }
+    std::sort(bearings, bearings + count);
+    // Bumps closer than this interact (max differs from sum); others are looked up alone.
+    const double reach = (oc.half_bins + 1) * oc.bin_width;
+    const double gap_needed = 2.0 * reach;
+    int start = 0;
+    double largest_gap = bearings[0] + kTwoPi - bearings[count - 1];
+    for (int k = 1; k < count; ++k) {
+      if (bearings[k] - bearings[k - 1] > largest_gap) {
+        largest_gap = bearings[k] - bearings[k - 1];
+        start = k;
+      }
+    }
+    double cluster[64];
+    int k = 0;
+    while (k < count) {
+      // Unwrapped run of interacting bearings beginning at start + k.
+      int size = 0;
+      cluster[size++] = bearings[(start + k) % count] + ((start + k) >= count ? kTwoPi : 0.0);
+      ++k;
+      while (k < count) {
+        const int idx = (start + k) % count;
+        const double next = bearings[idx] + (start + k >= count ? kTwoPi : 0.0);
+        if (next - cluster[size - 1] >= gap_needed) break;
+        cluster[size++] = next;
+        ++k;
+      }
+      if (size == 1) {
+        lookup(WrapNear(cluster[0]));
+        continue;
+      }
+      // Render max over the run's bumps on the bins they cover.
+      const double lo = cluster[0] - reach, hi = cluster[size - 1] + reach;
+      const int first = static_cast<int>(std::floor((lo + kPi) / oc.bin_width));
+      const int last = std::min(first + oc.num_bins - 1,
+                                static_cast<int>(std::floor((hi + kPi) / oc.bin_width)));
+      const std::vector<double>& z = *oc.values;
+      for (int i = first; i <= last; ++i) {
+        const double centre = -kPi + (i + 0.5) * oc.bin_width;
+        double g = 0.0;
+        for (int a = 0; a < size; ++a) {
+          const double d = centre - cluster[a];
+          g = std::max(g, std::exp(-d * d * inv_two_sigma2));
+        }
+        const int bin = ((i % oc.num_bins) + oc.num_bins) % oc.num_bins;
+        s += z[bin] * g;
+        e += g * g;
+      }
+    }
+  }
+  const double unit = observed.empty() ? 1.0 : observed.front().unit_energy;
+  double log_likelihood = Combine(s / unit, e / unit, n);
+  if (floor_plan_ && !floor_plan_->IsFree({x, y})) log_likelihood -= options_.occupied_log_penalty;
+  return log_likelihood;
+}
+
+double ParticleFilter::NaiveLogLikelihood(double x, double y, double yaw,
+                                          const std::vector<BearingHeatmap>& heatmaps) const {
+  const double inv_two_sigma2 = 0.5 / (options_.sigma * options_.sigma);
+  double s = 0.0, e = 0.0, unit = 1.0;
+  int n = 0;
+  for (std::size_t h = 0; h < heatmaps.size(); ++h) {
+    const BearingHeatmap& z = heatmaps[h];
+    const int bins = z.num_bins();
+    if (h == 0) {
+      unit = 0.0;
+      for (int b = 0; b < bins; ++b) {
+        const double d = AngleDifference(z.BearingOfBin(b), z.BearingOfBin(0));
+        unit += std::exp(-2.0 * d * d * inv_two_sigma2);
+      }
+    }
+    std::vector<double> bearings;
+    for (int l : landmarks_of_class_[z.class_id - 1]) {
+      if (IsVisible({x, y}, l))
+        bearings.push_back(Pose2{x, y, yaw}.BearingTo({landmark_x_[l], landmark_y_[l]}));
+    }
+    n += static_cast<int>(bearings.size());
+    for (int b = 0; b < bins && !bearings.empty(); ++b) {
+      double g = 0.0;
+      for (double bearing : bearings) {
+        const double d = AngleDifference(z.BearingOfBin(b), bearing);
+        g = std::max(g, std::exp(-d * d * inv_two_sigma2));
+      }
+      s += z.values[b] * g;
+      e += g * g;
+    }
+  }
+  double log_likelihood = Combine(s / unit, e / unit, n);
+  if (floor_plan_ && !floor_plan_->IsFree({x, y})) log_likelihood -= options_.occupied_log_penalty;
+  return log_likelihood;
+}
+
+std::vector<double> ParticleFilter::LogLikelihoods(const std::vector<BearingHeatmap>& heatmaps,
+                                                   LikelihoodImplementation implementation) const {
+  const std::vector<ObservedClass> observed = Prepare(heatmaps);
+  std::vector<double> result(num_particles());
+  for (int i = 0; i < num_particles(); ++i) {
+    result[i] = implementation == LikelihoodImplementation::kFast
+                    ? FastLogLikelihood(x_[i], y_[i], yaw_[i], observed)
+                    : NaiveLogLikelihood(x_[i], y_[i], yaw_[i], heatmaps);
+  }
+  return result;
+}
+
+double ParticleFilter::LogLikelihoodAt(const Pose2& T_world_robot,
+                                       const std::vector<BearingHeatmap>& heatmaps) const {
+  Prepare(heatmaps);
+  return NaiveLogLikelihood(T_world_robot.x, T_world_robot.y, T_world_robot.yaw, heatmaps);
+}
+
+BearingHeatmap ParticleFilter::ExpectedHeatmap(const Pose2& T_world_robot, int class_id,
+                                               int num_bins) const {
+  if (class_id < 1 || class_id > static_cast<int>(map_.class_names.size()) || num_bins < 1) {
+    throw InputError("ParticleFilter::ExpectedHeatmap(class " + std::to_string(class_id) + ", " +
+                     std::to_string(num_bins) + " bins): expected a class of the map and " +
+                     "at least 1 bin");
+  }
+  BearingHeatmap heatmap(class_id, num_bins);
+  const double inv_two_sigma2 = 0.5 / (options_.sigma * options_.sigma);
+  for (int l : landmarks_of_class_[class_id - 1]) {
+    if (!IsVisible({T_world_robot.x, T_world_robot.y}, l)) continue;
+    const double bearing = T_world_robot.BearingTo({landmark_x_[l], landmark_y_[l]});
+    for (int b = 0; b < num_bins; ++b) {
+      const double d = AngleDifference(heatmap.BearingOfBin(b), bearing);
+      heatmap.values[b] = std::max(heatmap.values[b], std::exp(-d * d * inv_two_sigma2));
+    }
+  }
+  return heatmap;
+}
+
+ParticleFilterSummary ParticleFilter::Update(const std::vector<BearingHeatmap>& heatmaps) {
+  const Clock::time_point start = Clock::now();
+  const std::vector<ObservedClass> observed = Prepare(heatmaps);
+  const int n = num_particles();
+  std::vector<double> log_likelihood(n);
+  for (int i = 0; i < n; ++i)
+    log_likelihood[i] = FastLogLikelihood(x_[i], y_[i], yaw_[i], observed);
+  ParticleFilterSummary summary;
+  summary.weight_ms = MsSince(start);
+
+  // Average likelihood for augmented MCL, weighted by the prior weights (Thrun et al. 8.3.5).
+  const double max_prior = *std::max_element(log_w_.begin(), log_w_.end());
+  double prior_sum = 0.0, average_likelihood = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const double prior = std::exp(log_w_[i] - max_prior);
+    prior_sum += prior;
+    average_likelihood += prior * std::exp(std::min(log_likelihood[i], 50.0));
+    log_w_[i] += log_likelihood[i];
+  }
+  average_likelihood /= prior_sum;
+  if (options_.injection_alpha_slow > 0.0) {
+    if (w_slow_ == 0.0) w_slow_ = w_fast_ = average_likelihood;
+    w_slow_ += options_.injection_alpha_slow * (average_likelihood - w_slow_);
+    w_fast_ += options_.injection_alpha_fast * (average_likelihood - w_fast_);
+  }
+  const double max_log = *std::max_element(log_w_.begin(), log_w_.end());
+  double sum = 0.0, sum2 = 0.0;
+  for (int i = 0; i < n; ++i) {
+    log_w_[i] -= max_log;  // keeps exp() in range; weights are relative.
+    const double w = std::exp(log_w_[i]);
+    sum += w;
+    sum2 += w * w;
+  }
+  summary.effective_sample_size = sum * sum / sum2;
+  // Modes are taken before resampling: the weighted cloud is the posterior.
+  ParticleFilterSummary modes = Summarize();
+  summary.estimate = modes.estimate;
+  summary.num_modes = modes.num_modes;
+  summary.modes = std::move(modes.modes);
+  if (summary.effective_sample_size < options_.resample_ess_fraction * n) {
+    Resample(options_.num_particles);
+    summary.resampled = true;
+    summary.num_injected = last_injected_;
+  }
+  summary.num_particles = num_particles();
+  summary.total_ms = MsSince(start);
+  return summary;
+}
+
+void ParticleFilter::Resample(int count) {
+  const int n = num_particles();
+  const double max_log = *std::max_element(log_w_.begin(), log_w_.end());
+  std::vector<double> cumulative(n);
+  double total = 0.0;
+  for (int i = 0; i < n; ++i) {
+    total += std::exp(log_w_[i] - max_log);
+    cumulative[i] = total;
+  }
+  double inject = options_.injection_fraction;
+  if (options_.injection_alpha_slow > 0.0 && w_slow_ > 0.0) {
+    inject = std::max(inject, 1.0 - w_fast_ / w_slow_);
+  }
+  inject = std::clamp(inject, 0.0, 1.0);
+  std::vector<double> nx, ny, nyaw;
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  if (options_.kld_sampling) {
+    // Multinomial draws until the KLD bound for the bins filled so far is met.
+    std::unordered_set<long long> bins;
+    const int max_count = options_.num_particles;
+    int needed = options_.kld_min_particles;
+    while (static_cast<int>(nx.size()) < max_count && (static_cast<int>(nx.size()) < needed)) {
+      const double u = unit(rng_) * total;
+      const int i = static_cast<int>(std::lower_bound(cumulative.begin(), cumulative.end(), u) -
+                                     cumulative.begin());
+      const int j = std::min(i, n - 1);
+      nx.push_back(x_[j]);
+      ny.push_back(y_[j]);
+      nyaw.push_back(yaw_[j]);
+      const long long bx = static_cast<long long>(std::floor(x_[j] / options_.kld_bin_xy_m));
+      const long long by = static_cast<long long>(std::floor(y_[j] / options_.kld_bin_xy_m));
+      const long long bt =
+          static_cast<long long>(std::floor((yaw_[j] + kPi) / options_.kld_bin_yaw));
+      if (bins.insert(((bx & 0xFFFFF) << 40) | ((by & 0xFFFFF) << 20) | (bt & 0xFFFFF)).second) {
+        const int k = static_cast<int>(bins.size());
+        if (k > 1) {
+          const double a = 2.0 / (9.0 * (k - 1));
+          const double c = 1.0 - a + std::sqrt(a) * options_.kld_z;
+          needed = std::max(
+              options_.kld_min_particles,
+              static_cast<int>(std::ceil((k - 1) / (2.0 * options_.kld_epsilon) * c * c * c)));
+        }
+      }
+    }
+    count = static_cast<int>(nx.size());
+  }
+  const int injected = static_cast<int>(std::lround(inject * count));
+  if (!options_.kld_sampling) {
+    // Low-variance (systematic) resampling: one uniform offset, count evenly spaced pointers.
+    const int kept = count - injected;
+    const double spacing = total / std::max(1, kept);
+    const double offset = unit(rng_) * spacing;
+    int i = 0;
+    for (int m = 0; m < kept; ++m) {
+      const double u = offset + m * spacing;
+      while (i < n - 1 && cumulative[i] < u) ++i;
+      nx.push_back(x_[i]);
+      ny.push_back(y_[i]);
+      nyaw.push_back(yaw_[i]);
+    }
+  } else {
+    nx.resize(count - injected);
+    ny.resize(count - injected);
+    nyaw.resize(count - injected);
+  }
+  std::uniform_real_distribution<double> heading(-kPi, kPi);
+  for (int m = 0; m < injected; ++m) {
+    const Eigen::Vector2d p = SamplePosition();
+    nx.push_back(p.x());
+    ny.push_back(p.y());
+    nyaw.push_back(heading(rng_));
+  }
+  x_ = std::move(nx);
+  y_ = std::move(ny);
+  yaw_ = std::move(nyaw);
+  log_w_.assign(x_.size(), 0.0);
+  last_injected_ = injected;
+  if (injected > 0) w_slow_ = w_fast_ = 0.0;  // restart the averages after recovering.
+}
+
+ParticleFilterSummary ParticleFilter::Summarize() const {
+  ParticleFilterSummary summary;
+  const int n = num_particles();
+  summary.num_particles = n;
+  const double max_log = *std::max_element(log_w_.begin(), log_w_.end());
+  std::vector<double> w(n);
+  double total = 0.0, total2 = 0.0;
+  for (int i = 0; i < n; ++i) {
+    w[i] = std::exp(log_w_[i] - max_log);
+    total += w[i];
+    total2 += w[i] * w[i];
+  }
+  summary.effective_sample_size = total * total / total2;
+  const double cell = options_.mode_cell_m;
+  const int cols =
+      std::max(1, static_cast<int>(std::ceil((sample_max_.x() - sample_min_.x()) / cell)));
+  const int rows =
+      std::max(1, static_cast<int>(std::ceil((sample_max_.y() - sample_min_.y()) / cell)));
+  std::vector<double> mass(static_cast<std::size_t>(cols) * rows, 0.0);
+  for (int i = 0; i < n; ++i) {
+    const int c =
+        std::clamp(static_cast<int>(std::floor((x_[i] - sample_min_.x()) / cell)), 0, cols - 1);
+    const int r =
+        std::clamp(static_cast<int>(std::floor((y_[i] - sample_min_.y()) / cell)), 0, rows - 1);
+    mass[static_cast<std::size_t>(r) * cols + c] += w[i] / total;
+  }
+  std::vector<double> box(mass.size(), 0.0);
+  for (int r = 0; r < rows; ++r) {
+    for (int c = 0; c < cols; ++c) {
+      double sum = 0.0;
+      for (int dr = -1; dr <= 1; ++dr) {
+        for (int dc = -1; dc <= 1; ++dc) {
+          const int rr = r + dr, cc = c + dc;
+          if (rr >= 0 && cc >= 0 && rr < rows && cc < cols)
+            sum += mass[static_cast<std::size_t>(rr) * cols + cc];
+        }
+      }
+      box[static_cast<std::size_t>(r) * cols + c] = sum;
+    }
+  }
+  // Local maxima of the box mass (ties go to the lower index so a plateau gives one).
+  std::vector<int> peaks;
+  int best_cell = 0;
+  for (int idx = 0; idx < rows * cols; ++idx) {
+    if (box[idx] > box[best_cell]) best_cell = idx;
+    if (box[idx] < options_.min_mode_mass) continue;
+    const int r = idx / cols, c = idx % cols;
+    bool is_max = true;
+    for (int dr = -1; dr <= 1 && is_max; ++dr) {
+      for (int dc = -1; dc <= 1; ++dc) {
+        const int rr = r + dr, cc = c + dc;
+        if ((dr == 0 && dc == 0) || rr < 0 || cc < 0 || rr >= rows || cc >= cols) continue;
+        const int other = rr * cols + cc;
+        if (box[other] > box[idx] || (box[other] == box[idx] && other < idx)) {
+          is_max = false;
+          break;
+        }
+      }
+    }
+    if (is_max) peaks.push_back(idx);
+  }
+  std::sort(peaks.begin(), peaks.end(), [&](int a, int b) { return box[a] > box[b]; });
+  auto centre_of = [&](int idx) {
+    return Eigen::Vector2d(sample_min_.x() + (idx % cols + 0.5) * cell,
+                           sample_min_.y() + (idx / cols + 0.5) * cell);
+  };
+  std::vector<Eigen::Vector2d> kept_centres;
+  auto mode_at = [&](const Eigen::Vector2d& centre) {
+    const double radius = std::max(0.5 * options_.mode_separation_m, 1.5 * cell);
+    double sw = 0.0, sx = 0.0, sy = 0.0, sc = 0.0, ss = 0.0;
+    int count = 0;
+    for (int i = 0; i < n; ++i) {
+      const double dx = x_[i] - centre.x(), dy = y_[i] - centre.y();
+      if (dx * dx + dy * dy > radius * radius) continue;
+      sw += w[i];
+      sx += w[i] * x_[i];
+      sy += w[i] * y_[i];
+      sc += w[i] * std::cos(yaw_[i]);
+      ss += w[i] * std::sin(yaw_[i]);
+      ++count;
+    }
+    PoseMode mode;
+    if (sw > 0.0)
+      mode.pose = Pose2{sx / sw, sy / sw, WrapAngle(std::atan2(ss, sc))};
+    else
+      mode.pose = Pose2{centre.x(), centre.y(), 0.0};
+    mode.mass = sw / total;
+    mode.num_particles = count;
+    return mode;
+  };
+  for (int idx : peaks) {
+    const Eigen::Vector2d centre = centre_of(idx);
+    bool far = true;
+    for (const Eigen::Vector2d& k : kept_centres) {
+      if ((k - centre).norm() < options_.mode_separation_m) far = false;
+    }
+    if (!far) continue;
+    kept_centres.push_back(centre);
+    summary.modes.push_back(mode_at(centre));
+  }
+  std::sort(summary.modes.begin(), summary.modes.end(),
+            [](const PoseMode& a, const PoseMode& b) { return a.mass > b.mass; });
+  summary.num_modes = static_cast<int>(summary.modes.size());
+  summary.estimate =
+      summary.modes.empty() ? mode_at(centre_of(best_cell)).pose : summary.modes.front().pose;
+  return summary;
+}
+
+std::vector<Pose2> ParticleFilter::Poses() const {
+  std::vector<Pose2> poses(num_particles());
+  for (int i = 0; i < num_particles(); ++i) poses[i] = Pose2{x_[i], y_[i], yaw_[i]};
+  return poses;
+}
+
+std::vector<double> ParticleFilter::Weights() const {
+  const double max_log = *std::max_element(log_w_.begin(), log_w_.end());
+  std::vector<double> w(num_particles());
+  double total = 0.0;
+  for (int i = 0; i < num_particles(); ++i) total += (w[i] = std::exp(log_w_[i] - max_log));
+  for (double& v : w) v /= total;
+  return w;
+}
+
+void ParticleFilter::SetParticles(const std::vector<Pose2>& poses,
+                                  const std::vector<double>& weights) {
+  double total = 0.0;
+  bool valid = poses.size() == weights.size() && !poses.empty();
+  for (double w : weights) {
+    valid = valid && std::isfinite(w) && w >= 0.0;
+    total += w;
+  }
+  if (!valid || !(total > 0.0)) {
+    throw InputError("ParticleFilter::SetParticles(" + std::to_string(poses.size()) + " poses, " +
+                     std::to_string(weights.size()) +
+                     " weights): expected equal non-zero sizes and finite weights >= 0 with a "
+                     "positive sum");
+  }
+  const std::size_t n = poses.size();
+  x_.resize(n);
+  y_.resize(n);
+  yaw_.resize(n);
+  log_w_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    x_[i] = poses[i].x;
+    y_[i] = poses[i].y;
+    yaw_[i] = poses[i].yaw;
+    log_w_[i] =
+        weights[i] > 0.0 ? std::log(weights[i] / total) : -std::numeric_limits<double>::infinity();
+  }
+}
+
+}  // namespace semloc::localization
