@@ -96,3 +96,8 @@ sensors:
              max_elevation_deg: 50}
 
 lighting: {sun_direction: [0.2, -0.4, -1.0], sun_intensity: 0.4, ambient: 0.6}
+
+# Mild camera degradations (scenes/README.md): indoors the exposure is longer and the image a
+# little noisier and softer than in the station.
+degradations: {exposure_time_s: 0.015, gaussian_sigma: 2.5, shot_noise_scale: 0.3,
+               downsample_factor: 1.25, lighting_variation: 0.08, lighting_cycles: 3}

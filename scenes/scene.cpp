@@ -21,10 +21,10 @@ using internal::FieldReader;
 using internal::FormatNumber;
 using internal::TreeNode;
 
-const std::vector<std::string> kSceneKeys = {"format",         "name",      "include",    "floor",
-                                             "ceiling_height", "structure", "classes",    "objects",
-                                             "distractors",    "robot",     "trajectory", "sensors",
-                                             "lighting",       "variation", "clutter"};
+const std::vector<std::string> kSceneKeys = {
+    "format",   "name",      "include",     "floor",       "ceiling_height", "structure",
+    "classes",  "objects",   "distractors", "robot",       "trajectory",     "sensors",
+    "lighting", "variation", "clutter",     "degradations"};
 const std::vector<std::string> kFloorKeys = {"min", "max"};
 const std::vector<std::string> kMeshStructureKeys = {"mesh",  "xyz", "yaw_deg",
                                                      "scale", "up",  "variation"};
@@ -59,6 +59,10 @@ const std::vector<std::string> kTiltingLaserKeys = {
     "max_elevation_deg", "mount_height", "min_range",
     "max_range",         "noise"};
 const std::vector<std::string> kLightingKeys = {"sun_direction", "sun_intensity", "ambient"};
+const std::vector<std::string> kDegradationKeys = {
+    "exposure_time_s",    "max_motion_blur_px", "gaussian_sigma", "shot_noise_scale",
+    "exposure_gain",      "exposure_ev",        "gamma",          "downsample_factor",
+    "lighting_variation", "lighting_cycles"};
 const std::vector<std::string> kVariationKeys = {"color_jitter", "texture_variant", "seed"};
 
 // Largest elevation a panorama may see, degrees: tan() of the cylindrical model blows up at 90.
@@ -132,6 +136,9 @@ class SceneParser {
     }
     if (const TreeNode* sensors = root.Find("sensors")) ParseSensors(*sensors);
     if (const TreeNode* lighting = root.Find("lighting")) ParseLighting(*lighting);
+    if (const TreeNode* degradations = root.Find("degradations")) {
+      ParseDegradations(*degradations);
+    }
     return scene_;
   }
 
@@ -756,6 +763,55 @@ class SceneParser {
     }
     ReadNumber(node, "sun_intensity", Bound::kNonNegative, "", lighting.sun_intensity);
     ReadNumber(node, "ambient", Bound::kNonNegative, "", lighting.ambient);
+  }
+
+  // `degradations:` (sim/degradation.h applies them).
+  void ParseDegradations(const TreeNode& node) {
+    if (!read_.CheckMap(node, "a map of image degradation settings", "degradations",
+                        kDegradationKeys)) {
+      return;
+    }
+    DegradationSpec& spec = scene_.degradations;
+    // A positive number that must also be >= 1.
+    const auto read_at_least_one = [&](const char* key, const std::string& unit, double& out) {
+      if (const TreeNode* value_node = node.Find(key)) {
+        if (auto value = read_.Number(*value_node, Bound::kPositive, unit)) {
+          if (*value < 1.0) {
+            read_.Report(*value_node, "a number >= 1" + (unit.empty() ? "" : " (" + unit + ")"));
+          } else {
+            out = *value;
+          }
+        }
+      }
+    };
+    ReadNumber(node, "exposure_time_s", Bound::kNonNegative, "seconds", spec.exposure_time_s);
+    read_at_least_one("max_motion_blur_px", "pixels", spec.max_motion_blur_px);
+    ReadNumber(node, "gaussian_sigma", Bound::kNonNegative, "8-bit levels", spec.gaussian_sigma);
+    ReadNumber(node, "shot_noise_scale", Bound::kNonNegative, "8-bit levels",
+               spec.shot_noise_scale);
+    ReadNumber(node, "exposure_gain", Bound::kPositive, "", spec.exposure_gain);
+    ReadNumber(node, "exposure_ev", Bound::kAny, "stops", spec.exposure_ev);
+    ReadNumber(node, "gamma", Bound::kPositive, "", spec.gamma);
+    read_at_least_one("downsample_factor", "", spec.downsample_factor);
+    if (const TreeNode* variation = node.Find("lighting_variation")) {
+      if (auto value = read_.Number(*variation, Bound::kUnit, "")) {
+        if (*value >= 1.0) {
+          read_.Report(*variation, "a number in [0, 1)");
+        } else {
+          spec.lighting_variation = *value;
+        }
+      }
+    }
+    if (const TreeNode* cycles = node.Find("lighting_cycles")) {
+      if (auto value = read_.Integer(*cycles, 1)) {
+        // sim::DegradationOptions bounds the field's frequency to keep it low.
+        if (*value > 64) {
+          read_.Report(*cycles, "a whole number in [1, 64]");
+        } else {
+          spec.lighting_cycles = static_cast<int>(*value);
+        }
+      }
+    }
   }
 
   FieldReader read_;

@@ -132,6 +132,22 @@ struct LightingSpec {
   double ambient = 0.45;
 };
 
+// Image degradations of the panorama's colours (scene extension, `degradations:`); fields,
+// units and defaults mirror sim::DegradationOptions (sim/degradation.h), which applies them.
+// Every default is off.
+struct DegradationSpec {
+  double exposure_time_s = 0.0;      // seconds, >= 0; 0 = no motion blur.
+  double max_motion_blur_px = 64.0;  // pixels, >= 1.
+  double gaussian_sigma = 0.0;       // 8-bit levels, >= 0.
+  double shot_noise_scale = 0.0;     // levels of variance per level of signal, >= 0.
+  double exposure_gain = 1.0;        // > 0.
+  double exposure_ev = 0.0;          // stops.
+  double gamma = 1.0;                // > 0.
+  double downsample_factor = 1.0;    // >= 1.
+  double lighting_variation = 0.0;   // [0, 1).
+  int lighting_cycles = 2;           // >= 1.
+};
+
 // Clutter to drop and settle with rigid-body physics (`clutter:`, sim/settling.h): `count`
 // copies of a landmark class (they become objects) or of a mesh (they become distractors).
 struct ClutterItem {
@@ -167,6 +183,7 @@ struct SceneDescription {
   std::vector<ClutterItem> clutter;  // not yet settled; sim::SettleClutter empties it.
   SensorsSpec sensors;
   LightingSpec lighting;
+  DegradationSpec degradations;
   // Scene-wide `variation:`: the defaults every entry's variation starts from (already applied
   // to the entries; kept so SceneToYaml writes the scene back as it was given).
   Variation variation;

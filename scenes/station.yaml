@@ -174,3 +174,8 @@ sensors:
              max_elevation_deg: 60}
 
 lighting: {sun_direction: [0.3, 0.2, -1.0], sun_intensity: 0.5, ambient: 0.55}
+
+# Mild camera degradations (scenes/README.md): a 10 ms exposure blurs the sides by about 1.6 px
+# at walking speed 2 m away, a little sensor noise, slow light fall-off across the hall.
+degradations: {exposure_time_s: 0.01, gaussian_sigma: 2, shot_noise_scale: 0.2,
+               lighting_variation: 0.06, lighting_cycles: 2}

@@ -1,5 +1,6 @@
 add_library(semloc_sim
   collision_world.cpp collision_world.h
+  degradation.cpp degradation.h
   ground_truth.cpp ground_truth.h
   internal/gl.h
   internal/gl_context.cpp internal/gl_context.h

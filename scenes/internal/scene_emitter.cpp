@@ -297,6 +297,24 @@ std::string SceneToYaml(const SceneDescription& scene) {
   Number(out, scene.lighting.ambient);
   out << YAML::EndMap;
 
+  const DegradationSpec& degradations = scene.degradations;
+  out << YAML::Key << "degradations" << YAML::Value << YAML::BeginMap;
+  const auto degradation = [&](const char* key, double value) {
+    out << YAML::Key << key << YAML::Value;
+    Number(out, value);
+  };
+  degradation("exposure_time_s", degradations.exposure_time_s);
+  degradation("max_motion_blur_px", degradations.max_motion_blur_px);
+  degradation("gaussian_sigma", degradations.gaussian_sigma);
+  degradation("shot_noise_scale", degradations.shot_noise_scale);
+  degradation("exposure_gain", degradations.exposure_gain);
+  degradation("exposure_ev", degradations.exposure_ev);
+  degradation("gamma", degradations.gamma);
+  degradation("downsample_factor", degradations.downsample_factor);
+  degradation("lighting_variation", degradations.lighting_variation);
+  out << YAML::Key << "lighting_cycles" << YAML::Value << degradations.lighting_cycles;
+  out << YAML::EndMap;
+
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }

@@ -1,0 +1,351 @@
+#include "sim/degradation.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <numbers>
+#include <opencv2/imgproc.hpp>
+#include <sstream>
+#include <vector>
+
+#include "core/error.h"
+#include "core/internal/opencv.h"
+
+namespace semloc::sim {
+namespace {
+
+constexpr int kChannels = 3;
+// Harmonics summed into the lighting gain field: enough for an irregular pattern, few enough
+// that it stays smooth and cheap.
+constexpr int kLightingHarmonics = 8;
+// Bounds the lighting field's cost and keeps "low frequency" meaningful.
+constexpr int kMaxLightingCycles = 64;
+
+std::string FormatValue(double value) {
+  std::ostringstream text;
+  text << value;
+  return text.str();
+}
+
+// Draws are made from the generator's raw 64-bit output (fully specified by the standard)
+// rather than through std:: distributions (whose algorithms are left to the library), so the
+// same seed gives the same image with any standard library.
+double Uniform01(std::mt19937_64& rng) {
+  return static_cast<double>(rng() >> 11) * 0x1.0p-53;  // [0, 1), 53 random bits.
+}
+
+// Standard normal pairs by the Box-Muller transform.
+class StandardNormal {
+ public:
+  double operator()(std::mt19937_64& rng) {
+    if (has_spare_) {
+      has_spare_ = false;
+      return spare_;
+    }
+    const double radius = std::sqrt(-2.0 * std::log(1.0 - Uniform01(rng)));  // 1 - U in (0, 1].
+    const double angle = 2.0 * std::numbers::pi * Uniform01(rng);
+    spare_ = radius * std::sin(angle);
+    has_spare_ = true;
+    return radius * std::cos(angle);
+  }
+
+ private:
+  double spare_ = 0.0;
+  bool has_spare_ = false;
+};
+
+double ExposureFactor(const DegradationOptions& options) {
+  return options.exposure_gain * std::exp2(options.exposure_ev);
+}
+
+// Floating-point planar copy of an interleaved 8-bit RGB image: channel[c] holds colour c.
+// Planes make the per-row prefix sums of the blur contiguous.
+struct Planes {
+  int width = 0;
+  int height = 0;
+  std::array<ImageF32, kChannels> channel;
+
+  float* plane(int c) { return channel[c].data.data(); }
+  float& at(int c, int u, int v) { return channel[c].at(u, v); }
+};
+
+Planes ToPlanes(const ImageRgb8& rgb) {
+  Planes planes{rgb.width, rgb.height, {}};
+  for (ImageF32& plane : planes.channel) plane = ImageF32(rgb.width, rgb.height, 1);
+  for (int v = 0; v < rgb.height; ++v) {
+    for (int u = 0; u < rgb.width; ++u) {
+      for (int c = 0; c < kChannels; ++c) planes.at(c, u, v) = rgb.at(u, v, c);
+    }
+  }
+  return planes;
+}
+
+// Step 2. Each pixel becomes the mean of its row over [x - L/2, x + L/2] (x its centre, L its
+// signed shift), the row taken as piecewise constant and periodic (the seam wraps). Integrated
+// exactly with per-row prefix sums, so the cost does not grow with the blur length and a
+// one-pixel line spreads over exactly the columns its window touches.
+void MotionBlur(const PanoramaCamera& camera, const CameraMotion& motion,
+                const DegradationOptions& options, const ImageF32& range, Planes& planes) {
+  const int width = planes.width;
+  std::vector<double> shift(width);
+  std::vector<double> prefix(width + 1);
+  std::vector<float> row_out(width);
+  for (int v = 0; v < planes.height; ++v) {
+    for (int u = 0; u < width; ++u) {
+      const float range_m = range.empty() ? std::numeric_limits<float>::infinity() : range.at(u, v);
+      const double s =
+          MotionBlurShiftPx(camera, motion, options.exposure_time_s, u + 0.5, v + 0.5, range_m);
+      shift[u] = std::clamp(s, -options.max_motion_blur_px, options.max_motion_blur_px);
+    }
+    for (int c = 0; c < kChannels; ++c) {
+      float* row = planes.plane(c) + static_cast<std::size_t>(v) * width;
+      prefix[0] = 0.0;
+      for (int u = 0; u < width; ++u) prefix[u + 1] = prefix[u] + row[u];
+      const double total = prefix[width];
+      // Integral of the periodic row from 0 to x (any real x).
+      const auto integral = [&](double x) {
+        const double turns = std::floor(x / width);
+        const double local = x - turns * width;  // [0, width]
+        const int column = std::min(static_cast<int>(local), width - 1);
+        return turns * total + prefix[column] + (local - column) * row[column];
+      };
+      for (int u = 0; u < width; ++u) {
+        const double length = std::abs(shift[u]);
+        if (length < 1e-9) {
+          row_out[u] = row[u];
+          continue;
+        }
+        const double centre = u + 0.5;
+        row_out[u] = static_cast<float>(
+            (integral(centre + 0.5 * length) - integral(centre - 0.5 * length)) / length);
+      }
+      std::copy(row_out.begin(), row_out.end(), row);
+    }
+  }
+}
+
+// Step 4: area average down to round(size / factor), bilinear back up (periodic in u,
+// clamped in v), sampling the small image at the same continuous positions.
+void LowerResolution(double factor, Planes& planes) {
+  const int width = planes.width;
+  const int height = planes.height;
+  const int small_width = std::max(1, static_cast<int>(std::lround(width / factor)));
+  const int small_height = std::max(1, static_cast<int>(std::lround(height / factor)));
+  // Column and row lookups shared by all channels.
+  std::vector<int> u0(width), u1(width), v0(height), v1(height);
+  std::vector<float> a(width), b(height);
+  for (int u = 0; u < width; ++u) {
+    const double x = (u + 0.5) * small_width / width - 0.5;
+    const double x_floor = std::floor(x);
+    a[u] = static_cast<float>(x - x_floor);
+    const int column = static_cast<int>(x_floor);
+    u0[u] = (column % small_width + small_width) % small_width;
+    u1[u] = (u0[u] + 1) % small_width;
+  }
+  for (int v = 0; v < height; ++v) {
+    const double y = (v + 0.5) * small_height / height - 0.5;
+    const double y_floor = std::floor(y);
+    b[v] = static_cast<float>(y - y_floor);
+    const int row = static_cast<int>(y_floor);
+    v0[v] = std::clamp(row, 0, small_height - 1);
+    v1[v] = std::clamp(row + 1, 0, small_height - 1);
+  }
+  cv::Mat small;
+  for (int c = 0; c < kChannels; ++c) {
+    const cv::Mat full = internal::AsMat(planes.channel[c]);
+    cv::resize(full, small, cv::Size(small_width, small_height), 0, 0, cv::INTER_AREA);
+    for (int v = 0; v < height; ++v) {
+      const float* top = small.ptr<float>(v0[v]);
+      const float* bottom = small.ptr<float>(v1[v]);
+      float* out = planes.plane(c) + static_cast<std::size_t>(v) * width;
+      for (int u = 0; u < width; ++u) {
+        const float upper = top[u0[u]] + a[u] * (top[u1[u]] - top[u0[u]]);
+        const float lower = bottom[u0[u]] + a[u] * (bottom[u1[u]] - bottom[u0[u]]);
+        out[u] = upper + b[v] * (lower - upper);
+      }
+    }
+  }
+}
+
+void CheckInputs(const DegradationOptions& options, const Panorama& panorama) {
+  ThrowIfInvalid(options.Validate());
+  const PanoramaCamera& camera = panorama.camera;
+  const ImageRgb8& rgb = panorama.rgb;
+  if (rgb.channels != kChannels || rgb.width != camera.width || rgb.height != camera.height ||
+      rgb.data.size() != static_cast<std::size_t>(rgb.width) * rgb.height * rgb.channels) {
+    throw InputError("ApplyDegradations: panorama.rgb is " + std::to_string(rgb.width) + "x" +
+                     std::to_string(rgb.height) + "x" + std::to_string(rgb.channels) +
+                     ": expected " + std::to_string(camera.width) + "x" +
+                     std::to_string(camera.height) + "x3 (the camera's size, RGB)");
+  }
+  const ImageF32& range = panorama.range;
+  if (!range.empty() &&
+      (range.width != camera.width || range.height != camera.height || range.channels != 1)) {
+    throw InputError("ApplyDegradations: panorama.range is " + std::to_string(range.width) + "x" +
+                     std::to_string(range.height) + "x" + std::to_string(range.channels) +
+                     ": expected empty or " + std::to_string(camera.width) + "x" +
+                     std::to_string(camera.height) + "x1");
+  }
+}
+
+}  // namespace
+
+std::string DegradationOptions::Validate() const {
+  std::string violations;
+  const auto check = [&](bool ok, const char* name, double value, const char* wanted) {
+    if (!ok) {
+      violations += std::string("DegradationOptions.") + name + " = " + FormatValue(value) +
+                    ": must be " + wanted + "\n";
+    }
+  };
+  const auto finite = [](double value) { return std::isfinite(value); };
+  check(finite(exposure_time_s) && exposure_time_s >= 0.0, "exposure_time_s", exposure_time_s,
+        ">= 0 (seconds)");
+  check(finite(max_motion_blur_px) && max_motion_blur_px >= 1.0, "max_motion_blur_px",
+        max_motion_blur_px, ">= 1 (pixels)");
+  check(finite(gaussian_sigma) && gaussian_sigma >= 0.0, "gaussian_sigma", gaussian_sigma,
+        ">= 0 (8-bit levels)");
+  check(finite(shot_noise_scale) && shot_noise_scale >= 0.0, "shot_noise_scale", shot_noise_scale,
+        ">= 0 (8-bit levels)");
+  check(finite(exposure_gain) && exposure_gain > 0.0, "exposure_gain", exposure_gain, "> 0");
+  check(finite(exposure_ev), "exposure_ev", exposure_ev, "finite (stops)");
+  check(finite(gamma) && gamma > 0.0, "gamma", gamma, "> 0");
+  check(finite(downsample_factor) && downsample_factor >= 1.0, "downsample_factor",
+        downsample_factor, ">= 1");
+  check(finite(lighting_variation) && lighting_variation >= 0.0 && lighting_variation < 1.0,
+        "lighting_variation", lighting_variation, "in [0, 1)");
+  check(lighting_cycles >= 1 && lighting_cycles <= kMaxLightingCycles, "lighting_cycles",
+        lighting_cycles, "in [1, 64]");
+  return violations;
+}
+
+bool DegradationOptions::IsIdentity() const {
+  return exposure_time_s == 0.0 && gaussian_sigma == 0.0 && shot_noise_scale == 0.0 &&
+         ExposureFactor(*this) == 1.0 && gamma == 1.0 && downsample_factor == 1.0 &&
+         lighting_variation == 0.0;
+}
+
+double MotionBlurShiftPx(const PanoramaCamera& camera, const CameraMotion& motion,
+                         double exposure_time_s, double x, double y, float range_m) {
+  double bearing_rate = -motion.angular_speed;  // rad/s of a static point's bearing.
+  const double rho = static_cast<double>(range_m) * std::cos(camera.ElevationOfY(y));
+  if (motion.linear_speed != 0.0 && std::isfinite(rho) && rho > 0.0) {
+    bearing_rate +=
+        motion.linear_speed * std::sin(camera.BearingOfX(x) - motion.motion_bearing) / rho;
+  }
+  return -camera.width / (2.0 * std::numbers::pi) * bearing_rate * exposure_time_s;
+}
+
+ImageF32 LightingGainField(int width, int height, const DegradationOptions& options,
+                           std::mt19937_64& rng) {
+  ThrowIfInvalid(options.Validate());
+  ImageF32 field(width, height, 1, 1.0f);
+  if (options.lighting_variation == 0.0 || width <= 0 || height <= 0) return field;
+  // f(u, v) = sum_k a_k cos(2 pi ku_k x / W + phi_k) cos(2 pi kv_k y / H + psi_k) / sum_k a_k,
+  // in [-1, 1]. Integer horizontal frequencies keep the field periodic across the seam.
+  std::vector<std::vector<double>> across(kLightingHarmonics, std::vector<double>(width));
+  std::vector<std::vector<double>> down(kLightingHarmonics, std::vector<double>(height));
+  std::vector<double> amplitude(kLightingHarmonics);
+  double amplitude_sum = 0.0;
+  const int cycles = options.lighting_cycles;
+  for (int k = 0; k < kLightingHarmonics; ++k) {
+    const int cycles_u = std::min(cycles, static_cast<int>(Uniform01(rng) * (cycles + 1)));
+    const double cycles_v = Uniform01(rng) * cycles;
+    const double phase_u = 2.0 * std::numbers::pi * Uniform01(rng);
+    const double phase_v = 2.0 * std::numbers::pi * Uniform01(rng);
+    amplitude[k] = 1.0 - Uniform01(rng);  // (0, 1].
+    amplitude_sum += amplitude[k];
+    for (int u = 0; u < width; ++u) {
+      across[k][u] = std::cos(2.0 * std::numbers::pi * cycles_u * (u + 0.5) / width + phase_u);
+    }
+    for (int v = 0; v < height; ++v) {
+      down[k][v] = std::cos(2.0 * std::numbers::pi * cycles_v * (v + 0.5) / height + phase_v);
+    }
+  }
+  const double scale = options.lighting_variation / amplitude_sum;
+  for (int v = 0; v < height; ++v) {
+    for (int u = 0; u < width; ++u) {
+      double f = 0.0;
+      for (int k = 0; k < kLightingHarmonics; ++k) f += amplitude[k] * across[k][u] * down[k][v];
+      field.at(u, v) = static_cast<float>(1.0 + scale * f);
+    }
+  }
+  return field;
+}
+
+void ApplyDegradations(const DegradationOptions& options, const CameraMotion& motion,
+                       std::mt19937_64& rng, Panorama& panorama) {
+  CheckInputs(options, panorama);
+  if (options.IsIdentity()) return;
+  ImageRgb8& rgb = panorama.rgb;
+  const int width = rgb.width;
+  const int height = rgb.height;
+  Planes planes = ToPlanes(rgb);
+
+  if (options.lighting_variation > 0.0) {
+    const ImageF32 gain = LightingGainField(width, height, options, rng);
+    for (int c = 0; c < kChannels; ++c) {
+      float* plane = planes.plane(c);
+      for (std::size_t i = 0; i < gain.data.size(); ++i) plane[i] *= gain.data[i];
+    }
+  }
+  if (options.exposure_time_s > 0.0) {
+    MotionBlur(panorama.camera, motion, options, panorama.range, planes);
+  }
+  if (const double factor = ExposureFactor(options); factor != 1.0) {
+    for (ImageF32& plane : planes.channel) {
+      for (float& value : plane.data) value = static_cast<float>(std::min(value * factor, 255.0));
+    }
+  }
+  if (options.downsample_factor > 1.0) LowerResolution(options.downsample_factor, planes);
+  if (options.gamma != 1.0) {
+    for (ImageF32& plane : planes.channel) {
+      for (float& value : plane.data) {
+        value = static_cast<float>(255.0 * std::pow(std::max(value, 0.0f) / 255.0, options.gamma));
+      }
+    }
+  }
+
+  // Noise and rounding, interleaved in pixel order so the draws follow the image's layout.
+  const bool noisy = options.gaussian_sigma > 0.0 || options.shot_noise_scale > 0.0;
+  const double read_variance = options.gaussian_sigma * options.gaussian_sigma;
+  StandardNormal normal;
+  for (int v = 0; v < height; ++v) {
+    for (int u = 0; u < width; ++u) {
+      for (int c = 0; c < kChannels; ++c) {
+        double value = planes.at(c, u, v);
+        if (noisy) {
+          const double variance = read_variance + options.shot_noise_scale * std::max(value, 0.0);
+          value += std::sqrt(variance) * normal(rng);
+        }
+        rgb.at(u, v, c) =
+            static_cast<std::uint8_t>(std::clamp(std::floor(value + 0.5), 0.0, 255.0));
+      }
+    }
+  }
+}
+
+Panorama Degraded(const Panorama& panorama, const DegradationOptions& options,
+                  const CameraMotion& motion, std::mt19937_64& rng) {
+  Panorama copy = panorama;
+  ApplyDegradations(options, motion, rng, copy);
+  return copy;
+}
+
+DegradationOptions DegradationOptionsOf(const scenes::SceneDescription& scene) {
+  const scenes::DegradationSpec& spec = scene.degradations;
+  return DegradationOptions{.exposure_time_s = spec.exposure_time_s,
+                            .max_motion_blur_px = spec.max_motion_blur_px,
+                            .gaussian_sigma = spec.gaussian_sigma,
+                            .shot_noise_scale = spec.shot_noise_scale,
+                            .exposure_gain = spec.exposure_gain,
+                            .exposure_ev = spec.exposure_ev,
+                            .gamma = spec.gamma,
+                            .downsample_factor = spec.downsample_factor,
+                            .lighting_variation = spec.lighting_variation,
+                            .lighting_cycles = spec.lighting_cycles};
+}
+
+}  // namespace semloc::sim
