@@ -73,6 +73,8 @@ Setup LoadSetup(const fs::path& scene_path) {
   setup.scene = fs::exists(scene_path) ? scenes::LoadScene(scene_path) : SyntheticHall();
   setup.poses = setup.scene.TrajectoryFramePoses();
   if (setup.poses.empty()) setup.poses.push_back(setup.scene.StartPose());
+  // The scene's own panorama camera (elevation range and model) at 2048 x 512.
+  setup.camera = setup.scene.sensors.panorama;
   setup.camera.width = 2048;
   setup.camera.height = 512;
   return setup;
@@ -167,6 +169,9 @@ void PrintSummary(const Setup& setup, int rounds) {
   RendererOptions no_culling;
   no_culling.cull_back_faces = false;
   add("no back-face culling", no_culling);
+  RendererOptions up_view;
+  up_view.max_side_elevation = DegToRad(45.0);
+  add("up/down views beyond 45 deg", up_view);
 
   const double height = setup.scene.robot.camera_height;
   for (Config& config : configs) {

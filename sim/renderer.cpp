@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <unordered_map>
 
+#include "core/angles.h"
 #include "core/error.h"
 #include "core/internal/opencv.h"
 #include "sim/internal/gl.h"
@@ -26,6 +27,10 @@ std::string RendererOptions::Validate() const {
   }
   if (!(resolution_scale > 0.0 && resolution_scale <= 4.0)) {
     out << "RendererOptions.resolution_scale = " << resolution_scale << ": must be in (0, 4]\n";
+  }
+  if (!(max_side_elevation >= kPi / 4 - 1e-12 && max_side_elevation <= DegToRad(80.0))) {
+    out << "RendererOptions.max_side_elevation = " << max_side_elevation
+        << ": must be in [pi/4, 80 deg] (radians)\n";
   }
   if (!(near_m > 0.0 && std::isfinite(near_m))) {
     out << "RendererOptions.near_m = " << near_m << ": must be a finite number > 0\n";
@@ -558,6 +563,7 @@ struct PanoramaRenderer::Impl {
     internal::ViewLayoutOptions view_options;
     view_options.side_views = options.side_views;
     view_options.resolution_scale = options.resolution_scale;
+    view_options.max_side_elevation = options.max_side_elevation;
     try {
       layout = internal::MakeViewLayout(camera, view_options);
     } catch (const std::invalid_argument& error) {

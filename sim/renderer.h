@@ -19,6 +19,10 @@ struct RendererOptions {
   // Perspective views around the horizon: 4, 6 or 8. Views above +45 / below -45 degrees are
   // added only when the camera sees that far up or down.
   int side_views = 8;
+  // Side views reach up (down) to this elevation (radians, in [pi/4, 80 deg]); a camera that
+  // sees beyond it gets an extra view looking straight up (down). Taller side views cost fewer
+  // triangles than an extra view; at 60 deg the two balance for a hall's ceiling.
+  double max_side_elevation = 1.0471975511965976;  // 60 deg.
   // View pixels per panorama pixel at each view's centre, in (0, 4]. Below 1 the colour
   // image gets softer; range and ids stay exact per sample but coarser.
   double resolution_scale = 0.8;

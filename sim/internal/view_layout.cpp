@@ -11,10 +11,6 @@
 namespace semloc::sim::internal {
 namespace {
 
-// Views at or above this elevation limit belong to the up/down views (their 90-degree square
-// frustum covers every bearing from 45 degrees on).
-constexpr double kCapElevation = kPi / 4.0;
-
 // Rows of a rotation from camera axes to eye axes, given the eye's right, up and -forward.
 Eigen::Matrix3d EyeRotation(const Eigen::Vector3d& right, const Eigen::Vector3d& up,
                             const Eigen::Vector3d& forward) {
@@ -55,12 +51,16 @@ ViewLayout MakeViewLayout(const PanoramaCamera& camera, const ViewLayoutOptions&
           : camera.height / (camera.max_elevation - camera.min_elevation);
   const double focal_px = options.resolution_scale * std::max(horizontal_density, vertical_density);
 
-  const bool up_view = camera.max_elevation > kCapElevation;
-  const bool down_view = camera.min_elevation < -kCapElevation;
+  // Above `cap` (below -cap) the up (down) view takes over; its square frustum of half-size
+  // cot(cap) holds every direction at or beyond cap at any bearing.
+  const double cap = options.max_side_elevation;
+  const bool up_view = camera.max_elevation > cap;
+  const bool down_view = camera.min_elevation < -cap;
+  const double cap_half_size = 1.0 / std::tan(cap);
   const double half_sector = kPi / n;
   const double edge = 1.0 / std::cos(half_sector);  // tan grows by this at the sector edges.
-  const double top = (up_view ? 1.0 : std::tan(camera.max_elevation)) * edge;
-  const double bottom = (down_view ? -1.0 : std::tan(camera.min_elevation)) * edge;
+  const double top = std::tan(up_view ? cap : camera.max_elevation) * edge;
+  const double bottom = std::tan(down_view ? -cap : camera.min_elevation) * edge;
   const double half_width = std::tan(half_sector);
 
   const Eigen::Vector3d z_up = Eigen::Vector3d::UnitZ();
@@ -74,11 +74,13 @@ ViewLayout MakeViewLayout(const PanoramaCamera& camera, const ViewLayoutOptions&
   const Eigen::Vector3d x_forward = Eigen::Vector3d::UnitX();
   const Eigen::Vector3d y_left = Eigen::Vector3d::UnitY();
   if (up_view) {  // looking up, forward at the top of the view.
-    layout.views.push_back(
-        SizedView(EyeRotation(y_left, x_forward, z_up), focal_px, -1, 1, -1, 1, options.margin_px));
+    layout.views.push_back(SizedView(EyeRotation(y_left, x_forward, z_up), focal_px, -cap_half_size,
+                                     cap_half_size, -cap_half_size, cap_half_size,
+                                     options.margin_px));
   }
   if (down_view) {  // looking down, forward at the top of the view.
-    layout.views.push_back(SizedView(EyeRotation(-y_left, x_forward, -z_up), focal_px, -1, 1, -1, 1,
+    layout.views.push_back(SizedView(EyeRotation(-y_left, x_forward, -z_up), focal_px,
+                                     -cap_half_size, cap_half_size, -cap_half_size, cap_half_size,
                                      options.margin_px));
   }
   for (PerspectiveView& view : layout.views) {
@@ -105,9 +107,9 @@ ViewLayout MakeViewLayout(const PanoramaCamera& camera, const ViewLayoutOptions&
       const double bearing = camera.BearingOfColumn(u);
       const Eigen::Vector3d ray = camera.RayOfPixel(u + 0.5, v + 0.5);
       int index;
-      if (up_view && elevation > kCapElevation) {
+      if (up_view && elevation > cap) {
         index = n;
-      } else if (down_view && elevation < -kCapElevation) {
+      } else if (down_view && elevation < -cap) {
         index = n + (up_view ? 1 : 0);
       } else {
         // Sector k is centred at bearing 2 pi k / n.

@@ -39,6 +39,9 @@ struct ViewLayoutOptions {
   int side_views = 4;             // views around the horizon: 4, 6 or 8.
   double resolution_scale = 1.0;  // view pixels per panorama pixel at the view centre.
   int margin_px = 2;              // overlap drawn around each view for bilinear sampling.
+  // Side views reach up (down) to this elevation, radians in [pi/4, 80 deg]; an up (down)
+  // view is added only when the camera sees beyond it.
+  double max_side_elevation = 1.0471975511965976;  // 60 deg.
 };
 
 // The views covering a camera's whole field of view, and the tables that resample the atlas
@@ -61,8 +64,8 @@ struct ViewLayout {
 };
 
 // Builds the views for `camera`: `side_views` views around the horizon, each covering its
-// sector of bearings and the camera's elevation range up to +-45 deg at the sector edges,
-// plus an up (down) view when the camera sees above +45 (below -45) deg.
+// sector of bearings and the camera's elevation range up to +-max_side_elevation, plus an up
+// (down) view when the camera sees above (below) that.
 ViewLayout MakeViewLayout(const PanoramaCamera& camera, const ViewLayoutOptions& options);
 
 }  // namespace semloc::sim::internal

@@ -43,7 +43,7 @@ TEST_P(ViewLayoutTest, EveryPanoramaPixelTakesItsValueFromExactlyOneAtlasPixel) 
 TEST_P(ViewLayoutTest, NearestAtlasPixelLooksAlongThePanoramaPixelsRay) {
   const PanoramaCamera camera = Camera();
   const ViewLayout layout = Layout();
-  const int up_down = std::get<2>(GetParam()) > 45.0 ? 2 : 0;
+  const int up_down = std::get<2>(GetParam()) > 60.0 ? 2 : 0;  // max_side_elevation.
   EXPECT_EQ(layout.views.size(), static_cast<size_t>(std::get<0>(GetParam()) + up_down));
   double worst_px = 0.0;
   for (int v = 0; v < camera.height; ++v) {
@@ -81,13 +81,35 @@ INSTANTIATE_TEST_SUITE_P(Layouts, ViewLayoutTest,
                          ::testing::Combine(::testing::Values(4, 6, 8),
                                             ::testing::Values(PanoramaModel::kCylindrical,
                                                               PanoramaModel::kEquirectangular),
-                                            ::testing::Values(30.0, 45.0, 70.0)),
+                                            ::testing::Values(30.0, 45.0, 60.0, 75.0)),
                          [](const auto& info) {
                            return std::to_string(std::get<0>(info.param)) + "_views_" +
                                   ToString(std::get<1>(info.param)) + "_" +
                                   std::to_string(static_cast<int>(std::get<2>(info.param))) +
                                   "_deg";
                          });
+
+TEST(ViewLayout, UpAndDownViewsTakeOverBeyondTheSideViewLimit) {
+  PanoramaCamera camera;
+  camera.width = 720;
+  camera.height = 480;
+  camera.model = PanoramaModel::kEquirectangular;
+  camera.min_elevation = DegToRad(-80);
+  camera.max_elevation = DegToRad(80);
+  ViewLayoutOptions options;
+  options.max_side_elevation = DegToRad(45);
+  const ViewLayout layout = MakeViewLayout(camera, options);
+  ASSERT_EQ(layout.views.size(), 6u);
+  const std::uint64_t total =
+      std::accumulate(layout.atlas_weights.begin(), layout.atlas_weights.end(), std::uint64_t{0});
+  EXPECT_EQ(total, static_cast<std::uint64_t>(camera.width) * camera.height);
+  // The top row (80 deg up) samples the up view, the horizon a side view.
+  const cv::Vec2s top = layout.nearest_xy.at<cv::Vec2s>(0, 100);
+  EXPECT_GE(top[0], layout.views[4].atlas_x);
+  EXPECT_LT(top[0], layout.views[4].atlas_x + layout.views[4].width);
+  const cv::Vec2s horizon = layout.nearest_xy.at<cv::Vec2s>(camera.height / 2, 100);
+  EXPECT_LT(horizon[0], layout.views[4].atlas_x);
+}
 
 TEST(ViewLayout, ForwardSideViewLooksAlongTheRobotsX) {
   const ViewLayout layout = MakeViewLayout(PanoramaCamera{}, ViewLayoutOptions{});
