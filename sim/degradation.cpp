@@ -36,7 +36,8 @@ double Uniform01(std::mt19937_64& rng) {
   return static_cast<double>(rng() >> 11) * 0x1.0p-53;  // [0, 1), 53 random bits.
 }
 
-// Standard normal pairs by the Box-Muller transform.
+// Standard normal pairs by Marsaglia's polar method (no trigonometry: a third faster than
+// Box-Muller, which matters at three draws per pixel).
 class StandardNormal {
  public:
   double operator()(std::mt19937_64& rng) {
@@ -44,16 +45,55 @@ class StandardNormal {
       has_spare_ = false;
       return spare_;
     }
-    const double radius = std::sqrt(-2.0 * std::log(1.0 - Uniform01(rng)));  // 1 - U in (0, 1].
-    const double angle = 2.0 * std::numbers::pi * Uniform01(rng);
-    spare_ = radius * std::sin(angle);
+    double x = 0.0, y = 0.0, r2 = 0.0;
+    do {
+      x = 2.0 * Uniform01(rng) - 1.0;
+      y = 2.0 * Uniform01(rng) - 1.0;
+      r2 = x * x + y * y;
+    } while (r2 >= 1.0 || r2 == 0.0);
+    const double scale = std::sqrt(-2.0 * std::log(r2) / r2);
+    spare_ = y * scale;
     has_spare_ = true;
-    return radius * std::cos(angle);
+    return x * scale;
   }
 
  private:
   double spare_ = 0.0;
   bool has_spare_ = false;
+};
+
+// The shift of MotionBlurShiftPx from its parts: px_per_rad_s = width / (2 pi) * exposure,
+// sin_relative = sin(bearing - motion_bearing), cos_elevation of the row.
+double Shift(double px_per_rad_s, const CameraMotion& motion, double sin_relative,
+             double cos_elevation, float range_m) {
+  double bearing_rate = -motion.angular_speed;  // rad/s of a static point's bearing.
+  const double rho = static_cast<double>(range_m) * cos_elevation;
+  if (motion.linear_speed != 0.0 && std::isfinite(rho) && rho > 0.0) {
+    bearing_rate += motion.linear_speed * sin_relative / rho;
+  }
+  return -px_per_rad_s * bearing_rate;
+}
+
+// 255 * (x / 255)^gamma by table lookup with linear interpolation (16 entries per level; error
+// below 0.003 levels above one level), and std::pow below one level, where gamma < 1 is steep.
+class ToneCurve {
+ public:
+  explicit ToneCurve(double gamma) : gamma_(gamma), table_(kSteps * 255 + 2) {
+    for (std::size_t i = 0; i < table_.size(); ++i) table_[i] = Exact(double(i) / kSteps);
+  }
+  float operator()(float x) const {
+    if (x < 1.0f) return static_cast<float>(Exact(std::max(x, 0.0f)));
+    const float position = std::min(x, 255.0f) * kSteps;
+    const int i = static_cast<int>(position);
+    const float a = position - static_cast<float>(i);
+    return table_[i] + a * (table_[i + 1] - table_[i]);
+  }
+
+ private:
+  static constexpr int kSteps = 16;
+  double Exact(double x) const { return 255.0 * std::pow(x / 255.0, gamma_); }
+  double gamma_;
+  std::vector<float> table_;
 };
 
 double ExposureFactor(const DegradationOptions& options) {
@@ -89,14 +129,19 @@ Planes ToPlanes(const ImageRgb8& rgb) {
 void MotionBlur(const PanoramaCamera& camera, const CameraMotion& motion,
                 const DegradationOptions& options, const ImageF32& range, Planes& planes) {
   const int width = planes.width;
+  const double px_per_rad_s = width / (2.0 * std::numbers::pi) * options.exposure_time_s;
+  std::vector<double> sin_relative(width);
+  for (int u = 0; u < width; ++u) {
+    sin_relative[u] = std::sin(camera.BearingOfColumn(u) - motion.motion_bearing);
+  }
   std::vector<double> shift(width);
   std::vector<double> prefix(width + 1);
   std::vector<float> row_out(width);
   for (int v = 0; v < planes.height; ++v) {
+    const double cos_elevation = std::cos(camera.ElevationOfRow(v));
     for (int u = 0; u < width; ++u) {
       const float range_m = range.empty() ? std::numeric_limits<float>::infinity() : range.at(u, v);
-      const double s =
-          MotionBlurShiftPx(camera, motion, options.exposure_time_s, u + 0.5, v + 0.5, range_m);
+      const double s = Shift(px_per_rad_s, motion, sin_relative[u], cos_elevation, range_m);
       shift[u] = std::clamp(s, -options.max_motion_blur_px, options.max_motion_blur_px);
     }
     for (int c = 0; c < kChannels; ++c) {
@@ -229,13 +274,9 @@ bool DegradationOptions::IsIdentity() const {
 
 double MotionBlurShiftPx(const PanoramaCamera& camera, const CameraMotion& motion,
                          double exposure_time_s, double x, double y, float range_m) {
-  double bearing_rate = -motion.angular_speed;  // rad/s of a static point's bearing.
-  const double rho = static_cast<double>(range_m) * std::cos(camera.ElevationOfY(y));
-  if (motion.linear_speed != 0.0 && std::isfinite(rho) && rho > 0.0) {
-    bearing_rate +=
-        motion.linear_speed * std::sin(camera.BearingOfX(x) - motion.motion_bearing) / rho;
-  }
-  return -camera.width / (2.0 * std::numbers::pi) * bearing_rate * exposure_time_s;
+  return Shift(camera.width / (2.0 * std::numbers::pi) * exposure_time_s, motion,
+               std::sin(camera.BearingOfX(x) - motion.motion_bearing),
+               std::cos(camera.ElevationOfY(y)), range_m);
 }
 
 ImageF32 LightingGainField(int width, int height, const DegradationOptions& options,
@@ -301,10 +342,9 @@ void ApplyDegradations(const DegradationOptions& options, const CameraMotion& mo
   }
   if (options.downsample_factor > 1.0) LowerResolution(options.downsample_factor, planes);
   if (options.gamma != 1.0) {
+    const ToneCurve tone(options.gamma);
     for (ImageF32& plane : planes.channel) {
-      for (float& value : plane.data) {
-        value = static_cast<float>(255.0 * std::pow(std::max(value, 0.0f) / 255.0, options.gamma));
-      }
+      for (float& value : plane.data) value = tone(value);
     }
   }
 
