@@ -1,0 +1,63 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/bearing_heatmap.h"
+
+namespace semloc::detection {
+
+// How 1D heatmaps are scored against ground truth (issue 4, `semloc detect-eval`).
+struct HeatmapEvalOptions {
+  double tolerance = 0.05235987755982988;    // radians (3 deg): a peak or bin "at" a landmark.
+  double peak_window = 0.05235987755982988;  // radians (3 deg): a peak is the maximum within it.
+  // A peak must also reach this fraction of the panorama's largest value for the class, so
+  // the ripple of a soft heatmap does not count as peaks (the evaluation's choice, not seed 000's).
+  double peak_min_relative = 0.5;
+  double peak_min_value = 1e-6;  // and this absolute value (a flat zero heatmap has no peaks).
+
+  std::string Validate() const;
+};
+
+// One landmark of the evaluated class seen from one panorama.
+struct LandmarkTruth {
+  double bearing = 0.0;  // radians, robot frame.
+  // Counts for recall and as an AUC positive (issue 4: within 20 m and at least half visible).
+  // Visible landmarks that are not eligible are neither positives nor false peaks.
+  bool eligible = false;
+};
+
+// Bins that are peaks: the largest value within +-peak_window (across the seam; the first bin of
+// a plateau), at least peak_min_value and peak_min_relative times the map's maximum.
+std::vector<int> FindPeaks(const BearingHeatmap& heatmap, const HeatmapEvalOptions& options);
+
+// Area under the ROC curve of `scores` against `labels` (Mann-Whitney, ties count half); 0.5
+// if either class is empty.
+double AreaUnderRoc(const std::vector<double>& scores, const std::vector<bool>& labels);
+
+struct ClassEvalResult {
+  int n_landmarks = 0;  // eligible landmark sightings over all panoramas.
+  int n_found = 0;      // of those, with a peak within tolerance.
+  int n_panoramas = 0;
+  int n_false_peaks = 0;  // peaks with no visible landmark of the class within tolerance.
+  double recall = 0.0;
+  double auc = 0.5;
+  double false_peaks_per_panorama = 0.0;
+};
+
+// Accumulates one class's scores over panoramas.
+class ClassEvaluator {
+ public:
+  explicit ClassEvaluator(const HeatmapEvalOptions& options = {});
+  // `truths`: every landmark of the class with a visible pixel in this panorama.
+  void AddPanorama(const BearingHeatmap& heatmap, const std::vector<LandmarkTruth>& truths);
+  ClassEvalResult Result() const;
+
+ private:
+  HeatmapEvalOptions options_;
+  ClassEvalResult counts_;
+  std::vector<double> scores_;
+  std::vector<bool> labels_;
+};
+
+}  // namespace semloc::detection

@@ -1,0 +1,158 @@
+#include "detection/features.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "core/error.h"
+#include "detection/internal/geometry.h"
+#include "tests/detection/reference_detector.h"
+#include "tests/detection/test_images.h"
+
+namespace semloc::detection {
+namespace {
+
+using ::testing::HasSubstr;
+
+ImageF32 Affine(const ImageF32& image, float a, float b) {
+  ImageF32 out = image;
+  for (float& v : out.data) v = a * v + b;
+  return out;
+}
+
+float MaxAbsDifference(const BlockHistograms& x, const BlockHistograms& y) {
+  float worst = 0.0f;
+  for (size_t i = 0; i < x.values.size(); ++i) {
+    worst = std::max(worst, std::abs(x.values[i] - y.values[i]));
+  }
+  return worst;
+}
+
+TEST(Hoge, BlockHistogramsChangeByAtMost1e3UnderAffineIntensityChange) {
+  const ImageF32 grey = GreyOf(ToFloatRgb(testing::RandomImage(96, 48, 6, 11), "test"));
+  const HogeOptions options;
+  for (bool wrap : {false, true}) {
+    const BlockHistograms h = ComputeHoge(grey, options, wrap);
+    for (auto [a, b] : {std::pair{2.5f, 40.0f}, std::pair{0.3f, -10.0f}, std::pair{1.0f, 100.0f}}) {
+      EXPECT_LE(MaxAbsDifference(h, ComputeHoge(Affine(grey, a, b), options, wrap)), 1e-3f)
+          << "a = " << a << ", b = " << b << ", wrap = " << wrap;
+    }
+  }
+}
+
+TEST(Hoge, EveryBlockHistogramSumsToOne) {
+  const ImageF32 grey = GreyOf(ToFloatRgb(testing::RandomImage(64, 40, 5, 3), "test"));
+  const BlockHistograms h = ComputeHoge(grey, HogeOptions{}, true);
+  ASSERT_EQ(h.num_bins, 9);
+  ASSERT_EQ(h.width_blocks, 16);
+  ASSERT_EQ(h.height_blocks, 10);
+  for (int by = 0; by < h.height_blocks; ++by) {
+    for (int bx = 0; bx < h.width_blocks; ++bx) {
+      double sum = 0.0;
+      for (int bin = 0; bin < h.num_bins; ++bin) sum += h.at(bx, by, bin);
+      EXPECT_NEAR(sum, 1.0, 1e-5) << "block " << bx << ", " << by;
+    }
+  }
+}
+
+TEST(Hoge, FlatImageIsAllNoStructure) {
+  const BlockHistograms h = ComputeHoge(ImageF32(16, 16, 1, 77.0f), HogeOptions{}, false);
+  for (int by = 0; by < h.height_blocks; ++by) {
+    for (int bx = 0; bx < h.width_blocks; ++bx) EXPECT_EQ(h.at(bx, by, 8), 1.0f);
+  }
+}
+
+TEST(Hoge, VerticalEdgeHasMostEnergyAtOrientationZero) {
+  ImageF32 grey(32, 32, 1, 10.0f);
+  for (int v = 0; v < 32; ++v)
+    for (int u = 16; u < 32; ++u) grey.at(u, v) = 200.0f;
+  const BlockHistograms h = ComputeHoge(grey, HogeOptions{}, false);
+  // Blocks 3 and 4 straddle the edge at u = 16; orientation 0 is d2/dx2 (across the edge).
+  for (int bin = 1; bin < 9; ++bin) EXPECT_GT(h.at(3, 4, 0), h.at(3, 4, bin));
+}
+
+TEST(Hoge, MatchesTheReferenceLoops) {
+  const ImageF32 grey = GreyOf(ToFloatRgb(testing::RandomImage(60, 36, 4, 5), "test"));
+  for (bool wrap : {false, true}) {
+    const BlockHistograms fast = ComputeHoge(grey, HogeOptions{}, wrap);
+    const reference::Histograms slow = reference::Hoge(grey, HogeOptions{}, wrap);
+    ASSERT_EQ(fast.values.size(), slow.values.size());
+    for (size_t i = 0; i < fast.values.size(); ++i) {
+      ASSERT_NEAR(fast.values[i], slow.values[i], 1e-5) << "value " << i << " wrap " << wrap;
+    }
+  }
+}
+
+TEST(Hqc, EveryBlockHistogramSumsToOneOver64Colours) {
+  const BlockHistograms h = ComputeHqc(ToFloatRgb(testing::RandomImage(40, 24, 3, 8), "t"), {});
+  ASSERT_EQ(h.num_bins, 64);
+  for (int by = 0; by < h.height_blocks; ++by) {
+    for (int bx = 0; bx < h.width_blocks; ++bx) {
+      double sum = 0.0;
+      for (int bin = 0; bin < 64; ++bin) sum += h.at(bx, by, bin);
+      EXPECT_NEAR(sum, 1.0, 1e-6);
+    }
+  }
+}
+
+TEST(Hqc, QuantisesToTheNearestOfFourLevelsPerChannel) {
+  ImageF32 rgb(4, 4, 3);
+  for (int i = 0; i < 16; ++i) {
+    rgb.data[3 * i] = 250.0f;     // -> level 3
+    rgb.data[3 * i + 1] = 90.0f;  // -> level 1 (85)
+    rgb.data[3 * i + 2] = 40.0f;  // -> level 0
+  }
+  const BlockHistograms h = ComputeHqc(rgb, {});
+  EXPECT_EQ(h.at(0, 0, (3 * 4 + 1) * 4 + 0), 1.0f);
+}
+
+TEST(Features, RejectANanPixelNamingIt) {
+  ImageF32 grey(16, 16, 1, 1.0f);
+  grey.at(5, 7) = std::numeric_limits<float>::quiet_NaN();
+  try {
+    ComputeHoge(grey, HogeOptions{}, false);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("pixel (5, 7)"));
+    EXPECT_THAT(e.what(), HasSubstr("finite"));
+  }
+  ImageF32 rgb(16, 16, 3, 1.0f);
+  rgb.at(2, 3, 1) = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_THROW(ComputeHqc(rgb, {}), InputError);
+}
+
+TEST(Features, RejectAGreyImageForHqcAndAnImageSmallerThanABlock) {
+  EXPECT_THROW(ComputeHqc(ImageF32(16, 16, 1), {}), InputError);
+  EXPECT_THROW(ComputeHoge(ImageF32(3, 3, 1), HogeOptions{}, false), InputError);
+  EXPECT_THROW(ToFloatRgb(ImageRgb8(8, 8, 1), "panorama"), InputError);
+  EXPECT_THROW(ToFloatRgb(ImageRgb8(), "panorama"), InputError);
+}
+
+TEST(PyramidResize, AveragesOverPixelFootprints) {
+  const ImageF32 image = ToFloatRgb(testing::RandomImage(40, 20, 1, 9), "t");
+  const ImageF32 small = internal::ResizeArea(image, 30, 15);
+  // Plain area average: output pixel (x, y) covers [x, x + 1) * 4/3 in both axes.
+  for (int y = 0; y < 15; ++y) {
+    for (int x = 0; x < 30; ++x) {
+      for (int c = 0; c < 3; ++c) {
+        double sum = 0.0, area = 0.0;
+        for (int v = 0; v < 20; ++v) {
+          const double oy = std::max(
+              0.0, std::min(v + 1.0, (y + 1) * 4.0 / 3) - std::max<double>(v, y * 4.0 / 3));
+          for (int u = 0; u < 40; ++u) {
+            const double ox = std::max(
+                0.0, std::min(u + 1.0, (x + 1) * 4.0 / 3) - std::max<double>(u, x * 4.0 / 3));
+            sum += ox * oy * image.at(u, v, c);
+            area += ox * oy;
+          }
+        }
+        ASSERT_NEAR(small.at(x, y, c), sum / area, 1e-3) << x << ", " << y;
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace semloc::detection
