@@ -16,6 +16,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -149,7 +150,14 @@ void PrintSummary(const Setup& setup, int rounds) {
     RendererOptions options;
     std::unique_ptr<World> world;
     std::unique_ptr<PanoramaRenderer> renderer;
-    std::vector<double> frame_ms, draw_ms, read_back_ms, resample_ms;
+    std::vector<double> frame_ms, cpu_ms, draw_ms, read_back_ms, resample_ms;
+  };
+  // CPU time of all threads of the process (ours, llvmpipe's and OpenCV's): unlike wall time
+  // it barely changes when other processes load the machine.
+  auto process_cpu_ms = [] {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
   };
   std::vector<Config> configs;
   auto add = [&](std::string name, RendererOptions options) {
@@ -190,7 +198,9 @@ void PrintSummary(const Setup& setup, int rounds) {
     const Pose2& pose = setup.poses[round % setup.poses.size()];
     for (Config& config : configs) {
       const auto start = std::chrono::steady_clock::now();
+      const double cpu_start = process_cpu_ms();
       benchmark::DoNotOptimize(config.renderer->Render(pose, height, setup.camera));
+      config.cpu_ms.push_back(process_cpu_ms() - cpu_start);
       config.frame_ms.push_back(
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
               .count());
@@ -215,10 +225,12 @@ void PrintSummary(const Setup& setup, int rounds) {
     const RenderStats& stats = config.renderer->last_stats();
     std::printf(
         "  %-34s %5.1f panoramas/s  (%5.1f ms: draw %5.1f, read-back %4.2f, resample %4.1f; "
+        "cpu %5.1f ms; "
         "atlas %d x %d, %ld triangles drawn, %d draws)\n",
         config.name.c_str(), 1000.0 / median(config.frame_ms), median(config.frame_ms),
         median(config.draw_ms), median(config.read_back_ms), median(config.resample_ms),
-        stats.atlas_width, stats.atlas_height, stats.triangles, stats.draw_calls);
+        median(config.cpu_ms), stats.atlas_width, stats.atlas_height, stats.triangles,
+        stats.draw_calls);
   }
   std::printf(
       "  read-back alone (the same glReadPixels on an empty scene): %.2f ms = %.1f%% of "

@@ -299,6 +299,18 @@ struct FrameInstance {
   bool cull_back_faces = false;
 };
 
+// IEEE half to float, for the range gradients (finite: the shader clamps them to +-1000);
+// subnormal halves (below 6.1e-5 m per pixel) read as 0.
+inline float HalfToFloat(std::uint16_t half) {
+  const std::uint32_t sign = static_cast<std::uint32_t>(half & 0x8000u) << 16;
+  const std::uint32_t magnitude = half & 0x7FFFu;
+  const std::uint32_t bits =
+      magnitude < 0x0400u ? sign : sign | ((magnitude << 13) + 0x38000000u);  // rebias 15->127.
+  float value;
+  std::memcpy(&value, &bits, sizeof(value));
+  return value;
+}
+
 bool SameCamera(const PanoramaCamera& a, const PanoramaCamera& b) {
   return a.width == b.width && a.height == b.height && a.model == b.model &&
          a.min_elevation == b.min_elevation && a.max_elevation == b.max_elevation;
@@ -346,8 +358,7 @@ struct PanoramaRenderer::Impl {
   GLuint colour_buffer = 0, range_buffer = 0, ids_buffer = 0, depth_buffer = 0, stencil_buffer = 0;
   GLuint weight_texture = 0;
   GLuint count_storage = 0;
-  cv::Mat atlas_rgba, atlas_range, atlas_ids, panorama_rgba, panorama_ids, gradient_halves,
-      gradient;
+  cv::Mat atlas_rgba, atlas_range, atlas_ids, panorama_rgba, panorama_ids;
   RenderStats stats;
 
   Impl(const World& world_in, const RendererOptions& options_in)
@@ -817,22 +828,26 @@ struct PanoramaRenderer::Impl {
     cv::Mat range = semloc::internal::AsMat(panorama.range);
     cv::remap(atlas_range, range, layout.nearest_xy, cv::Mat(), cv::INTER_NEAREST);
     cv::remap(atlas_ids, panorama_ids, layout.nearest_xy, cv::Mat(), cv::INTER_NEAREST);
-    gradient_halves.create(camera.height, camera.width, CV_16UC2);
-    cv::Mat outputs[3] = {semloc::internal::AsMat(panorama.class_id),
-                          semloc::internal::AsMat(panorama.instance_id), gradient_halves};
-    const int from_to[] = {0, 0, 1, 1, 2, 2, 3, 3};
-    cv::mixChannels(&panorama_ids, 1, outputs, 3, from_to, 4);
-    // First-order move of each range sample from its atlas pixel centre to the panorama ray:
-    // exact to well under a millimetre on surfaces, whatever the views' resolution.
-    cv::Mat(gradient_halves.rows, gradient_halves.cols, CV_16FC2, gradient_halves.data)
-        .convertTo(gradient, CV_32F);
-    const auto* offsets = reinterpret_cast<const cv::Vec2f*>(layout.nearest_offset.data);
-    const auto* slopes = reinterpret_cast<const cv::Vec2f*>(gradient.data);
-    float* ranges = panorama.range.data.data();
-    const size_t n = panorama.range.data.size();
-    for (size_t i = 0; i < n; ++i) {
-      ranges[i] += offsets[i][0] * slopes[i][0] + offsets[i][1] * slopes[i][1];
-    }
+    // Split the ids, and move each range sample from its atlas pixel centre to the panorama
+    // pixel's own ray with the range's gradient (first order): exact to well under a
+    // millimetre on surfaces, whatever the views' resolution.
+    const int width = camera.width;
+    cv::parallel_for_(cv::Range(0, camera.height), [&](const cv::Range& rows) {
+      for (int v = rows.start; v < rows.end; ++v) {
+        const auto* ids = panorama_ids.ptr<cv::Vec4w>(v);
+        const auto* offsets = layout.nearest_offset.ptr<cv::Vec2f>(v);
+        const size_t row = static_cast<size_t>(v) * width;
+        float* ranges = panorama.range.data.data() + row;
+        std::uint16_t* classes = panorama.class_id.data.data() + row;
+        std::uint16_t* instances = panorama.instance_id.data.data() + row;
+        for (int u = 0; u < width; ++u) {
+          classes[u] = ids[u][0];
+          instances[u] = ids[u][1];
+          ranges[u] +=
+              offsets[u][0] * HalfToFloat(ids[u][2]) + offsets[u][1] * HalfToFloat(ids[u][3]);
+        }
+      }
+    });
     return panorama;
   }
 
