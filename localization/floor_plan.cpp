@@ -10,6 +10,12 @@
 namespace semloc::localization {
 namespace {
 
+std::string Num(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
 // Even-odd rule; points on an edge count as either side (cell centres rarely sit on one).
 bool InsidePolygon(const Polygon2& polygon, const Eigen::Vector2d& p) {
   bool inside = false;
@@ -50,7 +56,7 @@ FloorPlan::FloorPlan(const Eigen::Vector2d& floor_min, const Eigen::Vector2d& fl
   }
   if (!(resolution_m > 0.0) || !std::isfinite(resolution_m)) {
     problems.push_back(
-        {"", 0, "FloorPlan.resolution_m", std::to_string(resolution_m), "must be > 0 (metres)"});
+        {"", 0, "FloorPlan.resolution_m", Num(resolution_m), "must be > 0 (metres)"});
   }
   for (std::size_t i = 0; i < obstacles.size(); ++i) {
     bool finite = true;

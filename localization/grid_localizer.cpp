@@ -323,6 +323,7 @@ GridLocalizerResult GridLocalizer::Locate(const LabelledBearings& bearings) cons
   result.cost_map.assign(static_cast<std::size_t>(cols_) * rows_,
                          std::numeric_limits<float>::infinity());
   const double base = cap2 * static_cast<double>(used.size());
+  const double inv_step = 1.0 / step;
   for (int r = 0; r < rows_; ++r) {
     const double y = floor_min_.y() + (r + 0.5) * options_.cell_m;
     for (int c = 0; c < cols_; ++c) {
@@ -339,18 +340,20 @@ GridLocalizerResult GridLocalizer::Locate(const LabelledBearings& bearings) cons
         // k is phi_k - (beta_l - theta) = theta - (beta_l - phi_k).
         for (int i : candidates[k]) {
           if (!in_range[i]) continue;
-          const double theta = WrapAngle(world_bearing[i] - used[k].bearing);
+          const double theta = internal::WrapNear(world_bearing[i] - used[k].bearing);
           // Grid heading h is -pi + h * step.
-          const double u = (theta + kPi) / step;
-          const int centre = static_cast<int>(std::lround(u));
-          for (int o = -window; o <= window; ++o) {
-            int h = centre + o;
-            const double residual = (h - u) * step;
-            if (std::abs(residual) >= cap) continue;
-            h = ((h % H) + H) % H;
-            const double value = residual * residual - cap2;
-            if (scratch[h] == 0.0) touched.push_back(h);
-            if (value < scratch[h]) scratch[h] = value;
+          const double u = (theta + kPi) * inv_step;
+          const int centre = static_cast<int>(u + 0.5);
+          int h = centre - window;
+          if (h < 0) h += H;
+          double residual = (centre - window - u) * step;
+          for (int o = -window; o <= window; ++o, residual += step) {
+            if (residual * residual < cap2) {
+              const double value = residual * residual - cap2;
+              if (scratch[h] == 0.0) touched.push_back(h);
+              if (value < scratch[h]) scratch[h] = value;
+            }
+            if (++h == H) h = 0;
           }
         }
         for (int h : touched) {

@@ -81,7 +81,8 @@ std::string ParticleFilterOptions::Validate() const {
   positive("kld_z", kld_z, "");
   positive("kld_bin_xy_m", kld_bin_xy_m, " (metres)");
   positive("kld_bin_yaw", kld_bin_yaw, " (radians)");
-  if (kld_min_particles < 1 || (num_particles > 0 && kld_min_particles > num_particles)) {
+  if (kld_sampling &&
+      (kld_min_particles < 1 || (num_particles > 0 && kld_min_particles > num_particles))) {
     out << p << "kld_min_particles = " << kld_min_particles << ": must be in [1, num_particles ("
         << num_particles << ")]\n";
   }

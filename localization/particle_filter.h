@@ -59,8 +59,10 @@ struct ParticleFilterOptions {
   double occupied_log_penalty = 20.0;
 
   WeightModel weight_model = WeightModel::kTempered;
-  double likelihood_gain = 1.0;       // kTempered: > 0 (not in the paper).
-  double tempering_exponent = 1.0;    // kTempered: >= 0; 0 switches tempering off.
+  double likelihood_gain = 1.0;  // kTempered: > 0 (not in the paper).
+  // kTempered: >= 0; 0 switches tempering off. With 1, a pose that explains one object scores
+  // as high as one that explains three; 0.5 keeps tempering (PROBES.md) but prefers more.
+  double tempering_exponent = 0.5;
   double inner_product_floor = 1e-3;  // kInnerProduct: > 0.
 
   // Motion model eq. 5: dV ~ N(0, sigma_v^2) on each reading's speed (m/s) and
@@ -92,7 +94,7 @@ struct ParticleFilterOptions {
   double kld_z = 2.326;               // > 0 (99 %).
   double kld_bin_xy_m = 0.5;          // > 0.
   double kld_bin_yaw = DegToRad(10);  // > 0.
-  int kld_min_particles = 500;        // in [1, num_particles].
+  int kld_min_particles = 500;        // in [1, num_particles] (checked with kld_sampling).
 
   // Modes of the posterior: particle weights are binned on a grid of mode_cell_m (> 0); a mode
   // is a local maximum of the 3 x 3-cell mass holding at least min_mode_mass (in (0, 1]) of the

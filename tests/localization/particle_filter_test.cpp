@@ -1,0 +1,332 @@
+#include "localization/particle_filter.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <map>
+
+#include "core/error.h"
+#include "localization/bearings.h"
+
+namespace semloc::localization {
+namespace {
+
+using ::testing::HasSubstr;
+
+ObjectMap MapOf(int num_classes, const std::vector<std::pair<int, Eigen::Vector2d>>& landmarks) {
+  ObjectMap map;
+  for (int c = 1; c <= num_classes; ++c) map.class_names.push_back("class" + std::to_string(c));
+  int id = 1;
+  for (const auto& [class_id, xy] : landmarks) {
+    map.landmarks.push_back({id++, class_id, Eigen::Vector3d(xy.x(), xy.y(), 1.0), 0.0});
+  }
+  return map;
+}
+
+// Seed 000 eq. 5 with Gaussian dV, dOmega from a known pose: with a = yaw + w dt / 2,
+// b = sigma_w dt / 2 and Z ~ N(0, 1), x = x0 + V cos(a + b Z), yaw = yaw0 + w dt + 2 b Z, so the
+// moments follow from E cos(a + bZ) = cos(a) exp(-b^2 / 2) and its relatives.
+TEST(ParticleFilterMotion, SampleMeanAndCovarianceMatchTheAnalyticMoments) {
+  ParticleFilterOptions options;
+  options.num_particles = 400000;
+  options.sigma_v = 0.2;
+  options.sigma_w = 0.3;
+  ParticleFilter filter(options, MapOf(1, {{1, {0, 0}}}), std::mt19937_64{11});
+  const Pose2 start{1.0, 2.0, 0.3};
+  filter.InitializeGaussian(start, 0.0, 0.0);
+  const double v = 1.5, w = 0.4, dt = 1.0;
+  filter.Predict(v, w, dt);
+
+  const double a = start.yaw + 0.5 * w * dt, b = 0.5 * options.sigma_w * dt;
+  const double ev = v * dt, ev2 = (v * v + options.sigma_v * options.sigma_v) * dt * dt;
+  const double damp = std::exp(-0.5 * b * b), damp2 = std::exp(-2.0 * b * b);
+  const double ec = std::cos(a) * damp, es = std::sin(a) * damp;
+  Eigen::Vector3d mean(start.x + ev * ec, start.y + ev * es, start.yaw + w * dt);
+  Eigen::Matrix3d cov;
+  cov(0, 0) = ev2 * 0.5 * (1 + std::cos(2 * a) * damp2) - ev * ev * ec * ec;
+  cov(1, 1) = ev2 * 0.5 * (1 - std::cos(2 * a) * damp2) - ev * ev * es * es;
+  cov(0, 1) = cov(1, 0) = ev2 * 0.5 * std::sin(2 * a) * damp2 - ev * ev * ec * es;
+  cov(0, 2) = cov(2, 0) = ev * 2 * b * (-b * std::sin(a) * damp);
+  cov(1, 2) = cov(2, 1) = ev * 2 * b * (b * std::cos(a) * damp);
+  cov(2, 2) = 4 * b * b;
+
+  Eigen::Vector3d sample_mean = Eigen::Vector3d::Zero();
+  const std::vector<Pose2> poses = filter.Poses();
+  for (const Pose2& p : poses) sample_mean += Eigen::Vector3d(p.x, p.y, p.yaw);
+  sample_mean /= poses.size();
+  Eigen::Matrix3d sample_cov = Eigen::Matrix3d::Zero();
+  for (const Pose2& p : poses) {
+    const Eigen::Vector3d d = Eigen::Vector3d(p.x, p.y, p.yaw) - sample_mean;
+    sample_cov += d * d.transpose();
+  }
+  sample_cov /= poses.size() - 1.0;
+  const double n = static_cast<double>(poses.size());
+  for (int i = 0; i < 3; ++i) {
+    // Five standard errors of the mean.
+    EXPECT_NEAR(sample_mean(i), mean(i), 5.0 * std::sqrt(cov(i, i) / n)) << "mean " << i;
+    for (int j = 0; j < 3; ++j) {
+      // Standard error of a sample covariance is about sqrt((S_ii S_jj + S_ij^2) / n).
+      const double se = std::sqrt((cov(i, i) * cov(j, j) + cov(i, j) * cov(i, j)) / n);
+      EXPECT_NEAR(sample_cov(i, j), cov(i, j), 5.0 * se) << "cov " << i << "," << j;
+    }
+  }
+}
+
+// Two identical triples of landmarks (classes 1, 2, 3) 6 m apart, a 3 m visibility range: a
+// robot in one triple sees what it would see in the other, so the posterior has two equal
+// modes.
+struct TwinWorld {
+  ObjectMap map =
+      MapOf(3, {{1, {2, 2}}, {2, {3, 3}}, {3, {1, 3}}, {1, {8, 8}}, {2, {9, 9}}, {3, {7, 9}}});
+  Pose2 truth{2.5, 1.5, 0.4};
+  Pose2 twin{8.5, 7.5, 0.4};
+};
+
+ParticleFilterOptions TwinOptions() {
+  ParticleFilterOptions options;
+  options.sigma = DegToRad(10.0);
+  options.visibility_range_m = 3.0;
+  // Untempered, so poses that explain all three objects beat those that explain one; three
+  // observations then put most of the mass on the two twins.
+  options.likelihood_gain = 1.5;
+  options.tempering_exponent = 0.0;
+  options.sigma_v = 0.0;
+  options.sigma_w = 0.0;
+  return options;
+}
+
+TEST(ParticleFilterPosterior, MatchesABruteForceGridPosteriorAfterThreeObservations) {
+  TwinWorld world;
+  ParticleFilterOptions options = TwinOptions();
+  options.num_particles = 400000;
+  const FloorPlan floor({0, 0}, {10, 10}, 0.1);
+  ParticleFilter filter(options, world.map, std::mt19937_64{5}, floor);
+  std::vector<BearingHeatmap> heatmaps;
+  for (int c = 1; c <= 3; ++c) heatmaps.push_back(filter.ExpectedHeatmap(world.truth, c, 360));
+  constexpr int kObservations = 3;
+  ParticleFilterSummary summary;
+  for (int k = 0; k < kObservations; ++k) summary = filter.Update(heatmaps);
+
+  // Brute force: every 0.1 m x 2 deg cell centre, posterior = k * log-likelihood (flat prior),
+  // marginalised onto 1 m x 1 m cells like the particles.
+  ParticleFilterOptions grid_options = options;
+  grid_options.num_particles = 100 * 100 * 180;
+  ParticleFilter grid(grid_options, world.map, std::mt19937_64{1}, floor);
+  std::vector<Pose2> cells;
+  for (int i = 0; i < 100; ++i)
+    for (int j = 0; j < 100; ++j)
+      for (int h = 0; h < 180; ++h)
+        cells.push_back({0.05 + 0.1 * i, 0.05 + 0.1 * j, -kPi + DegToRad(2.0 * h + 1.0)});
+  grid.SetParticles(cells, std::vector<double>(cells.size(), 1.0));
+  const std::vector<double> log_likelihood =
+      grid.LogLikelihoods(heatmaps, LikelihoodImplementation::kFast);
+  const double max_log = *std::max_element(log_likelihood.begin(), log_likelihood.end());
+  std::vector<double> p(100, 0.0), q(100, 0.0);
+  double p_total = 0.0;
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    const double w = std::exp(kObservations * (log_likelihood[i] - max_log));
+    p[static_cast<int>(cells[i].x) * 10 + static_cast<int>(cells[i].y)] += w;
+    p_total += w;
+  }
+  const std::vector<Pose2> poses = filter.Poses();
+  const std::vector<double> weights = filter.Weights();
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    const int cx = std::clamp(static_cast<int>(poses[i].x), 0, 9);
+    const int cy = std::clamp(static_cast<int>(poses[i].y), 0, 9);
+    q[cx * 10 + cy] += weights[i];
+  }
+  double kl = 0.0;
+  for (int c = 0; c < 100; ++c) {
+    const double pc = p[c] / p_total;
+    if (pc > 0.0) kl += pc * std::log(pc / std::max(q[c], 1e-9));
+  }
+  // 400k particles over 100 cells: the sampling part of KL is ~ (cells - 1) / (2 N) ~ 1e-4;
+  // 0.02 nats leaves room for the few dozen particles that carry each peak at the start.
+  EXPECT_LT(kl, 0.02);
+  // Same modes: two, at the truth and its twin, with about half the mass each.
+  ASSERT_GE(summary.num_modes, 2);
+  std::vector<Pose2> found = {summary.modes[0].pose, summary.modes[1].pose};
+  std::sort(found.begin(), found.end(), [](const Pose2& a, const Pose2& b) { return a.x < b.x; });
+  EXPECT_NEAR(found[0].x, world.truth.x, 0.3);
+  EXPECT_NEAR(found[0].y, world.truth.y, 0.3);
+  EXPECT_NEAR(found[1].x, world.twin.x, 0.3);
+  EXPECT_NEAR(found[1].y, world.twin.y, 0.3);
+  EXPECT_NEAR(summary.modes[0].mass, summary.modes[1].mass, 0.2);
+  // The grid's own masses in the two halves agree.
+  double low = 0.0;
+  for (int c = 0; c < 100; ++c) low += (c / 10 < 5) ? p[c] / p_total : 0.0;
+  EXPECT_NEAR(low, 0.5, 0.05);
+}
+
+TEST(ParticleFilterLikelihood, FastLookupsMatchTheNaiveRenderedHeatmaps) {
+  // Station-like: 4 classes, a cluster of 3 look-alikes (overlapping bumps), wrap-around.
+  const ObjectMap map = MapOf(4, {{1, {22, 1}},
+                                  {1, {44, 1}},
+                                  {2, {26.6, 40.7}},
+                                  {2, {27.5, 40.7}},
+                                  {2, {28.4, 40.7}},
+                                  {3, {0.5, 8}},
+                                  {4, {35.5, 0.3}},
+                                  {3, {30, 20}},
+                                  {4, {60, 20}}});
+  ParticleFilterOptions options;
+  options.num_particles = 3000;
+  ParticleFilter filter(options, map, std::mt19937_64{3});
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<BearingHeatmap> heatmaps;
+  for (int c = 1; c <= 4; ++c) {
+    BearingHeatmap h = filter.ExpectedHeatmap({27.0, 30.0, 1.0}, c, 360);
+    for (double& v : h.values) v = std::min(1.0, 0.7 * v + 0.3 * unit(rng));
+    heatmaps.push_back(h);
+  }
+  const std::vector<double> fast = filter.LogLikelihoods(heatmaps, LikelihoodImplementation::kFast);
+  const std::vector<double> naive =
+      filter.LogLikelihoods(heatmaps, LikelihoodImplementation::kNaive);
+  double worst = 0.0;
+  for (std::size_t i = 0; i < fast.size(); ++i)
+    worst = std::max(worst, std::abs(fast[i] - naive[i]));
+  // Log-likelihoods span about [-gain, 2 gain]; 1e-3 is far below what moves a weight.
+  EXPECT_LT(worst, 1e-3);
+}
+
+TEST(ParticleFilterResampling, KeepsEachParticlesExpectedShareOfTheCloud) {
+  const std::vector<double> weights = {0.31, 0.02, 0.17, 0.0, 0.05, 0.25, 0.2};
+  std::vector<Pose2> poses;
+  for (std::size_t i = 0; i < weights.size(); ++i) poses.push_back({double(i), 0.0, 0.0});
+  ParticleFilterOptions options;
+  options.num_particles = 50;
+  ParticleFilter filter(options, MapOf(1, {{1, {0, 0}}}), std::mt19937_64{21});
+  constexpr int kRuns = 4000;
+  std::vector<double> copies(weights.size(), 0.0);
+  double mean_after = 0.0;
+  for (int run = 0; run < kRuns; ++run) {
+    filter.SetParticles(poses, weights);
+    filter.Resample(50);
+    const std::vector<Pose2> after = filter.Poses();
+    const std::vector<double> w = filter.Weights();
+    std::vector<int> count(weights.size(), 0);
+    for (std::size_t i = 0; i < after.size(); ++i) {
+      ++count[static_cast<int>(after[i].x)];
+      mean_after += w[i] * after[i].x / kRuns;
+      ASSERT_DOUBLE_EQ(w[i], 1.0 / 50);
+    }
+    for (std::size_t i = 0; i < weights.size(); ++i) {
+      // Low-variance resampling: floor or ceil of N w_i copies.
+      ASSERT_GE(count[i], std::floor(50 * weights[i] - 1e-9));
+      ASSERT_LE(count[i], std::ceil(50 * weights[i] + 1e-9));
+      copies[i] += count[i] / double(kRuns);
+    }
+  }
+  double mean_before = 0.0;
+  for (std::size_t i = 0; i < weights.size(); ++i) {
+    EXPECT_NEAR(copies[i], 50 * weights[i], 0.03) << "particle " << i;
+    mean_before += weights[i] * i;
+  }
+  EXPECT_NEAR(mean_after, mean_before, 0.005);
+}
+
+TEST(ParticleFilterDeterminism, SameSeedGivesIdenticalParticlesAndAnotherSeedDoesNot) {
+  TwinWorld world;
+  ParticleFilterOptions options;
+  options.num_particles = 2000;
+  options.injection_fraction = 0.05;
+  auto run = [&](std::uint64_t seed) {
+    ParticleFilter filter(options, world.map, std::mt19937_64{seed},
+                          FloorPlan({0, 0}, {10, 10}, 0.1));
+    std::vector<BearingHeatmap> heatmaps;
+    for (int c = 1; c <= 3; ++c) heatmaps.push_back(filter.ExpectedHeatmap(world.truth, c, 360));
+    for (int k = 0; k < 5; ++k) {
+      filter.Predict(0.5, 0.1, 1.0);
+      filter.Update(heatmaps);
+    }
+    return filter.Poses();
+  };
+  const std::vector<Pose2> a = run(42), b = run(42), c = run(43);
+  ASSERT_EQ(a.size(), b.size());
+  bool differs = false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ASSERT_EQ(a[i].x, b[i].x);
+    ASSERT_EQ(a[i].y, b[i].y);
+    ASSERT_EQ(a[i].yaw, b[i].yaw);
+    differs = differs || a[i].x != c[i].x;
+  }
+  EXPECT_TRUE(differs);
+}
+
+TEST(ParticleFilterModes, ReportsTwoModesForTwoSeparatedClusters) {
+  ParticleFilterOptions options;
+  options.num_particles = 1000;
+  ParticleFilter filter(options, MapOf(1, {{1, {0, 0}}, {1, {20, 20}}}), std::mt19937_64{2});
+  filter.InitializeGaussian({5, 5, 0.2}, 0.3, 0.05);
+  std::vector<Pose2> poses = filter.Poses();
+  filter.InitializeGaussian({15, 12, -1.0}, 0.3, 0.05);
+  const std::vector<Pose2> second = filter.Poses();
+  poses.insert(poses.end(), second.begin(), second.begin() + 600);
+  std::vector<double> weights(poses.size(), 1.0);
+  filter.SetParticles(poses, weights);
+  const ParticleFilterSummary summary = filter.Summarize();
+  ASSERT_EQ(summary.num_modes, 2);
+  EXPECT_NEAR(summary.estimate.x, 5.0, 0.1);
+  EXPECT_NEAR(summary.estimate.y, 5.0, 0.1);
+  EXPECT_NEAR(summary.estimate.yaw, 0.2, 0.02);
+  EXPECT_NEAR(summary.modes[0].mass, 1000.0 / 1600.0, 0.01);
+  EXPECT_NEAR(summary.modes[1].pose.x, 15.0, 0.1);
+}
+
+std::string ErrorOf(const ParticleFilterOptions& options, const ObjectMap& map) {
+  try {
+    ParticleFilter filter(options, map, std::mt19937_64{1});
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ParticleFilterInput, RejectsZeroOrNegativeParticlesWithExactMessages) {
+  const ObjectMap map = MapOf(1, {{1, {0, 0}}});
+  ParticleFilterOptions options;
+  options.num_particles = 0;
+  options.kld_min_particles = 1;
+  EXPECT_EQ(ErrorOf(options, map), "ParticleFilterOptions.num_particles = 0: must be > 0");
+  options.num_particles = -5;
+  EXPECT_EQ(ErrorOf(options, map), "ParticleFilterOptions.num_particles = -5: must be > 0");
+}
+
+TEST(ParticleFilterInput, RejectsNonPositiveSigmaAndListsEveryViolation) {
+  const ObjectMap map = MapOf(1, {{1, {0, 0}}});
+  ParticleFilterOptions options;
+  options.sigma = 0.0;
+  EXPECT_EQ(ErrorOf(options, map), "ParticleFilterOptions.sigma = 0: must be > 0 (radians)");
+  options.sigma = -0.1;
+  options.visibility_range_m = 0.0;
+  options.resample_ess_fraction = 1.5;
+  EXPECT_EQ(ErrorOf(options, map),
+            "ParticleFilterOptions.sigma = -0.1: must be > 0 (radians)\n"
+            "ParticleFilterOptions.visibility_range_m = 0: must be > 0 (metres)\n"
+            "ParticleFilterOptions.resample_ess_fraction = 1.5: must be in (0, 1]");
+}
+
+TEST(ParticleFilterInput, RejectsAMapWithoutLandmarks) {
+  ObjectMap map;
+  map.class_names = {"clock"};
+  EXPECT_EQ(ErrorOf(ParticleFilterOptions{}, map),
+            "ObjectMap: no landmarks: the particle filter needs at least one");
+}
+
+TEST(ParticleFilterInput, RejectsAHeatmapOfAClassNotInTheMap) {
+  ParticleFilterOptions options;
+  options.num_particles = 10;
+  ParticleFilter filter(options, MapOf(1, {{1, {0, 0}}}), std::mt19937_64{1});
+  try {
+    filter.Update({BearingHeatmap(1, 360), BearingHeatmap(2, 360)});
+    FAIL() << "no throw";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "heatmaps[1].class_id = 2: a class of the map, in [1, 1]");
+  }
+}
+
+}  // namespace
+}  // namespace semloc::localization
