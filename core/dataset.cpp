@@ -288,6 +288,8 @@ std::string DatasetMetaToJson(const DatasetMeta& meta) {
              {"kind", LaserKind(laser.model)},
              {"model", std::visit([](const auto& m) { return ModelToJson(m); }, laser.model)}});
   }
+  Json degradation = Json::object();
+  for (const auto& [name, value] : meta.degradation) degradation[name] = value;
   const Json j{{"format", kDatasetFormat},
                {"scene", meta.scene_name},
                {"seed", meta.seed},
@@ -305,7 +307,7 @@ std::string DatasetMetaToJson(const DatasetMeta& meta) {
                 {{"rate_hz", meta.odometry.rate_hz},
                  {"sigma_v", meta.odometry.sigma_v},
                  {"sigma_w_deg", Deg6(meta.odometry.sigma_w)}}},
-               {"degradation", meta.degradation}};
+               {"degradation", degradation}};
   return j.dump(1) + "\n";
 }
 
@@ -396,7 +398,9 @@ DatasetReader::DatasetReader(const fs::path& dir) : dir_(dir) {
     meta_.odometry = DatasetOdometry{.rate_hz = o.at("rate_hz").get<double>(),
                                      .sigma_v = o.at("sigma_v").get<double>(),
                                      .sigma_w = DegToRad(o.at("sigma_w_deg").get<double>())};
-    meta_.degradation = j.value("degradation", std::string("none"));
+    for (const auto& [name, value] : j.at("degradation").items()) {
+      meta_.degradation.emplace_back(name, value.get<double>());
+    }
   } catch (const nlohmann::json::exception& e) {
     throw InputError(Problem{.file = meta_file.string(),
                              .expected = std::string("malformed meta.json: ") + e.what()});

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -74,8 +75,9 @@ struct DatasetMeta {
   double camera_height = 0.0;  // metres above the floor.
   std::vector<DatasetLaser> lasers;
   DatasetOdometry odometry;
-  // The image degradations applied to rgb/, as the scene or run gave them ("none" when off).
-  std::string degradation = "none";
+  // The image degradations applied to rgb/ (sim/degradation.h), as (option name, value) in
+  // the order the writer gives them; empty when rgb/ holds the undegraded render.
+  std::vector<std::pair<std::string, double>> degradation;
 
   // Every violated constraint, one per line, or "" if valid.
   std::string Validate() const;

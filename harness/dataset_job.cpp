@@ -12,6 +12,7 @@
 
 #include "core/dataset.h"
 #include "core/error.h"
+#include "sim/degradation.h"
 #include "sim/laser.h"
 #include "sim/odometry.h"
 #include "sim/robot.h"
@@ -79,6 +80,14 @@ Pose2 PoseAtTime(const sim::RobotPath& path, double t) {
   return PredictMotion(path.odometry_poses[k - 1], odo[k].v, odo[k].w, t - odo[k - 1].timestamp);
 }
 
+// What the camera does during the frame's exposure (sim/degradation.h).
+sim::CameraMotion CameraMotionAtFrame(const sim::RobotPath& path, const sim::RobotFrame& frame) {
+  const size_t next = std::min(frame.odometry_index + 1, path.odometry.size() - 1);
+  return sim::CameraMotion{.linear_speed = path.odometry[next].v,
+                           .motion_bearing = 0.0,
+                           .angular_speed = path.odometry[next].w};
+}
+
 double ScanDuration(const LaserModel& model) {
   return std::visit([](const auto& m) { return m.ScanDuration(); }, model);
 }
@@ -91,15 +100,19 @@ std::uintmax_t FolderBytes(const fs::path& dir) {
   return bytes;
 }
 
-// Image degradations (issue 3 item 5).
-// HOOK(degradation): sim/degradation.h is being written in parallel and is not part of the
-// sim library yet. Once it is, this becomes
-//   sim::ApplyDegradations(sim::DegradationOptionsOf(scene), motion, rng, panorama);
-// with `motion` from the true odometry at the frame, and meta.degradation records the options.
-// Until then rgb/ holds the undegraded render and meta.json says "none".
-bool ApplyFrameDegradations(const scenes::SceneDescription& /*scene*/, double /*v*/, double /*w*/,
-                            std::mt19937_64& /*rng*/, Panorama& /*panorama*/) {
-  return false;
+// The options as meta.json records them (every field, so a reader sees what "off" meant).
+std::vector<std::pair<std::string, double>> DegradationEntries(const sim::DegradationOptions& o) {
+  if (o.IsIdentity()) return {};
+  return {{"exposure_time_s", o.exposure_time_s},
+          {"max_motion_blur_px", o.max_motion_blur_px},
+          {"gaussian_sigma", o.gaussian_sigma},
+          {"shot_noise_scale", o.shot_noise_scale},
+          {"exposure_gain", o.exposure_gain},
+          {"exposure_ev", o.exposure_ev},
+          {"gamma", o.gamma},
+          {"downsample_factor", o.downsample_factor},
+          {"lighting_variation", o.lighting_variation},
+          {"lighting_cycles", static_cast<double>(o.lighting_cycles)}};
 }
 
 // Removes the temporary folder unless released (the run completed and renamed it).
@@ -212,6 +225,10 @@ DatasetJobSummary RunDatasetJob(const scenes::SceneDescription& input_scene, con
   meta.odometry = DatasetOdometry{.rate_hz = scene.robot.odometry.rate_hz,
                                   .sigma_v = scene.robot.odometry.sigma_v,
                                   .sigma_w = scene.robot.odometry.sigma_w};
+  const sim::DegradationOptions degradation = sim::DegradationOptionsOf(scene);
+  ThrowIfInvalid(degradation.Validate(), "degradations");
+  meta.degradation = DegradationEntries(degradation);
+  summary.degraded = !degradation.IsIdentity();
   ThrowIfInvalid(meta.Validate());
 
   // Odometry up to the last frame, noise drawn in reading order from its own stream: the
@@ -261,10 +278,10 @@ DatasetJobSummary RunDatasetJob(const scenes::SceneDescription& input_scene, con
           },
           laser.model));
     }
-    // The speeds the robot holds right after the frame (the exposure starts at the frame).
-    const size_t next = std::min(robot_frame.odometry_index + 1, path.odometry.size() - 1);
-    summary.degraded |= ApplyFrameDegradations(scene, path.odometry[next].v, path.odometry[next].w,
-                                               rng, rendered.panorama);
+    // Motion blur follows the true speeds the robot holds right after the frame (the exposure
+    // starts at the frame); identity options draw nothing.
+    sim::ApplyDegradations(degradation, CameraMotionAtFrame(path, robot_frame), rng,
+                           rendered.panorama);
     frame.panorama = std::move(rendered.panorama);
     frame.annotations = std::move(rendered.annotations);
     WriteDatasetFrame(partial.path(), meta, frame);
