@@ -865,8 +865,8 @@ struct PanoramaRenderer::Impl {
           (instance.world_box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(corner)) -
            centre);
       if (-eye.z() < options.near_m) return cv::Rect(0, 0, view.width, view.height);
-      const double x = view.cx + view.focal_px * eye.x() / -eye.z();
-      const double y = view.cy + view.focal_px * eye.y() / -eye.z();
+      const double x = view.cx + view.focal_x_px * eye.x() / -eye.z();
+      const double y = view.cy + view.focal_y_px * eye.y() / -eye.z();
       min_x = std::min(min_x, x);
       max_x = std::max(max_x, x);
       min_y = std::min(min_y, y);

@@ -23,9 +23,10 @@ struct RendererOptions {
   // sees beyond it gets an extra view looking straight up (down). Taller side views cost fewer
   // triangles than an extra view; at 60 deg the two balance for a hall's ceiling.
   double max_side_elevation = 1.0471975511965976;  // 60 deg.
-  // View pixels per panorama pixel at each view's centre, in (0, 4]. Below 1 the colour
-  // image gets softer; range and ids stay exact per sample but coarser.
-  double resolution_scale = 0.8;
+  // View pixels per panorama pixel at each side view's centre (in x and in y), in (0, 4]; the
+  // perspective makes view pixels finer towards the views' edges. Below 1 the colour image
+  // gets softer and silhouettes in range and ids coarser; ranges on surfaces stay exact.
+  double resolution_scale = 0.9;
   double near_m = 0.05;  // nearest distance drawn, metres; > 0.
   // Blend between mipmap levels (GL_LINEAR_MIPMAP_LINEAR). Off, textures sample the nearest
   // level bilinearly: llvmpipe shades textured halls markedly faster, at the price of visible

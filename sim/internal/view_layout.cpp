@@ -21,18 +21,20 @@ Eigen::Matrix3d EyeRotation(const Eigen::Vector3d& right, const Eigen::Vector3d&
   return rotation;
 }
 
-// Sizes a view to cover [left, right] x [bottom, top] (tan units) at `focal_px`, plus margins.
-PerspectiveView SizedView(const Eigen::Matrix3d& R_eye_camera, double focal_px, double left,
-                          double right, double bottom, double top, int margin_px) {
+// Sizes a view to cover [left, right] x [bottom, top] (tan units) at the focal lengths, plus
+// margins.
+PerspectiveView SizedView(const Eigen::Matrix3d& R_eye_camera, double focal_x_px, double focal_y_px,
+                          double left, double right, double bottom, double top, int margin_px) {
   PerspectiveView view;
   view.R_eye_camera = R_eye_camera;
-  view.focal_px = focal_px;
-  const double core_width = (right - left) * focal_px;
-  const double core_height = (top - bottom) * focal_px;
+  view.focal_x_px = focal_x_px;
+  view.focal_y_px = focal_y_px;
+  const double core_width = (right - left) * focal_x_px;
+  const double core_height = (top - bottom) * focal_y_px;
   view.width = static_cast<int>(std::ceil(core_width - 1e-9)) + 2 * margin_px;
   view.height = static_cast<int>(std::ceil(core_height - 1e-9)) + 2 * margin_px;
-  view.cx = 0.5 * (view.width - core_width) - left * focal_px;
-  view.cy = 0.5 * (view.height - core_height) - bottom * focal_px;
+  view.cx = 0.5 * (view.width - core_width) - left * focal_x_px;
+  view.cy = 0.5 * (view.height - core_height) - bottom * focal_y_px;
   return view;
 }
 
@@ -49,7 +51,12 @@ ViewLayout MakeViewLayout(const PanoramaCamera& camera, const ViewLayoutOptions&
       camera.model == PanoramaModel::kCylindrical
           ? camera.height / (std::tan(camera.max_elevation) - std::tan(camera.min_elevation))
           : camera.height / (camera.max_elevation - camera.min_elevation);
-  const double focal_px = options.resolution_scale * std::max(horizontal_density, vertical_density);
+  // Side views: at the view centre a pixel spans what a panorama pixel spans (times the scale);
+  // towards the sector edges the perspective makes them smaller. The up and down views look
+  // where the panorama's columns crowd together, so they take the finer of the two.
+  const double focal_x_px = options.resolution_scale * horizontal_density;
+  const double focal_y_px = options.resolution_scale * vertical_density;
+  const double focal_cap_px = std::max(focal_x_px, focal_y_px);
 
   // Above `cap` (below -cap) the up (down) view takes over; its square frustum of half-size
   // cot(cap) holds every direction at or beyond cap at any bearing.
@@ -68,20 +75,20 @@ ViewLayout MakeViewLayout(const PanoramaCamera& camera, const ViewLayoutOptions&
     const double bearing = kTwoPi * k / n;
     const Eigen::Vector3d forward(std::cos(bearing), std::sin(bearing), 0.0);
     const Eigen::Vector3d right(std::sin(bearing), -std::cos(bearing), 0.0);
-    layout.views.push_back(SizedView(EyeRotation(right, z_up, forward), focal_px, -half_width,
-                                     half_width, bottom, top, options.margin_px));
+    layout.views.push_back(SizedView(EyeRotation(right, z_up, forward), focal_x_px, focal_y_px,
+                                     -half_width, half_width, bottom, top, options.margin_px));
   }
   const Eigen::Vector3d x_forward = Eigen::Vector3d::UnitX();
   const Eigen::Vector3d y_left = Eigen::Vector3d::UnitY();
   if (up_view) {  // looking up, forward at the top of the view.
-    layout.views.push_back(SizedView(EyeRotation(y_left, x_forward, z_up), focal_px, -cap_half_size,
-                                     cap_half_size, -cap_half_size, cap_half_size,
-                                     options.margin_px));
+    layout.views.push_back(SizedView(EyeRotation(y_left, x_forward, z_up), focal_cap_px,
+                                     focal_cap_px, -cap_half_size, cap_half_size, -cap_half_size,
+                                     cap_half_size, options.margin_px));
   }
   if (down_view) {  // looking down, forward at the top of the view.
-    layout.views.push_back(SizedView(EyeRotation(-y_left, x_forward, -z_up), focal_px,
-                                     -cap_half_size, cap_half_size, -cap_half_size, cap_half_size,
-                                     options.margin_px));
+    layout.views.push_back(SizedView(EyeRotation(-y_left, x_forward, -z_up), focal_cap_px,
+                                     focal_cap_px, -cap_half_size, cap_half_size, -cap_half_size,
+                                     cap_half_size, options.margin_px));
   }
   for (PerspectiveView& view : layout.views) {
     view.atlas_x = layout.atlas_width;
@@ -119,8 +126,8 @@ ViewLayout MakeViewLayout(const PanoramaCamera& camera, const ViewLayoutOptions&
       }
       const PerspectiveView& view = layout.views[index];
       const Eigen::Vector3d eye = view.R_eye_camera * ray;
-      const double x = view.cx + view.focal_px * eye.x() / -eye.z();
-      const double y = view.cy + view.focal_px * eye.y() / -eye.z();
+      const double x = view.cx + view.focal_x_px * eye.x() / -eye.z();
+      const double y = view.cy + view.focal_y_px * eye.y() / -eye.z();
       bilinear.at<cv::Vec2f>(v, u) =
           cv::Vec2f(static_cast<float>(view.atlas_x + x - 0.5), static_cast<float>(y - 0.5));
       const int column = std::clamp(static_cast<int>(std::floor(x)), 0, view.width - 1);

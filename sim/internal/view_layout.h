@@ -20,25 +20,28 @@ struct PerspectiveView {
   // Rotation from the camera frame (axes of R: x forward, y left, z up) to the GL eye frame
   // of this view (x right, y up, looking along -z). A proper rotation.
   Eigen::Matrix3d R_eye_camera = Eigen::Matrix3d::Identity();
-  double focal_px = 1.0;  // pixels per unit of tan, both axes.
-  double cx = 0.0;        // principal point, view pixels from the left edge.
-  double cy = 0.0;        // principal point, view pixels from the bottom edge.
-  int atlas_x = 0;        // left edge of the view in the atlas; views start at atlas row 0.
+  double focal_x_px = 1.0;  // pixels per unit of tan, horizontally.
+  double focal_y_px = 1.0;  // pixels per unit of tan, vertically.
+  double cx = 0.0;          // principal point, view pixels from the left edge.
+  double cy = 0.0;          // principal point, view pixels from the bottom edge.
+  int atlas_x = 0;          // left edge of the view in the atlas; views start at atlas row 0.
   int width = 0;
   int height = 0;
 
   // Frustum extents on the plane at distance 1 (tan units).
-  double left() const { return -cx / focal_px; }
-  double right() const { return (width - cx) / focal_px; }
-  double bottom() const { return -cy / focal_px; }
-  double top() const { return (height - cy) / focal_px; }
+  double left() const { return -cx / focal_x_px; }
+  double right() const { return (width - cx) / focal_x_px; }
+  double bottom() const { return -cy / focal_y_px; }
+  double top() const { return (height - cy) / focal_y_px; }
 };
 
 // Options for the view set (mirrored by RendererOptions).
 struct ViewLayoutOptions {
-  int side_views = 4;             // views around the horizon: 4, 6 or 8.
-  double resolution_scale = 1.0;  // view pixels per panorama pixel at the view centre.
-  int margin_px = 2;              // overlap drawn around each view for bilinear sampling.
+  int side_views = 4;  // views around the horizon: 4, 6 or 8.
+  // View pixels per panorama pixel at each side view's centre, separately in x and y (so
+  // view pixels are not square).
+  double resolution_scale = 1.0;
+  int margin_px = 2;  // overlap drawn around each view for bilinear sampling.
   // Side views reach up (down) to this elevation, radians in [pi/4, 80 deg]; an up (down)
   // view is added only when the camera sees beyond it.
   double max_side_elevation = 1.0471975511965976;  // 60 deg.

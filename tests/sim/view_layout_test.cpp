@@ -58,15 +58,16 @@ TEST_P(ViewLayoutTest, NearestAtlasPixelLooksAlongThePanoramaPixelsRay) {
       ASSERT_NE(view, nullptr);
       ASSERT_LT(xy[1], view->height);
       // The ray through the atlas pixel's centre, back in the camera frame.
-      const Eigen::Vector3d eye((xy[0] - view->atlas_x + 0.5 - view->cx) / view->focal_px,
-                                (xy[1] + 0.5 - view->cy) / view->focal_px, -1.0);
+      const Eigen::Vector3d eye((xy[0] - view->atlas_x + 0.5 - view->cx) / view->focal_x_px,
+                                (xy[1] + 0.5 - view->cy) / view->focal_y_px, -1.0);
       const Eigen::Vector3d ray = view->R_eye_camera.transpose() * eye.normalized();
       const double angle = std::acos(std::min(1.0, ray.dot(camera.RayOfPixel(u + 0.5, v + 0.5))));
-      // Half a pixel diagonal at the view centre, where the view's pixels are largest.
-      worst_px = std::max(worst_px, angle * view->focal_px);
+      // In half pixel diagonals at the view centre, where the view's pixels are largest.
+      const double half_diagonal = 0.5 * std::hypot(1.0 / view->focal_x_px, 1.0 / view->focal_y_px);
+      worst_px = std::max(worst_px, angle / half_diagonal);
     }
   }
-  EXPECT_LE(worst_px, 0.7072);
+  EXPECT_LE(worst_px, 1.0 + 1e-6);
 }
 
 TEST_P(ViewLayoutTest, ViewsAreProperRotations) {
