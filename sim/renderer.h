@@ -13,11 +13,12 @@
 
 namespace semloc::sim {
 
-// Knobs of PanoramaRenderer. Defaults are the fastest setting that keeps every ground-truth
-// channel exact (measured in bench/render_bench.cpp on a 2-core machine).
+// Knobs of PanoramaRenderer. The defaults were chosen with bench/render_bench.cpp on a 2-core
+// machine: the fastest setting whose ids are exact and whose ranges stay within a millimetre
+// on surfaces (tests/sim).
 struct RendererOptions {
-  // Perspective views around the horizon: 4, 6 or 8. Views above +45 / below -45 degrees are
-  // added only when the camera sees that far up or down.
+  // Perspective views around the horizon: 4, 6 or 8. More views are narrower, so they need
+  // fewer pixels in all (less stretch at their edges) but draw more triangles twice.
   int side_views = 8;
   // Side views reach up (down) to this elevation (radians, in [pi/4, 80 deg]); a camera that
   // sees beyond it gets an extra view looking straight up (down). Taller side views cost fewer
@@ -59,6 +60,15 @@ struct RenderStats {
 //
 // The camera frame is the robot frame R at (x, y, camera_height) turned by the pose's yaw, so
 // column u looks at bearing pi - 2 pi (u + 0.5) / width of R.
+//
+// Range is the length of the eye-space position of the nearest view sample, moved to the
+// panorama pixel's own ray with the range's screen-space gradient: exact on surfaces, off
+// only on silhouettes where the nearest sample lies across an edge (about 1 % of a hall's
+// pixels). Ids and range of a pixel always come from the same sample.
+//
+// The first Render for a camera model builds its views and resampling tables (a few tenths of
+// a second); later ones reuse them. Creating a renderer sets LP_NUM_THREADS=2 in the process
+// environment if it is unset (llvmpipe's rasteriser threads; see sim/internal/gl_context.h).
 //
 // Owns one OpenGL context; all calls must come from one thread at a time (the context is made
 // current on the calling thread). The World must outlive the renderer.
