@@ -20,6 +20,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <random>
 #include <vector>
 
@@ -130,12 +131,18 @@ void BM_Grid(benchmark::State& state, GridSetup& (*setup)()) {
 BENCHMARK_CAPTURE(BM_Grid, station, &Station)->Name("grid_station")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Grid, office, &Office)->Name("grid_office")->Unit(benchmark::kMillisecond);
 
+// Thread CPU time, so other processes on a shared machine do not inflate the figures.
+double ThreadMs() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
+}
+
 template <typename F>
 double Ms(F&& f) {
-  const auto start = std::chrono::steady_clock::now();
+  const double start = ThreadMs();
   f();
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-      .count();
+  return ThreadMs() - start;
 }
 
 double Median(std::vector<double> v) {
@@ -157,7 +164,7 @@ void PrintSummary() {
     if (round < 3) station.push_back(Ms([&] { Station().localizer.Locate(Station().bearings); }));
     office.push_back(Ms([&] { Office().localizer.Locate(Office().bearings); }));
   }
-  std::printf("\nInterleaved medians (one thread):\n");
+  std::printf("\nInterleaved medians of thread CPU time (one thread):\n");
   std::printf(
       "  PF update, 10,000 particles, 4 classes, 27 landmarks, 360 bins: %.2f ms (goal 2 ms)\n",
       Median(update));

@@ -32,8 +32,9 @@ std::string Num(double value) {
 // Sub-samples per bin of the correlation tables; linear interpolation between them is exact to
 // ~1e-5 of the peak for sigma >= 1 bin.
 constexpr int kSubsamples = 16;
-// Bumps are evaluated within this many sigmas (exp(-12.5) ~ 4e-6 beyond).
-constexpr double kBumpSigmas = 5.0;
+// Bumps are evaluated within this many sigmas (beyond, exp(-8) ~ 3e-4 of the peak and 6e-5 of
+// the bump's mass); bumps closer than twice that are rendered together (max, eq. 7).
+constexpr double kBumpSigmas = 4.0;
 
 }  // namespace
 
@@ -301,14 +302,20 @@ std::vector<ParticleFilter::ObservedClass> ParticleFilter::Prepare(
     // Sparse heatmaps (hard detections) are mostly zero: scatter each non-zero bin instead of
     // gathering every table entry.
     const int reach = (oc.half_bins + 1) * kSubsamples;
+    std::vector<double> kernel(2 * reach + 1);
+    for (int o = -reach; o <= reach; ++o) {
+      kernel[o + reach] = std::exp(-(o * step) * (o * step) * inv_two_sigma2);
+    }
+    const int table_size = n * kSubsamples;
     for (int b = 0; b < n; ++b) {
       const double z = heatmap.values[b];
       if (z == 0.0) continue;
-      const int centre = b * kSubsamples + kSubsamples / 2;  // table index of bin b's centre.
-      for (int o = -reach; o <= reach; ++o) {
-        const double d = o * step;
-        const int m = ((centre + o) % (n * kSubsamples) + n * kSubsamples) % (n * kSubsamples);
-        oc.correlation[m] += z * std::exp(-d * d * inv_two_sigma2);
+      // Table index of bin b's centre, minus the reach, wrapped once.
+      int m = b * kSubsamples + kSubsamples / 2 - reach;
+      while (m < 0) m += table_size;
+      for (int o = 0; o <= 2 * reach; ++o) {
+        oc.correlation[m] += z * kernel[o];
+        if (++m == table_size) m = 0;
       }
     }
     observed.push_back(std::move(oc));
@@ -366,9 +373,9 @@ double ParticleFilter::FastLogLikelihood(double x, double y, double yaw,
       s += (1.0 - f) * oc.correlation[i0] + f * oc.correlation[i1];
       // Offset within a bin relative to the bin centre: table index i covers that, shifted by
       // half a bin.
-      const double u = std::fmod(t - 0.5 * kSubsamples + 2.0 * table_size, kSubsamples);
-      const int j = std::min(kSubsamples - 1, static_cast<int>(u));
-      const double g = u - j;
+      // Energy is periodic in the offset from a bin centre, which sits at index b * M + M / 2.
+      const int j = (i0 + kSubsamples / 2) % kSubsamples;
+      const double g = f;
       e += (1.0 - g) * oc.energy[j] + g * oc.energy[j + 1];
     };
     if (count == 1) {
@@ -411,16 +418,28 @@ double ParticleFilter::FastLogLikelihood(double x, double y, double yaw,
       const int last = std::min(first + oc.num_bins - 1,
                                 static_cast<int>(std::floor((hi + kPi) / oc.bin_width)));
       const std::vector<double>& z = *oc.values;
-      for (int i = first; i <= last; ++i) {
-        const double centre = -kPi + (i + 0.5) * oc.bin_width;
-        double g = 0.0;
-        for (int a = 0; a < size; ++a) {
-          const double d = centre - cluster[a];
-          g = std::max(g, std::exp(-d * d * inv_two_sigma2));
+      const int length = last - first + 1;
+      double rendered[1024];
+      if (length > 1024) continue;  // > 1024 bins: finer than any detector here; not rendered.
+      std::fill(rendered, rendered + length, 0.0);
+      // exp(-(d0 + k w)^2 c) by recurrence: two exps per bump instead of one per bin.
+      const double w = oc.bin_width;
+      const double q = std::exp(-2.0 * w * w * inv_two_sigma2);
+      for (int a = 0; a < size; ++a) {
+        const double d0 = -kPi + (first + 0.5) * w - cluster[a];
+        double g = std::exp(-d0 * d0 * inv_two_sigma2);
+        double r = std::exp(-(2.0 * d0 * w + w * w) * inv_two_sigma2);
+        for (int k = 0; k < length; ++k) {
+          rendered[k] = std::max(rendered[k], g);
+          g *= r;
+          r *= q;
         }
-        const int bin = ((i % oc.num_bins) + oc.num_bins) % oc.num_bins;
-        s += z[bin] * g;
-        e += g * g;
+      }
+      int bin = ((first % oc.num_bins) + oc.num_bins) % oc.num_bins;
+      for (int k = 0; k < length; ++k) {
+        s += z[bin] * rendered[k];
+        e += rendered[k] * rendered[k];
+        if (++bin == oc.num_bins) bin = 0;
       }
     }
   }
