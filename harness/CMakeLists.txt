@@ -2,8 +2,9 @@
 # sweeps come with later issues).
 add_library(semloc_harness
   dataset_job.cpp dataset_job.h
+  oracle_detector.cpp oracle_detector.h
 )
 add_library(semloc::harness ALIAS semloc_harness)
 target_link_libraries(semloc_harness
-  PUBLIC semloc::core semloc::scenes
+  PUBLIC semloc::core semloc::scenes semloc::localization
   PRIVATE semloc::sim)
