@@ -94,8 +94,9 @@ std::string ReaderError(const fs::path& dir) {
   return "";
 }
 
-// The datasets the tests look at, written once: the station with three lasers, unsharded and
-// as two shards, and the shipped station itself.
+// The datasets the tests look at: the station with three lasers, unsharded ("full") and as
+// two shards ("shard0", "shard1"). Each is written on first use, once per process, because
+// ctest runs every test in a process of its own and most need only "full".
 class DatasetTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -103,19 +104,23 @@ class DatasetTest : public ::testing::Test {
         new fs::path(fs::temp_directory_path() / ("semloc_harness_" + std::to_string(getpid())));
     fs::remove_all(*root_);
     fs::create_directories(*root_);
-    for (const auto& [name, extra] : std::vector<std::pair<std::string, std::vector<std::string>>>{
-             {"full", {}}, {"shard0", {"--shard", "0/2"}}, {"shard1", {"--shard", "1/2"}}}) {
-      std::vector<std::string> args = DatasetArgs(kStationLasers, *root_ / name);
-      args.insert(args.end(), extra.begin(), extra.end());
-      const CliResult r = RunSemloc(args);
-      ASSERT_EQ(r.status, cli::kExitOk) << r.err;
-    }
   }
   static void TearDownTestSuite() {
     fs::remove_all(*root_);
     delete root_;
   }
-  static fs::path Dir(const std::string& name) { return *root_ / name; }
+  static fs::path Dir(const std::string& name) {
+    const fs::path dir = *root_ / name;
+    const std::map<std::string, std::vector<std::string>> generated = {
+        {"full", {}}, {"shard0", {"--shard", "0/2"}}, {"shard1", {"--shard", "1/2"}}};
+    if (generated.count(name) && !fs::exists(dir)) {
+      std::vector<std::string> args = DatasetArgs(kStationLasers, dir);
+      args.insert(args.end(), generated.at(name).begin(), generated.at(name).end());
+      const CliResult r = RunSemloc(args);
+      EXPECT_EQ(r.status, cli::kExitOk) << r.err;
+    }
+    return dir;
+  }
 
   static fs::path* root_;
 };
@@ -418,6 +423,14 @@ TEST_F(DatasetTest, WriterKilledPartWayLeavesNothingThatLooksLikeACompleteDatase
   EXPECT_FALSE(fs::exists(partial / "meta.json"));
   EXPECT_THAT(ReaderError(partial), HasSubstr("meta.json: missing"));
   fs::remove_all(partial);
+}
+
+TEST(DatasetCli, HelpExplainsShardsAndTheirMerge) {
+  const CliResult r = RunSemloc({"dataset", "--help"});
+  EXPECT_EQ(r.status, cli::kExitOk);
+  EXPECT_THAT(r.out, HasSubstr("--shard"));
+  EXPECT_THAT(r.out, HasSubstr("cp -r"));
+  EXPECT_THAT(r.out, HasSubstr("--force"));
 }
 
 TEST(DatasetFormat, TumLinesHaveFixedDecimalsAndAUnitQuaternionAboutZ) {
