@@ -94,6 +94,11 @@ trajectory:
 sensors:
   panorama: {width: 2048, height: 512, model: cylindrical, min_elevation_deg: -40,
              max_elevation_deg: 50}
+  # A planar scanner, and the pan/tilt line scanner of seed 002 (its defaults: 0.5 deg,
+  # 75 lines/s, 37.5 deg/s) that the multi-modal detector reads.
+  laser_2d: {fov_deg: 270, resolution_deg: 0.25, mount_height: 0.3, max_range: 20,
+             noise: {range_sigma: 0.01, dropout_probability: 0.005}}
+  tilting_laser: {noise: {range_sigma: 0.005}}
 
 lighting: {sun_direction: [0.2, -0.4, -1.0], sun_intensity: 0.4, ambient: 0.6}
 

@@ -172,6 +172,9 @@ trajectory:
 sensors:
   panorama: {width: 2048, height: 512, model: cylindrical, min_elevation_deg: -30,
              max_elevation_deg: 60}
+  # A SICK-style planar scanner at knee height, with the noise of a real one.
+  laser_2d: {fov_deg: 270, resolution_deg: 0.25, mount_height: 0.3, max_range: 30,
+             noise: {range_sigma: 0.01, dropout_probability: 0.005}}
 
 lighting: {sun_direction: [0.3, 0.2, -1.0], sun_intensity: 0.5, ambient: 0.55}
 
