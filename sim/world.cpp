@@ -180,6 +180,11 @@ World::World(const scenes::SceneDescription& scene)
     if (object.class_id < 1 || object.class_id > static_cast<int>(class_assets.size())) {
       ThrowForEntry(object.source, key + ".class", object.class_name, "a class of `classes`");
     }
+    // Panoramas store ids as 16-bit images.
+    if (object.instance_id < 1 || object.instance_id > 65535) {
+      ThrowForEntry(object.source, key, std::to_string(object.instance_id),
+                    "an instance id in [1, 65535] (panoramas store 16-bit ids)");
+    }
     WorldInstance instance;
     instance.kind = InstanceKind::kLandmark;
     instance.asset = class_assets[object.class_id - 1];
