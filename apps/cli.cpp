@@ -21,6 +21,8 @@
 #include "core/error.h"
 #include "core/image_io.h"
 #include "harness/dataset_job.h"
+#include "harness/detect_eval.h"
+#include "harness/templates.h"
 #include "scenes/mesh.h"
 #include "scenes/scene.h"
 #include "sim/simulator.h"
@@ -223,6 +225,99 @@ int Dataset(const DatasetFlags& flags, std::ostream& out, std::ostream& err) {
   return kExitOk;
 }
 
+struct TemplatesFlags {
+  std::string scene;
+  std::string out;
+  double distance_m = harness::TemplateCutOptions{}.distance_m;
+};
+
+int Templates(const TemplatesFlags& flags, std::ostream& out) {
+  const scenes::SceneDescription scene = scenes::LoadScene(flags.scene);
+  harness::TemplateCutOptions options;
+  options.distance_m = flags.distance_m;
+  if (!(flags.distance_m > 0.0 && std::isfinite(flags.distance_m))) {
+    throw InputError(Problem{.key = "--distance",
+                             .value = std::to_string(flags.distance_m),
+                             .expected = "expected a distance > 0 (metres)"});
+  }
+  const auto templates = harness::CutTemplates(scene, scene.sensors.panorama, options);
+  harness::WriteTemplates(templates, flags.out);
+  out << "wrote " << templates.size() << " templates of " << scene.name << " to " << flags.out
+      << ":";
+  for (const auto& t : templates) {
+    out << " " << t.class_name << ".png (" << t.image.width << "x" << t.image.height << ")";
+  }
+  out << "\n";
+  return kExitOk;
+}
+
+struct DetectEvalFlags {
+  std::string scene;
+  std::optional<std::string> out;
+  std::string detector = "both";
+  std::optional<std::string> templates;
+  int frames = 0;
+  int stride = 1;
+  std::uint64_t seed = 1;
+  bool no_degrade = false;
+  std::optional<double> threshold;
+  std::optional<int> block_px;
+  std::optional<std::vector<double>> scales;
+  std::optional<double> template_distance_m;
+  std::optional<std::vector<double>> band_deg;
+};
+
+int DetectEval(const DetectEvalFlags& flags, std::ostream& out, std::ostream& err) {
+  harness::DetectEvalOptions options;
+  if (flags.detector != "soft" && flags.detector != "hard" && flags.detector != "both") {
+    throw InputError(Problem{
+        .key = "--detector", .value = flags.detector, .expected = "expected soft, hard or both"});
+  }
+  options.soft = flags.detector != "hard";
+  options.hard = flags.detector != "soft";
+  options.max_frames = flags.frames;
+  options.frame_stride = flags.stride;
+  options.seed = flags.seed;
+  options.degrade = !flags.no_degrade;
+  if (flags.templates) options.templates_dir = *flags.templates;
+  if (flags.block_px) options.soft_options.block_px = *flags.block_px;
+  if (flags.scales) options.soft_options.scales = *flags.scales;
+  if (flags.template_distance_m) options.cut_options.distance_m = *flags.template_distance_m;
+  if (flags.band_deg) {
+    if (flags.band_deg->size() != 2 || !((*flags.band_deg)[0] < (*flags.band_deg)[1])) {
+      throw InputError(Problem{.key = "--band",
+                               .value = std::to_string(flags.band_deg->size()) + " values",
+                               .expected = "expected MIN_DEG,MAX_DEG with MIN_DEG < MAX_DEG"});
+    }
+    options.soft_options.band_min_elevation = DegToRad((*flags.band_deg)[0]);
+    options.soft_options.band_max_elevation = DegToRad((*flags.band_deg)[1]);
+  }
+  if (flags.threshold) {
+    if (!(*flags.threshold >= 0.0 && *flags.threshold <= 1.0)) {
+      throw InputError(Problem{.key = "--threshold",
+                               .value = std::to_string(*flags.threshold),
+                               .expected = "expected a heatmap value in [0, 1]"});
+    }
+    options.hard_options.default_threshold = *flags.threshold;
+    options.hard_options.thresholds.clear();
+  }
+  if (::isatty(STDERR_FILENO) == 1) {
+    options.progress = [&err](int done, int total) {
+      err << "\r" << done << "/" << total << " frames" << (done == total ? "\n" : "") << std::flush;
+    };
+  }
+  const scenes::SceneDescription scene = scenes::LoadScene(flags.scene);
+  std::optional<fs::path> dir;
+  if (flags.out) dir = fs::path(*flags.out);
+  const harness::DetectEvalReport report = harness::RunDetectEval(scene, options, dir);
+  out << harness::DetectEvalCsv(report) << report.frames << " frames of " << scene.name
+      << (report.degraded ? " (degraded)" : " (not degraded)") << "; " << std::fixed
+      << std::setprecision(0) << report.ms_render_per_frame << " ms render, "
+      << report.ms_detect_per_frame << " ms soft detection per frame\n";
+  if (dir) out << "wrote " << (*dir / "detect_eval.csv").string() << ", templates/, pictures/\n";
+  return kExitOk;
+}
+
 }  // namespace
 
 int Run(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
@@ -280,6 +375,44 @@ int Run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
       ->check(CLI::PositiveNumber);
   dataset->add_flag("--force", dataset_flags.force, "replace a non-empty output folder");
 
+  TemplatesFlags templates_flags;
+  CLI::App* templates = app.add_subcommand(
+      "templates", "Cut one exemplar per landmark class from rendered views (seed 000 V-A)");
+  templates->add_option("SCENE", templates_flags.scene, "semloc-scene/1 YAML file")->required();
+  templates->add_option("--out", templates_flags.out, "output folder for <class>.png")->required();
+  templates->add_option("--distance", templates_flags.distance_m,
+                        "metres in front of the instance the view is rendered from");
+
+  DetectEvalFlags detect_eval_flags;
+  CLI::App* detect_eval = app.add_subcommand(
+      "detect-eval",
+      "Render the scene's trajectory, run the soft/hard detector and score its bearing heatmaps");
+  detect_eval->add_option("SCENE", detect_eval_flags.scene, "semloc-scene/1 YAML file")->required();
+  detect_eval->add_option("--out", detect_eval_flags.out,
+                          "folder for detect_eval.csv, templates/ and pictures/");
+  detect_eval->add_option("--detector", detect_eval_flags.detector, "soft | hard | both");
+  detect_eval->add_option("--templates", detect_eval_flags.templates,
+                          "folder of <class>.png templates (default: cut from the scene)");
+  detect_eval->add_option("--frames", detect_eval_flags.frames, "at most N frames (0 = all)")
+      ->check(CLI::NonNegativeNumber);
+  detect_eval->add_option("--stride", detect_eval_flags.stride, "every S-th trajectory frame")
+      ->check(CLI::PositiveNumber);
+  detect_eval->add_option("--seed", detect_eval_flags.seed, "seed of the image degradations");
+  detect_eval->add_flag("--no-degrade", detect_eval_flags.no_degrade,
+                        "skip the scene's image degradations");
+  detect_eval->add_option("--threshold", detect_eval_flags.threshold,
+                          "hard detector threshold for every class (default: per class)");
+  detect_eval->add_option("--block", detect_eval_flags.block_px, "HOGE/HQC block side, pixels")
+      ->check(CLI::PositiveNumber);
+  detect_eval->add_option("--scales", detect_eval_flags.scales, "pyramid scales, e.g. 1,0.75,0.5")
+      ->delimiter(',');
+  detect_eval
+      ->add_option("--band", detect_eval_flags.band_deg,
+                   "MIN_DEG,MAX_DEG elevation band of the 1D heatmaps")
+      ->delimiter(',');
+  detect_eval->add_option("--template-distance", detect_eval_flags.template_distance_m,
+                          "metres from the instance the templates are cut at");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -297,6 +430,8 @@ int Run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
     if (*validate) return Validate(validate_scene, out);
     if (*render) return Render(render_flags, out);
     if (*dataset) return Dataset(dataset_flags, out, err);
+    if (*templates) return Templates(templates_flags, out);
+    if (*detect_eval) return DetectEval(detect_eval_flags, out, err);
   } catch (const InputError& e) {
     err << "semloc: " << e.what() << "\n";
     return kExitBadInput;

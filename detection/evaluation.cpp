@@ -30,8 +30,9 @@ std::string HeatmapEvalOptions::Validate() const {
 
 std::vector<int> FindPeaks(const BearingHeatmap& heatmap, const HeatmapEvalOptions& options) {
   const int n = heatmap.num_bins();
-  const double top = *std::max_element(heatmap.values.begin(), heatmap.values.end());
-  const double floor = std::max(options.peak_min_value, options.peak_min_relative * top);
+  const auto [low, high] = std::minmax_element(heatmap.values.begin(), heatmap.values.end());
+  const double floor =
+      std::max(options.peak_min_value, *low + options.peak_min_relative * (*high - *low));
   const int half = static_cast<int>(std::floor(options.peak_window / (kTwoPi / n) + 1e-9));
   std::vector<int> peaks;
   for (int i = 0; i < n; ++i) {

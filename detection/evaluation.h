@@ -11,8 +11,9 @@ namespace semloc::detection {
 struct HeatmapEvalOptions {
   double tolerance = 0.05235987755982988;    // radians (3 deg): a peak or bin "at" a landmark.
   double peak_window = 0.05235987755982988;  // radians (3 deg): a peak is the maximum within it.
-  // A peak must also reach this fraction of the panorama's largest value for the class, so
-  // the ripple of a soft heatmap does not count as peaks (the evaluation's choice, not seed 000's).
+  // A peak must also lie in the top (1 - peak_min_relative) of the heatmap's range
+  // (min + peak_min_relative * (max - min)), so the ripple of a soft heatmap's high floor does not
+  // count as peaks (the evaluation's choice; seed 000 defines no peaks).
   double peak_min_relative = 0.5;
   double peak_min_value = 1e-6;  // and this absolute value (a flat zero heatmap has no peaks).
 
@@ -28,7 +29,7 @@ struct LandmarkTruth {
 };
 
 // Bins that are peaks: the largest value within +-peak_window (across the seam; the first bin of
-// a plateau), at least peak_min_value and peak_min_relative times the map's maximum.
+// a plateau), at least peak_min_value and min + peak_min_relative * (max - min) of the map.
 std::vector<int> FindPeaks(const BearingHeatmap& heatmap, const HeatmapEvalOptions& options);
 
 // Area under the ROC curve of `scores` against `labels` (Mann-Whitney, ties count half); 0.5

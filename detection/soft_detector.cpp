@@ -32,10 +32,12 @@ std::vector<cv::Mat> SqrtPlanes(const BlockHistograms& h, int padded_rows, int p
 }
 
 // The spectrum of each plane with a non-zero value; empty Mat for all-zero planes, which add
-// nothing to a correlation.
-std::vector<cv::Mat> Spectra(const std::vector<cv::Mat>& planes, int nonzero_rows) {
+// nothing to a correlation, and for planes `wanted` leaves out (no template has that bin).
+std::vector<cv::Mat> Spectra(const std::vector<cv::Mat>& planes, int nonzero_rows,
+                             const std::vector<char>* wanted = nullptr) {
   std::vector<cv::Mat> spectra(planes.size());
   for (size_t i = 0; i < planes.size(); ++i) {
+    if (wanted && !(*wanted)[i]) continue;
     if (cv::countNonZero(planes[i]) == 0) continue;
     cv::dft(planes[i], spectra[i], 0, nonzero_rows);
   }
@@ -59,6 +61,7 @@ struct Level {
   internal::LevelSize size;
   int padded_rows = 0;
   std::vector<std::vector<VariantLevel>> variants;  // [template][variant].
+  std::vector<char> hqc_used;  // per HQC bin: some template variant has it at this level.
 };
 
 struct PreparedTemplate {
@@ -230,6 +233,8 @@ SoftDetector::SoftDetector(const SoftDetectorOptions& options, std::vector<SoftT
     int tallest = 1;
     for (const auto& t : impl_->templates) tallest = std::max(tallest, t.height_blocks);
     level.padded_rows = cv::getOptimalDFTSize(level.size.height_blocks + tallest - 1);
+    const int k = options.hqc_levels_per_channel;
+    level.hqc_used.assign(static_cast<size_t>(k) * k * k, 0);
     const double height_ratio = static_cast<double>(level.size.height_px) / impl_->base.height_px;
     for (const auto& t : impl_->templates) {
       std::vector<VariantLevel> per_variant;
@@ -248,6 +253,9 @@ SoftDetector::SoftDetector(const SoftDetectorOptions& options, std::vector<SoftT
         } else {
           // The template does not fit this level: it adds nothing to the maximum over scales.
           std::fill(vl.rows.begin(), vl.rows.end(), -1);
+        }
+        for (size_t bin = 0; bin < vl.spectra.hqc.size(); ++bin) {
+          if (!vl.spectra.hqc[bin].empty()) level.hqc_used[bin] = 1;
         }
         per_variant.push_back(std::move(vl));
       }
@@ -312,8 +320,8 @@ SoftDetection SoftDetector::Detect(const ImageRgb8& rgb) const {
     const int rows = level.size.height_blocks;
     const std::vector<cv::Mat> hoge_spectra =
         Spectra(SqrtPlanes(hoge_blocks, level.padded_rows, level.size.width_blocks), rows);
-    const std::vector<cv::Mat> hqc_spectra =
-        Spectra(SqrtPlanes(hqc_blocks, level.padded_rows, level.size.width_blocks), rows);
+    const std::vector<cv::Mat> hqc_spectra = Spectra(
+        SqrtPlanes(hqc_blocks, level.padded_rows, level.size.width_blocks), rows, &level.hqc_used);
     for (int t = 0; t < num_templates; ++t) {
       const double inverse_blocks =
           1.0 / (im.templates[t].width_blocks * im.templates[t].height_blocks);  // b_T, eq. 3.

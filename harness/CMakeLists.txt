@@ -3,8 +3,10 @@
 add_library(semloc_harness
   dataset_job.cpp dataset_job.h
   oracle_detector.cpp oracle_detector.h
+  detect_eval.cpp detect_eval.h
+  templates.cpp templates.h
 )
 add_library(semloc::harness ALIAS semloc_harness)
 target_link_libraries(semloc_harness
-  PUBLIC semloc::core semloc::scenes semloc::localization
-  PRIVATE semloc::sim)
+  PUBLIC semloc::core semloc::scenes semloc::localization semloc::detection
+  PRIVATE semloc::sim opencv_core opencv_imgproc opencv_imgcodecs)

@@ -1,0 +1,75 @@
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "detection/evaluation.h"
+#include "detection/hard_detector.h"
+#include "detection/soft_detector.h"
+#include "harness/templates.h"
+#include "scenes/scene.h"
+
+namespace semloc::harness {
+
+// Options of RunDetectEval (`semloc detect-eval`).
+struct DetectEvalOptions {
+  bool soft = true;  // evaluate the soft heatmaps,
+  bool hard = true;  // and the hard detector's binary heatmaps made from them.
+  // The soft detector's defaults, except the elevation band of the 1D heatmaps: -15..25 deg,
+  // where landmarks 0..6 m high are seen from 10..20 m by a camera 1.6 m up (the station's).
+  detection::SoftDetectorOptions soft_options = {.band_min_elevation = -0.2617993877991494,
+                                                 .band_max_elevation = 0.4363323129985824};
+  detection::HardDetectorOptions hard_options;
+  detection::HeatmapEvalOptions eval_options;
+  // Landmarks that count (issue 4): within this range and at least this visible.
+  double max_range_m = 20.0;
+  double min_visible_fraction = 0.5;
+  // Trajectory frames first_frame, first_frame + frame_stride, ... (at most max_frames; 0 = all).
+  int first_frame = 0;
+  int frame_stride = 1;
+  int max_frames = 0;
+  // Apply the scene's `degradations:` (sim/degradation.h) to every evaluated panorama, drawn
+  // from a generator seeded by `seed` and the frame index.
+  bool degrade = true;
+  std::uint64_t seed = 1;
+  // Templates from this folder (<class>.png) instead of cutting them from the scene.
+  std::optional<std::filesystem::path> templates_dir;
+  TemplateCutOptions cut_options;
+  // Pictures (seed 000 Fig. 3-4 style) of every picture_stride-th evaluated frame; 0 = none.
+  int picture_stride = 15;
+  std::function<void(int, int)> progress;  // (frames done, frames total); may be empty.
+
+  std::string Validate() const;
+};
+
+struct DetectEvalRow {
+  std::string detector;  // "soft" | "hard".
+  std::string class_name;
+  detection::ClassEvalResult result;
+};
+
+struct DetectEvalReport {
+  std::vector<DetectEvalRow> rows;  // soft rows, then hard rows, classes in scene order.
+  int frames = 0;
+  bool degraded = false;
+  double ms_render_per_frame = 0.0;
+  double ms_detect_per_frame = 0.0;  // soft detector, all classes.
+  std::vector<detection::SoftTemplate> templates;
+};
+
+// Renders the scene's trajectory frames, runs the soft (and hard) detector on each and scores
+// the 1D heatmaps against the ground truth (detection::ClassEvaluator). If `out` is given, writes
+// detect_eval.csv (DESIGN.md shape), templates/<class>.png and pictures/. Throws InputError for
+// invalid options or a scene without a trajectory.
+DetectEvalReport RunDetectEval(const scenes::SceneDescription& scene,
+                               const DetectEvalOptions& options,
+                               const std::optional<std::filesystem::path>& out = std::nullopt);
+
+// detect_eval.csv: header detector,class,n_landmarks,recall,auc,false_peaks_per_panorama.
+std::string DetectEvalCsv(const DetectEvalReport& report);
+
+}  // namespace semloc::harness

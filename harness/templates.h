@@ -1,0 +1,39 @@
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/panorama_camera.h"
+#include "detection/soft_detector.h"
+#include "scenes/scene.h"
+
+namespace semloc::harness {
+
+// Options of CutTemplates (`semloc templates`).
+struct TemplateCutOptions {
+  // The exemplar is rendered from this far in front of the instance (metres, > 0), at camera
+  // height, looking at it. Seed 000 used hand-picked photographs; this distance is the middle of
+  // the 10..20 m at which the station's landmarks are seen from its lanes, so that pyramid levels
+  // 1, 0.75 and 0.5 cover 8..16 m and the rest is taken up by the block histograms.
+  double distance_m = 16.0;
+  int margin_px = 1;  // background kept around the instance's pixel box (pixels, >= 0).
+
+  std::string Validate() const;
+};
+
+// One exemplar per landmark class of `scene` (seed 000 V-A: a single example each), cut from a
+// clean (undegraded) panorama of `camera`'s size rendered distance_m from the class's first
+// instance that can be seen whole (in front, diagonally or from the side, whichever shows it
+// largest): the pixel box of the instance with a margin. Class ids follow the scene's. Throws
+// InputError if a class has no instance or none of its instances is visible from in front;
+// std::runtime_error for rendering failures.
+std::vector<detection::SoftTemplate> CutTemplates(const scenes::SceneDescription& scene,
+                                                  const PanoramaCamera& camera,
+                                                  const TemplateCutOptions& options = {});
+
+// Writes each template as DIR/<class>.png (8-bit RGB), creating DIR.
+void WriteTemplates(const std::vector<detection::SoftTemplate>& templates,
+                    const std::filesystem::path& dir);
+
+}  // namespace semloc::harness
