@@ -18,12 +18,15 @@
 
 #include "core/angles.h"
 #include "core/annotations.h"
+#include "core/dataset.h"
 #include "core/error.h"
 #include "core/image_io.h"
+#include "harness/closed_loop.h"
 #include "harness/dataset_job.h"
 #include "harness/detect_eval.h"
 #include "harness/templates.h"
 #include "scenes/mesh.h"
+#include "detection/templates.h"
 #include "scenes/scene.h"
 #include "sim/simulator.h"
 
@@ -318,6 +321,115 @@ int DetectEval(const DetectEvalFlags& flags, std::ostream& out, std::ostream& er
   return kExitOk;
 }
 
+struct RunFlags {
+  std::optional<std::string> scene;
+  std::string detector = "soft";
+  std::string localizer = "pf";
+  int particles = harness::ClosedLoopOptions{}.particle_filter.num_particles;
+  int steps = 40;
+  std::uint64_t seed = 1;
+  std::optional<std::string> dataset;
+  std::optional<std::string> out;
+  std::optional<int> width;
+  std::optional<int> height;
+  std::optional<double> sigma_deg;
+  int first_frame = 0;
+  std::optional<int> kidnap_step;
+  std::optional<double> injection;
+  std::optional<std::string> templates;
+  bool no_degrade = false;
+};
+
+// The shipped station, found through the source tree the binary was built from (compile
+// definition SEMLOC_SOURCE_DIR; an installed binary would need an install-time data path).
+fs::path DefaultScene() { return fs::path(SEMLOC_SOURCE_DIR) / "scenes" / "station.yaml"; }
+
+int RunLoop(const RunFlags& flags, std::ostream& out, std::ostream& err) {
+  harness::ClosedLoopOptions options;
+  options.detectors = {harness::ParseDetectorKind(flags.detector)};
+  options.localizer = harness::ParseLocalizerKind(flags.localizer);
+  if (flags.particles <= 0) {
+    throw InputError(Problem{.key = "--particles",
+                             .value = std::to_string(flags.particles),
+                             .expected = "expected a whole number of particles > 0 (seed 000: "
+                                         "10000)"});
+  }
+  if (flags.steps <= 0) {
+    throw InputError(Problem{.key = "--steps",
+                             .value = std::to_string(flags.steps),
+                             .expected = "expected a whole number of steps > 0"});
+  }
+  if (flags.sigma_deg && !(*flags.sigma_deg > 0.0 && std::isfinite(*flags.sigma_deg))) {
+    throw InputError(Problem{.key = "--sigma",
+                             .value = std::to_string(*flags.sigma_deg),
+                             .expected = "expected the expected-heatmap bump width in degrees, "
+                                         "> 0 (default 3)"});
+  }
+  if (flags.injection && !(*flags.injection >= 0.0 && *flags.injection < 1.0)) {
+    throw InputError(Problem{.key = "--injection",
+                             .value = std::to_string(*flags.injection),
+                             .expected = "expected a fraction of particles in [0, 1)"});
+  }
+  if (flags.dataset && flags.scene) {
+    throw InputError(Problem{.key = "--dataset",
+                             .value = *flags.dataset,
+                             .expected = "expected either SCENE or --dataset DIR, not both (a "
+                                         "dataset carries its scene.yaml)"});
+  }
+  options.particle_filter.num_particles = flags.particles;
+  if (flags.sigma_deg) options.particle_filter.sigma = DegToRad(*flags.sigma_deg);
+  if (flags.injection) {
+    options.particle_filter.injection_fraction = *flags.injection;
+    options.particle_filter.injection_alpha_slow = 0.05;
+    options.particle_filter.injection_alpha_fast = 0.5;
+  }
+  options.num_steps = flags.steps;
+  options.seed = flags.seed;
+  options.first_frame = flags.first_frame;
+  options.width = flags.width;
+  options.height = flags.height;
+  options.kidnap_step = flags.kidnap_step;
+  options.degrade = !flags.no_degrade;
+  options.snapshot_steps = {1, 10, 20, 40};
+  if (flags.steps < 40) options.snapshot_steps.back() = flags.steps;
+  const bool live = ::isatty(STDERR_FILENO) == 1;
+  if (live) {
+    options.progress = [&err, &options](const harness::StepProgress& p) {
+      err << "\rstep " << p.step << "/" << p.num_steps << ": " << ToString(options.detectors[0])
+          << " error " << std::fixed << std::setprecision(2) << p.errors[0].position_m << " m, "
+          << std::setprecision(1) << RadToDeg(p.errors[0].heading) << " deg   "
+          << (p.step == p.num_steps ? "\n" : "") << std::flush;
+    };
+  }
+
+  std::optional<DatasetReader> dataset;
+  if (flags.dataset) dataset.emplace(*flags.dataset);
+  const fs::path scene_path =
+      dataset ? dataset->scene_file() : (flags.scene ? fs::path(*flags.scene) : DefaultScene());
+  const scenes::SceneDescription scene = scenes::LoadScene(scene_path);
+  if (options.detectors[0] != harness::DetectorKind::kOracle) {
+    PanoramaCamera camera = dataset ? dataset->meta().camera : scene.sensors.panorama;
+    if (!dataset && flags.width) camera.width = *flags.width;
+    if (!dataset && flags.height) camera.height = *flags.height;
+    std::vector<std::string> names;
+    for (const auto& c : scene.classes) names.push_back(c.name);
+    options.templates = flags.templates ? detection::ReadTemplates(*flags.templates, names)
+                                        : harness::CutTemplates(scene, camera);
+  }
+  const harness::ClosedLoopResult result =
+      dataset ? harness::RunClosedLoopOnDataset(*dataset, scene, options)
+              : harness::RunClosedLoop(scene, options);
+  out << harness::MetricsJson(result, 0);
+  if (flags.out) {
+    harness::WriteClosedLoopOutputs(result, 0, *flags.out);
+    out << "wrote " << (fs::path(*flags.out) / "metrics.json").string()
+        << ", errors.csv, trajectory_gt.txt, trajectory_est.txt, report/\n";
+  }
+  // A run that never localized is a result, not a failure: the exit status stays 0 and
+  // metrics.json says so.
+  return kExitOk;
+}
+
 }  // namespace
 
 int Run(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
@@ -413,6 +525,40 @@ int Run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   detect_eval->add_option("--template-distance", detect_eval_flags.template_distance_m,
                           "metres from the instance the templates are cut at");
 
+  RunFlags run_flags;
+  CLI::App* run = app.add_subcommand(
+      "run",
+      "Closed loop: drive the scene's trajectory (or replay --dataset), detect, localize; "
+      "print metrics.json and with --out write it with errors.csv, TUM trajectories and report/");
+  run->add_option("SCENE", run_flags.scene,
+                  "semloc-scene/1 YAML file (default: the shipped scenes/station.yaml)");
+  run->add_option("--detector", run_flags.detector, "soft | hard | oracle (features: later)")
+      ->capture_default_str();
+  run->add_option("--localizer", run_flags.localizer, "pf | grid")->capture_default_str();
+  run->add_option("--particles", run_flags.particles, "particle filter size")
+      ->capture_default_str();
+  run->add_option("--steps", run_flags.steps, "perception updates (one per frame)")
+      ->capture_default_str();
+  run->add_option("--seed", run_flags.seed, "seeds every random draw")->capture_default_str();
+  run->add_option("--dataset", run_flags.dataset, "replay a semloc-dataset/1 folder instead");
+  run->add_option("--out", run_flags.out, "output folder (created)");
+  run->add_option("--width", run_flags.width, "panorama width in pixels (default: scene)")
+      ->check(CLI::PositiveNumber);
+  run->add_option("--height", run_flags.height, "panorama height in pixels (default: scene)")
+      ->check(CLI::PositiveNumber);
+  run->add_option("--sigma", run_flags.sigma_deg,
+                  "expected-heatmap bump width, degrees (eq. 7; default 3)");
+  run->add_option("--first-frame", run_flags.first_frame,
+                  "trajectory frame of step 1 (closed trajectories wrap around)")
+      ->check(CLI::NonNegativeNumber);
+  run->add_option("--kidnap-step", run_flags.kidnap_step,
+                  "teleport the robot half the trajectory ahead at this step");
+  run->add_option("--injection", run_flags.injection,
+                  "random-particle injection fraction per resampling (kidnapping recovery)");
+  run->add_option("--templates", run_flags.templates,
+                  "folder of <class>.png templates (default: cut from the scene)");
+  run->add_flag("--no-degrade", run_flags.no_degrade, "skip the scene's image degradations");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -432,6 +578,7 @@ int Run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
     if (*dataset) return Dataset(dataset_flags, out, err);
     if (*templates) return Templates(templates_flags, out);
     if (*detect_eval) return DetectEval(detect_eval_flags, out, err);
+    if (*run) return RunLoop(run_flags, out, err);
   } catch (const InputError& e) {
     err << "semloc: " << e.what() << "\n";
     return kExitBadInput;

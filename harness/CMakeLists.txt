@@ -3,6 +3,9 @@
 add_library(semloc_harness
   dataset_job.cpp dataset_job.h
   oracle_detector.cpp oracle_detector.h
+  closed_loop.cpp closed_loop.h
+  floor_plan_builder.cpp floor_plan_builder.h
+  report.cpp report.h
   detect_eval.cpp detect_eval.h
   templates.cpp templates.h
 )

@@ -1,0 +1,178 @@
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/bearing_heatmap.h"
+#include "core/dataset.h"
+#include "core/object_map.h"
+#include "core/pose2.h"
+#include "detection/hard_detector.h"
+#include "detection/soft_detector.h"
+#include "harness/floor_plan_builder.h"
+#include "harness/oracle_detector.h"
+#include "localization/floor_plan.h"
+#include "localization/grid_localizer.h"
+#include "localization/metrics.h"
+#include "localization/particle_filter.h"
+#include "scenes/scene.h"
+
+namespace semloc::harness {
+
+// What turns a panorama into what the localizer consumes.
+enum class DetectorKind {
+  kSoft,    // seed 000 soft heatmaps (detection::SoftDetector).
+  kHard,    // threshold + NMS on the soft heatmaps (detection::DetectHard), binary heatmaps.
+  kOracle,  // ground-truth annotations through OracleDetector's error model.
+};
+enum class LocalizerKind {
+  kParticleFilter,  // seed 000 IV, over the whole run.
+  kGrid,            // seed 001 eq. 1-3, from each panorama alone.
+};
+
+std::string ToString(DetectorKind detector);    // "soft" | "hard" | "oracle".
+std::string ToString(LocalizerKind localizer);  // "pf" | "grid".
+// Throws InputError naming `flag`: "features" comes with a later issue; anything else is not
+// a detector.
+DetectorKind ParseDetectorKind(const std::string& text, const std::string& flag = "--detector");
+LocalizerKind ParseLocalizerKind(const std::string& text, const std::string& flag = "--localizer");
+
+// One progress report: step `step` of `num_steps` is done for every detector.
+struct StepProgress {
+  int step = 0;
+  int num_steps = 0;
+  std::vector<localization::PoseError> errors;  // one per detector, in options order.
+};
+
+// Options of RunClosedLoop.
+struct ClosedLoopOptions {
+  // Each detector drives its own localizer on the same frames (same true path, same odometry,
+  // same images): comparing detectors costs one render per step.
+  std::vector<DetectorKind> detectors = {DetectorKind::kOracle};
+  LocalizerKind localizer = LocalizerKind::kParticleFilter;
+  int num_steps = 40;  // perception updates, one per trajectory frame; >= 1.
+  // Seeds odometry noise, image degradations, the oracle's errors and the particle filters
+  // (independent streams per frame and per detector).
+  std::uint64_t seed = 1;
+  // Step 1 is trajectory frame `first_frame` (>= 0). On a closed trajectory (last waypoint on
+  // the first) the frames wrap around, the robot turning on the spot at the seam; otherwise
+  // first_frame + num_steps (+ the kidnap jump) must not exceed the trajectory's frames.
+  int first_frame = 0;
+  // Panorama size overrides (pixels, > 0); the scene's (or dataset's) camera otherwise.
+  std::optional<int> width;
+  std::optional<int> height;
+  bool degrade = true;  // apply the scene's degradations (live simulation, soft/hard only).
+
+  localization::ParticleFilterOptions particle_filter;
+  localization::GridLocalizerOptions grid;
+  OracleDetectorOptions oracle;
+  // The elevation band is detect-eval's (-15..25 deg: landmarks 0..6 m high at 10..20 m).
+  detection::SoftDetectorOptions soft = {.band_min_elevation = -0.2617993877991494,
+                                         .band_max_elevation = 0.4363323129985824};
+  detection::HardDetectorOptions hard;
+  // Grid localizer with soft heatmaps: peaks at least this high, this far apart (radians).
+  double grid_peak_threshold = 0.5;
+  double grid_peak_separation = 0.05235987755982988;  // 3 deg.
+  // Templates for soft/hard (class ids of the map); required when either is in `detectors`.
+  std::vector<detection::SoftTemplate> templates;
+  FloorPlanBuildOptions floor_plan;
+
+  // Kidnapping: at this step (>= 2) the robot is teleported kidnap_jump_frames frames further
+  // along the trajectory (0: half of it) while the odometry reports an ordinary step.
+  std::optional<int> kidnap_step;
+  int kidnap_jump_frames = 0;
+
+  // Particle clouds are kept at these steps (those within num_steps) for the report.
+  std::vector<int> snapshot_steps = {1, 10, 20, 40};
+  // Observed and expected (at the true pose) heatmaps are kept at this step; 0 = the last.
+  int heatmap_step = 0;
+  // Called after every step; may be empty.
+  std::function<void(const StepProgress&)> progress;
+
+  // Every violated constraint, one per line, or "" if valid (the localizer's and detectors'
+  // options included).
+  std::string Validate() const;
+};
+
+// One step of one detector's run.
+struct StepRecord {
+  int step = 0;            // 1-based.
+  int frame = 0;           // trajectory (or dataset) frame index.
+  double timestamp = 0.0;  // seconds since step 1.
+  Pose2 truth;             // robot in W.
+  Pose2 estimate;          // the localizer's estimate after this step's update.
+  localization::PoseError error;
+  int num_modes = 0;       // PF: posterior modes; grid: modes within twice the best cost.
+  bool kidnapped = false;  // the teleport happened at this step.
+  double detect_ms = 0.0;  // this detector's share (soft heatmaps count for soft and hard).
+  double localize_ms = 0.0;
+};
+
+// Particles at one step, for the report's maps.
+struct ParticleSnapshot {
+  int step = 0;
+  std::vector<Pose2> poses;  // empty for the grid localizer.
+  std::vector<double> weights;
+};
+
+struct DetectorRun {
+  DetectorKind detector = DetectorKind::kOracle;
+  std::vector<StepRecord> steps;
+  std::optional<int> converged_step;  // DESIGN.md definition (localization::ConvergedStep).
+  std::optional<double> mean_position_error_after_convergence_m;
+  // Kidnapped runs: the first step >= kidnap_step from which the error stays within the
+  // convergence criteria to the end; nullopt if none (or no kidnapping).
+  std::optional<int> reconverged_step;
+  double render_ms = 0.0;  // per step (shared by all detectors of the run).
+  double detect_ms = 0.0;
+  double localize_ms = 0.0;
+  std::vector<ParticleSnapshot> snapshots;
+  int heatmap_step = 0;
+  std::vector<BearingHeatmap> observed_heatmaps;  // what the localizer was given.
+  std::vector<BearingHeatmap> expected_heatmaps;  // eq. 7 at the true pose.
+
+  localization::PoseError final_error() const { return steps.back().error; }
+  // DESIGN.md: converged, final error below 1 m and 10 deg.
+  bool succeeded() const;
+};
+
+struct ClosedLoopResult {
+  std::string scene_name;
+  ObjectMap map;
+  localization::FloorPlan floor_plan{{0, 0}, {1, 1}, 1.0};
+  double camera_height = 0.0;
+  int num_particles = 0;  // PF: the option; grid: 0.
+  LocalizerKind localizer = LocalizerKind::kParticleFilter;
+  std::uint64_t seed = 0;
+  int first_frame = 0;
+  std::optional<int> kidnap_step;
+  std::vector<DetectorRun> runs;  // one per options.detectors entry.
+};
+
+// Drives the scene's trajectory in live simulation (sim::Simulator), detecting and localizing
+// at every frame. Throws InputError for invalid options, a scene without a trajectory or
+// landmarks, or too few frames; std::runtime_error for rendering failures.
+ClosedLoopResult RunClosedLoop(const scenes::SceneDescription& scene,
+                               const ClosedLoopOptions& options);
+
+// The same on a recorded semloc-dataset/1 (images as recorded; no kidnapping, no wrap-around).
+// `scene` is the dataset's scene.yaml (for the floor plan). Throws InputError as above.
+ClosedLoopResult RunClosedLoopOnDataset(const DatasetReader& dataset,
+                                        const scenes::SceneDescription& scene,
+                                        const ClosedLoopOptions& options);
+
+// metrics.json of run `run_index` (DESIGN.md fields, plus reconverged_step when kidnapped).
+std::string MetricsJson(const ClosedLoopResult& result, int run_index);
+// errors.csv: step,position_error_m,heading_error_deg,num_modes, then frame, the estimate and
+// the truth (x_m, y_m, yaw_deg).
+std::string ErrorsCsv(const DetectorRun& run);
+
+// Writes metrics.json, errors.csv, trajectory_gt.txt, trajectory_est.txt (TUM, camera
+// centre) and report/ (harness/report.h) of run `run_index` into `dir` (created).
+void WriteClosedLoopOutputs(const ClosedLoopResult& result, int run_index,
+                            const std::filesystem::path& dir);
+
+}  // namespace semloc::harness
