@@ -53,7 +53,12 @@ GlContext::GlContext() : impl_(std::make_unique<Impl>()) {
 }
 
 GlContext::~GlContext() {
-  if (impl_->context != nullptr) OSMesaDestroyContext(impl_->context);
+  if (impl_->context == nullptr) return;
+  // Unbind first so this thread is not left with a destroyed context current.
+  if (OSMesaGetCurrentContext() == impl_->context) {
+    OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
+  }
+  OSMesaDestroyContext(impl_->context);
 }
 
 void GlContext::MakeCurrent() {
