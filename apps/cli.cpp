@@ -21,12 +21,12 @@
 #include "core/dataset.h"
 #include "core/error.h"
 #include "core/image_io.h"
+#include "detection/templates.h"
 #include "harness/closed_loop.h"
 #include "harness/dataset_job.h"
 #include "harness/detect_eval.h"
 #include "harness/templates.h"
 #include "scenes/mesh.h"
-#include "detection/templates.h"
 #include "scenes/scene.h"
 #include "sim/simulator.h"
 
@@ -336,6 +336,8 @@ struct RunFlags {
   int first_frame = 0;
   std::optional<int> kidnap_step;
   std::optional<double> injection;
+  std::optional<double> gain;
+  std::optional<double> tempering;
   std::optional<std::string> templates;
   bool no_degrade = false;
 };
@@ -383,6 +385,15 @@ int RunLoop(const RunFlags& flags, std::ostream& out, std::ostream& err) {
     options.particle_filter.injection_alpha_slow = 0.05;
     options.particle_filter.injection_alpha_fast = 0.5;
   }
+  if (flags.gain) {
+    if (!(*flags.gain > 0.0 && std::isfinite(*flags.gain))) {
+      throw InputError(Problem{.key = "--gain",
+                               .value = std::to_string(*flags.gain),
+                               .expected = "expected a likelihood gain > 0"});
+    }
+    options.particle_filter.likelihood_gain = *flags.gain;
+  }
+  if (flags.tempering) options.particle_filter.tempering_exponent = *flags.tempering;
   options.num_steps = flags.steps;
   options.seed = flags.seed;
   options.first_frame = flags.first_frame;
@@ -555,6 +566,9 @@ int Run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
                   "teleport the robot half the trajectory ahead at this step");
   run->add_option("--injection", run_flags.injection,
                   "random-particle injection fraction per resampling (kidnapping recovery)");
+  run->add_option("--gain", run_flags.gain, "particle filter likelihood gain (default 1)");
+  run->add_option("--tempering", run_flags.tempering,
+                  "tempering exponent on the expected object count (default 0.5)");
   run->add_option("--templates", run_flags.templates,
                   "folder of <class>.png templates (default: cut from the scene)");
   run->add_flag("--no-degrade", run_flags.no_degrade, "skip the scene's image degradations");

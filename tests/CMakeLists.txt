@@ -10,7 +10,7 @@ function(semloc_add_test name)
     PROPERTIES LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(module core scenes scenes_generator sim sim_motion sim_laser sim_degrade harness detection localization apps)
+foreach(module core scenes scenes_generator sim sim_motion sim_laser sim_degrade harness harness_loop detection localization apps)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

@@ -1,0 +1,114 @@
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "apps/cli.h"
+
+namespace semloc::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+const std::string kSource = SEMLOC_SOURCE_DIR;
+const std::string kStation = kSource + "/scenes/station.yaml";
+
+struct Result {
+  int status;
+  std::string err;
+};
+
+Result RunSemloc(std::vector<std::string> args) {
+  args.insert(args.begin(), "semloc");
+  std::vector<const char*> argv;
+  for (const std::string& a : args) argv.push_back(a.c_str());
+  std::ostringstream out, err;
+  const int status = Run(static_cast<int>(argv.size()), argv.data(), out, err);
+  return {status, err.str()};
+}
+
+TEST(SemlocRunBadInput, ZeroParticlesExitsTwoNamingTheFlag) {
+  const Result r = RunSemloc({"run", "--detector", "oracle", "--particles", "0"});
+  EXPECT_EQ(r.status, kExitBadInput);
+  EXPECT_THAT(r.err, HasSubstr("--particles = 0: expected a whole number of particles > 0"));
+}
+
+TEST(SemlocRunBadInput, NegativeParticlesExitsTwo) {
+  const Result r = RunSemloc({"run", "--detector", "oracle", "--particles=-5"});
+  EXPECT_EQ(r.status, kExitBadInput);
+  EXPECT_THAT(r.err, HasSubstr("--particles = -5"));
+}
+
+TEST(SemlocRunBadInput, NonPositiveSigmaExitsTwo) {
+  for (const char* sigma : {"0", "-2"}) {
+    const Result r = RunSemloc({"run", "--detector", "oracle", std::string("--sigma=") + sigma});
+    EXPECT_EQ(r.status, kExitBadInput) << sigma;
+    EXPECT_THAT(r.err, HasSubstr("--sigma")) << sigma;
+    EXPECT_THAT(r.err, HasSubstr("> 0")) << sigma;
+  }
+}
+
+TEST(SemlocRunBadInput, FeatureDetectorExitsTwoSayingItComesLater) {
+  const Result r = RunSemloc({"run", "--detector", "features"});
+  EXPECT_EQ(r.status, kExitBadInput);
+  EXPECT_THAT(r.err, HasSubstr("--detector = features: the feature-based recognizer"));
+  EXPECT_THAT(r.err, HasSubstr("later issue"));
+}
+
+TEST(SemlocRunBadInput, UnknownLocalizerExitsTwo) {
+  const Result r = RunSemloc({"run", "--detector", "oracle", "--localizer", "ekf"});
+  EXPECT_EQ(r.status, kExitBadInput);
+  EXPECT_THAT(r.err, HasSubstr("--localizer = ekf: expected pf or grid"));
+}
+
+TEST(SemlocRunBadInput, MapWithoutLandmarksExitsTwo) {
+  const fs::path dir = fs::temp_directory_path() / "semloc_loop_empty_map";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "empty.yaml")
+      << "format: semloc-scene/1\nname: empty\nfloor: {min: [0, 0], max: [10, 10]}\n"
+         "ceiling_height: 3\nclasses:\n  clock: {mesh: "
+      << kSource << "/scenes/assets/clock.obj}\nobjects: []\n"
+      << "trajectory: {waypoints: [[2, 2], [8, 2]], speed: 1.0, frame_spacing: 2.0}\n";
+  const Result r = RunSemloc({"run", (dir / "empty.yaml").string(), "--detector", "oracle"});
+  EXPECT_EQ(r.status, kExitBadInput) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("objects = []: a map with at least one landmark"));
+}
+
+TEST(SemlocRunBadInput, IncompleteDatasetFolderExitsTwoNamingTheFile) {
+  const fs::path dir = fs::temp_directory_path() / "semloc_loop_incomplete_dataset";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "rgb");
+  std::ofstream(dir / "groundtruth.txt") << "0 0 0 1.6 0 0 0 1\n";
+  const Result r = RunSemloc({"run", "--dataset", dir.string(), "--detector", "oracle"});
+  EXPECT_EQ(r.status, kExitBadInput) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("meta.json"));
+}
+
+TEST(SemlocRunBadInput, SceneAndDatasetTogetherExitTwo) {
+  const Result r = RunSemloc({"run", kStation, "--dataset", "/nonexistent"});
+  EXPECT_EQ(r.status, kExitBadInput);
+  EXPECT_THAT(r.err, HasSubstr("--dataset"));
+}
+
+TEST(SemlocRunBadInput, PoseOutsideTheFloorExitsTwo) {
+  const fs::path dir = fs::temp_directory_path() / "semloc_loop_pose_outside";
+  const Result r = RunSemloc({"render", kStation, "--pose", "100,20,0", "--out", dir.string()});
+  EXPECT_EQ(r.status, kExitBadInput);
+  EXPECT_THAT(r.err, HasSubstr("--pose = 100,20,0: expected a position on the floor"));
+}
+
+TEST(SemlocRunBadInput, KidnapStepBeyondTheRunExitsTwo) {
+  const Result r =
+      RunSemloc({"run", "--detector", "oracle", "--steps", "10", "--kidnap-step", "30"});
+  EXPECT_EQ(r.status, kExitBadInput);
+  EXPECT_THAT(r.err, HasSubstr("kidnap_step = 30: must be in [2, 10]"));
+}
+
+}  // namespace
+}  // namespace semloc::cli
