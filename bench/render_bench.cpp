@@ -151,6 +151,8 @@ void PrintSummary(const Setup& setup, int rounds) {
     std::unique_ptr<World> world;
     std::unique_ptr<PanoramaRenderer> renderer;
     std::vector<double> frame_ms, cpu_ms, draw_ms, read_back_ms, resample_ms;
+    bool reuse = false;  // RenderInto one Panorama instead of a new one per frame.
+    Panorama panorama;
   };
   // CPU time of all threads of the process (ours, llvmpipe's and OpenCV's): unlike wall time
   // it barely changes when other processes load the machine.
@@ -164,6 +166,8 @@ void PrintSummary(const Setup& setup, int rounds) {
     configs.push_back(Config{std::move(name), options});
   };
   add("default", RendererOptions{});
+  add("default, RenderInto (reused images)", RendererOptions{});
+  configs.back().reuse = true;
   RendererOptions trilinear;
   trilinear.trilinear_filtering = true;
   add("trilinear_filtering", trilinear);
@@ -199,7 +203,12 @@ void PrintSummary(const Setup& setup, int rounds) {
     for (Config& config : configs) {
       const auto start = std::chrono::steady_clock::now();
       const double cpu_start = process_cpu_ms();
-      benchmark::DoNotOptimize(config.renderer->Render(pose, height, setup.camera));
+      if (config.reuse) {
+        config.renderer->RenderInto(pose, height, setup.camera, config.panorama);
+        benchmark::DoNotOptimize(config.panorama.rgb.data.data());
+      } else {
+        benchmark::DoNotOptimize(config.renderer->Render(pose, height, setup.camera));
+      }
       config.cpu_ms.push_back(process_cpu_ms() - cpu_start);
       config.frame_ms.push_back(
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)

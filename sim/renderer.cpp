@@ -694,7 +694,8 @@ struct PanoramaRenderer::Impl {
     culling = cull;
   }
 
-  Panorama Render(const Pose2& pose, double camera_height, const PanoramaCamera& camera) {
+  void Render(const Pose2& pose, double camera_height, const PanoramaCamera& camera,
+              Panorama& panorama) {
     ThrowIfInvalid(camera.Validate());
     context.MakeCurrent();
     PrepareLayout(camera);
@@ -794,13 +795,12 @@ struct PanoramaRenderer::Impl {
     ReadBack();
     CheckGl("panorama rendering");
     const auto read = std::chrono::steady_clock::now();
-    Panorama panorama = Resample(camera);
+    Resample(camera, panorama);
     const auto resampled = std::chrono::steady_clock::now();
     using Ms = std::chrono::duration<double, std::milli>;
     stats.draw_ms = Ms(drawn - start).count();
     stats.read_back_ms = Ms(read - drawn).count();
     stats.resample_ms = Ms(resampled - read).count();
-    return panorama;
   }
 
   // Reads every target of the whole atlas (all views at once).
@@ -814,13 +814,20 @@ struct PanoramaRenderer::Impl {
     glReadPixels(0, 0, width, height, GL_RGBA_INTEGER, GL_UNSIGNED_SHORT, atlas_ids.data);
   }
 
-  Panorama Resample(const PanoramaCamera& camera) {
-    Panorama panorama;
+  // Every pixel of `panorama` is written; its images are reallocated only if their size differs.
+  void Resample(const PanoramaCamera& camera, Panorama& panorama) {
     panorama.camera = camera;
-    panorama.rgb = ImageRgb8(camera.width, camera.height, 3);
-    panorama.range = ImageF32(camera.width, camera.height, 1);
-    panorama.class_id = ImageU16(camera.width, camera.height, 1);
-    panorama.instance_id = ImageU16(camera.width, camera.height, 1);
+    auto fit = [&](auto& image, int channels) {
+      if (image.width != camera.width || image.height != camera.height ||
+          image.channels != channels ||
+          image.data.size() != static_cast<size_t>(camera.width) * camera.height * channels) {
+        image = std::decay_t<decltype(image)>(camera.width, camera.height, channels);
+      }
+    };
+    fit(panorama.rgb, 3);
+    fit(panorama.range, 1);
+    fit(panorama.class_id, 1);
+    fit(panorama.instance_id, 1);
     cv::remap(atlas_rgba, panorama_rgba, layout.bilinear_xy, layout.bilinear_fraction,
               cv::INTER_LINEAR, cv::BORDER_REPLICATE);
     cv::Mat rgb = semloc::internal::AsMat(panorama.rgb);
@@ -848,7 +855,6 @@ struct PanoramaRenderer::Impl {
         }
       }
     });
-    return panorama;
   }
 
   // Pixel rectangle of the view the instance's box projects into (conservative), or nullopt
@@ -979,7 +985,14 @@ PanoramaRenderer::~PanoramaRenderer() = default;
 
 Panorama PanoramaRenderer::Render(const Pose2& T_world_robot, double camera_height,
                                   const PanoramaCamera& camera) {
-  return impl_->Render(T_world_robot, camera_height, camera);
+  Panorama panorama;
+  impl_->Render(T_world_robot, camera_height, camera, panorama);
+  return panorama;
+}
+
+void PanoramaRenderer::RenderInto(const Pose2& T_world_robot, double camera_height,
+                                  const PanoramaCamera& camera, Panorama& panorama) {
+  impl_->Render(T_world_robot, camera_height, camera, panorama);
 }
 
 std::map<int, long> PanoramaRenderer::UnoccludedPixels(const Pose2& T_world_robot,

@@ -67,8 +67,9 @@ struct RenderStats {
 // pixels). Ids and range of a pixel always come from the same sample.
 //
 // The first Render for a camera model builds its views and resampling tables (a few tenths of
-// a second); later ones reuse them. Creating a renderer sets LP_NUM_THREADS=2 in the process
-// environment if it is unset (llvmpipe's rasteriser threads; see sim/internal/gl_context.h).
+// a second); later ones with the same camera reuse them (only the last camera's are kept). Creating
+// a renderer sets LP_NUM_THREADS=2 in the process environment if it is unset (llvmpipe's rasteriser
+// threads; see sim/internal/gl_context.h).
 //
 // Owns one OpenGL context; all calls must come from one thread at a time (the context is made
 // current on the calling thread). The World must outlive the renderer.
@@ -85,6 +86,10 @@ class PanoramaRenderer {
   // floor. Throws InputError if `camera` is invalid. Deterministic: the same arguments give
   // byte-identical images.
   Panorama Render(const Pose2& T_world_robot, double camera_height, const PanoramaCamera& camera);
+  // Render into `panorama`, reusing its images when they already have the camera's size: saves
+  // allocating and page-faulting ~11 MB per 2048 x 512 frame in loops over many frames.
+  void RenderInto(const Pose2& T_world_robot, double camera_height, const PanoramaCamera& camera,
+                  Panorama& panorama);
 
   // For each landmark (instance id -> pixels): how many panorama pixels it would cover from
   // this pose if nothing occluded it, counted through the same resampling as Render's

@@ -29,7 +29,13 @@ Simulator::~Simulator() = default;
 
 RenderedFrame Simulator::Render(const Pose2& T_world_robot, const PanoramaCamera& camera) {
   RenderedFrame frame;
-  frame.panorama = impl_->renderer.Render(T_world_robot, impl_->camera_height, camera);
+  RenderInto(T_world_robot, camera, frame);
+  return frame;
+}
+
+void Simulator::RenderInto(const Pose2& T_world_robot, const PanoramaCamera& camera,
+                           RenderedFrame& frame) {
+  impl_->renderer.RenderInto(T_world_robot, impl_->camera_height, camera, frame.panorama);
   std::map<int, long> unoccluded;
   if (impl_->compute_visible_fraction) {
     unoccluded = impl_->renderer.UnoccludedPixels(T_world_robot, impl_->camera_height, camera);
@@ -44,7 +50,6 @@ RenderedFrame Simulator::Render(const Pose2& T_world_robot, const PanoramaCamera
   }
   frame.annotations = ComputeAnnotations(impl_->world.object_map(), frame.panorama, T_world_robot,
                                          impl_->camera_height, unoccluded);
-  return frame;
 }
 
 const ObjectMap& Simulator::object_map() const { return impl_->world.object_map(); }

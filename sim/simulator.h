@@ -44,6 +44,8 @@ class Simulator {
   // Renders the panorama at T_world_robot (camera at scene.robot.camera_height) with `camera`,
   // plus its ground truth (ComputeAnnotations). Throws InputError if `camera` is invalid.
   RenderedFrame Render(const Pose2& T_world_robot, const PanoramaCamera& camera);
+  // The same into `frame`, reusing its image storage when sizes match (for frame loops).
+  void RenderInto(const Pose2& T_world_robot, const PanoramaCamera& camera, RenderedFrame& frame);
 
   const ObjectMap& object_map() const;
   // Timings of the panorama part of the last Render.

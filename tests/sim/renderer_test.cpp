@@ -201,6 +201,25 @@ INSTANTIATE_TEST_SUITE_P(BearingsAndModels, CubeColumnTest,
                                   name(std::get<2>(info.param));
                          });
 
+TEST(PanoramaRenderer, RenderIntoReusedImagesEqualsAFreshRender) {
+  CubeScene cube(DegToRad(40.0), 0.3);
+  World world(cube.scene);
+  PanoramaRenderer renderer(world);
+  PanoramaCamera small;
+  small.width = 512;
+  small.height = 128;
+  const Pose2 pose{0.2, 0.1, -0.4};
+  Panorama reused;
+  renderer.RenderInto(Pose2{1, 1, 1}, kCameraHeight, small, reused);  // other size, other pose.
+  renderer.RenderInto(pose, kCameraHeight, PanoramaCamera{}, reused);
+  const Panorama fresh = renderer.Render(pose, kCameraHeight, PanoramaCamera{});
+  ASSERT_EQ(reused.Validate(), "");
+  EXPECT_TRUE(reused.rgb == fresh.rgb);
+  EXPECT_TRUE(reused.range == fresh.range);
+  EXPECT_TRUE(reused.class_id == fresh.class_id);
+  EXPECT_TRUE(reused.instance_id == fresh.instance_id);
+}
+
 TEST(PanoramaRenderer, RejectsInvalidOptions) {
   World world(EmptyScene());
   RendererOptions options;
