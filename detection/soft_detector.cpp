@@ -69,6 +69,7 @@ struct PreparedTemplate {
   int class_id = 0;
   int width_blocks = 0;
   int height_blocks = 0;
+  int used_blocks = 0;                // b_T of eq. 3: blocks that take part (see SoftTemplate).
   std::vector<BlockHistograms> hoge;  // per variant.
   std::vector<BlockHistograms> hqc;
 };
@@ -78,13 +79,36 @@ ImageRgb8 CropToBlocks(const ImageRgb8& image, int block) {
   const int h = image.height / block * block;
   const int u0 = (image.width - w) / 2;
   const int v0 = (image.height - h) / 2;
-  ImageRgb8 out(w, h, 3);
+  ImageRgb8 out(w, h, image.channels);
   for (int v = 0; v < h; ++v) {
     for (int u = 0; u < w; ++u) {
-      for (int c = 0; c < 3; ++c) out.at(u, v, c) = image.at(u0 + u, v0 + v, c);
+      for (int c = 0; c < image.channels; ++c) out.at(u, v, c) = image.at(u0 + u, v0 + v, c);
     }
   }
   return out;
+}
+
+// Per block of a block-cropped mask: 1 if at least `min_coverage` of its pixels are non-zero.
+std::vector<char> UsedBlocks(const ImageRgb8& mask, int block, double min_coverage) {
+  const int wb = mask.width / block, hb = mask.height / block;
+  std::vector<char> used(static_cast<size_t>(wb) * hb, 0);
+  for (int by = 0; by < hb; ++by) {
+    for (int bx = 0; bx < wb; ++bx) {
+      int covered = 0;
+      for (int v = by * block; v < (by + 1) * block; ++v)
+        for (int u = bx * block; u < (bx + 1) * block; ++u) covered += mask.at(u, v) != 0;
+      used[static_cast<size_t>(by) * wb + bx] = covered >= min_coverage * block * block;
+    }
+  }
+  return used;
+}
+
+// Zeroes the histograms of blocks that do not take part, so they add nothing to eq. 3's Corr.
+void KeepUsedBlocks(const std::vector<char>& used, BlockHistograms& h) {
+  for (size_t i = 0; i < used.size(); ++i) {
+    if (used[i]) continue;
+    std::fill_n(h.values.begin() + i * h.num_bins, h.num_bins, 0.0f);
+  }
 }
 
 // Accumulates sum_c I_c * conj(T_c) over the channels both have, then returns the real
@@ -150,6 +174,10 @@ std::string SoftDetectorOptions::Validate() const {
     }
   }
   if (num_bins < 1) out << "SoftDetectorOptions.num_bins = " << num_bins << ": must be >= 1\n";
+  if (!(min_mask_coverage > 0.0 && min_mask_coverage <= 1.0)) {
+    out << "SoftDetectorOptions.min_mask_coverage = " << min_mask_coverage
+        << ": must be in (0, 1]\n";
+  }
   if (!(band_min_elevation < band_max_elevation)) {
     out << "SoftDetectorOptions.band_min_elevation = " << band_min_elevation
         << ": must be < band_max_elevation = " << band_max_elevation << "\n";
@@ -198,6 +226,14 @@ SoftDetector::SoftDetector(const SoftDetectorOptions& options, std::vector<SoftT
            .value = std::to_string(im.width) + "x" + std::to_string(im.height) + " px",
            .expected = "expected at least one block, " + std::to_string(block) + "x" +
                        std::to_string(block) + " px"});
+    } else if (!t.mask.empty() &&
+               (t.mask.width != im.width || t.mask.height != im.height || t.mask.channels != 1)) {
+      problems.push_back(
+          {.key = key + " mask",
+           .value = std::to_string(t.mask.width) + "x" + std::to_string(t.mask.height) + "x" +
+                    std::to_string(t.mask.channels),
+           .expected = "expected one channel of the image's " + std::to_string(im.width) + "x" +
+                       std::to_string(im.height) + " px"});
     } else if (im.width > camera.width || im.height > camera.height) {
       problems.push_back(
           {.key = key,
@@ -213,13 +249,28 @@ SoftDetector::SoftDetector(const SoftDetectorOptions& options, std::vector<SoftT
     prepared.class_name = t.class_name;
     prepared.class_id = t.class_id;
     const ImageRgb8 cropped = CropToBlocks(t.image, block);
-    std::vector<ImageRgb8> variants = {cropped};
-    if (options.match_mirrored) variants.push_back(MirrorImage(cropped));
-    for (const ImageRgb8& variant : variants) {
-      const ImageF32 rgb = ToFloatRgb(variant, "template '" + t.class_name + "'");
+    const ImageRgb8 cropped_mask = t.mask.empty() ? ImageRgb8(cropped.width, cropped.height, 1, 1)
+                                                  : CropToBlocks(t.mask, block);
+    std::vector<ImageRgb8> variants = {cropped}, masks = {cropped_mask};
+    if (options.match_mirrored) {
+      variants.push_back(MirrorImage(cropped));
+      masks.push_back(MirrorImage(cropped_mask));
+    }
+    for (size_t v = 0; v < variants.size(); ++v) {
+      const ImageF32 rgb = ToFloatRgb(variants[v], "template '" + t.class_name + "'");
       // A template is a crop, not a panorama: its borders are mirrored, never wrapped.
       prepared.hoge.push_back(ComputeHoge(GreyOf(rgb), options.hoge(), false));
       prepared.hqc.push_back(ComputeHqc(rgb, options.hqc()));
+      const std::vector<char> used = UsedBlocks(masks[v], block, options.min_mask_coverage);
+      KeepUsedBlocks(used, prepared.hoge.back());
+      KeepUsedBlocks(used, prepared.hqc.back());
+      prepared.used_blocks = static_cast<int>(std::count(used.begin(), used.end(), 1));
+    }
+    if (prepared.used_blocks == 0) {
+      throw InputError(Problem{.key = "template '" + t.class_name + "' mask",
+                               .expected = "expected at least one block " +
+                                           std::to_string(options.min_mask_coverage) +
+                                           " covered by the object"});
     }
     prepared.width_blocks = prepared.hoge[0].width_blocks;
     prepared.height_blocks = prepared.hoge[0].height_blocks;
@@ -323,8 +374,7 @@ SoftDetection SoftDetector::Detect(const ImageRgb8& rgb) const {
     const std::vector<cv::Mat> hqc_spectra = Spectra(
         SqrtPlanes(hqc_blocks, level.padded_rows, level.size.width_blocks), rows, &level.hqc_used);
     for (int t = 0; t < num_templates; ++t) {
-      const double inverse_blocks =
-          1.0 / (im.templates[t].width_blocks * im.templates[t].height_blocks);  // b_T, eq. 3.
+      const double inverse_blocks = 1.0 / im.templates[t].used_blocks;  // b_T, eq. 3.
       for (int v = 0; v < num_variants; ++v) {
         const VariantLevel& variant = level.variants[t][v];
         if (variant.columns.empty()) continue;

@@ -23,7 +23,9 @@ struct SoftDetectorOptions {
   // Levels below 1 find landmarks that look larger than their template.
   std::vector<double> scales = {1.0, 0.75, 0.5};
   bool match_mirrored = true;  // seed 000 V-A: max of the template's and its mirror's heatmap.
-  int num_bins = 360;          // BearingHeatmap bins (1 degree each).
+  // A masked template's block counts when at least this fraction of its pixels is object.
+  double min_mask_coverage = 0.5;
+  int num_bins = 360;  // BearingHeatmap bins (1 degree each).
   // Rows whose centre elevation lies in this band (radians) feed the 1D heatmaps (seed 000
   // takes the whole column).
   double band_min_elevation = -1.5707963267948966;
@@ -41,6 +43,12 @@ struct SoftTemplate {
   std::string class_name;
   int class_id = 0;  // 1-based, as in ObjectMap; copied into the heatmaps.
   ImageRgb8 image;
+  // Optional object mask of `image`'s size, 1 channel, non-zero on the object. When given, only
+  // blocks at least SoftDetectorOptions::min_mask_coverage covered by the object take part in
+  // eq. 3 and b_T counts only those: background blocks of a crop would otherwise reward matches
+  // with whatever stood behind the exemplar (seed 000 V-A notes this for its trashcan). Empty:
+  // every block counts, as in seed 000.
+  ImageRgb8 mask;
 };
 
 // Heatmaps of one class in one panorama.

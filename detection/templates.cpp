@@ -35,14 +35,38 @@ ImageRgb8 ReadTemplateImage(const std::filesystem::path& path) {
   return semloc::internal::FromMat<std::uint8_t>(rgb);
 }
 
+ImageRgb8 ReadTemplateMask(const std::filesystem::path& path) {
+  ReadTemplateImage(path);  // the same checks and messages.
+  const cv::Mat image = cv::imread(path.string(), cv::IMREAD_UNCHANGED);
+  if (image.channels() != 4) return {};
+  cv::Mat alpha;
+  cv::extractChannel(image, alpha, 3);
+  return semloc::internal::FromMat<std::uint8_t>(alpha);
+}
+
+void WriteTemplateImage(const std::filesystem::path& path, const SoftTemplate& t) {
+  cv::Mat bgr;
+  cv::cvtColor(semloc::internal::AsMat(t.image), bgr, cv::COLOR_RGB2BGR);
+  if (!t.mask.empty()) {
+    cv::Mat bgra;
+    std::vector<cv::Mat> planes;
+    cv::split(bgr, planes);
+    planes.push_back(semloc::internal::AsMat(t.mask).clone());
+    cv::merge(planes, bgra);
+    bgr = bgra;
+  }
+  if (!cv::imwrite(path.string(), bgr)) throw std::runtime_error("cannot write " + path.string());
+}
+
 std::vector<SoftTemplate> ReadTemplates(const std::filesystem::path& dir,
                                         const std::vector<std::string>& class_names) {
   std::vector<SoftTemplate> templates;
   std::vector<Problem> problems;
   for (size_t i = 0; i < class_names.size(); ++i) {
     try {
-      templates.push_back({class_names[i], static_cast<int>(i) + 1,
-                           ReadTemplateImage(dir / (class_names[i] + ".png"))});
+      const std::filesystem::path path = dir / (class_names[i] + ".png");
+      templates.push_back({class_names[i], static_cast<int>(i) + 1, ReadTemplateImage(path),
+                           ReadTemplateMask(path)});
     } catch (const InputError& e) {
       problems.insert(problems.end(), e.problems().begin(), e.problems().end());
     }

@@ -15,7 +15,16 @@ namespace semloc::detection {
 // template is matched in the colours it was made in).
 ImageRgb8 ReadTemplateImage(const std::filesystem::path& path);
 
-// One template per class from `dir`/<class name>.png, class ids 1..N in the order given.
+// The mask of a template image with an alpha channel (non-zero alpha = object), or an empty
+// image if it has none. Throws as ReadTemplateImage.
+ImageRgb8 ReadTemplateMask(const std::filesystem::path& path);
+
+// Writes `t.image` as an 8-bit PNG, with `t.mask` (if any) as its alpha channel, so that
+// ReadTemplates gives the template back. Throws std::runtime_error if it cannot be written.
+void WriteTemplateImage(const std::filesystem::path& path, const SoftTemplate& t);
+
+// One template per class from `dir`/<class name>.png, class ids 1..N in the order given, masked
+// by the alpha channel where there is one.
 // Throws InputError listing every missing or unusable file.
 std::vector<SoftTemplate> ReadTemplates(const std::filesystem::path& dir,
                                         const std::vector<std::string>& class_names);

@@ -19,10 +19,14 @@ namespace semloc::harness {
 struct DetectEvalOptions {
   bool soft = true;  // evaluate the soft heatmaps,
   bool hard = true;  // and the hard detector's binary heatmaps made from them.
-  // The soft detector's defaults, except the elevation band of the 1D heatmaps: -15..25 deg,
-  // where landmarks 0..6 m high are seen from 10..20 m by a camera 1.6 m up (the station's).
-  detection::SoftDetectorOptions soft_options = {.band_min_elevation = -0.2617993877991494,
-                                                 .band_max_elevation = 0.4363323129985824};
+  // The soft detector's defaults, except two values measured on the station (45 frames, stride
+  // 4 runs of detect-eval): a G2 sigma of 1.5 px (1.0 gave AUC 0.01-0.02 lower for three classes)
+  // and the elevation band of the 1D heatmaps, -8..20 deg, where landmarks 0..6 m high are seen
+  // from 10..20 m by a camera 1.6 m up; -15..25 deg let floor and vault texture in (AUC 0.02-0.06
+  // lower), -10..15 cut off the clocks high on the walls.
+  detection::SoftDetectorOptions soft_options = {.sigma_px = 1.5,
+                                                 .band_min_elevation = -0.13962634015954636,
+                                                 .band_max_elevation = 0.3490658503988659};
   detection::HardDetectorOptions hard_options;
   detection::HeatmapEvalOptions eval_options;
   // Landmarks that count (issue 4): within this range and at least this visible.

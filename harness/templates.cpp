@@ -6,7 +6,7 @@
 
 #include "core/angles.h"
 #include "core/error.h"
-#include "core/image_io.h"
+#include "detection/templates.h"
 #include "sim/simulator.h"
 
 namespace semloc::harness {
@@ -23,8 +23,9 @@ std::string TemplateCutOptions::Validate() const {
 namespace {
 
 // The pixels of instance `id` in a panorama rendered looking straight at it (no seam wrap), with
-// a margin, or an empty image when it has no pixel or touches the top or bottom.
-ImageRgb8 CutInstance(const Panorama& panorama, int id, int margin) {
+// a margin, and its mask (255 on the instance), or empty images when it has no pixel or touches
+// the top or bottom.
+std::pair<ImageRgb8, ImageRgb8> CutInstance(const Panorama& panorama, int id, int margin) {
   int u0 = panorama.rgb.width, v0 = panorama.rgb.height, u1 = -1, v1 = -1;
   for (int v = 0; v < panorama.instance_id.height; ++v) {
     for (int u = 0; u < panorama.instance_id.width; ++u) {
@@ -36,11 +37,14 @@ ImageRgb8 CutInstance(const Panorama& panorama, int id, int margin) {
   u0 = std::max(0, u0 - margin), v0 = std::max(0, v0 - margin);
   u1 = std::min(panorama.rgb.width - 1, u1 + margin);
   v1 = std::min(panorama.rgb.height - 1, v1 + margin);
-  ImageRgb8 out(u1 - u0 + 1, v1 - v0 + 1, 3);
-  for (int v = v0; v <= v1; ++v)
-    for (int u = u0; u <= u1; ++u)
+  ImageRgb8 out(u1 - u0 + 1, v1 - v0 + 1, 3), mask(u1 - u0 + 1, v1 - v0 + 1, 1);
+  for (int v = v0; v <= v1; ++v) {
+    for (int u = u0; u <= u1; ++u) {
       for (int c = 0; c < 3; ++c) out.at(u - u0, v - v0, c) = panorama.rgb.at(u, v, c);
-  return out;
+      mask.at(u - u0, v - v0) = panorama.instance_id.at(u, v) == id ? 255 : 0;
+    }
+  }
+  return {std::move(out), std::move(mask)};
 }
 
 }  // namespace
@@ -56,7 +60,7 @@ std::vector<detection::SoftTemplate> CutTemplates(const scenes::SceneDescription
   std::vector<detection::SoftTemplate> templates;
   std::vector<Problem> problems;
   for (const scenes::LandmarkClass& c : scene.classes) {
-    ImageRgb8 best;
+    ImageRgb8 best, best_mask;
     int best_pixels = 0;
     for (const scenes::ObjectInstance& o : scene.objects) {
       if (o.class_id != c.class_id) continue;
@@ -78,9 +82,10 @@ std::vector<detection::SoftTemplate> CutTemplates(const scenes::SceneDescription
             it->visible_pixels <= best_pixels) {
           continue;
         }
-        ImageRgb8 cut = CutInstance(frame.panorama, o.instance_id, options.margin_px);
+        auto [cut, mask] = CutInstance(frame.panorama, o.instance_id, options.margin_px);
         if (cut.empty()) continue;
         best = std::move(cut);
+        best_mask = options.mask ? std::move(mask) : ImageRgb8{};
         best_pixels = it->visible_pixels;
       }
       if (!best.empty()) break;  // the first instance seen whole is the exemplar.
@@ -93,7 +98,7 @@ std::vector<detection::SoftTemplate> CutTemplates(const scenes::SceneDescription
                                       " m in front of it: cannot cut a template"});
       continue;
     }
-    templates.push_back({c.name, c.class_id, std::move(best)});
+    templates.push_back({c.name, c.class_id, std::move(best), std::move(best_mask)});
   }
   if (!problems.empty()) throw InputError(std::move(problems));
   return templates;
@@ -102,7 +107,7 @@ std::vector<detection::SoftTemplate> CutTemplates(const scenes::SceneDescription
 void WriteTemplates(const std::vector<detection::SoftTemplate>& templates,
                     const std::filesystem::path& dir) {
   std::filesystem::create_directories(dir);
-  for (const auto& t : templates) WriteRgbPng(dir / (t.class_name + ".png"), t.image);
+  for (const auto& t : templates) detection::WriteTemplateImage(dir / (t.class_name + ".png"), t);
 }
 
 }  // namespace semloc::harness

@@ -18,6 +18,9 @@ struct TemplateCutOptions {
   // 1, 0.75 and 0.5 cover 8..16 m and the rest is taken up by the block histograms.
   double distance_m = 16.0;
   int margin_px = 1;  // background kept around the instance's pixel box (pixels, >= 0).
+  // Give each template the instance's mask from the render (SoftTemplate::mask), so blocks of
+  // background around and behind the exemplar do not count.
+  bool mask = true;
 
   std::string Validate() const;
 };
@@ -25,14 +28,14 @@ struct TemplateCutOptions {
 // One exemplar per landmark class of `scene` (seed 000 V-A: a single example each), cut from a
 // clean (undegraded) panorama of `camera`'s size rendered distance_m from the class's first
 // instance that can be seen whole (in front, diagonally or from the side, whichever shows it
-// largest): the pixel box of the instance with a margin. Class ids follow the scene's. Throws
-// InputError if a class has no instance or none of its instances is visible from in front;
-// std::runtime_error for rendering failures.
+// largest): the pixel box of the instance with a margin, and its mask if options.mask. Class ids
+// follow the scene's. Throws InputError if a class has no instance or none of its instances is
+// visible from in front; std::runtime_error for rendering failures.
 std::vector<detection::SoftTemplate> CutTemplates(const scenes::SceneDescription& scene,
                                                   const PanoramaCamera& camera,
                                                   const TemplateCutOptions& options = {});
 
-// Writes each template as DIR/<class>.png (8-bit RGB), creating DIR.
+// Writes each template as DIR/<class>.png (8-bit RGB, its mask as alpha), creating DIR.
 void WriteTemplates(const std::vector<detection::SoftTemplate>& templates,
                     const std::filesystem::path& dir);
 

@@ -2,8 +2,9 @@
 // default (mild) degradations, scored against ground truth. Needs an OpenGL (OSMesa) context.
 //
 // The asserted values are regression floors just under what the detector measures now, not the
-// issue's goals: the issue asks for AUC >= 0.85 for every class, which is NOT met yet (measured
-// 0.81 / 0.75 / 0.84 / 0.85 for clock / trashcan / payphone / ticket_machine). The test prints
+// issue's goals: the issue asks for AUC >= 0.85 for every class, which is NOT met yet for the
+// clock and the trashcan (measured 0.848 / 0.760 / 0.914 / 0.868 for clock / trashcan / payphone /
+// ticket_machine with masked templates, sigma 1.5 px and the -8..20 deg band). The test prints
 // each goal beside the measured value so the gap stays visible; raise a floor only to a value
 // that was measured, with margin.
 #include <gtest/gtest.h>
@@ -36,11 +37,11 @@ TEST(StationDetectEval, SoftHeatmapsStayAboveTheMeasuredRecallAndAuc) {
   const DetectEvalReport report = RunDetectEval(scene, options);
   ASSERT_TRUE(report.degraded);
   ASSERT_EQ(report.frames, 45);
-  // Measured recall 1.00 / 0.98 / 1.00 / 0.81, AUC 0.81 / 0.75 / 0.84 / 0.85.
-  const std::map<std::string, ClassBounds> bounds = {{"clock", {0.8, 0.95, 0.85, 0.79}},
-                                                     {"trashcan", {0.6, 0.93, 0.85, 0.72}},
-                                                     {"payphone", {0.6, 0.95, 0.85, 0.82}},
-                                                     {"ticket_machine", {0.8, 0.78, 0.85, 0.83}}};
+  // Measured recall 1.00 / 0.975 / 1.00 / 0.808, AUC 0.848 / 0.760 / 0.914 / 0.868.
+  const std::map<std::string, ClassBounds> bounds = {{"clock", {0.8, 0.95, 0.85, 0.83}},
+                                                     {"trashcan", {0.6, 0.93, 0.85, 0.74}},
+                                                     {"payphone", {0.6, 0.95, 0.85, 0.89}},
+                                                     {"ticket_machine", {0.8, 0.78, 0.85, 0.85}}};
   ASSERT_EQ(report.rows.size(), 4u);
   for (const DetectEvalRow& row : report.rows) {
     SCOPED_TRACE(row.class_name);
