@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <opencv2/core.hpp>
 #include <sstream>
 
 #include "core/angles.h"
 #include "core/error.h"
+#include "detection/internal/filters.h"
 #include "detection/internal/geometry.h"
 
 namespace semloc::detection {
@@ -111,23 +113,57 @@ void KeepUsedBlocks(const std::vector<char>& used, BlockHistograms& h) {
   }
 }
 
-// Accumulates sum_c I_c * conj(T_c) over the channels both have, then returns the real
-// correlation (eq. 3's Corr before dividing by b_T), or an empty Mat if no channel overlaps.
-cv::Mat Correlate(const std::vector<cv::Mat>& image, const std::vector<cv::Mat>& templ) {
-  cv::Mat sum, product;
-  for (size_t c = 0; c < image.size(); ++c) {
-    if (image[c].empty() || templ[c].empty()) continue;
-    if (sum.empty()) {
-      cv::mulSpectrums(image[c], templ[c], sum, 0, true);
-    } else {
-      cv::mulSpectrums(image[c], templ[c], product, 0, true);
-      sum += product;
+// acc += a * conj(b) for CCS-packed spectra of one size (cv::dft of a real matrix): in every row
+// the columns 1 .. (even width ? width - 2 : width - 1) hold (re, im) pairs; column 0, and the last
+// column of an even width, hold real values in row 0 (and the last row of an even height) and
+// vertical (re, im) pairs in the rows between. One pass, no temporaries: this multiply-accumulate
+// over channels is where the detector spends most of its time.
+void MultiplyConjAccumulate(const cv::Mat& a, const cv::Mat& b, cv::Mat& acc) {
+  const int rows = a.rows, cols = a.cols;
+  const int last_pair_col = cols % 2 == 0 ? cols - 2 : cols - 1;
+  for (int y = 0; y < rows; ++y) {
+    const float* pa = a.ptr<float>(y);
+    const float* pb = b.ptr<float>(y);
+    float* out = acc.ptr<float>(y);
+    for (int x = 1; x < last_pair_col; x += 2) {
+      const float ar = pa[x], ai = pa[x + 1], br = pb[x], bi = pb[x + 1];
+      out[x] += ar * br + ai * bi;
+      out[x + 1] += ai * br - ar * bi;
     }
   }
-  if (sum.empty()) return {};
-  cv::Mat out;
-  cv::dft(sum, out, cv::DFT_INVERSE | cv::DFT_SCALE | cv::DFT_REAL_OUTPUT);
-  return out;
+  const int special_cols = cols % 2 == 0 ? 2 : 1;
+  for (int k = 0; k < special_cols; ++k) {
+    const int x = k == 0 ? 0 : cols - 1;
+    acc.at<float>(0, x) += a.at<float>(0, x) * b.at<float>(0, x);
+    const int last_pair_row = rows % 2 == 0 ? rows - 2 : rows - 1;
+    for (int y = 1; y < last_pair_row; y += 2) {
+      const float ar = a.at<float>(y, x), ai = a.at<float>(y + 1, x);
+      const float br = b.at<float>(y, x), bi = b.at<float>(y + 1, x);
+      acc.at<float>(y, x) += ar * br + ai * bi;
+      acc.at<float>(y + 1, x) += ai * br - ar * bi;
+    }
+    if (rows % 2 == 0) {
+      acc.at<float>(rows - 1, x) += a.at<float>(rows - 1, x) * b.at<float>(rows - 1, x);
+    }
+  }
+}
+
+// HQC of eq. 3's image side as pixel counts per colour plane ([colour][block row][block column]),
+// the same quantisation as ComputeHqc but laid out so that one colour's plane is read in order.
+std::vector<std::uint8_t> HqcCounts(const ImageF32& rgb, int block, int k, int width_blocks,
+                                    int height_blocks) {
+  std::vector<std::uint8_t> counts(static_cast<size_t>(k) * k * k * width_blocks * height_blocks,
+                                   0);
+  const size_t plane = static_cast<size_t>(width_blocks) * height_blocks;
+  for (int v = 0; v < height_blocks * block; ++v) {
+    const float* row = &rgb.data[static_cast<size_t>(v) * rgb.width * 3];
+    const size_t row_offset = static_cast<size_t>(v / block) * width_blocks;
+    for (int u = 0; u < width_blocks * block; ++u) {
+      const int index = internal::ColourIndex(row[3 * u], row[3 * u + 1], row[3 * u + 2], k);
+      ++counts[index * plane + row_offset + u / block];
+    }
+  }
+  return counts;
 }
 
 // max over levels (eq. 3) of one feature's level correlations, on the base grid.
@@ -167,6 +203,8 @@ HqcOptions SoftDetectorOptions::hqc() const {
 std::string SoftDetectorOptions::Validate() const {
   std::ostringstream out;
   out << hoge().Validate() << hqc().Validate();
+  // HQC pixel counts per block are kept in 8 bits.
+  if (block_px > 15) out << "SoftDetectorOptions.block_px = " << block_px << ": must be <= 15\n";
   if (scales.empty()) out << "SoftDetectorOptions.scales is empty: give at least one scale\n";
   for (size_t i = 0; i < scales.size(); ++i) {
     if (!(scales[i] > 0.0 && scales[i] <= 4.0)) {
@@ -364,24 +402,74 @@ SoftDetection SoftDetector::Detect(const ImageRgb8& rgb) const {
     hqc[t].assign(num_variants, ImageF32(bw, bh, 1));
   }
 
+  const int k = im.options.hqc_levels_per_channel;
+  const int block = im.options.block_px;
+  // HQC counts of a block are at most block^2 pixels (Validate keeps that below 256).
+  std::vector<float> sqrt_of_count(block * block + 1);
+  for (int n = 0; n <= block * block; ++n) {
+    sqrt_of_count[n] = std::sqrt(static_cast<float>(n) / (block * block));
+  }
   for (const Level& level : im.levels) {
     const ImageF32 image = internal::ResizeArea(full, level.size.width_px, level.size.height_px);
     const BlockHistograms hoge_blocks = ComputeHoge(GreyOf(image), im.options.hoge(), true);
-    const BlockHistograms hqc_blocks = ComputeHqc(image, im.options.hqc());
-    const int rows = level.size.height_blocks;
-    const std::vector<cv::Mat> hoge_spectra =
-        Spectra(SqrtPlanes(hoge_blocks, level.padded_rows, level.size.width_blocks), rows);
-    const std::vector<cv::Mat> hqc_spectra = Spectra(
-        SqrtPlanes(hqc_blocks, level.padded_rows, level.size.width_blocks), rows, &level.hqc_used);
+    const int rows = level.size.height_blocks, cols = level.size.width_blocks;
+    const std::vector<std::uint8_t> hqc_counts = HqcCounts(image, block, k, cols, rows);
+    // One accumulator per template, variant and feature (0 HOGE, 1 HQC); each image channel is
+    // transformed once into `spectrum` and multiplied into every accumulator that needs it, so
+    // the image's spectra are never all held at once.
+    const int num_acc = num_templates * num_variants * 2;
+    std::vector<cv::Mat> acc(num_acc);
+    std::vector<char> touched(num_acc, 0);
+    cv::Mat plane = cv::Mat::zeros(level.padded_rows, cols, CV_32F), spectrum;
+    auto feed = [&](int feature, int bin) {
+      cv::dft(plane, spectrum, 0, rows);
+      for (int t = 0; t < num_templates; ++t) {
+        for (int v = 0; v < num_variants; ++v) {
+          const VariantLevel& variant = level.variants[t][v];
+          if (variant.columns.empty()) continue;
+          const std::vector<cv::Mat>& templ =
+              feature == 0 ? variant.spectra.hoge : variant.spectra.hqc;
+          if (templ[bin].empty()) continue;
+          const int a = (t * num_variants + v) * 2 + feature;
+          if (!touched[a]) acc[a] = cv::Mat::zeros(spectrum.size(), CV_32F), touched[a] = 1;
+          MultiplyConjAccumulate(spectrum, templ[bin], acc[a]);
+        }
+      }
+    };
+    for (int bin = 0; bin < hoge_blocks.num_bins; ++bin) {
+      bool any = false;
+      for (int by = 0; by < rows; ++by) {
+        float* out = plane.ptr<float>(by);
+        for (int bx = 0; bx < cols; ++bx) {
+          const float value = hoge_blocks.at(bx, by, bin);
+          out[bx] = value > 0.0f ? std::sqrt(value) : 0.0f;
+          any = any || value > 0.0f;
+        }
+      }
+      if (any) feed(0, bin);
+    }
+    const size_t plane_size = static_cast<size_t>(cols) * rows;
+    for (int bin = 0; bin < k * k * k; ++bin) {
+      if (!level.hqc_used[bin]) continue;
+      const std::uint8_t* counts = &hqc_counts[bin * plane_size];
+      if (std::all_of(counts, counts + plane_size, [](std::uint8_t c) { return c == 0; })) continue;
+      for (int by = 0; by < rows; ++by) {
+        float* out = plane.ptr<float>(by);
+        for (int bx = 0; bx < cols; ++bx) out[bx] = sqrt_of_count[counts[by * cols + bx]];
+      }
+      feed(1, bin);
+    }
+    cv::Mat correlation;
     for (int t = 0; t < num_templates; ++t) {
       const double inverse_blocks = 1.0 / im.templates[t].used_blocks;  // b_T, eq. 3.
       for (int v = 0; v < num_variants; ++v) {
-        const VariantLevel& variant = level.variants[t][v];
-        if (variant.columns.empty()) continue;
-        MaxIntoBase(Correlate(hoge_spectra, variant.spectra.hoge), inverse_blocks, variant,
-                    hoge[t][v]);
-        MaxIntoBase(Correlate(hqc_spectra, variant.spectra.hqc), inverse_blocks, variant,
-                    hqc[t][v]);
+        for (int feature = 0; feature < 2; ++feature) {
+          const int a = (t * num_variants + v) * 2 + feature;
+          if (!touched[a]) continue;  // no channel in common: adds nothing to the maximum.
+          cv::dft(acc[a], correlation, cv::DFT_INVERSE | cv::DFT_SCALE | cv::DFT_REAL_OUTPUT);
+          MaxIntoBase(correlation, inverse_blocks, level.variants[t][v],
+                      feature == 0 ? hoge[t][v] : hqc[t][v]);
+        }
       }
     }
   }
