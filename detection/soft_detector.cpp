@@ -410,7 +410,12 @@ SoftDetection SoftDetector::Detect(const ImageRgb8& rgb) const {
     sqrt_of_count[n] = std::sqrt(static_cast<float>(n) / (block * block));
   }
   for (const Level& level : im.levels) {
-    const ImageF32 image = internal::ResizeArea(full, level.size.width_px, level.size.height_px);
+    // Level 1 is the panorama itself: no 12 MB copy of it (fresh pages cost more than the copy).
+    const bool same_size = level.size.width_px == full.width && level.size.height_px == full.height;
+    const ImageF32 resized =
+        same_size ? ImageF32{}
+                  : internal::ResizeArea(full, level.size.width_px, level.size.height_px);
+    const ImageF32& image = same_size ? full : resized;
     const BlockHistograms hoge_blocks = ComputeHoge(GreyOf(image), im.options.hoge(), true);
     const int rows = level.size.height_blocks, cols = level.size.width_blocks;
     const std::vector<std::uint8_t> hqc_counts = HqcCounts(image, block, k, cols, rows);
