@@ -135,10 +135,13 @@ TEST_F(DatasetTest, ShippedStationWithTenFramesIsReadBackFrameByFrame) {
   const DatasetReader reader(dir);
   EXPECT_EQ(reader.meta().scene_name, "station-main-hall");
   EXPECT_EQ(reader.num_frames(), kFrames);
-  EXPECT_TRUE(reader.meta().lasers.empty());  // the shipped station configures no laser.
-  EXPECT_FALSE(fs::exists(dir / "scan"));
+  // The shipped station's robot carries one planar scanner (270 deg at 0.25 deg: 1081 beams).
+  ASSERT_EQ(reader.meta().lasers.size(), 1u);
+  EXPECT_TRUE(fs::exists(dir / "scan" / "000009.pcd"));
   for (int i = 0; i < reader.num_frames(); ++i) {
     const DatasetFrame frame = reader.ReadFrame(i);
+    ASSERT_EQ(frame.scans.size(), 1u);
+    EXPECT_EQ(frame.scans[0].points.size(), 1081u);
     EXPECT_EQ(frame.panorama.rgb.width, kWidth);
     EXPECT_EQ(frame.panorama.instance_id.height, kHeight);
     EXPECT_EQ(frame.panorama.Validate(), "");
