@@ -113,21 +113,29 @@ double Min(const std::vector<double>& values) {
   return *std::min_element(values.begin(), values.end());
 }
 
+// A frame loop as a dataset writer runs it: RenderInto one Panorama (`reuse`), or Render a new
+// one per frame.
 void Register(const std::shared_ptr<Setup>& setup, const RendererOptions& options,
-              const std::string& suffix) {
+              const std::string& suffix, bool reuse = true) {
   auto world = std::make_shared<World>(setup->scene);
   auto renderer = std::make_shared<PanoramaRenderer>(*world, options);
   // The first frame builds the view layout and resampling tables for the camera; time the
   // steady state.
   renderer->Render(setup->poses[0], setup->scene.robot.camera_height, setup->camera);
   const long scene_triangles = SceneTriangles(*world);
-  auto run = [setup, world, renderer, scene_triangles](benchmark::State& state) {
+  auto run = [setup, world, renderer, scene_triangles, reuse](benchmark::State& state) {
     StatsSum sum;
     size_t k = 0;
+    Panorama panorama;
     for (auto _ : state) {
       const Pose2& pose = setup->poses[k++ % setup->poses.size()];
-      benchmark::DoNotOptimize(
-          renderer->Render(pose, setup->scene.robot.camera_height, setup->camera));
+      if (reuse) {
+        renderer->RenderInto(pose, setup->scene.robot.camera_height, setup->camera, panorama);
+        benchmark::DoNotOptimize(panorama.rgb.data.data());
+      } else {
+        benchmark::DoNotOptimize(
+            renderer->Render(pose, setup->scene.robot.camera_height, setup->camera));
+      }
       sum.Add(renderer->last_stats());
     }
     sum.Report(state);
@@ -151,7 +159,7 @@ void PrintSummary(const Setup& setup, int rounds) {
     std::unique_ptr<World> world;
     std::unique_ptr<PanoramaRenderer> renderer;
     std::vector<double> frame_ms, cpu_ms, draw_ms, read_back_ms, resample_ms;
-    bool reuse = false;  // RenderInto one Panorama instead of a new one per frame.
+    bool reuse = true;  // RenderInto one Panorama rather than Render a new one per frame.
     Panorama panorama;
   };
   // CPU time of all threads of the process (ours, llvmpipe's and OpenCV's): unlike wall time
@@ -165,9 +173,9 @@ void PrintSummary(const Setup& setup, int rounds) {
   auto add = [&](std::string name, RendererOptions options) {
     configs.push_back(Config{std::move(name), options});
   };
-  add("default", RendererOptions{});
-  add("default, RenderInto (reused images)", RendererOptions{});
-  configs.back().reuse = true;
+  add("default (RenderInto: reused images)", RendererOptions{});
+  add("default, Render (new images each frame)", RendererOptions{});
+  configs.back().reuse = false;
   RendererOptions trilinear;
   trilinear.trilinear_filtering = true;
   add("trilinear_filtering", trilinear);
@@ -250,6 +258,7 @@ void PrintSummary(const Setup& setup, int rounds) {
 std::shared_ptr<Setup> RegisterAll(const fs::path& scene_path) {
   auto setup = std::make_shared<Setup>(LoadSetup(scene_path));
   Register(setup, RendererOptions{}, "");
+  Register(setup, RendererOptions{}, "/new_images_per_frame", /*reuse=*/false);
   for (int views : {4, 8}) {
     RendererOptions options;
     options.side_views = views;
@@ -263,17 +272,18 @@ std::shared_ptr<Setup> RegisterAll(const fs::path& scene_path) {
   // The whole frame the CLI asks for: panorama plus annotations with visible fractions.
   auto simulator = std::make_shared<Simulator>(setup->scene);
   simulator->Render(setup->poses[0], setup->camera);
-  benchmark::RegisterBenchmark(("frame_with_annotations/" + setup->scene.name).c_str(),
-                               [setup, simulator](benchmark::State& state) {
-                                 size_t k = 0;
-                                 for (auto _ : state) {
-                                   benchmark::DoNotOptimize(simulator->Render(
-                                       setup->poses[k++ % setup->poses.size()], setup->camera));
-                                 }
-                                 state.counters["frames_per_s"] =
-                                     benchmark::Counter(static_cast<double>(state.iterations()),
-                                                        benchmark::Counter::kIsRate);
-                               })
+  benchmark::RegisterBenchmark(
+      ("frame_with_annotations/" + setup->scene.name).c_str(),
+      [setup, simulator](benchmark::State& state) {
+        size_t k = 0;
+        RenderedFrame frame;
+        for (auto _ : state) {
+          simulator->RenderInto(setup->poses[k++ % setup->poses.size()], setup->camera, frame);
+          benchmark::DoNotOptimize(frame.panorama.rgb.data.data());
+        }
+        state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()),
+                                                            benchmark::Counter::kIsRate);
+      })
       ->Unit(benchmark::kMillisecond)
       ->UseRealTime()
       ->ComputeStatistics("min", Min);
