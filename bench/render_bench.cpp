@@ -179,6 +179,9 @@ void PrintSummary(const Setup& setup, int rounds) {
   RendererOptions trilinear;
   trilinear.trilinear_filtering = true;
   add("trilinear_filtering", trilinear);
+  RendererOptions coarse;
+  coarse.resolution_scale = 0.8;
+  add("resolution_scale 0.8", coarse);
   RendererOptions full;
   full.resolution_scale = 1.0;
   add("resolution_scale 1", full);
