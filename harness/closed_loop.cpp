@@ -85,11 +85,12 @@ std::optional<int> ReconvergedStep(const std::vector<StepRecord>& steps, int kid
 }
 
 // The detect-localize loop shared by live simulation and datasets.
-ClosedLoopResult RunLoop(const std::string& scene_name, const ObjectMap& map,
-                         localization::FloorPlan floor_plan, const Eigen::Vector2d& floor_min,
-                         const Eigen::Vector2d& floor_max, double camera_height,
-                         const PanoramaCamera& camera, const ClosedLoopOptions& options,
-                         const FrameSourceFn& source) {
+ClosedLoopResult RunLoop(
+    const std::string& scene_name, const ObjectMap& map, localization::FloorPlan floor_plan,
+    const Eigen::Vector2d& floor_min, const Eigen::Vector2d& floor_max, double camera_height,
+    const PanoramaCamera& camera, const ClosedLoopOptions& options,
+    const std::vector<localization::ParticleFilterOptions::VerticalExtent>& class_extents,
+    const FrameSourceFn& source) {
   ClosedLoopResult result;
   result.scene_name = scene_name;
   result.map = map;
@@ -113,12 +114,19 @@ ClosedLoopResult RunLoop(const std::string& scene_name, const ObjectMap& map,
   if (NeedsOracle(options)) {
     oracle = std::make_unique<OracleDetector>(options.oracle, map.class_names);
   }
+  // Lines of sight start at the camera this run renders from (scene or dataset), whatever the
+  // options say.
+  localization::ParticleFilterOptions filter_options = options.particle_filter;
+  filter_options.camera_height_m = camera_height;
+  if (filter_options.class_vertical_extents.empty()) {
+    filter_options.class_vertical_extents = class_extents;
+  }
   std::vector<std::unique_ptr<localization::ParticleFilter>> filters;
   std::unique_ptr<localization::GridLocalizer> grid;
   if (options.localizer == LocalizerKind::kParticleFilter) {
     for (size_t d = 0; d < options.detectors.size(); ++d) {
       filters.push_back(std::make_unique<localization::ParticleFilter>(
-          options.particle_filter, map,
+          filter_options, map,
           std::mt19937_64(Stream(options.seed, kFilterStream, static_cast<int>(d))), floor_plan));
     }
   } else {
@@ -126,7 +134,7 @@ ClosedLoopResult RunLoop(const std::string& scene_name, const ObjectMap& map,
                                                          floor_plan);
   }
   // Eq. 7 at the true pose for the report, from a one-particle filter when there is none.
-  localization::ParticleFilterOptions expected_options = options.particle_filter;
+  localization::ParticleFilterOptions expected_options = filter_options;
   expected_options.num_particles = 1;
   const localization::ParticleFilter expected_model(expected_options, map, std::mt19937_64(0),
                                                     floor_plan);
@@ -479,7 +487,8 @@ ClosedLoopResult RunClosedLoop(const scenes::SceneDescription& scene,
     return frame;
   };
   return RunLoop(scene.name, map, BuildFloorPlan(scene, options.floor_plan), scene.floor_min,
-                 scene.floor_max, scene.robot.camera_height, camera, options, source);
+                 scene.floor_max, scene.robot.camera_height, camera, options,
+                 ClassVerticalExtents(scene), source);
 }
 
 ClosedLoopResult RunClosedLoopOnDataset(const DatasetReader& dataset,
@@ -531,7 +540,7 @@ ClosedLoopResult RunClosedLoopOnDataset(const DatasetReader& dataset,
   };
   return RunLoop(scene.name, map, BuildFloorPlan(scene, options.floor_plan), scene.floor_min,
                  scene.floor_max, dataset.meta().camera_height, dataset.meta().camera, options,
-                 source);
+                 ClassVerticalExtents(scene), source);
 }
 
 std::string MetricsJson(const ClosedLoopResult& result, int run_index) {

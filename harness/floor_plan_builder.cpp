@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <memory>
 #include <sstream>
 #include <vector>
 
@@ -107,50 +108,10 @@ struct Raster {
   }
 };
 
-}  // namespace
-
-localization::FloorPlan BuildFloorPlan(const scenes::SceneDescription& scene,
-                                       const FloorPlanBuildOptions& options) {
-  if (!(options.resolution_m > 0.0) || !std::isfinite(options.resolution_m) ||
-      options.dilate_cells < 0 || !std::isfinite(options.slice_height_m)) {
-    std::ostringstream message;
-    message << "FloorPlanBuildOptions: resolution_m = " << options.resolution_m
-            << " (must be > 0), dilate_cells = " << options.dilate_cells
-            << " (must be >= 0), slice_height_m = " << options.slice_height_m
-            << " (must be finite)";
-    throw InputError(message.str());
-  }
-  const double height =
-      options.slice_height_m > 0.0 ? options.slice_height_m : scene.robot.camera_height;
-  Raster raster;
-  raster.origin = scene.floor_min;
-  raster.cell = options.resolution_m;
-  const Eigen::Vector2d extent = scene.floor_max - scene.floor_min;
-  raster.cols = std::max(1, static_cast<int>(std::ceil(extent.x() / raster.cell)));
-  raster.rows = std::max(1, static_cast<int>(std::ceil(extent.y() / raster.cell)));
-  raster.occupied.assign(static_cast<size_t>(raster.cols) * raster.rows, 0);
-
-  scenes::MeshCache meshes;
-  for (const scenes::StructureElement& s : scene.structure) {
-    const Eigen::Affine3d T = scenes::PlacementTransform(s.placement);
-    if (s.mesh) {
-      raster.SliceMesh(*meshes.Get(*s.mesh), T, height);
-    } else if (s.box_size) {
-      raster.SliceMesh(scenes::MakeBoxAsset(*s.box_size, s.material), T, height);
-    }
-  }
-  for (const scenes::Distractor& d : scene.distractors) {
-    raster.SliceMesh(*meshes.Get(d.mesh), scenes::PlacementTransform(d.placement), height);
-  }
-  raster.Dilate(options.dilate_cells);
-  if (options.flood_fill_from_start) {
-    const Pose2 start = scene.StartPose();
-    raster.FillUnreachable({start.x, start.y});
-  }
-
-  // One polygon per run of occupied cells in a row: FloorPlan marks cells by their centres, so
-  // a rectangle spanning the run's cells reproduces the raster exactly.
-  std::vector<localization::Polygon2> obstacles;
+// One polygon per run of occupied cells in a row: FloorPlan marks cells by their centres, so
+// a rectangle spanning the run's cells reproduces the raster exactly.
+std::vector<localization::Polygon2> RowRuns(const Raster& raster) {
+  std::vector<localization::Polygon2> runs;
   for (int r = 0; r < raster.rows; ++r) {
     int c = 0;
     while (c < raster.cols) {
@@ -164,10 +125,101 @@ localization::FloorPlan BuildFloorPlan(const scenes::SceneDescription& scene,
       const double x1 = raster.origin.x() + c * raster.cell;
       const double y0 = raster.origin.y() + r * raster.cell;
       const double y1 = y0 + raster.cell;
-      obstacles.push_back({{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}});
+      runs.push_back({{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}});
     }
   }
-  return localization::FloorPlan(scene.floor_min, scene.floor_max, raster.cell, obstacles);
+  return runs;
+}
+
+}  // namespace
+
+localization::FloorPlan BuildFloorPlan(const scenes::SceneDescription& scene,
+                                       const FloorPlanBuildOptions& options) {
+  if (!(options.resolution_m > 0.0) || !std::isfinite(options.resolution_m) ||
+      options.dilate_cells < 0 || !std::isfinite(options.slice_height_m) ||
+      !(options.occluder_layer_height_m >= 0.0) ||
+      !std::isfinite(options.occluder_layer_height_m)) {
+    std::ostringstream message;
+    message << "FloorPlanBuildOptions: resolution_m = " << options.resolution_m
+            << " (must be > 0), dilate_cells = " << options.dilate_cells
+            << " (must be >= 0), slice_height_m = " << options.slice_height_m
+            << " (must be finite), occluder_layer_height_m = " << options.occluder_layer_height_m
+            << " (must be >= 0)";
+    throw InputError(message.str());
+  }
+  const double height =
+      options.slice_height_m > 0.0 ? options.slice_height_m : scene.robot.camera_height;
+  Raster raster;
+  raster.origin = scene.floor_min;
+  raster.cell = options.resolution_m;
+  const Eigen::Vector2d extent = scene.floor_max - scene.floor_min;
+  raster.cols = std::max(1, static_cast<int>(std::ceil(extent.x() / raster.cell)));
+  raster.rows = std::max(1, static_cast<int>(std::ceil(extent.y() / raster.cell)));
+  raster.occupied.assign(static_cast<size_t>(raster.cols) * raster.rows, 0);
+
+  scenes::MeshCache meshes;
+  std::vector<std::pair<std::shared_ptr<const scenes::MeshAsset>, Eigen::Affine3d>> placed;
+  for (const scenes::StructureElement& s : scene.structure) {
+    const Eigen::Affine3d T = scenes::PlacementTransform(s.placement);
+    if (s.mesh) {
+      placed.emplace_back(meshes.Get(*s.mesh), T);
+    } else if (s.box_size) {
+      placed.emplace_back(
+          std::make_shared<const scenes::MeshAsset>(scenes::MakeBoxAsset(*s.box_size, s.material)),
+          T);
+    }
+  }
+  for (const scenes::Distractor& d : scene.distractors) {
+    placed.emplace_back(meshes.Get(d.mesh), scenes::PlacementTransform(d.placement));
+  }
+  const Raster empty = raster;
+  auto slice = [&](double z) {
+    Raster cut = empty;
+    for (const auto& [asset, T] : placed) cut.SliceMesh(*asset, T, z);
+    cut.Dilate(options.dilate_cells);
+    return cut;
+  };
+  raster = slice(height);
+  if (options.flood_fill_from_start) {
+    const Pose2 start = scene.StartPose();
+    raster.FillUnreachable({start.x, start.y});
+  }
+  const std::vector<localization::Polygon2> obstacles = RowRuns(raster);
+  if (options.occluder_layer_height_m <= 0.0) {
+    return localization::FloorPlan(scene.floor_min, scene.floor_max, raster.cell, obstacles);
+  }
+  const double dz = options.occluder_layer_height_m;
+  double top = 0.0;
+  for (const scenes::ObjectInstance& o : scene.objects) top = std::max(top, o.placement.xyz.z());
+  const int num_layers =
+      std::min(localization::FloorPlan::kMaxLayers, static_cast<int>(std::ceil((top + 1.0) / dz)));
+  std::vector<localization::Occluder> occluders;
+  for (int k = 0; k < num_layers; ++k) {
+    for (localization::Polygon2& run : RowRuns(slice((k + 0.5) * dz))) {
+      occluders.push_back({std::move(run), k * dz, (k + 1) * dz});
+    }
+  }
+  return localization::FloorPlan(scene.floor_min, scene.floor_max, raster.cell, obstacles, dz,
+                                 occluders);
+}
+
+std::vector<localization::ParticleFilterOptions::VerticalExtent> ClassVerticalExtents(
+    const scenes::SceneDescription& scene) {
+  scenes::MeshCache meshes;
+  std::vector<localization::ParticleFilterOptions::VerticalExtent> extents;
+  for (const scenes::LandmarkClass& c : scene.classes) {
+    double lo = 0.0, hi = 0.0;
+    bool any = false;
+    for (const scenes::MeshPart& part : meshes.Get(c.mesh)->parts) {
+      for (const Eigen::Vector3f& v : part.positions) {
+        lo = any ? std::min(lo, static_cast<double>(v.z())) : v.z();
+        hi = any ? std::max(hi, static_cast<double>(v.z())) : v.z();
+        any = true;
+      }
+    }
+    extents.push_back({lo, hi});
+  }
+  return extents;
 }
 
 }  // namespace semloc::harness

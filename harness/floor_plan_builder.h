@@ -1,6 +1,9 @@
 #pragma once
 
+#include <vector>
+
 #include "localization/floor_plan.h"
+#include "localization/particle_filter.h"
 #include "scenes/scene.h"
 
 namespace semloc::harness {
@@ -19,6 +22,12 @@ struct FloorPlanBuildOptions {
   // Cells not reachable from the scene's start pose are occupied (inside pillars, outside the
   // hall); off when the start cell itself is occupied.
   bool flood_fill_from_start = true;
+  // Occlusion in height (> 0, metres; 0 switches it off): the geometry is also sliced at the
+  // middle of every layer of this height from the floor up to 1 m above the highest landmark
+  // (at most FloorPlan::kMaxLayers layers), so lines of sight pass over what is lower than
+  // them. Without it, everything crossing the camera's height blocks every landmark behind it,
+  // also a clock 5.5 m up seen over a pilaster's 1.5 m base.
+  double occluder_layer_height_m = 0.25;
 };
 
 // The floor plan a localizer uses for uniform initialisation and occlusion (FloorPlan is built
@@ -27,9 +36,17 @@ struct FloorPlanBuildOptions {
 // at) and every box are cut by the plane z = slice height; the cut segments are rasterised into
 // a grid of resolution_m, grown by dilate_cells, and everything not reachable from the start
 // pose is filled. Thin objects leave one-cell outlines, so occlusion is exact to about one
-// cell; nothing below or above the slice counts. Throws InputError for invalid options and
-// std::runtime_error if a mesh cannot be loaded.
+// cell. The occluder layers are cut the same way (grown, not filled: a line of sight crosses
+// an outline anyway) and give 3D lines of sight exact to a cell and a layer. Throws InputError for
+// invalid options and std::runtime_error if a mesh cannot be loaded.
 localization::FloorPlan BuildFloorPlan(const scenes::SceneDescription& scene,
                                        const FloorPlanBuildOptions& options = {});
+
+// Per class of the scene (index class_id - 1), the height of its mesh's lowest and highest
+// vertex above the mesh origin (the landmark's map position), in metres after the class's
+// scale: what ParticleFilterOptions::class_vertical_extents wants. Throws std::runtime_error
+// if a mesh cannot be loaded.
+std::vector<localization::ParticleFilterOptions::VerticalExtent> ClassVerticalExtents(
+    const scenes::SceneDescription& scene);
 
 }  // namespace semloc::harness

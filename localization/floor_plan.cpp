@@ -73,11 +73,58 @@ FloorPlan::FloorPlan(const Eigen::Vector2d& floor_min, const Eigen::Vector2d& fl
   rows_ = std::max(1, static_cast<int>(std::ceil((floor_max.y() - floor_min.y()) / resolution_m)));
   occupied_.assign(static_cast<std::size_t>(rows_) * cols_, 0);
   for (const Polygon2& polygon : obstacles) {
+    ForEachCellInside(polygon, [&](std::size_t cell) { occupied_[cell] = 1; });
+  }
+  for (int i = 0; i < rows_ * cols_; ++i) {
+    if (!occupied_[i]) free_cells_.push_back(i);
+  }
+}
+
+FloorPlan::FloorPlan(const Eigen::Vector2d& floor_min, const Eigen::Vector2d& floor_max,
+                     double resolution_m, const std::vector<Polygon2>& obstacles,
+                     double layer_height_m, const std::vector<Occluder>& occluders)
+    : FloorPlan(floor_min, floor_max, resolution_m, obstacles) {
+  std::vector<Problem> problems;
+  if (!(layer_height_m > 0.0) || !std::isfinite(layer_height_m)) {
+    problems.push_back(
+        {"", 0, "FloorPlan.layer_height_m", Num(layer_height_m), "must be > 0 (metres)"});
+  }
+  for (std::size_t i = 0; i < occluders.size(); ++i) {
+    const Occluder& o = occluders[i];
+    bool finite = std::isfinite(o.z_min_m) && std::isfinite(o.z_max_m);
+    for (const Eigen::Vector2d& v : o.footprint) finite = finite && v.allFinite();
+    if (o.footprint.size() < 3 || !finite || o.z_max_m < o.z_min_m) {
+      problems.push_back({"", 0, "FloorPlan.occluders[" + std::to_string(i) + "]",
+                          std::to_string(o.footprint.size()) + " vertices, z " + Num(o.z_min_m) +
+                              ".." + Num(o.z_max_m),
+                          "at least 3 finite vertices and finite z_min_m <= z_max_m (metres)"});
+    }
+  }
+  if (!problems.empty()) throw InputError(std::move(problems));
+  layer_height_m_ = layer_height_m;
+  layers_.assign(static_cast<std::size_t>(rows_) * cols_, 0);
+  for (const Occluder& o : occluders) {
+    // Layer k spans [k, k + 1) * layer_height_m; an occluder marks every layer it overlaps.
+    const int k0 = std::max(0, static_cast<int>(std::floor(o.z_min_m / layer_height_m)));
+    const int k1 =
+        std::min(kMaxLayers - 1, static_cast<int>(std::ceil(o.z_max_m / layer_height_m)) - 1);
+    if (k1 < k0) continue;
+    std::uint64_t mask = 0;
+    for (int k = k0; k <= k1; ++k) mask |= std::uint64_t{1} << k;
+    ForEachCellInside(o.footprint, [&](std::size_t cell) { layers_[cell] |= mask; });
+  }
+}
+
+template <typename Visit>
+void FloorPlan::ForEachCellInside(const Polygon2& polygon, Visit&& visit) const {
+  {
     Eigen::Vector2d lo = polygon.front(), hi = polygon.front();
     for (const Eigen::Vector2d& v : polygon) {
       lo = lo.cwiseMin(v);
       hi = hi.cwiseMax(v);
     }
+    const Eigen::Vector2d& floor_min = floor_min_;
+    const double resolution_m = resolution_m_;
     const int c0 =
         std::max(0, static_cast<int>(std::floor((lo.x() - floor_min.x()) / resolution_m)));
     const int c1 =
@@ -90,12 +137,9 @@ FloorPlan::FloorPlan(const Eigen::Vector2d& floor_min, const Eigen::Vector2d& fl
       for (int c = c0; c <= c1; ++c) {
         const Eigen::Vector2d centre(floor_min.x() + (c + 0.5) * resolution_m,
                                      floor_min.y() + (r + 0.5) * resolution_m);
-        if (InsidePolygon(polygon, centre)) occupied_[static_cast<std::size_t>(r) * cols_ + c] = 1;
+        if (InsidePolygon(polygon, centre)) visit(static_cast<std::size_t>(r) * cols_ + c);
       }
     }
-  }
-  for (int i = 0; i < rows_ * cols_; ++i) {
-    if (!occupied_[i]) free_cells_.push_back(i);
   }
 }
 
@@ -134,6 +178,32 @@ bool FloorPlan::LineOfSight(const Eigen::Vector2d& from, const Eigen::Vector2d& 
     // Outside the floor is not an obstacle for sight (landmarks hang on the boundary walls).
     if (col < 0 || row < 0 || col >= cols_ || row >= rows_) continue;
     if (occupied_[static_cast<std::size_t>(row) * cols_ + col]) return false;
+  }
+  return true;
+}
+
+bool FloorPlan::LineOfSight3d(const Eigen::Vector3d& from, const Eigen::Vector3d& to,
+                              double end_clearance_m) const {
+  if (layers_.empty()) {
+    return LineOfSight(Eigen::Vector2d(from.head<2>()), to.head<2>(), end_clearance_m);
+  }
+  const Eigen::Vector2d delta = to.head<2>() - from.head<2>();
+  const double length = delta.norm();
+  const double usable = length - end_clearance_m;
+  if (usable <= 0.0) return true;
+  const double step = 0.5 * resolution_m_;
+  const int steps = static_cast<int>(std::ceil(usable / step));
+  for (int i = 0; i <= steps; ++i) {
+    const double t = std::min(usable, i * step) / length;
+    const Eigen::Vector2d p = from.head<2>() + t * delta;
+    const int col = static_cast<int>(std::floor((p.x() - floor_min_.x()) / resolution_m_));
+    const int row = static_cast<int>(std::floor((p.y() - floor_min_.y()) / resolution_m_));
+    if (col < 0 || row < 0 || col >= cols_ || row >= rows_) continue;
+    const std::uint64_t mask = layers_[static_cast<std::size_t>(row) * cols_ + col];
+    if (mask == 0) continue;
+    const double z = from.z() + t * (to.z() - from.z());
+    const int layer = static_cast<int>(std::floor(z / layer_height_m_));
+    if (layer >= 0 && layer < kMaxLayers && ((mask >> layer) & 1u)) return false;
   }
   return true;
 }

@@ -56,6 +56,18 @@ std::string ParticleFilterOptions::Validate() const {
   positive("visibility_range_m", visibility_range_m, " (metres)");
   positive("visibility_cell_m", visibility_cell_m, " (metres)");
   non_negative("occlusion_end_clearance_m", occlusion_end_clearance_m, " (metres)");
+  positive("camera_height_m", camera_height_m, " (metres)");
+  for (std::size_t k = 0; k < class_vertical_extents.size(); ++k) {
+    const VerticalExtent& e = class_vertical_extents[k];
+    if (!std::isfinite(e.bottom_m) || !std::isfinite(e.top_m) || e.top_m < e.bottom_m) {
+      out << p << "class_vertical_extents[" << k << "] = [" << Num(e.bottom_m) << ", "
+          << Num(e.top_m) << "]: must be finite with top_m >= bottom_m (metres)\n";
+    }
+  }
+  if (!std::isfinite(landmark_sight_height_m)) {
+    out << p << "landmark_sight_height_m = " << Num(landmark_sight_height_m)
+        << ": must be finite (metres)\n";
+  }
   non_negative("occupied_log_penalty", occupied_log_penalty, "");
   positive("likelihood_gain", likelihood_gain, "");
   non_negative("tempering_exponent", tempering_exponent, "");
@@ -114,6 +126,12 @@ ParticleFilter::ParticleFilter(const ParticleFilterOptions& options, const Objec
   if (map.landmarks.empty()) {
     violations += "ObjectMap: no landmarks: the particle filter needs at least one\n";
   }
+  if (options.class_vertical_extents.size() > map.class_names.size()) {
+    violations += "ParticleFilterOptions.class_vertical_extents: " +
+                  std::to_string(options.class_vertical_extents.size()) +
+                  " entries: at most one per class of the map (" +
+                  std::to_string(map.class_names.size()) + ")\n";
+  }
   ThrowIfInvalid(violations);
 
   landmarks_of_class_.assign(map_.class_names.size(), {});
@@ -122,6 +140,8 @@ ParticleFilter::ParticleFilter(const ParticleFilterOptions& options, const Objec
     landmarks_of_class_[l.class_id - 1].push_back(static_cast<int>(i));
     landmark_x_.push_back(l.xyz_world.x());
     landmark_y_.push_back(l.xyz_world.y());
+    const double dz = l.xyz_world.z() - options_.camera_height_m;
+    landmark_dz2_.push_back(dz * dz);
   }
   if (floor_plan_) {
     sample_min_ = floor_plan_->floor_min();
@@ -146,15 +166,31 @@ void ParticleFilter::BuildVisibility() {
   const int num_landmarks = static_cast<int>(map_.landmarks.size());
   visible_.assign(static_cast<std::size_t>(vis_cols_) * vis_rows_ * num_landmarks, 1);
   const double range = options_.visibility_range_m + cell;  // beyond range Phi is 0 anyway.
+  // Heights above each class's map position that sight is tested to (see the options).
+  std::vector<std::vector<double>> sight_heights(map_.class_names.size(),
+                                                 {options_.landmark_sight_height_m});
+  if (floor_plan_->has_occluder_layers()) {
+    for (std::size_t k = 0; k < options_.class_vertical_extents.size(); ++k) {
+      const auto& e = options_.class_vertical_extents[k];
+      const double h = e.top_m - e.bottom_m;
+      sight_heights[k] = {e.bottom_m + 0.25 * h, e.bottom_m + 0.5 * h, e.bottom_m + 0.9 * h};
+    }
+  }
   for (int r = 0; r < vis_rows_; ++r) {
     for (int c = 0; c < vis_cols_; ++c) {
       const Eigen::Vector2d centre(sample_min_.x() + (c + 0.5) * cell,
                                    sample_min_.y() + (r + 0.5) * cell);
+      const Eigen::Vector3d eye(centre.x(), centre.y(), options_.camera_height_m);
       for (int l = 0; l < num_landmarks; ++l) {
-        const Eigen::Vector2d target(landmark_x_[l], landmark_y_[l]);
-        if ((target - centre).norm() > range) continue;
-        visible_[(static_cast<std::size_t>(r) * vis_cols_ + c) * num_landmarks + l] =
-            floor_plan_->LineOfSight(centre, target, options_.occlusion_end_clearance_m) ? 1 : 0;
+        const Landmark& landmark = map_.landmarks[l];
+        if ((landmark.xyz_world.head<2>() - centre).norm() > range) continue;
+        bool seen = false;
+        for (double h : sight_heights[landmark.class_id - 1]) {
+          seen =
+              seen || floor_plan_->LineOfSight3d(eye, landmark.xyz_world + Eigen::Vector3d(0, 0, h),
+                                                 options_.occlusion_end_clearance_m);
+        }
+        visible_[(static_cast<std::size_t>(r) * vis_cols_ + c) * num_landmarks + l] = seen;
       }
     }
   }
@@ -164,7 +200,7 @@ bool ParticleFilter::IsVisible(const Eigen::Vector2d& position, int landmark_ind
   const double dx = landmark_x_[landmark_index] - position.x();
   const double dy = landmark_y_[landmark_index] - position.y();
   const double range = options_.visibility_range_m;
-  if (dx * dx + dy * dy > range * range) return false;
+  if (dx * dx + dy * dy + landmark_dz2_[landmark_index] > range * range) return false;
   if (visible_.empty()) return true;
   const double cell = options_.visibility_cell_m;
   const int c =
@@ -356,7 +392,7 @@ double ParticleFilter::FastLogLikelihood(double x, double y, double yaw,
     for (std::size_t k = 0; k < members.size() && count < 64; ++k) {
       const int l = members[k];
       const double dx = landmark_x_[l] - x, dy = landmark_y_[l] - y;
-      if (dx * dx + dy * dy > range2) continue;
+      if (dx * dx + dy * dy + landmark_dz2_[l] > range2) continue;
       if (vis_row && !vis_row[l]) continue;
       bearings[count++] = WrapNear(FastAtan2(dy, dx) - yaw);
     }

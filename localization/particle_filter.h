@@ -46,14 +46,36 @@ struct ParticleFilterOptions {
   int num_particles = 10000;  // seed 000 V-B. With KLD-sampling, the maximum.
   // Eq. 7's sigma: width of an expected bump, radians, > 0 (seed 000 gives no value).
   double sigma = DegToRad(3.0);
-  double visibility_range_m = 20.0;  // eq. 7's Phi: seed 000 IV uses 20 m; > 0.
+  // Eq. 7's Phi: seed 000 IV uses 20 m; > 0. Measured from the camera centre (camera_height_m
+  // up) to the landmark's map position, as the annotations' range_m: a clock 5.5 m up at 19.7 m
+  // across the floor is 20.1 m away and out of range for the oracle too.
+  double visibility_range_m = 20.0;
   // With a FloorPlan, an instance is also invisible when the plan blocks the line of sight
   // (beyond the paper). Visibility is tabulated per cell of `visibility_cell_m` (> 0).
   bool occlusion_aware = true;
   double visibility_cell_m = 0.5;
-  // Cells within this distance of a landmark never block it (it stands against what it hangs
-  // on); metres, >= 0.
+  // Cells within this distance (horizontal) of a landmark never block it (it stands against
+  // what it hangs on); metres, >= 0. With a height-layered floor plan only the mounting needs
+  // clearing, so 0.75 m is ample.
   double occlusion_end_clearance_m = 0.75;
+  // With a height-layered floor plan (FloorPlan::has_occluder_layers), sight runs in 3D from
+  // the camera, camera_height_m above the floor (> 0; the harness passes the scene's), to a
+  // point landmark_sight_height_m above the landmark's map position (finite): a clock high on
+  // a pilaster shows over the pilaster's base and a booth's walls, a trashcan behind them does
+  // not. 0.45 m is mid-height of the station's floor-standing landmarks (0.9 m trashcans) and
+  // within the 0.5 m radius of a clock's dial, whose map position is its centre.
+  double camera_height_m = 1.6;
+  double landmark_sight_height_m = 0.45;
+  // Optional, per class (index class_id - 1; empty: the single sight point above): the heights
+  // of the landmark's bottom and top above its map position (metres, finite, top >= bottom),
+  // e.g. from the class's mesh. A landmark then counts as visible if any of three points at a
+  // quarter, half and nine tenths of its height is: a 2.4 m payphone shows over a pilaster's
+  // 1.5 m base that hides a trashcan.
+  struct VerticalExtent {
+    double bottom_m = 0.0;
+    double top_m = 0.0;
+  };
+  std::vector<VerticalExtent> class_vertical_extents;
   // With a FloorPlan, a particle standing in an occupied cell or off the floor loses this much
   // log-likelihood per update (>= 0): the robot cannot be inside structure.
   double occupied_log_penalty = 20.0;
@@ -207,6 +229,7 @@ class ParticleFilter {
   // Landmarks by class (class_id - 1): positions and their index in map_.landmarks.
   std::vector<std::vector<int>> landmarks_of_class_;
   std::vector<double> landmark_x_, landmark_y_;
+  std::vector<double> landmark_dz2_;  // (landmark z - camera height)^2.
   // Visibility table (occlusion): cells of visibility_cell_m over the floor plan, one byte per
   // (cell, landmark).
   int vis_cols_ = 0, vis_rows_ = 0;

@@ -4,6 +4,10 @@ semloc_add_test(harness_loop_test
   SOURCES closed_loop_test.cpp
   LIBS semloc::harness semloc::cli semloc::localization semloc::scenes semloc::core
   LABELS gl)
+semloc_add_test(harness_loop_visibility_test
+  SOURCES visibility_test.cpp
+  LIBS semloc::harness semloc::sim semloc::localization semloc::scenes semloc::core
+  LABELS gl)
 semloc_add_test(harness_loop_input_test
   SOURCES bad_input_test.cpp floor_plan_builder_test.cpp
   LIBS semloc::harness semloc::cli semloc::localization semloc::scenes semloc::core)

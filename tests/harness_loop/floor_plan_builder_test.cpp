@@ -24,5 +24,30 @@ TEST(FloorPlanBuilder, StationLanesAreFreeAndBoothWallsAndPillarsAreNot) {
   EXPECT_TRUE(plan.LineOfSight({49.3, 18.7}, {42, 21.6}, 0.75));
 }
 
+// Sight in height (occluder layers): what the renderer sees from the lanes.
+TEST(FloorPlanBuilder, StationClocksShowOverPilasterBasesAndTheBoothHidesItsTrashcan) {
+  const localization::FloorPlan plan = BuildFloorPlan(scenes::LoadScene(kStation));
+  ASSERT_TRUE(plan.has_occluder_layers());
+  // The clock 5.5 m up on the pilaster at x = 44, from the south lane at a grazing angle
+  // (over the bases of the pilaster at 33 and its own).
+  EXPECT_TRUE(plan.LineOfSight3d({30, 5, 1.6}, {44, 1.06, 5.95}, 0.75));
+  // The booth (4.2 m) hides the trashcan inside from the north; a point 8 m up over the same
+  // spot shows over the booth's walls.
+  EXPECT_FALSE(plan.LineOfSight3d({42, 27, 1.6}, {42, 21.6, 0.45}, 0.75));
+  EXPECT_TRUE(plan.LineOfSight3d({42, 27, 1.6}, {42, 21.6, 8.0}, 0.75));
+  // The doorway still shows it.
+  EXPECT_TRUE(plan.LineOfSight3d({49.3, 18.7, 1.6}, {42, 21.6, 0.45}, 0.75));
+}
+
+TEST(FloorPlanBuilder, ClassVerticalExtentsComeFromTheClassMeshes) {
+  const auto extents = ClassVerticalExtents(scenes::LoadScene(kStation));
+  ASSERT_EQ(extents.size(), 4u);                 // clock, trashcan, payphone, ticket_machine.
+  EXPECT_NEAR(extents[0].bottom_m, -0.5, 0.01);  // clock: bracket below the dial centre.
+  EXPECT_NEAR(extents[0].top_m, 0.9, 0.01);
+  EXPECT_NEAR(extents[1].bottom_m, 0.0, 0.01);
+  EXPECT_NEAR(extents[1].top_m, 0.9, 0.01);   // trashcan.
+  EXPECT_NEAR(extents[2].top_m, 2.42, 0.01);  // payphone.
+}
+
 }  // namespace
 }  // namespace semloc::harness
