@@ -191,6 +191,7 @@ struct DatasetFlags {
   std::optional<int> width;
   std::optional<int> height;
   bool force = false;
+  bool no_degrade = false;
 };
 
 int Dataset(const DatasetFlags& flags, std::ostream& out, std::ostream& err) {
@@ -203,6 +204,7 @@ int Dataset(const DatasetFlags& flags, std::ostream& out, std::ostream& err) {
   options.width = flags.width;
   options.height = flags.height;
   options.force = flags.force;
+  options.degrade = !flags.no_degrade;
   options.semloc_version = SEMLOC_VERSION;
   // A progress bar only on a terminal; logs and pipes stay quiet.
   const bool bar = ::isatty(STDERR_FILENO) == 1;
@@ -497,6 +499,8 @@ int Run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
       ->add_option("--height", dataset_flags.height, "panorama height in pixels (default: scene)")
       ->check(CLI::PositiveNumber);
   dataset->add_flag("--force", dataset_flags.force, "replace a non-empty output folder");
+  dataset->add_flag("--no-degrade", dataset_flags.no_degrade,
+                    "skip the scene's image degradations (rgb/ as rendered)");
 
   TemplatesFlags templates_flags;
   CLI::App* templates = app.add_subcommand(

@@ -225,7 +225,8 @@ DatasetJobSummary RunDatasetJob(const scenes::SceneDescription& input_scene, con
   meta.odometry = DatasetOdometry{.rate_hz = scene.robot.odometry.rate_hz,
                                   .sigma_v = scene.robot.odometry.sigma_v,
                                   .sigma_w = scene.robot.odometry.sigma_w};
-  const sim::DegradationOptions degradation = sim::DegradationOptionsOf(scene);
+  const sim::DegradationOptions degradation =
+      options.degrade ? sim::DegradationOptionsOf(scene) : sim::DegradationOptions{};
   ThrowIfInvalid(degradation.Validate(), "degradations");
   meta.degradation = DegradationEntries(degradation);
   summary.degraded = !degradation.IsIdentity();

@@ -29,6 +29,9 @@ struct DatasetJobOptions {
   std::optional<int> height;
   // Replace a non-empty output folder (otherwise refused with InputError, nothing changed).
   bool force = false;
+  // Apply the scene's `degradations:` to rgb/ (per-run override; other per-run sensor changes
+  // are a five-line scene that includes this one and overrides `sensors:`).
+  bool degrade = true;
   // Written to meta.json.
   std::string semloc_version = "unknown";
   // Called after each frame this shard writes with (frames written, frames this shard

@@ -51,5 +51,30 @@ TEST(StationScene, AnnotatedBearingsMatchTheMapAtTrajectoryPoses) {
   EXPECT_GT(visible, 0);
 }
 
+// station.yaml hides one trashcan at (42.0, 21.6) in the back corner of the closed information
+// booth: from the start pose it is listed with visible fraction 0, and through the booth's
+// doorway (from (49.3, 18.7), looking west) it is seen.
+TEST(StationScene, TrashcanInsideTheBoothIsHiddenFromTheStartPose) {
+  const fs::path path = fs::path(SEMLOC_SOURCE_DIR) / "scenes" / "station.yaml";
+  const scenes::SceneDescription scene = scenes::LoadScene(path);
+  Simulator simulator(scene);
+  int hidden_id = 0;
+  for (const Landmark& l : simulator.object_map().landmarks) {
+    if ((l.xyz_world.head<2>() - Eigen::Vector2d(42.0, 21.6)).norm() < 1e-6)
+      hidden_id = l.instance_id;
+  }
+  ASSERT_NE(hidden_id, 0) << "no landmark at (42.0, 21.6) in " << path;
+  auto fraction_from = [&](const Pose2& pose) {
+    const RenderedFrame frame = simulator.Render(pose, scene.sensors.panorama);
+    for (const LandmarkAnnotation& a : frame.annotations.landmarks) {
+      if (a.instance_id == hidden_id) return a.visible_fraction;
+    }
+    ADD_FAILURE() << "landmark " << hidden_id << " not listed";
+    return -1.0;
+  };
+  EXPECT_EQ(fraction_from(scene.StartPose()), 0.0);
+  EXPECT_GT(fraction_from(Pose2{49.3, 18.7, kPi}), 0.5);
+}
+
 }  // namespace
 }  // namespace semloc::sim
