@@ -11,6 +11,7 @@
 
 #include "core/annotations.h"
 #include "core/image_io.h"
+#include "tests/support/run_cli.h"
 
 namespace semloc::cli {
 namespace {
@@ -18,20 +19,8 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-struct Result {
-  int status;
-  std::string out;
-  std::string err;
-};
-
-Result RunSemloc(std::vector<std::string> args) {
-  args.insert(args.begin(), "semloc");
-  std::vector<const char*> argv;
-  for (const std::string& a : args) argv.push_back(a.c_str());
-  std::ostringstream out, err;
-  const int status = Run(static_cast<int>(argv.size()), argv.data(), out, err);
-  return {status, out.str(), err.str()};
-}
+using Result = ::semloc::test_support::CliResult;
+using ::semloc::test_support::RunSemloc;
 
 const std::string kSource = SEMLOC_SOURCE_DIR;
 const std::string kStation = kSource + "/scenes/station.yaml";

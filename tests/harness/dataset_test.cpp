@@ -30,6 +30,7 @@
 #include "sim/laser.h"
 #include "sim/robot.h"
 #include "sim/simulator.h"
+#include "tests/support/run_cli.h"
 
 extern char** environ;
 
@@ -47,20 +48,8 @@ constexpr int kWidth = 256;
 constexpr int kHeight = 64;
 constexpr std::uint64_t kSeed = 7;
 
-struct CliResult {
-  int status;
-  std::string out;
-  std::string err;
-};
-
-CliResult RunSemloc(std::vector<std::string> args) {
-  args.insert(args.begin(), "semloc");
-  std::vector<const char*> argv;
-  for (const std::string& a : args) argv.push_back(a.c_str());
-  std::ostringstream out, err;
-  const int status = cli::Run(static_cast<int>(argv.size()), argv.data(), out, err);
-  return {status, out.str(), err.str()};
-}
+using ::semloc::test_support::CliResult;
+using ::semloc::test_support::RunSemloc;
 
 std::vector<std::string> DatasetArgs(const std::string& scene, const fs::path& out) {
   return {"dataset",  scene,
