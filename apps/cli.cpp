@@ -134,10 +134,12 @@ struct RenderFlags {
   std::optional<int> height;
   std::optional<std::string> model;
   std::string out;
+  std::vector<std::string> overrides;
 };
 
 int Render(const RenderFlags& flags, std::ostream& out) {
-  const scenes::SceneDescription scene = scenes::LoadScene(flags.scene);
+  const scenes::SceneDescription scene =
+      scenes::LoadScene(flags.scene, {.overrides = flags.overrides});
   PanoramaCamera camera = scene.sensors.panorama;
   if (flags.width) camera.width = *flags.width;
   if (flags.height) camera.height = *flags.height;
@@ -192,6 +194,7 @@ struct DatasetFlags {
   std::optional<int> height;
   bool force = false;
   bool no_degrade = false;
+  std::vector<std::string> overrides;
 };
 
 int Dataset(const DatasetFlags& flags, std::ostream& out, std::ostream& err) {
@@ -216,7 +219,8 @@ int Dataset(const DatasetFlags& flags, std::ostream& out, std::ostream& err) {
           << "/" << total << " frames" << (done == total ? "\n" : "") << std::flush;
     };
   }
-  const scenes::SceneDescription scene = scenes::LoadScene(flags.scene);
+  const scenes::SceneDescription scene =
+      scenes::LoadScene(flags.scene, {.overrides = flags.overrides});
   const harness::DatasetJobSummary s = harness::RunDatasetJob(scene, flags.out, options);
   out << "wrote " << s.dir.string() << ": " << s.frames_written << " of " << s.frames_total
       << " frames";
@@ -469,6 +473,9 @@ int Run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   render->add_option("--model", render_flags.model,
                      "cylindrical | equirectangular (default: scene, else cylindrical)");
   render->add_option("--out", render_flags.out, "output folder (created if missing)")->required();
+  render->add_option("--set", render_flags.overrides,
+                     "KEY=VALUE: override a scene key for this run (repeatable), e.g. "
+                     "lighting.ambient=0.3");
 
   DatasetFlags dataset_flags;
   CLI::App* dataset = app.add_subcommand(
@@ -501,6 +508,9 @@ int Run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   dataset->add_flag("--force", dataset_flags.force, "replace a non-empty output folder");
   dataset->add_flag("--no-degrade", dataset_flags.no_degrade,
                     "skip the scene's image degradations (rgb/ as rendered)");
+  dataset->add_option("--set", dataset_flags.overrides,
+                      "KEY=VALUE: override a scene key for this run (repeatable), e.g. "
+                      "sensors.laser_2d.noise.range_sigma=0.02");
 
   TemplatesFlags templates_flags;
   CLI::App* templates = app.add_subcommand(

@@ -850,7 +850,8 @@ std::string SourceLocation::ToString() const {
 
 SceneDescription LoadScene(const fs::path& path, const LoadSceneOptions& options) {
   std::vector<Problem> problems;
-  const std::optional<TreeNode> tree = internal::LoadSceneTree(path, problems);
+  std::optional<TreeNode> tree = internal::LoadSceneTree(path, problems);
+  if (tree) internal::ApplyOverrides(*tree, options.overrides, problems);
   SceneDescription scene;
   if (tree) {
     SceneParser parser(problems);

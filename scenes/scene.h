@@ -95,8 +95,8 @@ struct Distractor {
 
 // Odometry readings and their noise (seed 000 eq. 5; see sim/odometry.h).
 struct OdometrySpec {
-  double rate_hz = 10.0;  // readings per second; > 0.
-  double sigma_v = 0.02;  // m/s, >= 0: Gaussian error of each reading's forward speed.
+  double rate_hz = 10.0;              // readings per second; > 0.
+  double sigma_v = 0.02;              // m/s, >= 0: Gaussian error of each reading's forward speed.
   double sigma_w = 0.01745329251994;  // rad/s (1 deg/s), >= 0: error of each turn rate.
 };
 
@@ -201,6 +201,11 @@ struct SceneDescription {
 struct LoadSceneOptions {
   // Open every referenced mesh with assimp and report files it cannot import.
   bool check_meshes = true;
+  // Per-run overrides, each "dotted.key=VALUE" with VALUE in YAML (`sensors.laser_2d.noise.
+  // range_sigma=0.02`, `degradations={}`), merged over the scene as an including file would
+  // be, after its includes. Errors name "--set". Relative paths resolve against the working
+  // folder.
+  std::vector<std::string> overrides;
 };
 
 // Parses, validates and resolves a `semloc-scene/1` file (DESIGN.md, scenes/README.md).

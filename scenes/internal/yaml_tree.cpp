@@ -322,4 +322,43 @@ std::optional<TreeNode> LoadSceneTree(const fs::path& path, std::vector<Problem>
   return SceneTreeLoader(problems).Load(error ? path : absolute, path.string());
 }
 
+void ApplyOverrides(TreeNode& tree, const std::vector<std::string>& overrides,
+                    std::vector<Problem>& problems) {
+  std::error_code error;
+  const FileContext context{"--set", fs::current_path(error)};
+  for (const std::string& override_text : overrides) {
+    const auto equals = override_text.find('=');
+    const std::string key = override_text.substr(0, equals);
+    std::vector<std::string> parts;
+    std::stringstream words(key);
+    for (std::string part; std::getline(words, part, '.');) parts.push_back(part);
+    const bool empty_part =
+        std::any_of(parts.begin(), parts.end(), [](const std::string& p) { return p.empty(); });
+    if (equals == std::string::npos || parts.empty() || empty_part) {
+      problems.push_back(Problem{.key = "--set",
+                                 .value = override_text,
+                                 .expected = "expected KEY=VALUE with a dotted scene key, e.g. "
+                                             "sensors.laser_2d.noise.range_sigma=0.02"});
+      continue;
+    }
+    YAML::Node value;
+    try {
+      value = YAML::Load(override_text.substr(equals + 1));
+    } catch (const YAML::Exception& e) {
+      problems.push_back(Problem{.key = "--set " + key,
+                                 .value = override_text.substr(equals + 1),
+                                 .expected = std::string("expected a YAML value: ") + e.msg});
+      continue;
+    }
+    // Build {a: {b: {c: VALUE}}} from the inside out.
+    YAML::Node nested = value;
+    for (auto it = parts.rbegin(); it != parts.rend(); ++it) {
+      YAML::Node map(YAML::NodeType::Map);
+      map[*it] = nested;
+      nested = map;
+    }
+    MergeInto(tree, Convert(nested, context, "", problems), /*top=*/true);
+  }
+}
+
 }  // namespace semloc::scenes::internal

@@ -50,6 +50,12 @@ struct TreeNode::Entry {
 std::optional<TreeNode> LoadSceneTree(const std::filesystem::path& path,
                                       std::vector<Problem>& problems);
 
+// Merges each "dotted.key=VALUE" of `overrides` over `tree` with the include rules (the
+// override wins). VALUE is parsed as YAML. Problems (no '=', empty key, YAML syntax) are named
+// "--set" and appended to `problems`.
+void ApplyOverrides(TreeNode& tree, const std::vector<std::string>& overrides,
+                    std::vector<Problem>& problems);
+
 // The `format` value every scene file must declare.
 inline constexpr const char* kSceneFormat = "semloc-scene/1";
 

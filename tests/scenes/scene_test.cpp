@@ -640,3 +640,35 @@ TEST(ShippedScenes, OfficeLoadsWithMeshesAndHasTheDesignLandmarks) {
 
 }  // namespace
 }  // namespace semloc::scenes
+
+namespace semloc::scenes {
+namespace {
+
+TEST(SceneOverrides, SetReplacesANestedKeyForOneRun) {
+  LoadSceneOptions options;
+  options.overrides = {"robot.camera_height=1.2", "robot.start.yaw_deg=0",
+                       "lighting={ambient: 0.3}"};
+  const SceneDescription scene =
+      LoadScene((fs::path(SEMLOC_SOURCE_DIR) / "tests/scenes/data/minimal.yaml").string(), options);
+  EXPECT_DOUBLE_EQ(scene.robot.camera_height, 1.2);
+  EXPECT_DOUBLE_EQ(scene.robot.start.yaw, 0.0);
+  EXPECT_DOUBLE_EQ(scene.robot.start.x, 3.0);  // Siblings of an overridden key stay.
+  EXPECT_DOUBLE_EQ(scene.lighting.ambient, 0.3);
+}
+
+TEST(SceneOverrides, BadOverridesAreNamedAfterTheFlag) {
+  LoadSceneOptions options;
+  options.overrides = {"robot.camera_height", "robot.camera_height=-1", "robot.cam=1"};
+  try {
+    LoadScene((fs::path(SEMLOC_SOURCE_DIR) / "tests/scenes/data/minimal.yaml").string(), options);
+    FAIL() << "no exception";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("--set = robot.camera_height: expected KEY=VALUE"));
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("--set:1: robot.camera_height = -1"));
+    EXPECT_THAT(e.what(),
+                ::testing::HasSubstr("--set: robot.cam: unknown key; known keys of robot"));
+  }
+}
+
+}  // namespace
+}  // namespace semloc::scenes
