@@ -16,8 +16,8 @@ TEST(Annotations, JsonRoundTripsEveryField) {
   a.camera.width = 2048;
   a.camera.height = 512;
   a.camera.model = PanoramaModel::kEquirectangular;
-  a.landmarks.push_back({3, "clock", DegToRad(41.2), DegToRad(12.5), 17.3, {2040, 10, 5, 40},
-                         0.93, 120});
+  a.landmarks.push_back(
+      {3, "clock", DegToRad(41.2), DegToRad(12.5), 17.3, {2040, 10, 5, 40}, 0.93, 120});
   const std::string json = AnnotationsToJson(a);
   EXPECT_THAT(json, ::testing::HasSubstr("\"bearing_deg\""));
   const FrameAnnotations b = AnnotationsFromJson(json, "x.json");

@@ -16,10 +16,10 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path TempDir() {
-  const fs::path dir = fs::temp_directory_path() /
-                       ("semloc_image_io_" + std::string(::testing::UnitTest::GetInstance()
-                                                             ->current_test_info()
-                                                             ->name()));
+  const fs::path dir =
+      fs::temp_directory_path() /
+      ("semloc_image_io_" +
+       std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
   fs::create_directories(dir);
   return dir;
 }

@@ -11,9 +11,8 @@ using ::testing::HasSubstr;
 ObjectMap TwoClassMap() {
   ObjectMap map;
   map.class_names = {"clock", "trashcan"};
-  map.landmarks = {{1, 1, {44.0, 40.6, 6.0}, 0.0},
-                   {2, 2, {12.0, 3.0, 0.0}, 0.0},
-                   {3, 2, {20.0, 3.0, 0.0}, 0.0}};
+  map.landmarks = {
+      {1, 1, {44.0, 40.6, 6.0}, 0.0}, {2, 2, {12.0, 3.0, 0.0}, 0.0}, {3, 2, {20.0, 3.0, 0.0}, 0.0}};
   return map;
 }
 

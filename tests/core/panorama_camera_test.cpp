@@ -68,11 +68,11 @@ TEST_P(PanoramaCameraRoundTrip, RowsSpanTheElevationRangeTopToBottom) {
   EXPECT_GT(camera.ElevationOfRow(0), camera.ElevationOfRow(camera.height - 1));
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    ModelsAndSizes, PanoramaCameraRoundTrip,
-    ::testing::Combine(::testing::Values(PanoramaModel::kCylindrical,
-                                         PanoramaModel::kEquirectangular),
-                       ::testing::Values(64, 360, 2048, 3001), ::testing::Values(32, 512)));
+INSTANTIATE_TEST_SUITE_P(ModelsAndSizes, PanoramaCameraRoundTrip,
+                         ::testing::Combine(::testing::Values(PanoramaModel::kCylindrical,
+                                                              PanoramaModel::kEquirectangular),
+                                            ::testing::Values(64, 360, 2048, 3001),
+                                            ::testing::Values(32, 512)));
 
 TEST(PanoramaCamera, CentreColumnLooksForwardAndLeftHalfShowsTheLeft) {
   PanoramaCamera camera;

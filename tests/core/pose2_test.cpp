@@ -22,11 +22,11 @@ TEST(Pose2, TransformPointRoundTrips) {
 }
 
 TEST(Pose2, BearingIsCounterClockwiseFromForward) {
-  const Pose2 pose{10.0, 20.0, DegToRad(90)};  // Facing +y.
-  EXPECT_NEAR(pose.BearingTo({10.0, 25.0}), 0.0, 1e-12);             // Ahead.
-  EXPECT_NEAR(pose.BearingTo({5.0, 20.0}), DegToRad(90), 1e-12);     // Left.
-  EXPECT_NEAR(pose.BearingTo({15.0, 20.0}), DegToRad(-90), 1e-12);   // Right.
-  EXPECT_NEAR(pose.BearingTo({10.0, 15.0}), -kPi, 1e-12);            // Behind: wraps to -pi.
+  const Pose2 pose{10.0, 20.0, DegToRad(90)};                       // Facing +y.
+  EXPECT_NEAR(pose.BearingTo({10.0, 25.0}), 0.0, 1e-12);            // Ahead.
+  EXPECT_NEAR(pose.BearingTo({5.0, 20.0}), DegToRad(90), 1e-12);    // Left.
+  EXPECT_NEAR(pose.BearingTo({15.0, 20.0}), DegToRad(-90), 1e-12);  // Right.
+  EXPECT_NEAR(pose.BearingTo({10.0, 15.0}), -kPi, 1e-12);           // Behind: wraps to -pi.
 }
 
 TEST(Pose2, DetectsNonFiniteValues) {
