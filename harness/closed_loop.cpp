@@ -84,6 +84,18 @@ std::optional<int> ReconvergedStep(const std::vector<StepRecord>& steps, int kid
   return *k + kidnap_step - 1;
 }
 
+// clamp((z - median) / (max - median), 0, 1) in place; a flat heatmap becomes all zeros.
+void StretchContrast(BearingHeatmap& heatmap) {
+  std::vector<double> sorted = heatmap.values;
+  if (sorted.empty()) return;
+  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+  const double median = sorted[sorted.size() / 2];
+  const double top = *std::max_element(heatmap.values.begin(), heatmap.values.end());
+  const double span = top - median;
+  for (double& v : heatmap.values)
+    v = span > 1e-9 ? std::clamp((v - median) / span, 0.0, 1.0) : 0.0;
+}
+
 // The detect-localize loop shared by live simulation and datasets.
 ClosedLoopResult RunLoop(
     const std::string& scene_name, const ObjectMap& map, localization::FloorPlan floor_plan,
@@ -190,6 +202,9 @@ ClosedLoopResult RunLoop(
         }
         if (kind == DetectorKind::kSoft) {
           heatmaps = std::move(soft_maps);
+          if (options.soft_contrast_stretch) {
+            for (BearingHeatmap& h : heatmaps) StretchContrast(h);
+          }
           bearings_from_heatmaps = true;
         } else {
           const detection::HardResult hard = detection::DetectHard(soft_maps, names, options.hard);

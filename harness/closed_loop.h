@@ -76,6 +76,12 @@ struct ClosedLoopOptions {
   // Grid localizer with soft heatmaps: peaks at least this high, this far apart (radians).
   double grid_peak_threshold = 0.5;
   double grid_peak_separation = 0.05235987755982988;  // 3 deg.
+  // Soft heatmaps into the particle filter: each class's heatmap is first stretched to
+  // clamp((z - median) / (max - median), 0, 1), so its background (the Bhattacharyya similarity
+  // of clutter, 0.3-0.7 in the station) reads as "nothing there" and only peaks count as
+  // objects; eq. 6 takes the raw values (seed 000 is silent on their scale). The hard detector
+  // always thresholds the raw ones.
+  bool soft_contrast_stretch = true;
   // Templates for soft/hard (class ids of the map); required when either is in `detectors`.
   std::vector<detection::SoftTemplate> templates;
   FloorPlanBuildOptions floor_plan;

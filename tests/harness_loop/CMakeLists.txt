@@ -1,7 +1,7 @@
 # Closed loop (issue 5 Build 4): `semloc run` end to end in CI. Loop tests render, hence "gl";
 # bad-input tests stop before any rendering.
 semloc_add_test(harness_loop_test
-  SOURCES closed_loop_test.cpp
+  SOURCES closed_loop_test.cpp localizer_modes_test.cpp
   LIBS semloc::harness semloc::cli semloc::localization semloc::scenes semloc::core
   LABELS gl)
 semloc_add_test(harness_loop_visibility_test

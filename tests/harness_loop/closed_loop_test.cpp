@@ -23,10 +23,14 @@ const std::string kStation = std::string(SEMLOC_SOURCE_DIR) + "/scenes/station.y
 
 // The CI closed loop of issue 5: station, oracle, 2,000 particles, 40 steps. Small panoramas
 // are enough because the oracle reads the ground truth, not the pixels. The station is built
-// 2-fold symmetric (scenes/station.yaml header), so an oracle loop picks the true pose or its
-// 180-degree twin; the experiment (README, "Localization results") measures how often. This
-// start frame (the leg past the information booth) and seed pick the true one, and a run is
-// deterministic for a seed, so the test guards against regressions of the whole loop.
+// 2-fold symmetric (scenes/station.yaml header) and the oracle sees only landmarks, whose
+// layout is symmetric except for the trashcan hidden in the booth, so the filter collapses on
+// the true pose or its 180-degree twin, decided mostly by its initial cloud. Measured with
+// this start frame (the north lane; the booth's doorway comes at step ~10) over seeds 1..20:
+// 11 / 20 = 0.55 succeed, every failure on the twin (README, "Localization results"). The
+// seed is fixed to one that succeeds, and a run is deterministic for a seed, so the test
+// guards the whole loop against regressions; it cannot be made to pass for most seeds without
+// breaking the symmetry the station is built to have.
 ClosedLoopOptions CiOptions() {
   ClosedLoopOptions options;
   options.detectors = {DetectorKind::kOracle};
