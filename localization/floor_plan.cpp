@@ -42,6 +42,29 @@ Polygon2 BoxPolygon(const Eigen::Vector2d& centre, const Eigen::Vector2d& size, 
   return corners;
 }
 
+template <typename Visit>
+void FloorPlan::ForEachCellInside(const Polygon2& polygon, Visit&& visit) const {
+  Eigen::Vector2d lo = polygon.front(), hi = polygon.front();
+  for (const Eigen::Vector2d& v : polygon) {
+    lo = lo.cwiseMin(v);
+    hi = hi.cwiseMax(v);
+  }
+  const double cell = resolution_m_;
+  const int c0 = std::max(0, static_cast<int>(std::floor((lo.x() - floor_min_.x()) / cell)));
+  const int c1 =
+      std::min(cols_ - 1, static_cast<int>(std::floor((hi.x() - floor_min_.x()) / cell)));
+  const int r0 = std::max(0, static_cast<int>(std::floor((lo.y() - floor_min_.y()) / cell)));
+  const int r1 =
+      std::min(rows_ - 1, static_cast<int>(std::floor((hi.y() - floor_min_.y()) / cell)));
+  for (int r = r0; r <= r1; ++r) {
+    for (int c = c0; c <= c1; ++c) {
+      const Eigen::Vector2d centre(floor_min_.x() + (c + 0.5) * cell,
+                                   floor_min_.y() + (r + 0.5) * cell);
+      if (InsidePolygon(polygon, centre)) visit(static_cast<std::size_t>(r) * cols_ + c);
+    }
+  }
+}
+
 FloorPlan::FloorPlan(const Eigen::Vector2d& floor_min, const Eigen::Vector2d& floor_max,
                      double resolution_m, const std::vector<Polygon2>& obstacles)
     : floor_min_(floor_min), floor_max_(floor_max), resolution_m_(resolution_m) {
@@ -112,34 +135,6 @@ FloorPlan::FloorPlan(const Eigen::Vector2d& floor_min, const Eigen::Vector2d& fl
     std::uint64_t mask = 0;
     for (int k = k0; k <= k1; ++k) mask |= std::uint64_t{1} << k;
     ForEachCellInside(o.footprint, [&](std::size_t cell) { layers_[cell] |= mask; });
-  }
-}
-
-template <typename Visit>
-void FloorPlan::ForEachCellInside(const Polygon2& polygon, Visit&& visit) const {
-  {
-    Eigen::Vector2d lo = polygon.front(), hi = polygon.front();
-    for (const Eigen::Vector2d& v : polygon) {
-      lo = lo.cwiseMin(v);
-      hi = hi.cwiseMax(v);
-    }
-    const Eigen::Vector2d& floor_min = floor_min_;
-    const double resolution_m = resolution_m_;
-    const int c0 =
-        std::max(0, static_cast<int>(std::floor((lo.x() - floor_min.x()) / resolution_m)));
-    const int c1 =
-        std::min(cols_ - 1, static_cast<int>(std::floor((hi.x() - floor_min.x()) / resolution_m)));
-    const int r0 =
-        std::max(0, static_cast<int>(std::floor((lo.y() - floor_min.y()) / resolution_m)));
-    const int r1 =
-        std::min(rows_ - 1, static_cast<int>(std::floor((hi.y() - floor_min.y()) / resolution_m)));
-    for (int r = r0; r <= r1; ++r) {
-      for (int c = c0; c <= c1; ++c) {
-        const Eigen::Vector2d centre(floor_min.x() + (c + 0.5) * resolution_m,
-                                     floor_min.y() + (r + 0.5) * resolution_m);
-        if (InsidePolygon(polygon, centre)) visit(static_cast<std::size_t>(r) * cols_ + c);
-      }
-    }
   }
 }
 
