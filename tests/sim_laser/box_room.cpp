@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 namespace semloc::sim::testing {
@@ -91,6 +92,26 @@ std::filesystem::path TempDir(const std::string& name) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
+}
+
+bool SameBits(float a, float b) { return std::memcmp(&a, &b, sizeof(float)) == 0; }
+
+int CountDifferingPoints(const LaserScan& a, const LaserScan& b) {
+  int differing = 0;
+  for (std::size_t i = 0; i < a.points.size() && i < b.points.size(); ++i) {
+    const LaserPoint& p = a.points[i];
+    const LaserPoint& q = b.points[i];
+    bool same = SameBits(p.range, q.range) && SameBits(p.true_range, q.true_range) &&
+                SameBits(p.time, q.time) && p.instance_id == q.instance_id &&
+                p.class_id == q.class_id && p.status == q.status;
+    for (int axis = 0; axis < 3; ++axis) {
+      same = same && SameBits(p.xyz[axis], q.xyz[axis]) &&
+             SameBits(p.origin[axis], q.origin[axis]) &&
+             SameBits(p.direction[axis], q.direction[axis]);
+    }
+    differing += same ? 0 : 1;
+  }
+  return differing;
 }
 
 }  // namespace semloc::sim::testing

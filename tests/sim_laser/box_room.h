@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <string>
 
+#include "core/laser_scan.h"
 #include "scenes/scene.h"
 
 namespace semloc::sim::testing {
@@ -29,5 +30,11 @@ double DistanceToSurfaces(const Eigen::Vector3d& point);
 
 // A fresh empty folder under the system temp folder, unique per test.
 std::filesystem::path TempDir(const std::string& name);
+
+// True if the two floats have the same bits (so NaN equals NaN, and -0 differs from 0).
+bool SameBits(float a, float b);
+
+// Number of points of `a` and `b` (same size) that differ in any field, bit for bit.
+int CountDifferingPoints(const LaserScan& a, const LaserScan& b);
 
 }  // namespace semloc::sim::testing

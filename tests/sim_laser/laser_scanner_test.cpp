@@ -57,27 +57,11 @@ double Analytic(const LaserPoint& point, const Pose2& T_world_scan) {
       Eigen::Vector3d(c * d.x() - s * d.y(), s * d.x() + c * d.y(), d.z()).normalized());
 }
 
-bool SameBits(float a, float b) { return std::memcmp(&a, &b, sizeof(float)) == 0; }
-
 void ExpectSameScan(const LaserScan& a, const LaserScan& b) {
   ASSERT_EQ(a.width, b.width);
   ASSERT_EQ(a.height, b.height);
   ASSERT_EQ(a.points.size(), b.points.size());
-  int differing = 0;
-  for (std::size_t i = 0; i < a.points.size(); ++i) {
-    const LaserPoint& p = a.points[i];
-    const LaserPoint& q = b.points[i];
-    bool same = SameBits(p.range, q.range) && SameBits(p.true_range, q.true_range) &&
-                SameBits(p.time, q.time) && p.instance_id == q.instance_id &&
-                p.class_id == q.class_id && p.status == q.status;
-    for (int axis = 0; axis < 3; ++axis) {
-      same = same && SameBits(p.xyz[axis], q.xyz[axis]) &&
-             SameBits(p.origin[axis], q.origin[axis]) &&
-             SameBits(p.direction[axis], q.direction[axis]);
-    }
-    differing += same ? 0 : 1;
-  }
-  EXPECT_EQ(differing, 0);
+  EXPECT_EQ(testing::CountDifferingPoints(a, b), 0);
 }
 
 TEST_F(BoxRoom, PlanarRangesEqualTheAnalyticValuesWithinAMillimetre) {
@@ -207,7 +191,7 @@ TEST_F(BoxRoom, TheSameSeedGivesTheSameScanOnAnyNumberOfThreads) {
   const LaserScan c = two_threads.Scan(model, kRoomPose, rng_c);
   int different = 0;
   for (std::size_t i = 0; i < a.points.size(); ++i) {
-    if (!SameBits(a.points[i].range, c.points[i].range)) ++different;
+    if (!testing::SameBits(a.points[i].range, c.points[i].range)) ++different;
   }
   EXPECT_GT(different, 0.9 * a.points.size());
 }

@@ -21,7 +21,8 @@ namespace {
 using sim::testing::TempDir;
 using ::testing::HasSubstr;
 
-bool SameBits(float a, float b) { return std::memcmp(&a, &b, sizeof(float)) == 0; }
+using sim::testing::CountDifferingPoints;
+using sim::testing::SameBits;
 
 // A scan with hits on structure, dropouts (NaN points), spurious max-range readings and beams
 // out of range (+inf), fired while moving so that origins and times vary.
@@ -51,21 +52,7 @@ TEST(LaserScanPcd, RoundTripsEveryFieldBitForBit) {
   ASSERT_EQ(read.width, scan.width);
   ASSERT_EQ(read.height, scan.height);
   ASSERT_EQ(read.points.size(), scan.points.size());
-  int differing = 0;
-  for (std::size_t i = 0; i < scan.points.size(); ++i) {
-    const LaserPoint& p = scan.points[i];
-    const LaserPoint& q = read.points[i];
-    bool same = SameBits(p.range, q.range) && SameBits(p.true_range, q.true_range) &&
-                SameBits(p.time, q.time) && p.instance_id == q.instance_id &&
-                p.class_id == q.class_id && p.status == q.status;
-    for (int axis = 0; axis < 3; ++axis) {
-      same = same && SameBits(p.xyz[axis], q.xyz[axis]) &&
-             SameBits(p.origin[axis], q.origin[axis]) &&
-             SameBits(p.direction[axis], q.direction[axis]);
-    }
-    differing += same ? 0 : 1;
-  }
-  EXPECT_EQ(differing, 0);
+  EXPECT_EQ(CountDifferingPoints(scan, read), 0);
 }
 
 TEST(LaserScanPcd, KeepsLandmarkLabels) {
