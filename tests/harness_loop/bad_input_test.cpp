@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "apps/cli.h"
+#include "tests/support/run_cli.h"
 
 namespace semloc::cli {
 namespace {
@@ -18,19 +19,8 @@ using ::testing::HasSubstr;
 const std::string kSource = SEMLOC_SOURCE_DIR;
 const std::string kStation = kSource + "/scenes/station.yaml";
 
-struct Result {
-  int status;
-  std::string err;
-};
-
-Result RunSemloc(std::vector<std::string> args) {
-  args.insert(args.begin(), "semloc");
-  std::vector<const char*> argv;
-  for (const std::string& a : args) argv.push_back(a.c_str());
-  std::ostringstream out, err;
-  const int status = Run(static_cast<int>(argv.size()), argv.data(), out, err);
-  return {status, err.str()};
-}
+using Result = test_support::CliResult;
+using test_support::RunSemloc;
 
 TEST(SemlocRunBadInput, ZeroParticlesExitsTwoNamingTheFlag) {
   const Result r = RunSemloc({"run", "--detector", "oracle", "--particles", "0"});
