@@ -1,14 +1,19 @@
 # The main hall of a large urban rail station (seed 000, Sec. V: 88 m x 41 m, 29 m high), with
 # the four landmark classes of that paper: clock, trashcan, payphone, ticket_machine.
 #
-# The layout is deliberately ambiguous, as real stations are: the landmarks are placed with
-# 180-degree rotational symmetry about the hall centre (44, 20.5), so that every clock +
-# trashcan pair on the south wall has a twin on the north wall (and the three pairs on a wall
-# look alike), the two ticket-machine groups mirror each other across the hall, and the
-# payphones come in symmetric pairs. Pilaster bases hide wall-hugging things from grazing
-# views, as in a real hall. Only
-# distractors (kiosk signs, the departure board, people) and the hidden trashcan break the
-# symmetry.
+# The layout is deliberately ambiguous, as real stations are, but it has no exact global twin.
+# The hall itself (pilasters, arches, booth, benches) has 180-degree rotational symmetry about
+# the hall centre (44, 20.5), and most landmarks nearly follow it: clock + trashcan pairs repeat
+# along both long walls, a ticket-machine group stands in a blind arch on each long wall, and
+# payphones and trashcans stand by both end walls. Six placements break the symmetry, so that a
+# stretch of the path can look like a stretch on the other side of the hall but the whole
+# layout never maps onto itself: the north wall's third clock hangs on the pilaster at x = 77
+# (the south wall's at x = 66), the south ticket-machine group has two machines (the north
+# one three), the north long-wall payphone stands at x = 46.3 (the south one at x = 35.5, whose
+# twin spot is x = 52.5), and three trashcans stand off their twin spots (under the x = 77
+# clock, east of the south machines, by the east end wall at y = 36.5). Pilaster bases hide
+# wall-hugging things from grazing views, as in a real hall. The hidden trashcan and the
+# distractors (kiosk signs, the departure board, people) break the symmetry too.
 #
 # Hidden landmark: the trashcan at (42.0, 21.6) stands in the back corner of the closed
 # information booth in the middle of the hall (6 m x 4 m, 3.2 m high, its only doorway in the
@@ -58,34 +63,35 @@ objects:
   - {class: clock, xyz: [66, 1.06, 5.5], yaw_deg: 90}
   - {class: clock, xyz: [22, 39.94, 5.5], yaw_deg: 270}
   - {class: clock, xyz: [44, 39.94, 5.5], yaw_deg: 270}
-  - {class: clock, xyz: [66, 39.94, 5.5], yaw_deg: 270}
+  - {class: clock, xyz: [77, 39.94, 5.5], yaw_deg: 270}
   # A trashcan in front of every clock pilaster, under its clock: the repeated clock +
-  # trashcan pair along both long walls.
+  # trashcan pair along both long walls (the north wall's third pair at x = 77, not 66).
   - {class: trashcan, xyz: [22, 1.65, 0], yaw_deg: 90}
   - {class: trashcan, xyz: [44, 1.65, 0], yaw_deg: 90, variation: {texture_variant: 1}}
   - {class: trashcan, xyz: [66, 1.65, 0], yaw_deg: 90}
   - {class: trashcan, xyz: [22, 39.35, 0], yaw_deg: 270}
   - {class: trashcan, xyz: [44, 39.35, 0], yaw_deg: 270, variation: {texture_variant: 1}}
-  - {class: trashcan, xyz: [66, 39.35, 0], yaw_deg: 270}
+  - {class: trashcan, xyz: [77, 39.35, 0], yaw_deg: 270}
   # Beside the ticket-machine groups and by the end-wall doors.
   - {class: trashcan, xyz: [30.0, 40.55, 0], yaw_deg: 270, variation: {texture_variant: 2}}
-  - {class: trashcan, xyz: [58.0, 0.45, 0], yaw_deg: 90, variation: {texture_variant: 2}}
+  - {class: trashcan, xyz: [63.3, 0.45, 0], yaw_deg: 90, variation: {texture_variant: 2}}
   - {class: trashcan, xyz: [0.45, 8.0, 0], yaw_deg: 0, variation: {texture_variant: 3}}
-  - {class: trashcan, xyz: [87.55, 33.0, 0], yaw_deg: 180, variation: {texture_variant: 3}}
+  - {class: trashcan, xyz: [87.55, 36.5, 0], yaw_deg: 180, variation: {texture_variant: 3}}
   # Hidden inside the information booth.
   - {class: trashcan, xyz: [42.0, 21.6, 0], yaw_deg: 0}
-  # Payphones: one pair on the long walls, one pair on the end walls.
+  # Payphones: one on each long wall, west of a doorway bay (not twins: the north one is 6.2 m
+  # west of the south one's twin spot), and a pair on the end walls.
   - {class: payphone, xyz: [35.5, 0.3, 0], yaw_deg: 90}
-  - {class: payphone, xyz: [52.5, 40.7, 0], yaw_deg: 270}
+  - {class: payphone, xyz: [46.3, 40.7, 0], yaw_deg: 270}
   - {class: payphone, xyz: [87.7, 5.5, 0], yaw_deg: 180}
   - {class: payphone, xyz: [0.3, 35.5, 0], yaw_deg: 0}
-  # Two groups of three ticket machines, in the bays 22..33 (north) and 55..66 (south).
+  # Two groups of ticket machines in the blind arches of the bays 22..33 (north, three) and
+  # 55..66 (south, two).
   - {class: ticket_machine, xyz: [26.6, 40.7, 0], yaw_deg: 270}
   - {class: ticket_machine, xyz: [27.5, 40.7, 0], yaw_deg: 270}
   - {class: ticket_machine, xyz: [28.4, 40.7, 0], yaw_deg: 270}
-  - {class: ticket_machine, xyz: [59.6, 0.3, 0], yaw_deg: 90}
-  - {class: ticket_machine, xyz: [60.5, 0.3, 0], yaw_deg: 90}
-  - {class: ticket_machine, xyz: [61.4, 0.3, 0], yaw_deg: 90}
+  - {class: ticket_machine, xyz: [60.05, 0.3, 0], yaw_deg: 90}
+  - {class: ticket_machine, xyz: [60.95, 0.3, 0], yaw_deg: 90}
 
 distractors:
   # Two blocks of long double-sided benches, five rows of three, either side of the booth.
@@ -137,7 +143,7 @@ distractors:
   - {mesh: assets/poster.obj, xyz: [11, 39.94, 1.6], yaw_deg: 270, variation: {texture_variant: 4}}
   - {mesh: assets/poster.obj, xyz: [33, 39.94, 1.6], yaw_deg: 270, variation: {texture_variant: 2}}
   - {mesh: assets/poster.obj, xyz: [55, 39.94, 1.6], yaw_deg: 270, variation: {texture_variant: 1}}
-  - {mesh: assets/poster.obj, xyz: [77, 39.94, 1.6], yaw_deg: 270}
+  - {mesh: assets/poster.obj, xyz: [66, 39.94, 1.6], yaw_deg: 270}
   - {mesh: assets/poster.obj, xyz: [41.0, 20.5, 0.6], yaw_deg: 180, variation: {texture_variant: 3}}
   - {mesh: assets/poster.obj, xyz: [44, 18.5, 0.6], yaw_deg: 270, variation: {texture_variant: 4}}
   - {mesh: assets/poster.obj, xyz: [44, 22.5, 0.6], yaw_deg: 90}
@@ -162,7 +168,8 @@ robot: {camera_height: 1.6, start: {xy: [8, 12], yaw_deg: 0}}
 
 # East along the south lane, north at the east end, west along the north lane, south past the
 # booth's doorway, then west along the south lane again: the south lane is seen in both
-# directions, and the north lane looks like the south lane turned round (the symmetry above).
+# directions, and the north lane looks much like the south lane turned round (the near-symmetry
+# above).
 # 178 m, 89 frames.
 trajectory:
   waypoints: [[8, 12], [80, 12], [80, 29], [49.3, 29], [49.3, 12], [8, 12]]

@@ -373,6 +373,40 @@ TEST(ShippedScenes, StationHasTheLandmarksAndPathOfTheBrief) {
   EXPECT_DOUBLE_EQ(scene.trajectory->frame_spacing, 2.0);
 }
 
+// The station is near-symmetric but has no exact global twin (station.yaml header): turned 180
+// degrees about the hall centre, many landmarks land on a same-class landmark (look-alike
+// places), but enough do not that the turned layout is not the layout. Before the symmetry was
+// broken 26 of 27 landmarks had a twin (all but the hidden trashcan); now 15 of 26 do.
+TEST(ShippedScenes, StationLandmarksHaveLookAlikesButNoGlobalTwin) {
+  const SceneDescription scene = Shipped("station.yaml");
+  const Vector2d centre = (scene.floor_min + scene.floor_max) / 2;
+  EXPECT_TRUE(centre.isApprox(Vector2d(44.0, 20.5)));
+  int with_twin = 0;
+  for (const auto& o : scene.objects) {
+    const Vector2d turned = 2 * centre - o.placement.xyz.head<2>();
+    const bool twin =
+        std::any_of(scene.objects.begin(), scene.objects.end(), [&](const ObjectInstance& t) {
+          return t.class_id == o.class_id && (t.placement.xyz.head<2>() - turned).norm() < 0.5;
+        });
+    with_twin += twin ? 1 : 0;
+  }
+  const int n = static_cast<int>(scene.objects.size());
+  EXPECT_EQ(n, 26);
+  EXPECT_GE(with_twin, n / 2) << "the look-alike places are gone";
+  EXPECT_LE(with_twin, n - 10) << "the layout is close to its own 180-degree twin again";
+}
+
+TEST(ShippedScenes, StationTicketMachineGroupsDifferInSize) {
+  const SceneDescription scene = Shipped("station.yaml");
+  int north = 0, south = 0;
+  for (const auto& o : scene.objects) {
+    if (o.class_name != "ticket_machine") continue;
+    (o.placement.xyz.y() > 20.5 ? north : south) += 1;
+  }
+  EXPECT_EQ(north, 3);
+  EXPECT_EQ(south, 2);
+}
+
 // Distance from point p to the box footprint [min, max] (2D).
 double PointToBox(const Vector2d& p, const Vector2d& min, const Vector2d& max) {
   const Vector2d d = (min - p).cwiseMax(p - max).cwiseMax(Vector2d::Zero());
