@@ -22,15 +22,19 @@ using ::testing::HasSubstr;
 const std::string kStation = std::string(SEMLOC_SOURCE_DIR) + "/scenes/station.yaml";
 
 // The CI closed loop of issue 5: station, oracle, 2,000 particles, 40 steps. Small panoramas
-// are enough because the oracle reads the ground truth, not the pixels. The station is built
-// 2-fold symmetric (scenes/station.yaml header) and the oracle sees only landmarks, whose
-// layout is symmetric except for the trashcan hidden in the booth, so the filter collapses on
-// the true pose or its 180-degree twin, decided mostly by its initial cloud. Measured with
-// this start frame (the north lane; the booth's doorway comes at step ~10) over seeds 1..20:
-// 11 / 20 = 0.55 succeed, every failure on the twin (README, "Localization results"). The
-// seed is fixed to one that succeeds, and a run is deterministic for a seed, so the test
-// guards the whole loop against regressions; it cannot be made to pass for most seeds without
-// breaking the symmetry the station is built to have.
+// are enough because the oracle reads the ground truth, not the pixels. The station's landmarks
+// are near-symmetric but have no exact 180-degree twin (scenes/station.yaml header); before
+// that symmetry was broken, the filter collapsed on the true pose or its twin, decided mostly
+// by its initial cloud. Measured with this start frame (the north lane; the booth's doorway
+// comes at step ~10) over seeds 1..20 with `semloc run --detector oracle --particles 2000
+// --steps 40 --first-frame 55 --width 512 --height 128`: 12 / 20 succeed (converged, final
+// error < 1 m and < 10 deg; 9 / 20 also converge by step 30 as asserted here) and no failure
+// ends on the twin. Five settle on one mode 2-5 m off the true pose on the westward south lane
+// (three to five landmarks in view, three west of x = 22); three are lost elsewhere. With the
+// symmetric layout the same filter succeeded for 11 / 20, and 3 of its 9 failures ended within
+// 1 m of the twin (a fourth 3.4 m from it). The seed is fixed to one whose run is typical of the
+// successes (converged at step 21, final error 0.61 m; medians over the successes 24 and 0.64 m),
+// and a run is deterministic for a seed, so the test guards the whole loop against regressions.
 ClosedLoopOptions CiOptions() {
   ClosedLoopOptions options;
   options.detectors = {DetectorKind::kOracle};
