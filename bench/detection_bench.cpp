@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <opencv2/core.hpp>
 #include <string>
@@ -68,14 +69,22 @@ double MsOf(const auto& fn) {
 }
 
 // Fast median of 9 runs against one reference run on the same input; prints the ratio.
-void PrintSpeedUp() {
+void PrintSpeedUp(int reference_rounds) {
   cv::setNumThreads(1);
   const SoftDetector detector({}, Templates(), Camera());
   std::vector<double> fast;
   for (int i = 0; i < 9; ++i) fast.push_back(MsOf([&] { detector.Detect(Panorama()); }));
   std::sort(fast.begin(), fast.end());
-  const double reference =
-      MsOf([&] { reference::Detect(Panorama(), Camera(), Templates(), SoftDetectorOptions{}); });
+  if (reference_rounds < 1) {
+    std::printf("soft detector: fast %.1f ms (median of 9), reference skipped\n", fast[4]);
+    return;
+  }
+  double reference = 1e300;
+  for (int i = 0; i < reference_rounds; ++i) {
+    reference = std::min(
+        reference,
+        MsOf([&] { reference::Detect(Panorama(), Camera(), Templates(), SoftDetectorOptions{}); }));
+  }
   std::printf(
       "soft detector, 2048x512, 4 classes x 3 scales x 2 flips, one core: fast %.1f ms (median "
       "of 9), reference %.0f ms, speed-up %.0fx\n",
@@ -86,9 +95,19 @@ void PrintSpeedUp() {
 }  // namespace semloc::detection
 
 int main(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
+  int reference_rounds = 1;
+  std::vector<char*> rest;
+  for (int i = 0; i < argc; ++i) {
+    if (std::strncmp(argv[i], "--reference_rounds=", 19) == 0) {
+      reference_rounds = std::atoi(argv[i] + 19);
+    } else {
+      rest.push_back(argv[i]);
+    }
+  }
+  int rest_argc = static_cast<int>(rest.size());
+  benchmark::Initialize(&rest_argc, rest.data());
   benchmark::RunSpecifiedBenchmarks();
-  semloc::detection::PrintSpeedUp();
+  semloc::detection::PrintSpeedUp(reference_rounds);
   benchmark::Shutdown();
   return 0;
 }

@@ -2,12 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <opencv2/core.hpp>
-#include <opencv2/imgproc.hpp>
 #include <sstream>
 
 #include "core/error.h"
-#include "core/internal/opencv.h"
 #include "detection/internal/filters.h"
 
 namespace semloc::detection {
@@ -97,86 +94,16 @@ ImageF32 ToFloatRgb(const ImageRgb8& rgb, const std::string& what) {
 BlockHistograms ComputeHoge(const ImageF32& grey, const HogeOptions& options, bool wrap_columns) {
   ThrowIfInvalid(options.Validate());
   CheckImage(grey, 1, options.block_px, "HOGE input");
-  const internal::G2Taps taps = internal::MakeG2Taps(options.sigma_px);
-  const int r = taps.radius;
-  const int block = options.block_px;
-
-  // Separable G2 basis responses (eq. 1's G_2 at orientations 0, pi/4-free basis a, b, c).
-  cv::Mat source = semloc::internal::AsMat(grey);
-  cv::Mat wide;
-  cv::copyMakeBorder(source, wide, 0, 0, r, r,
-                     wrap_columns ? cv::BORDER_WRAP : cv::BORDER_REFLECT_101);
-  cv::Mat padded;
-  cv::copyMakeBorder(wide, padded, r, r, 0, 0, cv::BORDER_REFLECT_101);
-  const cv::Mat p(1, 2 * r + 1, CV_32F, const_cast<float*>(taps.p.data()));
-  const cv::Mat q(1, 2 * r + 1, CV_32F, const_cast<float*>(taps.q.data()));
-  const cv::Mat o(1, 2 * r + 1, CV_32F, const_cast<float*>(taps.o.data()));
-  cv::Mat ra, rb, rc;
-  cv::sepFilter2D(padded, ra, CV_32F, p, q);
-  cv::sepFilter2D(padded, rb, CV_32F, o, o);
-  cv::sepFilter2D(padded, rc, CV_32F, q, p);
-
   BlockHistograms out;
-  out.width_blocks = grey.width / block;
-  out.height_blocks = grey.height / block;
-  const int bins = options.num_orientations + 1;
-  out.num_bins = bins;
-  out.values.assign(static_cast<size_t>(out.width_blocks) * out.height_blocks * bins, 0.0f);
-
-  // Eq. 1 summed over a block, for all orientations at once: the steered response is
-  // r_t = al a + be b + ga c, so sum r_t^2 is a quadratic form in the six block sums of the
-  // products of the basis responses (exact, and 6 instead of num_orientations products per pixel).
-  const int wb = out.width_blocks;
-  std::vector<double> sums(static_cast<size_t>(wb) * 6);
-  const std::vector<internal::SteeringWeights> steer =
-      internal::SteeringOf(options.num_orientations);
-  float lo = grey.data[0], hi = grey.data[0];
-  for (float v : grey.data) {
-    lo = std::min(lo, v);
-    hi = std::max(hi, v);
-  }
-  const double epsilon = internal::HogeEpsilon(taps, options, static_cast<double>(hi) - lo);
-  std::vector<double> energy(options.num_orientations);
+  out.width_blocks = grey.width / options.block_px;
+  out.height_blocks = grey.height / options.block_px;
+  out.num_bins = options.num_orientations + 1;
+  out.values.resize(static_cast<size_t>(out.width_blocks) * out.height_blocks * out.num_bins);
+  const auto [lo, hi] = std::minmax_element(grey.data.begin(), grey.data.end());
+  internal::HogeRowFilter filter(options);
+  filter.Start(grey.data.data(), grey.width, grey.height, wrap_columns, *lo, *hi);
   for (int by = 0; by < out.height_blocks; ++by) {
-    std::fill(sums.begin(), sums.end(), 0.0);
-    for (int v = by * block; v < (by + 1) * block; ++v) {
-      const float* a = ra.ptr<float>(v + r) + r;
-      const float* b = rb.ptr<float>(v + r) + r;
-      const float* c = rc.ptr<float>(v + r) + r;
-      for (int bx = 0; bx < wb; ++bx) {
-        float saa = 0, sbb = 0, scc = 0, sab = 0, sac = 0, sbc = 0;
-        for (int u = bx * block; u < (bx + 1) * block; ++u) {
-          saa += a[u] * a[u];
-          sbb += b[u] * b[u];
-          scc += c[u] * c[u];
-          sab += a[u] * b[u];
-          sac += a[u] * c[u];
-          sbc += b[u] * c[u];
-        }
-        double* s = &sums[static_cast<size_t>(bx) * 6];
-        s[0] += saa, s[1] += sbb, s[2] += scc, s[3] += sab, s[4] += sac, s[5] += sbc;
-      }
-    }
-    for (int bx = 0; bx < wb; ++bx) {
-      const double* s = &sums[static_cast<size_t>(bx) * 6];
-      double total = 0.0;
-      for (int t = 0; t < options.num_orientations; ++t) {
-        const auto& w = steer[t];
-        const double e = w.a * w.a * s[0] + w.b * w.b * s[1] + w.c * w.c * s[2] +
-                         2.0 * (w.a * w.b * s[3] + w.a * w.c * s[4] + w.b * w.c * s[5]);
-        energy[t] = std::max(0.0, e);
-        total += energy[t];
-      }
-      float* h = &out.values[(static_cast<size_t>(by) * wb + bx) * bins];
-      const double denominator = epsilon + total;  // eq. 2.
-      // epsilon is 0 only for a constant image, whose energies are rounding noise.
-      if (epsilon > 0.0) {
-        for (int t = 0; t < options.num_orientations; ++t) h[t] = energy[t] / denominator;
-        h[bins - 1] = epsilon / denominator;
-      } else {
-        h[bins - 1] = 1.0f;  // a constant image: no structure at all.
-      }
-    }
+    filter.BlockRow(by, &out.values[static_cast<size_t>(by) * out.width_blocks * out.num_bins]);
   }
   return out;
 }
@@ -192,11 +119,12 @@ BlockHistograms ComputeHqc(const ImageF32& rgb, const HqcOptions& options) {
   out.num_bins = k * k * k;
   out.values.assign(static_cast<size_t>(out.width_blocks) * out.height_blocks * out.num_bins, 0.0f);
   const float per_pixel = 1.0f / static_cast<float>(block * block);
+  const internal::ColourQuantiser quantiser(k);
   for (int v = 0; v < out.height_blocks * block; ++v) {
     const float* row = &rgb.data[static_cast<size_t>(v) * rgb.width * 3];
     float* hist_row = &out.values[static_cast<size_t>(v / block) * out.width_blocks * out.num_bins];
     for (int u = 0; u < out.width_blocks * block; ++u) {
-      const int index = internal::ColourIndex(row[3 * u], row[3 * u + 1], row[3 * u + 2], k);
+      const int index = quantiser.Index(row[3 * u], row[3 * u + 1], row[3 * u + 2]);
       hist_row[(u / block) * out.num_bins + index] += per_pixel;
     }
   }

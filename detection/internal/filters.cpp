@@ -1,6 +1,9 @@
 #include "detection/internal/filters.h"
 
+#include <bit>
+#include <cstring>
 #include <numbers>
+#include <opencv2/core.hpp>
 
 namespace semloc::detection::internal {
 
@@ -57,6 +60,164 @@ double HogeEpsilon(const G2Taps& taps, const HogeOptions& options, double grey_r
   }
   const double peak = largest * grey_range;
   return options.epsilon_fraction * options.block_px * options.block_px * peak * peak;
+}
+
+ColourQuantiser::ColourQuantiser(int k) : k_(k) {
+  // Non-negative floats are ordered as their bit patterns: bisect on those.
+  const std::uint32_t top = std::bit_cast<std::uint32_t>(255.0f);
+  for (int level = 1; level < k; ++level) {
+    std::uint32_t lo = 0, hi = top;  // QuantiseLevel(lo) < level <= QuantiseLevel(hi).
+    while (hi - lo > 1) {
+      const std::uint32_t mid = lo + (hi - lo) / 2;
+      (QuantiseLevel(std::bit_cast<float>(mid), k) >= level ? hi : lo) = mid;
+    }
+    thresholds_.push_back(std::bit_cast<float>(hi));
+  }
+  for (int v = 0; v < 256; ++v)
+    level8_[v] = static_cast<std::uint8_t>(Level(static_cast<float>(v)));
+}
+
+namespace {
+
+// vq, vp, vo = sum over taps j of q[j], p[j], o[j] times rows[j] (n values each).
+SEMLOC_SIMD_CLONES
+void VerticalFactors(const float* const* rows, const float* q, const float* p, const float* o,
+                     int taps, int n, float* __restrict vq, float* __restrict vp,
+                     float* __restrict vo) {
+  std::memset(vq, 0, sizeof(float) * n);
+  std::memset(vp, 0, sizeof(float) * n);
+  std::memset(vo, 0, sizeof(float) * n);
+  for (int j = 0; j < taps; ++j) {
+    const float* __restrict row = rows[j];
+    const float wq = q[j], wp = p[j], wo = o[j];
+    for (int u = 0; u < n; ++u) {
+      const float x = row[u];
+      vq[u] += wq * x;
+      vp[u] += wp * x;
+      vo[u] += wo * x;
+    }
+  }
+}
+
+// The basis responses a = p * vq, b = o * vo, c = q * vp along the (padded) row, and their six
+// products added into `products` ([k * n + u]: aa, bb, cc, ab, ac, bc).
+SEMLOC_SIMD_CLONES
+void HorizontalProducts(const float* vq, const float* vp, const float* vo, const float* p,
+                        const float* q, const float* o, int taps, int n, float* __restrict a,
+                        float* __restrict b, float* __restrict c, float* __restrict products) {
+  std::memset(a, 0, sizeof(float) * n);
+  std::memset(b, 0, sizeof(float) * n);
+  std::memset(c, 0, sizeof(float) * n);
+  for (int i = 0; i < taps; ++i) {
+    const float* __restrict sq = vq + i;
+    const float* __restrict so = vo + i;
+    const float* __restrict sp = vp + i;
+    const float wp = p[i], wo = o[i], wq = q[i];
+    for (int u = 0; u < n; ++u) {
+      a[u] += wp * sq[u];
+      b[u] += wo * so[u];
+      c[u] += wq * sp[u];
+    }
+  }
+  float* __restrict saa = products;
+  float* __restrict sbb = products + n;
+  float* __restrict scc = products + 2 * n;
+  float* __restrict sab = products + 3 * n;
+  float* __restrict sac = products + 4 * n;
+  float* __restrict sbc = products + 5 * n;
+  for (int u = 0; u < n; ++u) {
+    saa[u] += a[u] * a[u];
+    sbb[u] += b[u] * b[u];
+    scc[u] += c[u] * c[u];
+    sab[u] += a[u] * b[u];
+    sac[u] += a[u] * c[u];
+    sbc[u] += b[u] * c[u];
+  }
+}
+
+}  // namespace
+
+HogeRowFilter::HogeRowFilter(const HogeOptions& options)
+    : options_(options),
+      taps_(MakeG2Taps(options.sigma_px)),
+      steer_(SteeringOf(options.num_orientations)),
+      energy_(options.num_orientations) {}
+
+void HogeRowFilter::Start(const float* grey, int width, int height, bool wrap_columns, float lo,
+                          float hi) {
+  grey_ = grey;
+  width_ = width;
+  height_ = height;
+  epsilon_ = HogeEpsilon(taps_, options_, static_cast<double>(hi) - lo);
+  const int r = taps_.radius;
+  column_of_padded_.resize(width + 2 * r);
+  for (int i = 0; i < width + 2 * r; ++i) {
+    column_of_padded_[i] = cv::borderInterpolate(
+        i - r, width, wrap_columns ? cv::BORDER_WRAP : cv::BORDER_REFLECT_101);
+  }
+  // Three padded factor rows, then a, b, c scratch rows, then the six product rows.
+  vq_.resize(static_cast<size_t>(width + 2 * r) * 3 + static_cast<size_t>(width) * 3);
+  products_.resize(static_cast<size_t>(width) * 6);
+}
+
+void HogeRowFilter::BlockRow(int by, float* histograms) {
+  const int r = taps_.radius, taps = 2 * r + 1, n = width_, block = options_.block_px;
+  const int padded = n + 2 * r;
+  float* vq = vq_.data();
+  float* vp = vq + padded;
+  float* vo = vp + padded;
+  float* a = vo + padded;
+  float* b = a + n;
+  float* c = b + n;
+  std::fill(products_.begin(), products_.end(), 0.0f);
+  std::vector<const float*>& rows = rows_;
+  rows.resize(taps);
+  for (int v = by * block; v < (by + 1) * block; ++v) {
+    for (int j = 0; j < taps; ++j) {
+      rows[j] = grey_ + static_cast<size_t>(
+                            cv::borderInterpolate(v + j - r, height_, cv::BORDER_REFLECT_101)) *
+                            n;
+    }
+    VerticalFactors(rows.data(), taps_.q.data(), taps_.p.data(), taps_.o.data(), taps, n, vq + r,
+                    vp + r, vo + r);
+    for (int i = 0; i < padded; ++i) {
+      if (i >= r && i < n + r) continue;
+      const int from = column_of_padded_[i] + r;
+      vq[i] = vq[from], vp[i] = vp[from], vo[i] = vo[from];
+    }
+    HorizontalProducts(vq, vp, vo, taps_.p.data(), taps_.q.data(), taps_.o.data(), taps, n, a, b, c,
+                       products_.data());
+  }
+  const int bins = num_bins(), orientations = options_.num_orientations;
+  for (int bx = 0; bx < n / block; ++bx) {
+    double s[6];
+    for (int k = 0; k < 6; ++k) {
+      const float* row = &products_[static_cast<size_t>(k) * n + bx * block];
+      float sum = 0.0f;
+      for (int u = 0; u < block; ++u) sum += row[u];
+      s[k] = sum;
+    }
+    // Eq. 1 summed over the block for all orientations at once: the steered response is
+    // r_t = al a + be b + ga c, so sum r_t^2 is a quadratic form in the six product sums.
+    double total = 0.0;
+    for (int t = 0; t < orientations; ++t) {
+      const SteeringWeights& w = steer_[t];
+      const double e = w.a * w.a * s[0] + w.b * w.b * s[1] + w.c * w.c * s[2] +
+                       2.0 * (w.a * w.b * s[3] + w.a * w.c * s[4] + w.b * w.c * s[5]);
+      energy_[t] = std::max(0.0, e);
+      total += energy_[t];
+    }
+    float* h = histograms + static_cast<size_t>(bx) * bins;
+    const double denominator = epsilon_ + total;  // eq. 2.
+    // epsilon is 0 only for a constant image, whose energies are rounding noise.
+    if (epsilon_ > 0.0) {
+      for (int t = 0; t < orientations; ++t) h[t] = static_cast<float>(energy_[t] / denominator);
+      h[bins - 1] = static_cast<float>(epsilon_ / denominator);
+    } else {
+      std::fill(h, h + bins - 1, 0.0f);
+      h[bins - 1] = 1.0f;  // a constant image: no structure at all.
+    }
+  }
 }
 
 }  // namespace semloc::detection::internal

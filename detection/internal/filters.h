@@ -1,10 +1,22 @@
 #pragma once
 
-// Filter taps and small formulas of HOGE and HQC (seed 000 Sec. III-A, III-B), for
-// detection/*.cpp only.
+// Filter taps, small formulas and the row-streaming kernels of HOGE and HQC (seed 000 Sec. III-A,
+// III-B), for detection/*.cpp only.
+
+// Hot loops are compiled for AVX-512, AVX2+FMA and baseline x86-64 and picked at load time (GCC
+// function multi-versioning). Results are deterministic on one machine; the versions may differ
+// in the last bits (FMA), far below the 1e-4 the reference tests allow.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+#define SEMLOC_SIMD_CLONES \
+  __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+#else
+#define SEMLOC_SIMD_CLONES
+#endif
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include "detection/features.h"
@@ -42,5 +54,57 @@ inline int QuantiseLevel(float value, int k) {
 inline int ColourIndex(float r, float g, float b, int k) {
   return (QuantiseLevel(r, k) * k + QuantiseLevel(g, k)) * k + QuantiseLevel(b, k);
 }
+
+// QuantiseLevel without the division and rounding per pixel: the same levels (bit for bit, so
+// the fast detector and the reference quantise alike), from the smallest float of each level,
+// found once by bisection (QuantiseLevel is monotone in the value).
+class ColourQuantiser {
+ public:
+  explicit ColourQuantiser(int k);
+  int k() const { return k_; }
+  int Level(float value) const {
+    int level = 0;
+    for (float t : thresholds_) level += value >= t;
+    return level;
+  }
+  int Index(float r, float g, float b) const { return (Level(r) * k_ + Level(g)) * k_ + Level(b); }
+  // Level of an 8-bit value, as Level(float(value)).
+  int Level8(std::uint8_t value) const { return level8_[value]; }
+
+ private:
+  int k_ = 0;
+  std::vector<float> thresholds_;  // k - 1 values; Level(v) = number of thresholds <= v.
+  std::array<std::uint8_t, 256> level8_{};
+};
+
+// HOGE block histograms (eq. 1-2) of a grey image one block row at a time, with scratch rows of
+// the image's width only: vertical G2 factors first (rows mirrored at the top and bottom), then
+// the horizontal ones (columns wrapped or mirrored), then the block sums of the six products of
+// the basis responses, whose quadratic form gives every orientation's energy at once. Mirroring
+// is cv::BORDER_REFLECT_101, wrapping cv::BORDER_WRAP (several times over for tiny images).
+class HogeRowFilter {
+ public:
+  explicit HogeRowFilter(const HogeOptions& options);
+  int num_bins() const { return options_.num_orientations + 1; }
+  // Starts on a row-major width x height grey image (kept by pointer until the next Start) whose
+  // values lie in [lo, hi] (epsilon of eq. 2 comes from hi - lo, see HogeOptions).
+  void Start(const float* grey, int width, int height, bool wrap_columns, float lo, float hi);
+  // Histograms of block row `by` (< height / block_px), [bx * num_bins() + bin] for
+  // bx < width / block_px.
+  void BlockRow(int by, float* histograms);
+
+ private:
+  HogeOptions options_;
+  G2Taps taps_;
+  std::vector<SteeringWeights> steer_;
+  const float* grey_ = nullptr;
+  int width_ = 0, height_ = 0;
+  double epsilon_ = 0.0;
+  std::vector<int> column_of_padded_;  // padded column -> image column, width + 2 radius.
+  std::vector<float> vq_, vp_, vo_;    // vertical factors of one row, padded.
+  std::vector<float> products_;        // six product sums over a block row's pixel rows.
+  std::vector<const float*> rows_;     // the vertical taps' image rows.
+  std::vector<double> energy_;
+};
 
 }  // namespace semloc::detection::internal
