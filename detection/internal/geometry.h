@@ -7,6 +7,7 @@
 // discontinuous, so a 1e-6 difference in a resampled pixel could move it to another colour).
 
 #include <cstddef>  // core/image.h uses size_t without including it.
+#include <cstdint>
 #include <vector>
 
 #include "core/image.h"
@@ -23,10 +24,43 @@ struct LevelSize {
 };
 LevelSize PyramidLevelSize(int width_px, int height_px, double scale, int block_px);
 
-// Area-averaging resampling (cv::resize INTER_AREA) of an interleaved float image. Output pixel
-// footprints tile the input exactly, so no border handling is involved and the panorama's seam
-// needs none. Returns a copy when the size is unchanged.
+// Area-averaging resampling of an interleaved image. Output pixel footprints tile the input
+// exactly, so no border handling is involved and the panorama's seam needs none. Shrinking (no
+// axis grows) is AreaResizer's exact area average; growing falls back to cv::resize INTER_AREA.
+// Returns a copy (as float) when the size is unchanged. The 8-bit overload gives bit for bit
+// the float overload's result on the image converted to float.
 ImageF32 ResizeArea(const ImageF32& image, int width_px, int height_px);
+ImageF32 ResizeArea(const ImageRgb8& image, int width_px, int height_px);
+
+// The shrinking case of ResizeArea one output row at a time, so the detector never holds a
+// resampled pyramid level: output pixel x covers input [x, x + 1) * in / out per axis, each input
+// pixel weighted by its overlap (computed in integers, so exact tilings give exact zeros). Sums
+// run in a fixed order without FMA contraction: same input values, same bits.
+class AreaResizer {
+ public:
+  AreaResizer() = default;
+  // Requires 1 <= out_width <= in_width and 1 <= out_height <= in_height.
+  AreaResizer(int in_width, int in_height, int channels, int out_width, int out_height);
+  static bool Shrinks(int in_width, int in_height, int out_width, int out_height) {
+    return out_width >= 1 && out_height >= 1 && out_width <= in_width && out_height <= in_height;
+  }
+  // Output row y of the row-major image into `out` (out_width * channels floats); `scratch`
+  // holds in_width * channels floats.
+  void Row(const float* image, int y, float* scratch, float* out) const;
+  void Row(const std::uint8_t* image, int y, float* scratch, float* out) const;
+
+ private:
+  struct Taps {
+    std::vector<int> first, count, offset;  // per output index: first input index, taps, weights.
+    std::vector<float> weights;
+  };
+  static Taps MakeTaps(int in, int out);
+  template <typename T>
+  void RowOf(const T* image, int y, float* scratch, float* out) const;
+
+  int in_width_ = 0, channels_ = 0, out_width_ = 0;
+  Taps x_, y_;
+};
 
 // For each base-grid column X (0 .. base_width_blocks - 1), the left block column of the template
 // placement at a level of level_width_blocks whose centre is nearest to the centre of X, wrapped

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "core/error.h"
+#include "detection/internal/filters.h"
 #include "detection/internal/geometry.h"
 #include "tests/detection/reference_detector.h"
 #include "tests/detection/test_images.h"
@@ -150,6 +151,34 @@ TEST(PyramidResize, AveragesOverPixelFootprints) {
         }
         ASSERT_NEAR(small.at(x, y, c), sum / area, 1e-3) << x << ", " << y;
       }
+    }
+  }
+}
+
+TEST(PyramidResize, EightBitInputGivesTheFloatInputsBits) {
+  const ImageRgb8 image = testing::RandomImage(64, 24, 3, 12);
+  for (auto [w, h] : {std::pair{48, 18}, std::pair{32, 12}, std::pair{40, 24}, std::pair{83, 31}}) {
+    EXPECT_EQ(internal::ResizeArea(image, w, h), internal::ResizeArea(ToFloatRgb(image, "t"), w, h))
+        << w << " x " << h;
+  }
+}
+
+TEST(ColourQuantiser, GivesQuantiseLevelsBitForBitAroundEveryThreshold) {
+  for (int k : {2, 3, 4, 7, 16}) {
+    const internal::ColourQuantiser quantiser(k);
+    for (int step = 0; step <= 255 * 8; ++step) {
+      float v = step / 8.0f;
+      for (int i = 0; i < 6; ++i) {
+        ASSERT_EQ(quantiser.Level(v), internal::QuantiseLevel(v, k)) << "k " << k << " v " << v;
+        v = std::nextafter(v, 256.0f);
+      }
+    }
+    for (float v : {-3.0f, -0.0f, 255.5f, 1e6f}) {
+      EXPECT_EQ(quantiser.Level(v), internal::QuantiseLevel(v, k)) << v;
+    }
+    for (int v = 0; v < 256; ++v) {
+      ASSERT_EQ(quantiser.Level8(static_cast<std::uint8_t>(v)),
+                internal::QuantiseLevel(static_cast<float>(v), k));
     }
   }
 }
