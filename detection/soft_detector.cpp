@@ -1,9 +1,12 @@
 #include "detection/soft_detector.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
-#include <opencv2/core.hpp>
+#include <cstring>
+#include <limits>
+#include <mutex>
 #include <sstream>
 
 #include "core/angles.h"
@@ -14,56 +17,14 @@
 namespace semloc::detection {
 namespace {
 
-// Square roots of block histograms as one float plane per bin, rows zero-padded to
-// `padded_rows` so that the circular correlation of the DFT is linear vertically; columns are
-// not padded, so it wraps horizontally exactly as the panorama does.
-std::vector<cv::Mat> SqrtPlanes(const BlockHistograms& h, int padded_rows, int padded_cols) {
-  std::vector<cv::Mat> planes(h.num_bins);
-  for (int bin = 0; bin < h.num_bins; ++bin) {
-    planes[bin] = cv::Mat::zeros(padded_rows, padded_cols, CV_32F);
-  }
-  for (int by = 0; by < h.height_blocks; ++by) {
-    for (int bx = 0; bx < h.width_blocks; ++bx) {
-      const float* values = &h.values[(static_cast<size_t>(by) * h.width_blocks + bx) * h.num_bins];
-      for (int bin = 0; bin < h.num_bins; ++bin) {
-        if (values[bin] > 0.0f) planes[bin].at<float>(by, bx) = std::sqrt(values[bin]);
-      }
-    }
-  }
-  return planes;
-}
-
-// The spectrum of each plane with a non-zero value; empty Mat for all-zero planes, which add
-// nothing to a correlation, and for planes `wanted` leaves out (no template has that bin).
-std::vector<cv::Mat> Spectra(const std::vector<cv::Mat>& planes, int nonzero_rows,
-                             const std::vector<char>* wanted = nullptr) {
-  std::vector<cv::Mat> spectra(planes.size());
-  for (size_t i = 0; i < planes.size(); ++i) {
-    if (wanted && !(*wanted)[i]) continue;
-    if (cv::countNonZero(planes[i]) == 0) continue;
-    cv::dft(planes[i], spectra[i], 0, nonzero_rows);
-  }
-  return spectra;
-}
-
-struct FeatureSpectra {
-  std::vector<cv::Mat> hoge;
-  std::vector<cv::Mat> hqc;
-};
-
-// One template variant (original or mirrored) at one pyramid level.
-struct VariantLevel {
-  FeatureSpectra spectra;
-  std::vector<int> columns;  // internal::PlacementColumns.
-  std::vector<int> rows;     // internal::PlacementRows; -1 = no placement.
-};
-
-struct Level {
-  double scale = 1.0;
-  internal::LevelSize size;
-  int padded_rows = 0;
-  std::vector<std::vector<VariantLevel>> variants;  // [template][variant].
-  std::vector<char> hqc_used;  // per HQC bin: some template variant has it at this level.
+// Eq. 3's correlation is evaluated directly on the block grid, not through DFTs: a template is a
+// few dozen blocks, so each level row of Corr is a short sum of shifted feature rows,
+// sum over the template's blocks (tx, ty) and bins of sqrt(h_T) * sqrt(h_I)(x + tx, y + ty),
+// which vectorises along x. One Entry is one term of that sum.
+struct Entry {
+  int plane = 0;  // HOGE bin, or HQC plane of the level (Level::plane_of_colour).
+  int ty = 0, tx = 0;
+  float weight = 0.0f;  // sqrt(h_T) of that block and bin, > 0.
 };
 
 struct PreparedTemplate {
@@ -74,6 +35,30 @@ struct PreparedTemplate {
   int used_blocks = 0;                // b_T of eq. 3: blocks that take part (see SoftTemplate).
   std::vector<BlockHistograms> hoge;  // per variant.
   std::vector<BlockHistograms> hqc;
+};
+
+// One template (both variants) at one pyramid level.
+struct TemplateLevel {
+  bool fits = false;         // it fits the level's width and some base row places it.
+  std::vector<int> columns;  // internal::PlacementColumns.
+  // The base rows placed at level row y: base_rows[row_start[y] .. row_start[y + 1]).
+  std::vector<int> row_start, base_rows;
+  std::vector<std::array<std::vector<Entry>, 2>> entries;  // [variant][0 HOGE, 1 HQC].
+};
+
+struct Level {
+  internal::LevelSize size;
+  bool is_input_size = false;     // level pixels are the panorama's own.
+  bool shrinks = false;           // else (and not the input size) grown by internal::ResizeArea.
+  internal::AreaResizer resizer;  // when shrinking.
+  bool any_fits = false;
+  // HQC colour -> feature plane of the level; colours no template uses share the last plane,
+  // num_hqc_planes, which is counted but never correlated.
+  std::vector<std::uint16_t> plane_of_colour;
+  int num_hqc_planes = 0;
+  int ring_rows = 0;  // tallest fitting template (blocks): feature rows held at once.
+  int pad = 0;        // widest fitting template - 1: columns repeated past the seam.
+  std::vector<TemplateLevel> templates;
 };
 
 ImageRgb8 CropToBlocks(const ImageRgb8& image, int block) {
@@ -113,74 +98,31 @@ void KeepUsedBlocks(const std::vector<char>& used, BlockHistograms& h) {
   }
 }
 
-// acc += a * conj(b) for CCS-packed spectra of one size (cv::dft of a real matrix): in every row
-// the columns 1 .. (even width ? width - 2 : width - 1) hold (re, im) pairs; column 0, and the last
-// column of an even width, hold real values in row 0 (and the last row of an even height) and
-// vertical (re, im) pairs in the rows between. One pass, no temporaries: this multiply-accumulate
-// over channels is where the detector spends most of its time.
-void MultiplyConjAccumulate(const cv::Mat& a, const cv::Mat& b, cv::Mat& acc) {
-  const int rows = a.rows, cols = a.cols;
-  const int last_pair_col = cols % 2 == 0 ? cols - 2 : cols - 1;
-  for (int y = 0; y < rows; ++y) {
-    const float* pa = a.ptr<float>(y);
-    const float* pb = b.ptr<float>(y);
-    float* out = acc.ptr<float>(y);
-    for (int x = 1; x < last_pair_col; x += 2) {
-      const float ar = pa[x], ai = pa[x + 1], br = pb[x], bi = pb[x + 1];
-      out[x] += ar * br + ai * bi;
-      out[x + 1] += ai * br - ar * bi;
-    }
+// acc[x] = sum over i of weights[i] * rows[i][x], x < n: the inner loop of eq. 3, four terms per
+// pass over the row so the accumulator is loaded and stored once per four.
+SEMLOC_SIMD_CLONES
+void AccumulateRows(float* __restrict acc, int n, const float* const* rows, const float* weights,
+                    int count) {
+  std::memset(acc, 0, sizeof(float) * n);
+  int i = 0;
+  for (; i + 4 <= count; i += 4) {
+    const float* __restrict r0 = rows[i];
+    const float* __restrict r1 = rows[i + 1];
+    const float* __restrict r2 = rows[i + 2];
+    const float* __restrict r3 = rows[i + 3];
+    const float w0 = weights[i], w1 = weights[i + 1], w2 = weights[i + 2], w3 = weights[i + 3];
+    for (int x = 0; x < n; ++x) acc[x] += w0 * r0[x] + w1 * r1[x] + w2 * r2[x] + w3 * r3[x];
   }
-  const int special_cols = cols % 2 == 0 ? 2 : 1;
-  for (int k = 0; k < special_cols; ++k) {
-    const int x = k == 0 ? 0 : cols - 1;
-    acc.at<float>(0, x) += a.at<float>(0, x) * b.at<float>(0, x);
-    const int last_pair_row = rows % 2 == 0 ? rows - 2 : rows - 1;
-    for (int y = 1; y < last_pair_row; y += 2) {
-      const float ar = a.at<float>(y, x), ai = a.at<float>(y + 1, x);
-      const float br = b.at<float>(y, x), bi = b.at<float>(y + 1, x);
-      acc.at<float>(y, x) += ar * br + ai * bi;
-      acc.at<float>(y + 1, x) += ai * br - ar * bi;
-    }
-    if (rows % 2 == 0) {
-      acc.at<float>(rows - 1, x) += a.at<float>(rows - 1, x) * b.at<float>(rows - 1, x);
-    }
+  for (; i < count; ++i) {
+    const float* __restrict r0 = rows[i];
+    const float w0 = weights[i];
+    for (int x = 0; x < n; ++x) acc[x] += w0 * r0[x];
   }
 }
 
-// HQC of eq. 3's image side as pixel counts per colour plane ([colour][block row][block column]),
-// the same quantisation as ComputeHqc but laid out so that one colour's plane is read in order.
-std::vector<std::uint8_t> HqcCounts(const ImageF32& rgb, int block, int k, int width_blocks,
-                                    int height_blocks) {
-  std::vector<std::uint8_t> counts(static_cast<size_t>(k) * k * k * width_blocks * height_blocks,
-                                   0);
-  const size_t plane = static_cast<size_t>(width_blocks) * height_blocks;
-  for (int v = 0; v < height_blocks * block; ++v) {
-    const float* row = &rgb.data[static_cast<size_t>(v) * rgb.width * 3];
-    const size_t row_offset = static_cast<size_t>(v / block) * width_blocks;
-    for (int u = 0; u < width_blocks * block; ++u) {
-      const int index = internal::ColourIndex(row[3 * u], row[3 * u + 1], row[3 * u + 2], k);
-      ++counts[index * plane + row_offset + u / block];
-    }
-  }
-  return counts;
-}
-
-// max over levels (eq. 3) of one feature's level correlations, on the base grid.
-void MaxIntoBase(const cv::Mat& correlation, double inverse_blocks, const VariantLevel& variant,
-                 ImageF32& base) {
-  if (correlation.empty()) return;
-  for (int y = 0; y < base.height; ++y) {
-    const int by = variant.rows[y];
-    if (by < 0) continue;
-    const float* row = correlation.ptr<float>(by);
-    float* out = &base.data[static_cast<size_t>(y) * base.width];
-    for (int x = 0; x < base.width; ++x) {
-      const float value =
-          std::clamp(static_cast<float>(row[variant.columns[x]] * inverse_blocks), 0.0f, 1.0f);
-      out[x] = std::max(out[x], value);
-    }
-  }
+template <typename T>
+void GrowTo(std::vector<T>& buffer, size_t size) {
+  if (buffer.size() < size) buffer.resize(size);
 }
 
 }  // namespace
@@ -223,6 +165,31 @@ std::string SoftDetectorOptions::Validate() const {
   return out.str();
 }
 
+namespace {
+
+// Scratch of Detect, reused between calls (SoftDetector::Workspace).
+struct DetectBuffers {
+  std::vector<float> grey;              // the level's grey image.
+  std::vector<std::uint16_t> colour;    // the level's HQC plane per pixel (rows of whole blocks).
+  std::vector<float> rgb_row, scratch;  // one resampled row and the resampler's scratch.
+  std::vector<float> histograms;        // one block row of HOGE histograms.
+  std::vector<std::uint8_t> counts;     // one block row of HQC counts, [plane][bx].
+  std::array<std::vector<float>, 2> rings;  // [feature][plane][ring row][column], sqrt(h_I).
+  std::vector<float> acc, correlation;      // one level row of eq. 3.
+  std::vector<const float*> rows;           // one Entry list's feature rows...
+  std::vector<float> weights;               // ...and weights.
+  std::vector<float> maxima;  // eq. 3 maxima over levels, [template][variant][feature] base grid.
+};
+
+}  // namespace
+
+struct SoftDetector::Workspace::Buffers : DetectBuffers {};
+
+SoftDetector::Workspace::Workspace() : buffers_(std::make_unique<Buffers>()) {}
+SoftDetector::Workspace::~Workspace() = default;
+SoftDetector::Workspace::Workspace(Workspace&&) noexcept = default;
+SoftDetector::Workspace& SoftDetector::Workspace::operator=(Workspace&&) noexcept = default;
+
 struct SoftDetector::Impl {
   SoftDetectorOptions options;
   PanoramaCamera camera;
@@ -230,6 +197,11 @@ struct SoftDetector::Impl {
   std::vector<PreparedTemplate> templates;
   std::vector<Level> levels;
   std::vector<char> row_in_band;  // per base row.
+  internal::ColourQuantiser quantiser{4};
+  std::vector<float> sqrt_of_count;  // sqrt(n / block^2): HQC's sqrt(h_I) of n pixels.
+  // Detect(rgb)'s workspace; a call that finds it taken uses a temporary one.
+  std::mutex workspace_mutex;
+  Workspace workspace;
 };
 
 SoftDetector::SoftDetector(const SoftDetectorOptions& options, std::vector<SoftTemplate> templates,
@@ -315,40 +287,82 @@ SoftDetector::SoftDetector(const SoftDetectorOptions& options, std::vector<SoftT
     impl_->templates.push_back(std::move(prepared));
   }
 
+  const int k = options.hqc_levels_per_channel;
+  impl_->quantiser = internal::ColourQuantiser(k);
+  impl_->sqrt_of_count.resize(block * block + 1);
+  for (int n = 0; n <= block * block; ++n) {
+    impl_->sqrt_of_count[n] = std::sqrt(static_cast<float>(n) / (block * block));
+  }
   for (double scale : options.scales) {
     Level level;
-    level.scale = scale;
     level.size = internal::PyramidLevelSize(camera.width, camera.height, scale, block);
-    int tallest = 1;
-    for (const auto& t : impl_->templates) tallest = std::max(tallest, t.height_blocks);
-    level.padded_rows = cv::getOptimalDFTSize(level.size.height_blocks + tallest - 1);
-    const int k = options.hqc_levels_per_channel;
-    level.hqc_used.assign(static_cast<size_t>(k) * k * k, 0);
+    level.is_input_size =
+        level.size.width_px == camera.width && level.size.height_px == camera.height;
+    level.shrinks = internal::AreaResizer::Shrinks(camera.width, camera.height, level.size.width_px,
+                                                   level.size.height_px);
+    if (level.shrinks && !level.is_input_size) {
+      level.resizer = internal::AreaResizer(camera.width, camera.height, 3, level.size.width_px,
+                                            level.size.height_px);
+    }
     const double height_ratio = static_cast<double>(level.size.height_px) / impl_->base.height_px;
-    for (const auto& t : impl_->templates) {
-      std::vector<VariantLevel> per_variant;
-      for (size_t v = 0; v < t.hoge.size(); ++v) {
-        VariantLevel vl;
-        vl.rows = internal::PlacementRows(impl_->base.height_blocks, height_ratio,
-                                          level.size.height_blocks, t.height_blocks);
-        if (t.width_blocks <= level.size.width_blocks &&
-            std::any_of(vl.rows.begin(), vl.rows.end(), [](int r) { return r >= 0; })) {
-          vl.columns = internal::PlacementColumns(impl_->base.width_blocks, level.size.width_blocks,
-                                                  t.width_blocks);
-          vl.spectra.hoge = Spectra(
-              SqrtPlanes(t.hoge[v], level.padded_rows, level.size.width_blocks), t.height_blocks);
-          vl.spectra.hqc = Spectra(SqrtPlanes(t.hqc[v], level.padded_rows, level.size.width_blocks),
-                                   t.height_blocks);
-        } else {
-          // The template does not fit this level: it adds nothing to the maximum over scales.
-          std::fill(vl.rows.begin(), vl.rows.end(), -1);
+    std::vector<char> colour_used(static_cast<size_t>(k) * k * k, 0);
+    for (const PreparedTemplate& t : impl_->templates) {
+      TemplateLevel tl;
+      const std::vector<int> rows = internal::PlacementRows(
+          impl_->base.height_blocks, height_ratio, level.size.height_blocks, t.height_blocks);
+      tl.fits = t.width_blocks <= level.size.width_blocks &&
+                std::any_of(rows.begin(), rows.end(), [](int r) { return r >= 0; });
+      if (tl.fits) {
+        // The template does not fit otherwise: it adds nothing to the maximum over scales.
+        tl.columns = internal::PlacementColumns(impl_->base.width_blocks, level.size.width_blocks,
+                                                t.width_blocks);
+        tl.row_start.assign(level.size.height_blocks + 1, 0);
+        for (int r : rows) {
+          if (r >= 0) ++tl.row_start[r + 1];
         }
-        for (size_t bin = 0; bin < vl.spectra.hqc.size(); ++bin) {
-          if (!vl.spectra.hqc[bin].empty()) level.hqc_used[bin] = 1;
+        for (int y = 0; y < level.size.height_blocks; ++y) tl.row_start[y + 1] += tl.row_start[y];
+        tl.base_rows.resize(tl.row_start.back());
+        std::vector<int> next(tl.row_start.begin(), tl.row_start.end() - 1);
+        for (int y = 0; y < static_cast<int>(rows.size()); ++y) {
+          if (rows[y] >= 0) tl.base_rows[next[rows[y]]++] = y;
         }
-        per_variant.push_back(std::move(vl));
+        // Terms in the order of their feature rows (ty, then bin), so neighbours share a row.
+        for (size_t v = 0; v < t.hoge.size(); ++v) {
+          std::array<std::vector<Entry>, 2> entries;
+          for (int feature = 0; feature < 2; ++feature) {
+            const BlockHistograms& h = feature == 0 ? t.hoge[v] : t.hqc[v];
+            for (int ty = 0; ty < h.height_blocks; ++ty) {
+              for (int bin = 0; bin < h.num_bins; ++bin) {
+                for (int tx = 0; tx < h.width_blocks; ++tx) {
+                  const float value = h.at(tx, ty, bin);
+                  if (!(value > 0.0f)) continue;
+                  entries[feature].push_back({bin, ty, tx, std::sqrt(value)});
+                  if (feature == 1) colour_used[bin] = 1;
+                }
+              }
+            }
+          }
+          tl.entries.push_back(std::move(entries));
+        }
+        level.any_fits = true;
+        level.ring_rows = std::max(level.ring_rows, t.height_blocks);
+        level.pad = std::max(level.pad, t.width_blocks - 1);
       }
-      level.variants.push_back(std::move(per_variant));
+      level.templates.push_back(std::move(tl));
+    }
+    level.plane_of_colour.assign(colour_used.size(), 0);
+    for (size_t c = 0; c < colour_used.size(); ++c) {
+      if (colour_used[c])
+        level.plane_of_colour[c] = static_cast<std::uint16_t>(level.num_hqc_planes++);
+    }
+    for (size_t c = 0; c < colour_used.size(); ++c) {
+      if (!colour_used[c])
+        level.plane_of_colour[c] = static_cast<std::uint16_t>(level.num_hqc_planes);
+    }
+    for (TemplateLevel& tl : level.templates) {
+      for (auto& entries : tl.entries) {
+        for (Entry& e : entries[1]) e.plane = level.plane_of_colour[e.plane];
+      }
     }
     impl_->levels.push_back(std::move(level));
   }
@@ -383,8 +397,204 @@ SoftDetection SoftDetector::Detect(const Panorama& panorama) const {
 }
 
 SoftDetection SoftDetector::Detect(const ImageRgb8& rgb) const {
+  std::unique_lock lock(impl_->workspace_mutex, std::try_to_lock);
+  if (lock.owns_lock()) return Detect(rgb, impl_->workspace);
+  Workspace temporary;
+  return Detect(rgb, temporary);
+}
+
+namespace {
+
+// Everything Detect needs about one level, pulled together for DetectLevel.
+struct LevelRun {
+  const Level& level;
+  const std::vector<PreparedTemplate>& templates;
+  const internal::ColourQuantiser& quantiser;
+  const std::vector<float>& sqrt_of_count;
+  int num_variants = 0;
+  int block = 0;
+  int base_width = 0;
+  size_t base_size = 0;
+};
+
+// Grey values (and their range) and HQC planes per pixel of a level, row by row from the
+// panorama: its own pixels, a streamed area average, or (growing levels) a resampled copy.
+void LevelPixels(const LevelRun& run, const ImageRgb8& rgb, DetectBuffers& ws, float& lo,
+                 float& hi) {
+  const Level& level = run.level;
+  const int w = level.size.width_px, h = level.size.height_px;
+  const int block_rows_px = level.size.height_blocks * run.block;
+  const int k = run.quantiser.k();
+  const std::uint16_t* plane_of_colour = level.plane_of_colour.data();
+  lo = std::numeric_limits<float>::infinity();
+  hi = -lo;
+  if (level.is_input_size) {
+    std::array<int, 256> r_part, g_part;
+    for (int v = 0; v < 256; ++v) {
+      const int q = run.quantiser.Level8(static_cast<std::uint8_t>(v));
+      r_part[v] = q * k * k;
+      g_part[v] = q * k;
+    }
+    for (int y = 0; y < h; ++y) {
+      const std::uint8_t* row = &rgb.data[static_cast<size_t>(y) * w * 3];
+      float* grey = &ws.grey[static_cast<size_t>(y) * w];
+      for (int u = 0; u < w; ++u) {
+        grey[u] = 0.299f * static_cast<float>(row[3 * u]) +
+                  0.587f * static_cast<float>(row[3 * u + 1]) +
+                  0.114f * static_cast<float>(row[3 * u + 2]);
+      }
+      if (y < block_rows_px) {
+        std::uint16_t* colour = &ws.colour[static_cast<size_t>(y) * w];
+        for (int u = 0; u < w; ++u) {
+          colour[u] = plane_of_colour[r_part[row[3 * u]] + g_part[row[3 * u + 1]] +
+                                      run.quantiser.Level8(row[3 * u + 2])];
+        }
+      }
+    }
+  } else {
+    ImageF32 grown;
+    if (!level.shrinks) grown = internal::ResizeArea(rgb, w, h);
+    GrowTo(ws.rgb_row, static_cast<size_t>(w) * 3);
+    GrowTo(ws.scratch, static_cast<size_t>(rgb.width) * 3);
+    for (int y = 0; y < h; ++y) {
+      const float* row = ws.rgb_row.data();
+      if (level.shrinks) {
+        level.resizer.Row(rgb.data.data(), y, ws.scratch.data(), ws.rgb_row.data());
+      } else {
+        row = &grown.data[static_cast<size_t>(y) * w * 3];
+      }
+      float* grey = &ws.grey[static_cast<size_t>(y) * w];
+      for (int u = 0; u < w; ++u) {
+        grey[u] = 0.299f * row[3 * u] + 0.587f * row[3 * u + 1] + 0.114f * row[3 * u + 2];
+      }
+      if (y < block_rows_px) {
+        std::uint16_t* colour = &ws.colour[static_cast<size_t>(y) * w];
+        for (int u = 0; u < w; ++u) {
+          colour[u] =
+              plane_of_colour[run.quantiser.Index(row[3 * u], row[3 * u + 1], row[3 * u + 2])];
+        }
+      }
+    }
+  }
+  const auto [min, max] = std::minmax_element(ws.grey.begin(), ws.grey.begin() + size_t{1} * w * h);
+  lo = *min;
+  hi = *max;
+}
+
+// Eq. 3 at level row y for every template variant and feature from the feature rows held in the
+// rings; maxima over levels into the base grid.
+void CorrelateRow(const LevelRun& run, int y, DetectBuffers& ws) {
+  const Level& level = run.level;
+  const int wb = level.size.width_blocks, ring = level.ring_rows, stride = wb + level.pad;
+  for (size_t t = 0; t < level.templates.size(); ++t) {
+    const TemplateLevel& tl = level.templates[t];
+    if (!tl.fits || tl.row_start[y] == tl.row_start[y + 1]) continue;
+    const double inverse_blocks = 1.0 / run.templates[t].used_blocks;  // b_T, eq. 3.
+    for (int v = 0; v < run.num_variants; ++v) {
+      for (int feature = 0; feature < 2; ++feature) {
+        const std::vector<Entry>& entries = tl.entries[v][feature];
+        if (entries.empty()) continue;  // no bin in common: adds nothing to the maximum.
+        const float* rings = ws.rings[feature].data();
+        for (size_t i = 0; i < entries.size(); ++i) {
+          const Entry& e = entries[i];
+          ws.rows[i] =
+              rings + (static_cast<size_t>(e.plane) * ring + (y + e.ty) % ring) * stride + e.tx;
+          ws.weights[i] = e.weight;
+        }
+        AccumulateRows(ws.acc.data(), wb, ws.rows.data(), ws.weights.data(),
+                       static_cast<int>(entries.size()));
+        for (int x = 0; x < wb; ++x) {
+          ws.correlation[x] =
+              std::clamp(static_cast<float>(ws.acc[x] * inverse_blocks), 0.0f, 1.0f);
+        }
+        float* maxima = &ws.maxima[((t * run.num_variants + v) * 2 + feature) * run.base_size];
+        for (int i = tl.row_start[y]; i < tl.row_start[y + 1]; ++i) {
+          float* out = maxima + static_cast<size_t>(tl.base_rows[i]) * run.base_width;
+          for (int x = 0; x < run.base_width; ++x) {
+            out[x] = std::max(out[x], ws.correlation[tl.columns[x]]);
+          }
+        }
+      }
+    }
+  }
+}
+
+void DetectLevel(const LevelRun& run, const ImageRgb8& rgb, internal::HogeRowFilter& hoge,
+                 DetectBuffers& ws) {
+  const Level& level = run.level;
+  const int w = level.size.width_px, h = level.size.height_px;
+  const int wb = level.size.width_blocks, hb = level.size.height_blocks, block = run.block;
+  GrowTo(ws.grey, static_cast<size_t>(w) * h);
+  GrowTo(ws.colour, static_cast<size_t>(w) * hb * block);
+  float lo = 0.0f, hi = 0.0f;
+  LevelPixels(run, rgb, ws, lo, hi);
+
+  const int ring = level.ring_rows, stride = wb + level.pad, pad = level.pad;
+  const int hoge_bins = hoge.num_bins(), hqc_planes = level.num_hqc_planes;
+  GrowTo(ws.rings[0], static_cast<size_t>(hoge_bins) * ring * stride);
+  GrowTo(ws.rings[1], static_cast<size_t>(std::max(hqc_planes, 1)) * ring * stride);
+  GrowTo(ws.histograms, static_cast<size_t>(wb) * hoge_bins);
+  GrowTo(ws.counts, static_cast<size_t>(hqc_planes + 1) * wb);
+  GrowTo(ws.acc, wb);
+  GrowTo(ws.correlation, wb);
+  size_t most_entries = 0;
+  for (const TemplateLevel& tl : level.templates) {
+    for (const auto& entries : tl.entries) {
+      most_entries = std::max({most_entries, entries[0].size(), entries[1].size()});
+    }
+  }
+  GrowTo(ws.rows, most_entries);
+  GrowTo(ws.weights, most_entries);
+
+  hoge.Start(ws.grey.data(), w, h, /*wrap_columns=*/true, lo, hi);
+  auto repeat_seam = [&](float* row) {
+    for (int i = 0; i < pad; ++i) row[wb + i] = row[i];  // pad < wb: the template fits.
+  };
+  for (int by = 0; by < hb; ++by) {
+    const int slot = by % ring;
+    hoge.BlockRow(by, ws.histograms.data());
+    for (int bin = 0; bin < hoge_bins; ++bin) {
+      float* row = &ws.rings[0][(static_cast<size_t>(bin) * ring + slot) * stride];
+      for (int bx = 0; bx < wb; ++bx) {
+        const float value = ws.histograms[static_cast<size_t>(bx) * hoge_bins + bin];
+        row[bx] = value > 0.0f ? std::sqrt(value) : 0.0f;
+      }
+      repeat_seam(row);
+    }
+    if (hqc_planes > 0) {
+      std::uint8_t* counts = ws.counts.data();
+      std::memset(counts, 0, static_cast<size_t>(hqc_planes + 1) * wb);
+      for (int v = by * block; v < (by + 1) * block; ++v) {
+        const std::uint16_t* colour = &ws.colour[static_cast<size_t>(v) * w];
+        for (int bx = 0; bx < wb; ++bx) {
+          for (int u = bx * block; u < (bx + 1) * block; ++u) ++counts[colour[u] * wb + bx];
+        }
+      }
+      for (int plane = 0; plane < hqc_planes; ++plane) {
+        float* row = &ws.rings[1][(static_cast<size_t>(plane) * ring + slot) * stride];
+        const std::uint8_t* c = counts + static_cast<size_t>(plane) * wb;
+        for (int bx = 0; bx < wb; ++bx) row[bx] = run.sqrt_of_count[c[bx]];
+        repeat_seam(row);
+      }
+    }
+    if (by >= ring - 1) CorrelateRow(run, by - ring + 1, ws);
+  }
+  for (int y = std::max(0, hb - ring + 1); y < hb; ++y) CorrelateRow(run, y, ws);
+}
+
+}  // namespace
+
+SoftDetection SoftDetector::Detect(const ImageRgb8& rgb, Workspace& workspace) const {
   const Impl& im = *impl_;
-  const ImageF32 full = ToFloatRgb(rgb, "panorama rgb");
+  if (rgb.empty() || rgb.width < 1 || rgb.height < 1) {
+    throw InputError(
+        Problem{.key = "panorama rgb", .value = "empty image", .expected = "expected pixels"});
+  }
+  if (rgb.channels != 3) {
+    throw InputError(Problem{.key = "panorama rgb",
+                             .value = std::to_string(rgb.channels) + " channel(s)",
+                             .expected = "expected an 8-bit image with 3 channels (R, G, B)"});
+  }
   if (rgb.width != im.camera.width || rgb.height != im.camera.height) {
     throw InputError(
         Problem{.key = "panorama rgb",
@@ -392,91 +602,26 @@ SoftDetection SoftDetector::Detect(const ImageRgb8& rgb) const {
                 .expected = "expected the detector's " + std::to_string(im.camera.width) + "x" +
                             std::to_string(im.camera.height) + " px"});
   }
+  if (!workspace.buffers_) workspace.buffers_ = std::make_unique<Workspace::Buffers>();
+  Workspace::Buffers& ws = *workspace.buffers_;
   const int num_templates = static_cast<int>(im.templates.size());
   const int num_variants = im.options.match_mirrored ? 2 : 1;
   const int bw = im.base.width_blocks, bh = im.base.height_blocks;
-  // [template][variant] eq. 3 maxima over levels, per feature.
-  std::vector<std::vector<ImageF32>> hoge(num_templates), hqc(num_templates);
-  for (int t = 0; t < num_templates; ++t) {
-    hoge[t].assign(num_variants, ImageF32(bw, bh, 1));
-    hqc[t].assign(num_variants, ImageF32(bw, bh, 1));
-  }
+  const size_t base_size = static_cast<size_t>(bw) * bh;
+  ws.maxima.assign(base_size * num_templates * num_variants * 2, 0.0f);
 
-  const int k = im.options.hqc_levels_per_channel;
-  const int block = im.options.block_px;
-  // HQC counts of a block are at most block^2 pixels (Validate keeps that below 256).
-  std::vector<float> sqrt_of_count(block * block + 1);
-  for (int n = 0; n <= block * block; ++n) {
-    sqrt_of_count[n] = std::sqrt(static_cast<float>(n) / (block * block));
-  }
+  internal::HogeRowFilter hoge(im.options.hoge());
   for (const Level& level : im.levels) {
-    // Level 1 is the panorama itself: no 12 MB copy of it (fresh pages cost more than the copy).
-    const bool same_size = level.size.width_px == full.width && level.size.height_px == full.height;
-    const ImageF32 resized =
-        same_size ? ImageF32{}
-                  : internal::ResizeArea(full, level.size.width_px, level.size.height_px);
-    const ImageF32& image = same_size ? full : resized;
-    const BlockHistograms hoge_blocks = ComputeHoge(GreyOf(image), im.options.hoge(), true);
-    const int rows = level.size.height_blocks, cols = level.size.width_blocks;
-    const std::vector<std::uint8_t> hqc_counts = HqcCounts(image, block, k, cols, rows);
-    // One accumulator per template, variant and feature (0 HOGE, 1 HQC); each image channel is
-    // transformed once into `spectrum` and multiplied into every accumulator that needs it, so
-    // the image's spectra are never all held at once.
-    const int num_acc = num_templates * num_variants * 2;
-    std::vector<cv::Mat> acc(num_acc);
-    std::vector<char> touched(num_acc, 0);
-    cv::Mat plane = cv::Mat::zeros(level.padded_rows, cols, CV_32F), spectrum;
-    auto feed = [&](int feature, int bin) {
-      cv::dft(plane, spectrum, 0, rows);
-      for (int t = 0; t < num_templates; ++t) {
-        for (int v = 0; v < num_variants; ++v) {
-          const VariantLevel& variant = level.variants[t][v];
-          if (variant.columns.empty()) continue;
-          const std::vector<cv::Mat>& templ =
-              feature == 0 ? variant.spectra.hoge : variant.spectra.hqc;
-          if (templ[bin].empty()) continue;
-          const int a = (t * num_variants + v) * 2 + feature;
-          if (!touched[a]) acc[a] = cv::Mat::zeros(spectrum.size(), CV_32F), touched[a] = 1;
-          MultiplyConjAccumulate(spectrum, templ[bin], acc[a]);
-        }
-      }
-    };
-    for (int bin = 0; bin < hoge_blocks.num_bins; ++bin) {
-      bool any = false;
-      for (int by = 0; by < rows; ++by) {
-        float* out = plane.ptr<float>(by);
-        for (int bx = 0; bx < cols; ++bx) {
-          const float value = hoge_blocks.at(bx, by, bin);
-          out[bx] = value > 0.0f ? std::sqrt(value) : 0.0f;
-          any = any || value > 0.0f;
-        }
-      }
-      if (any) feed(0, bin);
-    }
-    const size_t plane_size = static_cast<size_t>(cols) * rows;
-    for (int bin = 0; bin < k * k * k; ++bin) {
-      if (!level.hqc_used[bin]) continue;
-      const std::uint8_t* counts = &hqc_counts[bin * plane_size];
-      if (std::all_of(counts, counts + plane_size, [](std::uint8_t c) { return c == 0; })) continue;
-      for (int by = 0; by < rows; ++by) {
-        float* out = plane.ptr<float>(by);
-        for (int bx = 0; bx < cols; ++bx) out[bx] = sqrt_of_count[counts[by * cols + bx]];
-      }
-      feed(1, bin);
-    }
-    cv::Mat correlation;
-    for (int t = 0; t < num_templates; ++t) {
-      const double inverse_blocks = 1.0 / im.templates[t].used_blocks;  // b_T, eq. 3.
-      for (int v = 0; v < num_variants; ++v) {
-        for (int feature = 0; feature < 2; ++feature) {
-          const int a = (t * num_variants + v) * 2 + feature;
-          if (!touched[a]) continue;  // no channel in common: adds nothing to the maximum.
-          cv::dft(acc[a], correlation, cv::DFT_INVERSE | cv::DFT_SCALE | cv::DFT_REAL_OUTPUT);
-          MaxIntoBase(correlation, inverse_blocks, level.variants[t][v],
-                      feature == 0 ? hoge[t][v] : hqc[t][v]);
-        }
-      }
-    }
+    if (!level.any_fits) continue;
+    const LevelRun run{.level = level,
+                       .templates = im.templates,
+                       .quantiser = im.quantiser,
+                       .sqrt_of_count = im.sqrt_of_count,
+                       .num_variants = num_variants,
+                       .block = im.options.block_px,
+                       .base_width = bw,
+                       .base_size = base_size};
+    DetectLevel(run, rgb, hoge, ws);
   }
 
   SoftDetection detection;
@@ -489,8 +634,10 @@ SoftDetection SoftDetector::Detect(const ImageRgb8& rgb) const {
     maps.hoge = ImageF32(bw, bh, 1);
     maps.hqc = ImageF32(bw, bh, 1);
     for (int v = 0; v < num_variants; ++v) {
-      for (size_t i = 0; i < maps.heatmap.data.size(); ++i) {
-        const float a = hoge[t][v].data[i], b = hqc[t][v].data[i];
+      const float* hoge_max = &ws.maxima[((t * num_variants + v) * 2 + 0) * base_size];
+      const float* hqc_max = &ws.maxima[((t * num_variants + v) * 2 + 1) * base_size];
+      for (size_t i = 0; i < base_size; ++i) {
+        const float a = hoge_max[i], b = hqc_max[i];
         maps.heatmap.data[i] = std::max(maps.heatmap.data[i], a * b);  // eq. 4, then V-A's max.
         maps.hoge.data[i] = std::max(maps.hoge.data[i], a);
         maps.hqc.data[i] = std::max(maps.hqc.data[i], b);

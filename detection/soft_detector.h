@@ -86,9 +86,27 @@ class SoftDetector {
   SoftDetector(SoftDetector&&) noexcept;
   SoftDetector& operator=(SoftDetector&&) noexcept;
 
+  // Scratch memory of Detect (feature rows, level buffers), reused between calls so that a
+  // panorama costs no fresh pages. Owned by the caller, one per thread; it sizes itself on first
+  // use for the detector it is passed to.
+  class Workspace {
+   public:
+    Workspace();
+    ~Workspace();
+    Workspace(Workspace&&) noexcept;
+    Workspace& operator=(Workspace&&) noexcept;
+
+   private:
+    friend class SoftDetector;
+    struct Buffers;
+    std::unique_ptr<Buffers> buffers_;
+  };
+
   // Heatmaps of every class. Throws InputError if `rgb` is not 8-bit 3-channel of the camera's
-  // size.
+  // size. Uses the detector's own workspace, or a temporary one while another thread holds it.
   SoftDetection Detect(const ImageRgb8& rgb) const;
+  // The same with the caller's workspace; the result does not depend on its history.
+  SoftDetection Detect(const ImageRgb8& rgb, Workspace& workspace) const;
   // The same for a panorama (its rgb; its camera must have the detector's size).
   SoftDetection Detect(const Panorama& panorama) const;
 
