@@ -23,6 +23,12 @@ double MsSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
+// floor() for values well within int range, without the library call's generality.
+inline int FloorToInt(double value) {
+  const int i = static_cast<int>(value);
+  return i - (value < i ? 1 : 0);
+}
+
 std::string Num(double value) {
   char buffer[32];
   std::snprintf(buffer, sizeof(buffer), "%g", value);
@@ -114,9 +120,17 @@ struct ParticleFilter::ObservedClass {
   double bin_width = 0.0;
   int half_bins = 0;  // bump support, bins either side of the centre bin.
   const std::vector<double>* values = nullptr;
-  std::vector<double> correlation;  // <z, g_delta> at delta = -pi + m * bin_width / kSubsamples.
-  std::vector<double> energy;       // |g_delta|^2 at the same offsets within one bin (periodic).
-  double unit_energy = 1.0;         // E: |g|^2 of a bump centred on a bin.
+  // <z, g_delta> at delta = -pi + m * bin_width / kSubsamples; float halves the tables' cache
+  // footprint (and their error, ~1e-6 of a peak, is far below the interpolation's).
+  std::vector<float> correlation;
+  std::vector<double> energy;  // |g_delta|^2 at the same offsets within one bin (periodic).
+  double unit_energy = 1.0;    // E: |g|^2 of a bump centred on a bin.
+  // Whether FastLogLikelihood applies: a bump's support (half_bins + 1 bins either side) is
+  // below a quarter turn, so only neighbouring bumps overlap and a bump's tails do not meet.
+  bool fast = true;
+  // The bump g at offsets (o - 1 - reach) * bin_width / kSubsamples, o = 0 .. 2 reach + 2, where
+  // reach = (half_bins + 1) * kSubsamples: zero at both spare ends.
+  std::vector<double> kernel;
 };
 
 ParticleFilter::ParticleFilter(const ParticleFilterOptions& options, const ObjectMap& map,
@@ -125,6 +139,10 @@ ParticleFilter::ParticleFilter(const ParticleFilterOptions& options, const Objec
   std::string violations = options.Validate() + map.Validate();
   if (map.landmarks.empty()) {
     violations += "ObjectMap: no landmarks: the particle filter needs at least one\n";
+  }
+  if (map.landmarks.size() > 65535) {
+    violations += "ObjectMap: " + std::to_string(map.landmarks.size()) +
+                  " landmarks: the particle filter takes at most 65535\n";
   }
   if (options.class_vertical_extents.size() > map.class_names.size()) {
     violations += "ParticleFilterOptions.class_vertical_extents: " +
@@ -146,7 +164,6 @@ ParticleFilter::ParticleFilter(const ParticleFilterOptions& options, const Objec
   if (floor_plan_) {
     sample_min_ = floor_plan_->floor_min();
     sample_max_ = floor_plan_->floor_max();
-    if (options_.occlusion_aware) BuildVisibility();
   } else {
     sample_min_ = sample_max_ = map_.landmarks.front().xyz_world.head<2>();
     for (const Landmark& l : map_.landmarks) {
@@ -156,13 +173,51 @@ ParticleFilter::ParticleFilter(const ParticleFilterOptions& options, const Objec
     sample_min_ -= Eigen::Vector2d::Constant(1.0);
     sample_max_ += Eigen::Vector2d::Constant(1.0);
   }
+  const double cell = options_.visibility_cell_m;
+  vis_cols_ = std::max(1, static_cast<int>(std::ceil((sample_max_.x() - sample_min_.x()) / cell)));
+  vis_rows_ = std::max(1, static_cast<int>(std::ceil((sample_max_.y() - sample_min_.y()) / cell)));
+  if (floor_plan_ && options_.occlusion_aware) BuildVisibility();
+  BuildCandidates();
+  tempering_scale_.resize(map_.landmarks.size() + 1);
+  for (std::size_t n = 0; n < tempering_scale_.size(); ++n) {
+    tempering_scale_[n] =
+        options_.likelihood_gain /
+        (options_.tempering_exponent > 0.0
+             ? std::pow(std::max(1.0, static_cast<double>(n)), options_.tempering_exponent)
+             : 1.0);
+  }
   InitializeUniform();
+}
+
+void ParticleFilter::BuildCandidates() {
+  const double cell = options_.visibility_cell_m;
+  // A landmark farther (horizontally) than range + half a cell diagonal from a cell's centre is
+  // out of range from every point of the cell.
+  const double reach = options_.visibility_range_m + cell * std::sqrt(0.5) + 1e-9;
+  const int num_classes = static_cast<int>(map_.class_names.size());
+  const std::size_t num_landmarks = map_.landmarks.size();
+  candidate_start_.assign(static_cast<std::size_t>(vis_cols_) * vis_rows_ * num_classes + 1, 0);
+  candidates_.clear();
+  for (int r = 0; r < vis_rows_; ++r) {
+    for (int c = 0; c < vis_cols_; ++c) {
+      const std::size_t k = static_cast<std::size_t>(r) * vis_cols_ + c;
+      const double cx = sample_min_.x() + (c + 0.5) * cell;
+      const double cy = sample_min_.y() + (r + 0.5) * cell;
+      for (int cls = 0; cls < num_classes; ++cls) {
+        candidate_start_[k * num_classes + cls] = static_cast<std::uint32_t>(candidates_.size());
+        for (int l : landmarks_of_class_[cls]) {
+          if (std::hypot(landmark_x_[l] - cx, landmark_y_[l] - cy) > reach) continue;
+          if (!visible_.empty() && !visible_[k * num_landmarks + l]) continue;
+          candidates_.push_back(static_cast<std::uint16_t>(l));
+        }
+      }
+    }
+  }
+  candidate_start_.back() = static_cast<std::uint32_t>(candidates_.size());
 }
 
 void ParticleFilter::BuildVisibility() {
   const double cell = options_.visibility_cell_m;
-  vis_cols_ = std::max(1, static_cast<int>(std::ceil((sample_max_.x() - sample_min_.x()) / cell)));
-  vis_rows_ = std::max(1, static_cast<int>(std::ceil((sample_max_.y() - sample_min_.y()) / cell)));
   const int num_landmarks = static_cast<int>(map_.landmarks.size());
   visible_.assign(static_cast<std::size_t>(vis_cols_) * vis_rows_ * num_landmarks, 1);
   const double range = options_.visibility_range_m + cell;  // beyond range Phi is 0 anyway.
@@ -334,25 +389,32 @@ std::vector<ParticleFilter::ObservedClass> ParticleFilter::Prepare(
       oc.energy[m] = e;
     }
     oc.unit_energy = oc.energy[0];
-    oc.correlation.assign(static_cast<std::size_t>(n) * kSubsamples, 0.0);
-    // Sparse heatmaps (hard detections) are mostly zero: scatter each non-zero bin instead of
-    // gathering every table entry.
+    oc.fast = 4.0 * (oc.half_bins + 1) * oc.bin_width < kTwoPi;
+    // Scatter each bin's value times the kernel into a table extended by the reach on both
+    // sides (a plain multiply-add the compiler vectorises), then fold the ends over. Sparse
+    // heatmaps (hard detections) skip their zero bins.
     const int reach = (oc.half_bins + 1) * kSubsamples;
-    std::vector<double> kernel(2 * reach + 1);
-    for (int o = -reach; o <= reach; ++o) {
-      kernel[o + reach] = std::exp(-(o * step) * (o * step) * inv_two_sigma2);
-    }
     const int table_size = n * kSubsamples;
+    // One spare entry past each end for interpolation at the support's edges.
+    oc.kernel.assign(2 * reach + 3, 0.0);
+    for (int o = -reach; o <= reach; ++o) {
+      oc.kernel[o + reach + 1] = std::exp(-(o * step) * (o * step) * inv_two_sigma2);
+    }
+    const std::vector<float> kernel(oc.kernel.begin() + 1, oc.kernel.end() - 1);
+    std::vector<float> extended(static_cast<std::size_t>(table_size) + 2 * reach + 1, 0.0f);
     for (int b = 0; b < n; ++b) {
-      const double z = heatmap.values[b];
-      if (z == 0.0) continue;
-      // Table index of bin b's centre, minus the reach, wrapped once.
-      int m = b * kSubsamples + kSubsamples / 2 - reach;
-      while (m < 0) m += table_size;
-      for (int o = 0; o <= 2 * reach; ++o) {
-        oc.correlation[m] += z * kernel[o];
-        if (++m == table_size) m = 0;
-      }
+      const float z = static_cast<float>(heatmap.values[b]);
+      if (z == 0.0f) continue;
+      // Extended index of table entry (bin b's centre - reach) + reach.
+      float* out = &extended[b * kSubsamples + kSubsamples / 2];
+      for (int o = 0; o <= 2 * reach; ++o) out[o] += z * kernel[o];
+    }
+    oc.correlation.assign(table_size, 0.0f);
+    int m = table_size - reach % table_size;  // table index of extended[0].
+    if (m == table_size) m = 0;
+    for (float value : extended) {
+      oc.correlation[m] += value;
+      if (++m == table_size) m = 0;
     }
     observed.push_back(std::move(oc));
   }
@@ -363,120 +425,161 @@ double ParticleFilter::Combine(double s, double e, int n) const {
   if (options_.weight_model == WeightModel::kInnerProduct) {
     return std::log(options_.inner_product_floor + s);
   }
-  const double tempering =
-      options_.tempering_exponent > 0.0
-          ? std::pow(std::max(1.0, static_cast<double>(n)), options_.tempering_exponent)
-          : 1.0;
-  return options_.likelihood_gain * (2.0 * s - e) / tempering;
+  const std::size_t k = std::min<std::size_t>(std::max(n, 0), tempering_scale_.size() - 1);
+  return tempering_scale_[k] * (2.0 * s - e);
 }
 
+// Eq. 7's max over a class's bumps equals, for bumps of one width, the nearest bump at each
+// bin. So s and e are the sums of every bump's own inner products (table lookups), minus, for
+// each pair of neighbouring bumps closer than their two supports, each bump's part beyond the
+// midpoint, where its neighbour is the max. Only those overlap bins are evaluated.
 double ParticleFilter::FastLogLikelihood(double x, double y, double yaw,
                                          const std::vector<ObservedClass>& observed) const {
   const double range2 = options_.visibility_range_m * options_.visibility_range_m;
-  const double inv_two_sigma2 = 0.5 / (options_.sigma * options_.sigma);
   const std::size_t num_landmarks = map_.landmarks.size();
-  const unsigned char* vis_row = nullptr;
-  if (!visible_.empty()) {
-    const double cell = options_.visibility_cell_m;
-    const int c = std::clamp(static_cast<int>((x - sample_min_.x()) / cell), 0, vis_cols_ - 1);
-    const int r = std::clamp(static_cast<int>((y - sample_min_.y()) / cell), 0, vis_rows_ - 1);
-    vis_row = &visible_[(static_cast<std::size_t>(r) * vis_cols_ + c) * num_landmarks];
-  }
+  const int num_classes = static_cast<int>(map_.class_names.size());
+  const double cell = options_.visibility_cell_m;
+  const double fx = (x - sample_min_.x()) / cell, fy = (y - sample_min_.y()) / cell;
+  // Inside the grid: the cell's candidate lists. Outside (a particle driven off the sampled
+  // area): every instance, with the nearest cell's visibility.
+  const bool inside = fx >= 0.0 && fy >= 0.0 && fx < vis_cols_ && fy < vis_rows_;
+  const int col = std::clamp(static_cast<int>(fx), 0, vis_cols_ - 1);
+  const int row = std::clamp(static_cast<int>(fy), 0, vis_rows_ - 1);
+  const std::size_t cell_index = static_cast<std::size_t>(row) * vis_cols_ + col;
+  const unsigned char* vis_row = visible_.empty() ? nullptr : &visible_[cell_index * num_landmarks];
   double s = 0.0, e = 0.0;
   int n = 0;
+  // Inside: the bearing and range test of every candidate of the cell at once, in float.
+  constexpr int kMaxCandidates = 512;
+  alignas(16) float cand_bearing[kMaxCandidates];
+  alignas(16) std::int32_t cand_in_range[kMaxCandidates];
+  std::uint32_t first_candidate = 0;
+  bool vectorised = false;
+  if (inside) {
+    first_candidate = candidate_start_[cell_index * num_classes];
+    const int m = static_cast<int>(candidate_start_[(cell_index + 1) * num_classes]) -
+                  static_cast<int>(first_candidate);
+    if (m <= kMaxCandidates) {
+      vectorised = true;
+      // Gathered from the (small, cache-resident) landmark arrays, offsets in double first so
+      // float keeps millimetres anywhere on the floor.
+      alignas(16) float cdx[kMaxCandidates], cdy[kMaxCandidates], cdz2[kMaxCandidates];
+      const std::uint16_t* list = &candidates_[first_candidate];
+      for (int j = 0; j < m; ++j) {
+        const int l = list[j];
+        cdx[j] = static_cast<float>(landmark_x_[l] - x);
+        cdy[j] = static_cast<float>(landmark_y_[l] - y);
+        cdz2[j] = static_cast<float>(landmark_dz2_[l]);
+      }
+      const float yawf = static_cast<float>(yaw);
+      const float range2f = static_cast<float>(range2);
+      constexpr float kPif = 3.14159265358979f, kTwoPif = 6.28318530717959f;
+      for (int j = 0; j < m; ++j) {
+        const float dx = cdx[j], dy = cdy[j];
+        cand_in_range[j] = dx * dx + dy * dy + cdz2[j] <= range2f ? 1 : 0;
+        float b = internal::FastAtan2f(dy, dx) - yawf;
+        b -= b >= kPif ? kTwoPif : 0.0f;
+        b += b < -kPif ? kTwoPif : 0.0f;
+        cand_bearing[j] = b;
+      }
+    }
+  }
   double bearings[64];
   for (const ObservedClass& oc : observed) {
-    const std::vector<int>& members = landmarks_of_class_[oc.class_id - 1];
+    const int cls = oc.class_id - 1;
     int count = 0;
-    // More than 64 instances of a class: the rest are ignored; no shipped map comes close.
-    for (std::size_t k = 0; k < members.size() && count < 64; ++k) {
-      const int l = members[k];
+    // More than 64 visible instances of a class: the rest are ignored; no shipped map comes close.
+    auto consider = [&](int l) {
       const double dx = landmark_x_[l] - x, dy = landmark_y_[l] - y;
-      if (dx * dx + dy * dy + landmark_dz2_[l] > range2) continue;
-      if (vis_row && !vis_row[l]) continue;
+      if (dx * dx + dy * dy + landmark_dz2_[l] > range2) return;
       bearings[count++] = WrapNear(FastAtan2(dy, dx) - yaw);
+    };
+    if (vectorised) {
+      const std::size_t k = cell_index * num_classes + cls;
+      const int end = static_cast<int>(candidate_start_[k + 1] - first_candidate);
+      // Branch-free: in-range flags are unpredictable.
+      for (int j = static_cast<int>(candidate_start_[k] - first_candidate); j < end && count < 64;
+           ++j) {
+        bearings[count] = cand_bearing[j];
+        count += cand_in_range[j];
+      }
+    } else if (inside) {
+      const std::size_t k = cell_index * num_classes + cls;
+      const std::uint32_t end = candidate_start_[k + 1];
+      for (std::uint32_t j = candidate_start_[k]; j < end && count < 64; ++j) {
+        consider(candidates_[j]);
+      }
+    } else {
+      for (int l : landmarks_of_class_[cls]) {
+        if (count == 64) break;
+        if (vis_row && !vis_row[l]) continue;
+        consider(l);
+      }
     }
     if (count == 0) continue;
     n += count;
-    const double table_scale = kSubsamples / oc.bin_width;
+    const double w = oc.bin_width;
+    const double table_scale = kSubsamples / w;
     const int table_size = oc.num_bins * kSubsamples;
-    auto lookup = [&](double bearing) {
-      const double t = (bearing + kPi) * table_scale;
-      const int i = static_cast<int>(std::floor(t));
-      const double f = t - i;
-      const int i0 = ((i % table_size) + table_size) % table_size;
+    for (int k = 0; k < count; ++k) {
+      // bearing in [-pi, pi): table position t in [0, table_size].
+      const double t = (bearings[k] + kPi) * table_scale;
+      int i0 = static_cast<int>(t);
+      const double f = t - i0;
+      if (i0 >= table_size) i0 -= table_size;
       const int i1 = i0 + 1 == table_size ? 0 : i0 + 1;
-      s += (1.0 - f) * oc.correlation[i0] + f * oc.correlation[i1];
-      // Offset within a bin relative to the bin centre: table index i covers that, shifted by
-      // half a bin.
-      // Energy is periodic in the offset from a bin centre, which sits at index b * M + M / 2.
-      const int j = (i0 + kSubsamples / 2) % kSubsamples;
-      const double g = f;
-      e += (1.0 - g) * oc.energy[j] + g * oc.energy[j + 1];
-    };
-    if (count == 1) {
-      lookup(bearings[0]);
-      continue;
+      s += oc.correlation[i0] + f * (oc.correlation[i1] - oc.correlation[i0]);
+      // Energy is periodic in the offset from a bin centre (table index b * M + M / 2).
+      const unsigned j = static_cast<unsigned>(i0 + kSubsamples / 2) % kSubsamples;
+      e += oc.energy[j] + f * (oc.energy[j + 1] - oc.energy[j]);
     }
-    std::sort(bearings, bearings + count);
-    // Bumps closer than this interact (max differs from sum); others are looked up alone.
-    const double reach = (oc.half_bins + 1) * oc.bin_width;
-    const double gap_needed = 2.0 * reach;
-    int start = 0;
-    double largest_gap = bearings[0] + kTwoPi - bearings[count - 1];
+    if (count == 1) continue;
+    // Insertion sort: a handful of bearings.
     for (int k = 1; k < count; ++k) {
-      if (bearings[k] - bearings[k - 1] > largest_gap) {
-        largest_gap = bearings[k] - bearings[k - 1];
-        start = k;
+      const double v = bearings[k];
+      int m = k - 1;
+      while (m >= 0 && bearings[m] > v) {
+        bearings[m + 1] = bearings[m];
+        --m;
       }
+      bearings[m + 1] = v;
     }
-    double cluster[64];
-    int k = 0;
-    while (k < count) {
-      // Unwrapped run of interacting bearings beginning at start + k.
-      int size = 0;
-      cluster[size++] = bearings[(start + k) % count] + ((start + k) >= count ? kTwoPi : 0.0);
-      ++k;
-      while (k < count) {
-        const int idx = (start + k) % count;
-        const double next = bearings[idx] + (start + k >= count ? kTwoPi : 0.0);
-        if (next - cluster[size - 1] >= gap_needed) break;
-        cluster[size++] = next;
-        ++k;
+    const double reach = (oc.half_bins + 1) * w;
+    const std::vector<double>& z = *oc.values;
+    const int bins = oc.num_bins;
+    const double* kernel = oc.kernel.data();
+    const double kernel_scale = kSubsamples / w;
+    const double kernel_centre = (oc.half_bins + 1) * kSubsamples + 1;
+    const int kernel_last = static_cast<int>(oc.kernel.size()) - 2;
+    // Subtracts bump `centre`'s products on bins first..last (unwrapped indices); g from the
+    // kernel table, interpolated (relative error ~5e-5 of the peak), so no exp per bin.
+    auto subtract = [&](double centre, int first, int last) {
+      if (last < first) return;
+      const double u = (-kPi + (first + 0.5) * w - centre) * kernel_scale + kernel_centre;
+      int o = static_cast<int>(u);
+      const double f = u - o;
+      // first is within a turn of [0, bins).
+      int bin = first < 0 ? first + bins : (first >= bins ? first - bins : first);
+      for (int k = first; k <= last; ++k, o += kSubsamples) {
+        const int oo = std::clamp(o, 0, kernel_last);
+        const double g = kernel[oo] + f * (kernel[oo + 1] - kernel[oo]);
+        s -= z[bin] * g;
+        e -= g * g;
+        if (++bin == bins) bin = 0;
       }
-      if (size == 1) {
-        lookup(WrapNear(cluster[0]));
-        continue;
-      }
-      // Render max over the run's bumps on the bins they cover.
-      const double lo = cluster[0] - reach, hi = cluster[size - 1] + reach;
-      const int first = static_cast<int>(std::floor((lo + kPi) / oc.bin_width));
-      const int last = std::min(first + oc.num_bins - 1,
-                                static_cast<int>(std::floor((hi + kPi) / oc.bin_width)));
-      const std::vector<double>& z = *oc.values;
-      const int length = last - first + 1;
-      double rendered[1024];
-      if (length > 1024) continue;  // > 1024 bins: finer than any detector here; not rendered.
-      std::fill(rendered, rendered + length, 0.0);
-      // exp(-(d0 + k w)^2 c) by recurrence: two exps per bump instead of one per bin.
-      const double w = oc.bin_width;
-      const double q = std::exp(-2.0 * w * w * inv_two_sigma2);
-      for (int a = 0; a < size; ++a) {
-        const double d0 = -kPi + (first + 0.5) * w - cluster[a];
-        double g = std::exp(-d0 * d0 * inv_two_sigma2);
-        double r = std::exp(-(2.0 * d0 * w + w * w) * inv_two_sigma2);
-        for (int k = 0; k < length; ++k) {
-          rendered[k] = std::max(rendered[k], g);
-          g *= r;
-          r *= q;
-        }
-      }
-      int bin = ((first % oc.num_bins) + oc.num_bins) % oc.num_bins;
-      for (int k = 0; k < length; ++k) {
-        s += z[bin] * rendered[k];
-        e += rendered[k] * rendered[k];
-        if (++bin == oc.num_bins) bin = 0;
-      }
+    };
+    const double to_index = 1.0 / w;
+    for (int k = 0; k < count; ++k) {
+      const double a = bearings[k];
+      const double b = k + 1 < count ? bearings[k + 1] : bearings[0] + kTwoPi;
+      if (b - a >= 2.0 * reach) continue;
+      const double mid = 0.5 * (a + b);
+      // Bin centres -pi + (i + 0.5) w: a's excess is centres in (mid, a + reach], b's in
+      // [b - reach, mid].
+      const double u_mid = (mid + kPi) * to_index - 0.5;
+      const int mid_bin = FloorToInt(u_mid);
+      subtract(a, mid_bin + 1, FloorToInt((a + reach + kPi) * to_index - 0.5));
+      subtract(b, -FloorToInt(-((b - reach + kPi) * to_index - 0.5)), mid_bin);
     }
   }
   const double unit = observed.empty() ? 1.0 : observed.front().unit_energy;
@@ -521,14 +624,27 @@ double ParticleFilter::NaiveLogLikelihood(double x, double y, double yaw,
   return log_likelihood;
 }
 
+void ParticleFilter::ComputeLogLikelihoods(const std::vector<BearingHeatmap>& heatmaps,
+                                           const std::vector<ObservedClass>& observed,
+                                           double* out) const {
+  bool fast = true;
+  for (const ObservedClass& oc : observed) fast = fast && oc.fast;
+  const int n = num_particles();
+  for (int i = 0; i < n; ++i) {
+    out[i] = fast ? FastLogLikelihood(x_[i], y_[i], yaw_[i], observed)
+                  : NaiveLogLikelihood(x_[i], y_[i], yaw_[i], heatmaps);
+  }
+}
+
 std::vector<double> ParticleFilter::LogLikelihoods(const std::vector<BearingHeatmap>& heatmaps,
                                                    LikelihoodImplementation implementation) const {
   const std::vector<ObservedClass> observed = Prepare(heatmaps);
   std::vector<double> result(num_particles());
-  for (int i = 0; i < num_particles(); ++i) {
-    result[i] = implementation == LikelihoodImplementation::kFast
-                    ? FastLogLikelihood(x_[i], y_[i], yaw_[i], observed)
-                    : NaiveLogLikelihood(x_[i], y_[i], yaw_[i], heatmaps);
+  if (implementation == LikelihoodImplementation::kFast) {
+    ComputeLogLikelihoods(heatmaps, observed, result.data());
+  } else {
+    for (int i = 0; i < num_particles(); ++i)
+      result[i] = NaiveLogLikelihood(x_[i], y_[i], yaw_[i], heatmaps);
   }
   return result;
 }
@@ -563,43 +679,55 @@ ParticleFilterSummary ParticleFilter::Update(const std::vector<BearingHeatmap>& 
   const Clock::time_point start = Clock::now();
   const std::vector<ObservedClass> observed = Prepare(heatmaps);
   const int n = num_particles();
-  std::vector<double> log_likelihood(n);
-  for (int i = 0; i < n; ++i)
-    log_likelihood[i] = FastLogLikelihood(x_[i], y_[i], yaw_[i], observed);
+  std::vector<double>& log_likelihood = scratch_log_likelihood_;
+  log_likelihood.resize(n);
+  ComputeLogLikelihoods(heatmaps, observed, log_likelihood.data());
   ParticleFilterSummary summary;
   summary.weight_ms = MsSince(start);
 
-  // Average likelihood for augmented MCL, weighted by the prior weights (Thrun et al. 8.3.5).
-  const double max_prior = *std::max_element(log_w_.begin(), log_w_.end());
-  double prior_sum = 0.0, average_likelihood = 0.0;
-  for (int i = 0; i < n; ++i) {
-    const double prior = std::exp(log_w_[i] - max_prior);
-    prior_sum += prior;
-    average_likelihood += prior * std::exp(std::min(log_likelihood[i], 50.0));
-    log_w_[i] += log_likelihood[i];
+  // Average likelihood for augmented MCL, weighted by the prior weights (Thrun et al. 8.3.5),
+  // in logs: log(sum_i p_i l_i / sum_i p_i) with p_i = exp(log_w_i - max_prior), and
+  // sum_i p_i l_i = exp(max_log - max_prior) * sum_i w_i for the new relative weights w_i.
+  double max_prior = log_w_[0], min_prior = log_w_[0];
+  for (int i = 1; i < n; ++i) {
+    max_prior = std::max(max_prior, log_w_[i]);
+    min_prior = std::min(min_prior, log_w_[i]);
   }
-  average_likelihood /= prior_sum;
+  double prior_sum = n;  // equal prior weights (after resampling): no exp needed.
+  if (min_prior != max_prior) {
+    prior_sum = 0.0;
+    for (int i = 0; i < n; ++i) prior_sum += std::exp(log_w_[i] - max_prior);
+  }
+  double max_log = -std::numeric_limits<double>::infinity();
+  for (int i = 0; i < n; ++i) {
+    log_w_[i] += log_likelihood[i];
+    max_log = std::max(max_log, log_w_[i]);
+  }
+  std::vector<double>& w = scratch_weight_;
+  w.resize(n);
+  double sum = 0.0, sum2 = 0.0;
+  for (int i = 0; i < n; ++i) {
+    log_w_[i] -= max_log;  // keeps exp() in range; weights are relative.
+    w[i] = std::exp(log_w_[i]);
+    sum += w[i];
+    sum2 += w[i] * w[i];
+  }
+  // Capped so the running means stay finite for any gain.
+  const double average_likelihood =
+      std::exp(std::min(300.0, max_log - max_prior + std::log(sum) - std::log(prior_sum)));
   if (options_.injection_alpha_slow > 0.0) {
     if (w_slow_ == 0.0) w_slow_ = w_fast_ = average_likelihood;
     w_slow_ += options_.injection_alpha_slow * (average_likelihood - w_slow_);
     w_fast_ += options_.injection_alpha_fast * (average_likelihood - w_fast_);
   }
-  const double max_log = *std::max_element(log_w_.begin(), log_w_.end());
-  double sum = 0.0, sum2 = 0.0;
-  for (int i = 0; i < n; ++i) {
-    log_w_[i] -= max_log;  // keeps exp() in range; weights are relative.
-    const double w = std::exp(log_w_[i]);
-    sum += w;
-    sum2 += w * w;
-  }
   summary.effective_sample_size = sum * sum / sum2;
   // Modes are taken before resampling: the weighted cloud is the posterior.
-  ParticleFilterSummary modes = Summarize();
+  ParticleFilterSummary modes = SummarizeWeights(w, sum);
   summary.estimate = modes.estimate;
   summary.num_modes = modes.num_modes;
   summary.modes = std::move(modes.modes);
   if (summary.effective_sample_size < options_.resample_ess_fraction * n) {
-    Resample(options_.num_particles);
+    ResampleWeights(w, sum, options_.num_particles);
     summary.resampled = true;
     summary.num_injected = last_injected_;
   }
@@ -611,18 +739,28 @@ ParticleFilterSummary ParticleFilter::Update(const std::vector<BearingHeatmap>& 
 void ParticleFilter::Resample(int count) {
   const int n = num_particles();
   const double max_log = *std::max_element(log_w_.begin(), log_w_.end());
-  std::vector<double> cumulative(n);
+  std::vector<double> w(n);
   double total = 0.0;
-  for (int i = 0; i < n; ++i) {
-    total += std::exp(log_w_[i] - max_log);
-    cumulative[i] = total;
-  }
+  for (int i = 0; i < n; ++i) total += (w[i] = std::exp(log_w_[i] - max_log));
+  ResampleWeights(w, total, count);
+}
+
+void ParticleFilter::ResampleWeights(const std::vector<double>& w, double total, int count) {
+  const int n = num_particles();
+  std::vector<double>& cumulative = scratch_cumulative_;
+  cumulative.resize(n);
+  double running = 0.0;
+  for (int i = 0; i < n; ++i) cumulative[i] = (running += w[i]);
+  total = running;
   double inject = options_.injection_fraction;
   if (options_.injection_alpha_slow > 0.0 && w_slow_ > 0.0) {
     inject = std::max(inject, 1.0 - w_fast_ / w_slow_);
   }
   inject = std::clamp(inject, 0.0, 1.0);
-  std::vector<double> nx, ny, nyaw;
+  std::vector<double>&nx = next_x_, &ny = next_y_, &nyaw = next_yaw_;
+  nx.clear();
+  ny.clear();
+  nyaw.clear();
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   if (options_.kld_sampling) {
     // Multinomial draws until the KLD bound for the bins filled so far is met.
@@ -680,26 +818,30 @@ void ParticleFilter::Resample(int count) {
     ny.push_back(p.y());
     nyaw.push_back(heading(rng_));
   }
-  x_ = std::move(nx);
-  y_ = std::move(ny);
-  yaw_ = std::move(nyaw);
+  x_.swap(nx);
+  y_.swap(ny);
+  yaw_.swap(nyaw);
   log_w_.assign(x_.size(), 0.0);
   last_injected_ = injected;
   if (injected > 0) w_slow_ = w_fast_ = 0.0;  // restart the averages after recovering.
 }
 
 ParticleFilterSummary ParticleFilter::Summarize() const {
+  const int n = num_particles();
+  const double max_log = *std::max_element(log_w_.begin(), log_w_.end());
+  std::vector<double> w(n);
+  double total = 0.0;
+  for (int i = 0; i < n; ++i) total += (w[i] = std::exp(log_w_[i] - max_log));
+  return SummarizeWeights(w, total);
+}
+
+ParticleFilterSummary ParticleFilter::SummarizeWeights(const std::vector<double>& w,
+                                                       double total) const {
   ParticleFilterSummary summary;
   const int n = num_particles();
   summary.num_particles = n;
-  const double max_log = *std::max_element(log_w_.begin(), log_w_.end());
-  std::vector<double> w(n);
-  double total = 0.0, total2 = 0.0;
-  for (int i = 0; i < n; ++i) {
-    w[i] = std::exp(log_w_[i] - max_log);
-    total += w[i];
-    total2 += w[i] * w[i];
-  }
+  double total2 = 0.0;
+  for (int i = 0; i < n; ++i) total2 += w[i] * w[i];
   summary.effective_sample_size = total * total / total2;
   const double cell = options_.mode_cell_m;
   const int cols =

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <random>
 #include <string>
@@ -214,12 +215,21 @@ class ParticleFilter {
   struct ObservedClass;  // one heatmap prepared for lookups.
   std::vector<ObservedClass> Prepare(const std::vector<BearingHeatmap>& heatmaps) const;
   double Combine(double s, double e, int n) const;
+  // Fills out[i] for every particle (the fast path, or the naive one where the fast one's
+  // assumptions fail: bumps wider than a quarter turn).
+  void ComputeLogLikelihoods(const std::vector<BearingHeatmap>& heatmaps,
+                             const std::vector<ObservedClass>& observed, double* out) const;
   double FastLogLikelihood(double x, double y, double yaw,
                            const std::vector<ObservedClass>& observed) const;
   double NaiveLogLikelihood(double x, double y, double yaw,
                             const std::vector<BearingHeatmap>& heatmaps) const;
+  // Modes and estimate from relative weights w (sum `total`).
+  ParticleFilterSummary SummarizeWeights(const std::vector<double>& w, double total) const;
+  // Low-variance resampling from relative weights w (sum `total`), with injection.
+  void ResampleWeights(const std::vector<double>& w, double total, int count);
   Eigen::Vector2d SamplePosition();
   void BuildVisibility();
+  void BuildCandidates();
 
   ParticleFilterOptions options_;
   ObjectMap map_;
@@ -230,12 +240,21 @@ class ParticleFilter {
   std::vector<std::vector<int>> landmarks_of_class_;
   std::vector<double> landmark_x_, landmark_y_;
   std::vector<double> landmark_dz2_;  // (landmark z - camera height)^2.
-  // Visibility table (occlusion): cells of visibility_cell_m over the floor plan, one byte per
-  // (cell, landmark).
+  // Cells of visibility_cell_m over [sample_min_, sample_max_].
   int vis_cols_ = 0, vis_rows_ = 0;
+  // Visibility table (occlusion): one byte per (cell, landmark).
   std::vector<unsigned char> visible_;
-  // The particles, structure of arrays.
+  // Per cell and class, the landmarks a particle in the cell may see: within range of some
+  // point of the cell and not occluded from it. Cell k's class c list is
+  // candidates_[candidate_start_[k * C + c] .. candidate_start_[k * C + c + 1]).
+  std::vector<std::uint32_t> candidate_start_;
+  std::vector<std::uint16_t> candidates_;
+  // gain / max(1, n)^tempering_exponent for n = 0 .. number of landmarks (kTempered).
+  std::vector<double> tempering_scale_;
+  // The particles, structure of arrays, and per-update scratch (no allocation per update).
   std::vector<double> x_, y_, yaw_, log_w_;
+  std::vector<double> scratch_log_likelihood_, scratch_weight_, scratch_cumulative_;
+  std::vector<double> next_x_, next_y_, next_yaw_;
   double w_slow_ = 0.0, w_fast_ = 0.0;
   int last_injected_ = 0;
 };

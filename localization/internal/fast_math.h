@@ -24,6 +24,26 @@ inline double FastAtan2(double y, double x) {
   return y < 0.0 ? -r : r;
 }
 
+// FastAtan2 in float, written so a loop over arrays vectorises (no branches; the same
+// polynomial, so its error is float rounding, ~1e-6 rad, on top of FastAtan2's).
+inline float FastAtan2f(float y, float x) {
+  const float ax = std::abs(x), ay = std::abs(y);
+  const float hi = ax > ay ? ax : ay;
+  const float lo = ax > ay ? ay : ax;
+  const float t = lo / (hi > 0.0f ? hi : 1.0f);
+  const float t2 = t * t;
+  float r =
+      t *
+      (0.99997726f +
+       t2 * (-0.33262347f +
+             t2 * (0.19354346f + t2 * (-0.11643287f + t2 * (0.05265332f + t2 * -0.01172120f)))));
+  // Selects between constants only: GCC (trapping math) will not if-convert a conditional
+  // subtraction, and the loop would not vectorise.
+  r = r * (ay > ax ? -1.0f : 1.0f) + (ay > ax ? 1.57079632679f : 0.0f);
+  r = r * (x < 0.0f ? -1.0f : 1.0f) + (x < 0.0f ? 3.14159265359f : 0.0f);
+  return r * (y < 0.0f ? -1.0f : 1.0f);
+}
+
 // Wraps an angle known to lie in [-3 pi, 3 pi) to [-pi, pi) without fmod.
 inline double WrapNear(double a) {
   if (a >= kPi) a -= kTwoPi;
