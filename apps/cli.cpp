@@ -274,6 +274,10 @@ struct DetectEvalFlags {
   std::optional<std::vector<double>> scales;
   std::optional<double> template_distance_m;
   std::optional<std::vector<double>> band_deg;
+  int first_frame = 0;
+  bool no_class_bands = false;
+  bool select_thresholds = false;
+  std::optional<std::string> hard_thresholds;
 };
 
 int DetectEval(const DetectEvalFlags& flags, std::ostream& out, std::ostream& err) {
@@ -285,7 +289,13 @@ int DetectEval(const DetectEvalFlags& flags, std::ostream& out, std::ostream& er
   options.soft = flags.detector != "hard";
   options.hard = flags.detector != "soft";
   options.max_frames = flags.frames;
+  options.first_frame = flags.first_frame;
   options.frame_stride = flags.stride;
+  options.class_bands = !flags.no_class_bands && !flags.band_deg;
+  options.keep_heatmaps = flags.select_thresholds;
+  if (flags.hard_thresholds) {
+    options.hard_options.thresholds = harness::ReadHardThresholds(*flags.hard_thresholds);
+  }
   options.seed = flags.seed;
   options.degrade = !flags.no_degrade;
   if (flags.templates) options.templates_dir = *flags.templates;
@@ -324,6 +334,17 @@ int DetectEval(const DetectEvalFlags& flags, std::ostream& out, std::ostream& er
       << std::setprecision(0) << report.ms_render_per_frame << " ms render, "
       << report.ms_detect_per_frame << " ms soft detection per frame\n";
   if (dir) out << "wrote " << (*dir / "detect_eval.csv").string() << ", templates/, pictures/\n";
+  if (flags.select_thresholds) {
+    const std::string csv = harness::HardThresholdsCsv(harness::SelectHardThresholds(report, options));
+    out << "hard thresholds (F1-optimal on these frames):\n" << csv;
+    if (dir) {
+      const fs::path path = *dir / "hard_thresholds.csv";
+      std::ofstream file(path, std::ios::binary);
+      file << csv;
+      if (!file) throw std::runtime_error("cannot write " + path.string());
+      out << "wrote " << path.string() << " (load it with --hard-thresholds)\n";
+    }
+  }
   return kExitOk;
 }
 
@@ -545,10 +566,21 @@ int Run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
       ->delimiter(',');
   detect_eval
       ->add_option("--band", detect_eval_flags.band_deg,
-                   "MIN_DEG,MAX_DEG elevation band of the 1D heatmaps")
+                   "MIN_DEG,MAX_DEG elevation band of every class's 1D heatmap (instead of per-class bands)")
       ->delimiter(',');
   detect_eval->add_option("--template-distance", detect_eval_flags.template_distance_m,
                           "metres from the instance the templates are cut at");
+  detect_eval->add_option("--first-frame", detect_eval_flags.first_frame,
+                          "first trajectory frame (with --stride 2: 0 = even, 1 = odd frames)")
+      ->check(CLI::NonNegativeNumber);
+  detect_eval->add_flag("--no-class-bands", detect_eval_flags.no_class_bands,
+                        "one elevation band for every class (--band) instead of per-class bands "
+                        "from the class heights");
+  detect_eval->add_flag("--select-thresholds", detect_eval_flags.select_thresholds,
+                        "choose per-class hard thresholds (F1) on these frames; print them and "
+                        "write hard_thresholds.csv to --out");
+  detect_eval->add_option("--hard-thresholds", detect_eval_flags.hard_thresholds,
+                          "CSV class,threshold (from --select-thresholds) for the hard detector");
 
   RunFlags run_flags;
   CLI::App* run = app.add_subcommand(

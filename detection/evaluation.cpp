@@ -119,4 +119,52 @@ ClassEvalResult ClassEvaluator::Result() const {
   return r;
 }
 
+ThresholdChoice ChooseHardThreshold(const std::vector<BearingHeatmap>& soft,
+                                    const std::vector<std::vector<LandmarkTruth>>& truths,
+                                    const HardDetectorOptions& hard,
+                                    const HeatmapEvalOptions& options, double step) {
+  ThrowIfInvalid(options.Validate());
+  ThrowIfInvalid(hard.Validate());
+  if (soft.size() != truths.size()) {
+    throw InputError("ChooseHardThreshold: " + std::to_string(soft.size()) + " heatmaps but " +
+                     std::to_string(truths.size()) + " truth lists: expected one each");
+  }
+  if (!(step > 0.0 && step <= 1.0)) {
+    throw InputError("ChooseHardThreshold: step = " + std::to_string(step) +
+                     ": expected a value in (0, 1]");
+  }
+  auto near = [&](double a, double b) {
+    return std::abs(AngleDifference(a, b)) <= options.tolerance;
+  };
+  ThresholdChoice best;
+  best.f1 = -1.0;
+  const int steps = static_cast<int>(std::floor(1.0 / step + 1e-9));
+  for (int i = 0; i <= steps; ++i) {
+    HardDetectorOptions o = hard;
+    o.thresholds.clear();
+    o.default_threshold = std::min(1.0, i * step);
+    ThresholdChoice c;
+    c.threshold = o.default_threshold;
+    for (size_t p = 0; p < soft.size(); ++p) {
+      const HardResult result = DetectHard({soft[p]}, {"class"}, o);
+      for (const LandmarkTruth& t : truths[p]) {
+        if (!t.eligible) continue;
+        const bool found =
+            std::any_of(result.detections.begin(), result.detections.end(),
+                        [&](const HardDetection& d) { return near(d.bearing, t.bearing); });
+        ++(found ? c.true_positives : c.false_negatives);
+      }
+      for (const HardDetection& d : result.detections) {
+        c.false_positives +=
+            std::none_of(truths[p].begin(), truths[p].end(),
+                         [&](const LandmarkTruth& t) { return near(d.bearing, t.bearing); });
+      }
+    }
+    const int denominator = 2 * c.true_positives + c.false_positives + c.false_negatives;
+    c.f1 = denominator > 0 ? 2.0 * c.true_positives / denominator : 0.0;
+    if (c.f1 > best.f1) best = c;
+  }
+  return best;
+}
+
 }  // namespace semloc::detection

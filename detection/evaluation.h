@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "core/bearing_heatmap.h"
+#include "detection/hard_detector.h"
 
 namespace semloc::detection {
 
@@ -60,5 +61,26 @@ class ClassEvaluator {
   std::vector<double> scores_;
   std::vector<bool> labels_;
 };
+
+// A hard-detector threshold for one class (seed 000 Fig. 8: "chosen appropriately for each object
+// category"; the paper does not say how) and how it scored on the panoramas it was chosen on.
+struct ThresholdChoice {
+  double threshold = 0.5;
+  double f1 = 0.0;          // 2 TP / (2 TP + FP + FN); 0 when there is nothing to find or detect.
+  int true_positives = 0;   // eligible landmarks with a detection within tolerance.
+  int false_negatives = 0;  // eligible landmarks without one.
+  int false_positives = 0;  // detections with no visible landmark of the class within tolerance.
+};
+
+// The threshold in {0, step, 2 step, ..., 1} that maximises F1 of DetectHard (`hard`'s NMS, its
+// thresholds replaced) on one class's soft heatmaps, scored as ClassEvaluator scores peaks:
+// `truths[i]` are the landmarks of the class visible in panorama i. F1 weighs missed landmarks and
+// false detections alike, which is what the particle filter pays for either. Ties go to the lowest
+// threshold (more recall). Choose it on frames the threshold will not be evaluated on. Throws
+// InputError if the sizes differ, step is not in (0, 1], or the options are invalid.
+ThresholdChoice ChooseHardThreshold(const std::vector<BearingHeatmap>& soft,
+                                    const std::vector<std::vector<LandmarkTruth>>& truths,
+                                    const HardDetectorOptions& hard,
+                                    const HeatmapEvalOptions& options = {}, double step = 0.01);
 
 }  // namespace semloc::detection

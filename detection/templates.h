@@ -4,7 +4,9 @@
 #include <string>
 #include <vector>
 
+#include "core/bearing_heatmap.h"
 #include "core/image.h"
+#include "core/panorama_camera.h"
 #include "detection/soft_detector.h"
 
 namespace semloc::detection {
@@ -28,5 +30,37 @@ void WriteTemplateImage(const std::filesystem::path& path, const SoftTemplate& t
 // Throws InputError listing every missing or unusable file.
 std::vector<SoftTemplate> ReadTemplates(const std::filesystem::path& dir,
                                         const std::vector<std::string>& class_names);
+
+// What the detector may know about a class besides its exemplar: how high above the floor the
+// centre of its objects is (metres; e.g. "clocks hang 5-6 m up, trashcans stand on the floor").
+// Not a map: no positions, only the class's physical height range.
+struct ClassHeightRange {
+  double min_centre_m = 0.0;
+  double max_centre_m = 0.0;
+};
+
+// An elevation band (radians above the camera's horizontal plane), min < max.
+struct ElevationBand {
+  double min_elevation = 0.0;
+  double max_elevation = 0.0;
+};
+
+// The elevations at which the centre of an object of `heights` is seen by a camera
+// `camera_height_m` above the floor from horizontal distances near_m .. far_m (0 < near_m <=
+// far_m), widened by `margin` (radians, >= 0) on both sides. Seed 000 takes the whole column
+// (Sec. IV); this is an option of the evaluation (detect-eval), not one of its equations: the
+// columns' maxima are taken only where the class can appear, so clutter at other heights (floor
+// texture for a clock, wall posters for a trashcan) does not raise its 1D heatmap.
+// Throws InputError if the arguments break these constraints.
+ElevationBand ElevationBandOfHeights(const ClassHeightRange& heights, double camera_height_m,
+                                     double near_m, double far_m, double margin);
+
+// The 1D heatmap of `maps` (SoftDetector::Detect's 2D heatmap, block grid of `block_px`, level-1
+// rows, value at the template centre) with column maxima taken over the rows whose centre
+// elevation lies in `band`, binned as ClassHeatmaps::bearing is (ColumnsToBearingHeatmap). A band
+// with no row gives an all-zero heatmap. Throws InputError if the heatmap does not fit `camera`
+// and `block_px` or num_bins < 1.
+BearingHeatmap BandedBearingHeatmap(const ClassHeatmaps& maps, const PanoramaCamera& camera,
+                                    int block_px, const ElevationBand& band, int num_bins);
 
 }  // namespace semloc::detection

@@ -14,6 +14,7 @@
 #include "core/error.h"
 #include "core/internal/opencv.h"
 #include "detection/templates.h"
+#include "harness/floor_plan_builder.h"
 #include "sim/degradation.h"
 #include "sim/simulator.h"
 
@@ -33,6 +34,8 @@ double MsSince(Clock::time_point start) {
 void WritePicture(const fs::path& path, const Panorama& panorama,
                   const detection::SoftDetection& detection,
                   const std::vector<std::vector<detection::LandmarkTruth>>& truths,
+                  const std::vector<BearingHeatmap>& soft,
+                  const std::vector<detection::ElevationBand>& bands,
                   const std::vector<BearingHeatmap>* hard) {
   const int w = panorama.camera.width / 2, h = panorama.camera.height / 2, plot_h = 90;
   cv::Mat rgb = semloc::internal::AsMat(panorama.rgb), bgr, small;
@@ -48,6 +51,13 @@ void WritePicture(const fs::path& path, const Panorama& panorama,
     cv::resize(heat8, heat_big, cv::Size(w, h), 0, 0, cv::INTER_NEAREST);
     cv::applyColorMap(heat_big, coloured, cv::COLORMAP_JET);
     cv::addWeighted(small, 0.5, coloured, 0.5, 0.0, blended);
+    // The rows the 1D heatmap takes its maxima from, between the two white lines.
+    for (double elevation : {bands[k].min_elevation, bands[k].max_elevation}) {
+      const double y = panorama.camera.YOfElevation(
+          std::clamp(elevation, panorama.camera.min_elevation, panorama.camera.max_elevation));
+      const int row = std::clamp(static_cast<int>(y / 2.0), 0, h - 1);
+      cv::line(blended, cv::Point(0, row), cv::Point(w - 1, row), cv::Scalar(255, 255, 255), 1);
+    }
     blended.copyTo(canvas(cv::Rect(0, top, w, h)));
     cv::putText(canvas, maps.class_name, cv::Point(6, top + 18), cv::FONT_HERSHEY_SIMPLEX, 0.55,
                 cv::Scalar(255, 255, 255), 2);
@@ -72,7 +82,7 @@ void WritePicture(const fs::path& path, const Panorama& panorama,
       }
     };
     if (hard) draw((*hard)[k], cv::Scalar(0, 0, 220));
-    draw(maps.bearing, cv::Scalar(0, 0, 0));
+    draw(soft[k], cv::Scalar(0, 0, 0));
     cv::line(canvas, cv::Point(0, base), cv::Point(w - 1, base), cv::Scalar(120, 120, 120), 1);
   }
   if (!cv::imwrite(path.string(), canvas))
@@ -100,6 +110,17 @@ std::string DetectEvalOptions::Validate() const {
   if (max_frames < 0) out << "DetectEvalOptions.max_frames = " << max_frames << ": must be >= 0\n";
   if (picture_stride < 0) {
     out << "DetectEvalOptions.picture_stride = " << picture_stride << ": must be >= 0\n";
+  }
+  if (!(class_band_margin_blocks >= 0.0 && std::isfinite(class_band_margin_blocks))) {
+    out << "DetectEvalOptions.class_band_margin_blocks = " << class_band_margin_blocks
+        << ": must be >= 0\n";
+  }
+  for (const auto& [name, h] : class_heights) {
+    if (!(h.min_centre_m <= h.max_centre_m && std::isfinite(h.min_centre_m) &&
+          std::isfinite(h.max_centre_m))) {
+      out << "DetectEvalOptions.class_heights[" << name << "] = " << h.min_centre_m << ".."
+          << h.max_centre_m << ": must be finite with min <= max\n";
+    }
   }
   return out.str();
 }
@@ -133,6 +154,35 @@ DetectEvalReport RunDetectEval(const scenes::SceneDescription& scene,
   report.templates = options.templates_dir ? detection::ReadTemplates(*options.templates_dir, names)
                                            : CutTemplates(scene, camera, options.cut_options);
   const detection::SoftDetector detector(options.soft_options, report.templates, camera);
+  const int block = options.soft_options.block_px;
+  if (options.class_bands) {
+    std::map<std::string, detection::ClassHeightRange> heights = ClassHeightsOf(scene);
+    for (const auto& [name, h] : options.class_heights) heights[name] = h;
+    const double smallest_scale =
+        *std::min_element(options.soft_options.scales.begin(), options.soft_options.scales.end());
+    const double near_m =
+        std::min(options.cut_options.distance_m * smallest_scale, options.max_range_m);
+    // Half a block row in elevation at the horizon (where the landmarks are).
+    const double y0 = camera.YOfElevation(0.0);
+    const double margin =
+        std::abs(camera.ElevationOfY(y0) -
+                 camera.ElevationOfY(y0 + options.class_band_margin_blocks * block));
+    for (const auto& t : report.templates) {
+      const auto it = heights.find(t.class_name);
+      if (it == heights.end()) {
+        throw InputError(Problem{.key = "class_heights",
+                                 .value = t.class_name,
+                                 .expected = "expected a height range for every class"});
+      }
+      report.bands.push_back(detection::ElevationBandOfHeights(
+          it->second, scene.robot.camera_height, near_m, options.max_range_m, margin));
+    }
+  } else {
+    for (size_t k = 0; k < report.templates.size(); ++k) {
+      report.bands.push_back(
+          {options.soft_options.band_min_elevation, options.soft_options.band_max_elevation});
+    }
+  }
   const sim::DegradationOptions degradation = sim::DegradationOptionsOf(scene);
   report.degraded = options.degrade && !degradation.IsIdentity();
   const double speed = scene.trajectory ? scene.trajectory->speed : 0.0;
@@ -163,7 +213,12 @@ DetectEvalReport RunDetectEval(const scenes::SceneDescription& scene,
     detect_ms += MsSince(start);
 
     std::vector<BearingHeatmap> soft_maps;
-    for (const auto& c : detection.classes) soft_maps.push_back(c.bearing);
+    for (size_t k = 0; k < detection.classes.size(); ++k) {
+      soft_maps.push_back(options.class_bands ? detection::BandedBearingHeatmap(
+                                                    detection.classes[k], camera, block,
+                                                    report.bands[k], options.soft_options.num_bins)
+                                              : detection.classes[k].bearing);
+    }
     const detection::HardResult hard =
         detection::DetectHard(soft_maps, names, options.hard_options);
     std::vector<std::vector<detection::LandmarkTruth>> truths(num_classes);
@@ -179,11 +234,19 @@ DetectEvalReport RunDetectEval(const scenes::SceneDescription& scene,
       soft_eval[k].AddPanorama(soft_maps[k], truths[k]);
       hard_eval[k].AddPanorama(hard.heatmaps[k], truths[k]);
     }
+    if (options.keep_heatmaps) {
+      report.soft_heatmaps.resize(num_classes);
+      report.truths.resize(num_classes);
+      for (size_t k = 0; k < num_classes; ++k) {
+        report.soft_heatmaps[k].push_back(soft_maps[k]);
+        report.truths[k].push_back(truths[k]);
+      }
+    }
     if (out && options.picture_stride > 0 && i % options.picture_stride == 0) {
       std::ostringstream name;
       name << "frame_" << std::setw(4) << std::setfill('0') << f << ".png";
-      WritePicture(*out / "pictures" / name.str(), frame.panorama, detection, truths,
-                   options.hard ? &hard.heatmaps : nullptr);
+      WritePicture(*out / "pictures" / name.str(), frame.panorama, detection, truths, soft_maps,
+                   report.bands, options.hard ? &hard.heatmaps : nullptr);
     }
     if (options.progress)
       options.progress(static_cast<int>(i) + 1, static_cast<int>(frames.size()));
@@ -203,6 +266,82 @@ DetectEvalReport RunDetectEval(const scenes::SceneDescription& scene,
     if (!csv) throw std::runtime_error("cannot write " + (*out / "detect_eval.csv").string());
   }
   return report;
+}
+
+std::map<std::string, detection::ClassHeightRange> ClassHeightsOf(
+    const scenes::SceneDescription& scene) {
+  const auto extents = ClassVerticalExtents(scene);
+  std::map<std::string, detection::ClassHeightRange> heights;
+  for (const scenes::LandmarkClass& c : scene.classes) {
+    const auto& e = extents.at(c.class_id - 1);
+    const double middle = 0.5 * (e.bottom_m + e.top_m);
+    bool any = false;
+    detection::ClassHeightRange range;
+    for (const scenes::ObjectInstance& o : scene.objects) {
+      if (o.class_id != c.class_id) continue;
+      const double z = o.placement.xyz.z() + middle;
+      range.min_centre_m = any ? std::min(range.min_centre_m, z) : z;
+      range.max_centre_m = any ? std::max(range.max_centre_m, z) : z;
+      any = true;
+    }
+    if (any) heights[c.name] = range;
+  }
+  return heights;
+}
+
+std::map<std::string, detection::ThresholdChoice> SelectHardThresholds(
+    const DetectEvalReport& report, const DetectEvalOptions& options) {
+  if (report.soft_heatmaps.size() != report.templates.size()) {
+    throw InputError(
+        Problem{.key = "keep_heatmaps", .expected = "expected a report run with keep_heatmaps"});
+  }
+  std::map<std::string, detection::ThresholdChoice> choices;
+  for (size_t k = 0; k < report.templates.size(); ++k) {
+    choices[report.templates[k].class_name] = detection::ChooseHardThreshold(
+        report.soft_heatmaps[k], report.truths[k], options.hard_options, options.eval_options);
+  }
+  return choices;
+}
+
+std::string HardThresholdsCsv(const std::map<std::string, detection::ThresholdChoice>& choices) {
+  std::ostringstream csv;
+  csv << "class,threshold,f1,true_positives,false_negatives,false_positives\n" << std::fixed;
+  for (const auto& [name, c] : choices) {
+    csv << name << "," << std::setprecision(2) << c.threshold << "," << std::setprecision(4) << c.f1
+        << "," << c.true_positives << "," << c.false_negatives << "," << c.false_positives << "\n";
+  }
+  return csv.str();
+}
+
+std::map<std::string, double> ReadHardThresholds(const fs::path& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(Problem{.file = path.string(), .expected = "cannot open the file"});
+  std::string line;
+  std::getline(in, line);
+  if (line.rfind("class,threshold", 0) != 0) {
+    throw InputError(Problem{.file = path.string(),
+                             .key = "line 1",
+                             .value = line,
+                             .expected = "expected the header class,threshold[,...]"});
+  }
+  std::map<std::string, double> thresholds;
+  for (int number = 2; std::getline(in, line); ++number) {
+    if (line.empty()) continue;
+    std::istringstream fields(line);
+    std::string name, value;
+    std::getline(fields, name, ',');
+    std::getline(fields, value, ',');
+    char* end = nullptr;
+    const double threshold = std::strtod(value.c_str(), &end);
+    if (name.empty() || value.empty() || *end != '\0' || !(threshold >= 0.0 && threshold <= 1.0)) {
+      throw InputError(Problem{.file = path.string(),
+                               .key = "line " + std::to_string(number),
+                               .value = line,
+                               .expected = "expected CLASS,THRESHOLD with a threshold in [0, 1]"});
+    }
+    thresholds[name] = threshold;
+  }
+  return thresholds;
 }
 
 std::string DetectEvalCsv(const DetectEvalReport& report) {

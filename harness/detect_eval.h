@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -10,6 +11,7 @@
 #include "detection/evaluation.h"
 #include "detection/hard_detector.h"
 #include "detection/soft_detector.h"
+#include "detection/templates.h"
 #include "harness/templates.h"
 #include "scenes/scene.h"
 
@@ -27,7 +29,25 @@ struct DetectEvalOptions {
   detection::SoftDetectorOptions soft_options = {.sigma_px = 1.5,
                                                  .band_min_elevation = -0.13962634015954636,
                                                  .band_max_elevation = 0.3490658503988659};
-  detection::HardDetectorOptions hard_options;
+  // Per-class elevation bands (an option beside seed 000, which takes the whole column): each
+  // class's 1D heatmap takes its column maxima only where the centre of one of its objects can
+  // appear (detection::ElevationBandOfHeights) for its height range (class_heights, else
+  // ClassHeightsOf(scene)), from the nearest distance the pyramid matches at template size
+  // (cut_options.distance_m times the smallest scale) to max_range_m, widened by
+  // class_band_margin_blocks block rows (half a block: the heatmap's rows are whole blocks). The
+  // soft options' band is then unused. On the station (45 frames) this raised AUC from 0.84 /
+  // 0.77 / 0.92 / 0.83 to 0.89 / 0.83 / 0.95 / 0.89 (clock / trashcan / payphone / ticket
+  // machine, 16 m templates): the soft floor is set by clutter at other heights.
+  bool class_bands = true;
+  std::map<std::string, detection::ClassHeightRange> class_heights;
+  double class_band_margin_blocks = 0.5;
+  // Hard detector (seed 000 Fig. 8). The per-class thresholds are F1-optimal on the held-out odd
+  // trajectory frames of the shipped station (`semloc detect-eval scenes/station.yaml
+  // --first-frame 1 --stride 2 --select-thresholds`), the README's table is of the even frames;
+  // other classes use default_threshold.
+  detection::HardDetectorOptions hard_options = {
+      .thresholds = {
+          {"clock", 0.75}, {"trashcan", 0.89}, {"payphone", 0.65}, {"ticket_machine", 0.61}}};
   detection::HeatmapEvalOptions eval_options;
   // Landmarks that count (issue 4): within this range and at least this visible.
   double max_range_m = 20.0;
@@ -46,6 +66,8 @@ struct DetectEvalOptions {
   // Pictures (seed 000 Fig. 3-4 style) of every picture_stride-th evaluated frame; 0 = none.
   int picture_stride = 15;
   std::function<void(int, int)> progress;  // (frames done, frames total); may be empty.
+  // Keep every frame's soft 1D heatmaps and truths in the report (for ChooseHardThreshold).
+  bool keep_heatmaps = false;
 
   std::string Validate() const;
 };
@@ -63,7 +85,30 @@ struct DetectEvalReport {
   double ms_render_per_frame = 0.0;
   double ms_detect_per_frame = 0.0;  // soft detector, all classes.
   std::vector<detection::SoftTemplate> templates;
+  // Per class (template order): the elevation band its 1D heatmap used.
+  std::vector<detection::ElevationBand> bands;
+  // With keep_heatmaps: [class][frame] soft 1D heatmaps and the class's visible landmarks.
+  std::vector<std::vector<BearingHeatmap>> soft_heatmaps;
+  std::vector<std::vector<std::vector<detection::LandmarkTruth>>> truths;
 };
+
+// Per class of `scene`, the range of heights above the floor of its objects' centres: each
+// instance's z plus the middle of its class mesh's vertical extent (ClassVerticalExtents). This is
+// what a user would write down for a real station ("clocks hang 5.5 m up"); no positions are used.
+// Throws std::runtime_error if a mesh cannot be loaded.
+std::map<std::string, detection::ClassHeightRange> ClassHeightsOf(
+    const scenes::SceneDescription& scene);
+
+// Per class of the report (which must have keep_heatmaps), ChooseHardThreshold with the options'
+// NMS and scoring. Throws InputError if the report kept no heatmaps.
+std::map<std::string, detection::ThresholdChoice> SelectHardThresholds(
+    const DetectEvalReport& report, const DetectEvalOptions& options);
+
+// hard_thresholds.csv: header class,threshold,f1,true_positives,false_negatives,false_positives.
+std::string HardThresholdsCsv(const std::map<std::string, detection::ThresholdChoice>& choices);
+// Reads the class and threshold columns of such a file (extra columns are ignored). Throws
+// InputError naming the file and line for a missing file, a bad header or a bad value.
+std::map<std::string, double> ReadHardThresholds(const std::filesystem::path& path);
 
 // Renders the scene's trajectory frames, runs the soft (and hard) detector on each and scores
 // the 1D heatmaps against the ground truth (detection::ClassEvaluator). If `out` is given, writes
