@@ -102,8 +102,16 @@ BlockHistograms ComputeHoge(const ImageF32& grey, const HogeOptions& options, bo
   const auto [lo, hi] = std::minmax_element(grey.data.begin(), grey.data.end());
   internal::HogeRowFilter filter(options);
   filter.Start(grey.data.data(), grey.width, grey.height, wrap_columns, *lo, *hi);
+  std::vector<float> planar(static_cast<size_t>(out.width_blocks) * out.num_bins);
   for (int by = 0; by < out.height_blocks; ++by) {
-    filter.BlockRow(by, &out.values[static_cast<size_t>(by) * out.width_blocks * out.num_bins]);
+    filter.BlockRow(by, planar.data());
+    float* row = &out.values[static_cast<size_t>(by) * out.width_blocks * out.num_bins];
+    for (int bin = 0; bin < out.num_bins; ++bin) {
+      for (int bx = 0; bx < out.width_blocks; ++bx) {
+        row[static_cast<size_t>(bx) * out.num_bins + bin] =
+            planar[static_cast<size_t>(bin) * out.width_blocks + bx];
+      }
+    }
   }
   return out;
 }

@@ -8,6 +8,9 @@
 #include <limits>
 #include <mutex>
 #include <sstream>
+#if defined(__SSE2__)
+#include <immintrin.h>
+#endif
 
 #include "core/angles.h"
 #include "core/error.h"
@@ -41,6 +44,7 @@ struct PreparedTemplate {
 struct TemplateLevel {
   bool fits = false;         // it fits the level's width and some base row places it.
   std::vector<int> columns;  // internal::PlacementColumns.
+  int rotation = -1;         // >= 0: columns[x] = (x + rotation) % width, the same grid.
   // The base rows placed at level row y: base_rows[row_start[y] .. row_start[y + 1]).
   std::vector<int> row_start, base_rows;
   std::vector<std::array<std::vector<Entry>, 2>> entries;  // [variant][0 HOGE, 1 HQC].
@@ -125,6 +129,86 @@ void GrowTo(std::vector<T>& buffer, size_t size) {
   if (buffer.size() < size) buffer.resize(size);
 }
 
+// Square roots in place. std::sqrt may set errno, which keeps compilers from vectorising it.
+void SqrtInPlace(float* values, int n) {
+  int i = 0;
+#if defined(__SSE2__)
+  for (; i + 4 <= n; i += 4) _mm_storeu_ps(values + i, _mm_sqrt_ps(_mm_loadu_ps(values + i)));
+#endif
+  for (; i < n; ++i) values[i] = std::sqrt(values[i]);
+}
+
+// Extends [lo, hi] by n values (none NaN).
+void ExtendRange(const float* values, int n, float& lo, float& hi) {
+  int i = 0;
+#if defined(__SSE2__)
+  __m128 l = _mm_set1_ps(lo), h = _mm_set1_ps(hi);
+  for (; i + 4 <= n; i += 4) {
+    const __m128 x = _mm_loadu_ps(values + i);
+    l = _mm_min_ps(l, x);
+    h = _mm_max_ps(h, x);
+  }
+  float ls[4], hs[4];
+  _mm_storeu_ps(ls, l);
+  _mm_storeu_ps(hs, h);
+  for (int k = 0; k < 4; ++k) lo = std::min(lo, ls[k]), hi = std::max(hi, hs[k]);
+#endif
+  for (; i < n; ++i) lo = std::min(lo, values[i]), hi = std::max(hi, values[i]);
+}
+
+// An interleaved RGB row as three float rows.
+template <typename T>
+[[gnu::always_inline]] inline void DeinterleaveOf(const T* __restrict rgb, int n,
+                                                  float* __restrict r, float* __restrict g,
+                                                  float* __restrict b) {
+  for (int u = 0; u < n; ++u) {
+    r[u] = static_cast<float>(rgb[3 * u]);
+    g[u] = static_cast<float>(rgb[3 * u + 1]);
+    b[u] = static_cast<float>(rgb[3 * u + 2]);
+  }
+}
+SEMLOC_SIMD_CLONES void Deinterleave(const std::uint8_t* rgb, int n, float* r, float* g, float* b) {
+  DeinterleaveOf(rgb, n, r, g, b);
+}
+SEMLOC_SIMD_CLONES void Deinterleave(const float* rgb, int n, float* r, float* g, float* b) {
+  DeinterleaveOf(rgb, n, r, g, b);
+}
+
+// GreyOf's grey values of a row.
+SEMLOC_SIMD_CLONES
+void GreyRow(const float* __restrict r, const float* __restrict g, const float* __restrict b, int n,
+             float* __restrict grey) {
+  for (int u = 0; u < n; ++u) grey[u] = 0.299f * r[u] + 0.587f * g[u] + 0.114f * b[u];
+}
+
+// maxima row r = max(maxima row r, min(values, 1)) for each listed base row r.
+SEMLOC_SIMD_CLONES
+void MaxIntoRows(const float* __restrict values, float* maxima, int n, const int* base_rows,
+                 int count) {
+  for (int i = 0; i < count; ++i) {
+    float* __restrict out = maxima + static_cast<size_t>(base_rows[i]) * n;
+    for (int x = 0; x < n; ++x) {
+      const float value = values[x] < 1.0f ? values[x] : 1.0f;
+      out[x] = out[x] < value ? value : out[x];
+    }
+  }
+}
+
+// HQC colour indices (r * k + g) * k + b of a row: each level is the number of the quantiser's
+// thresholds at or below the value, so the index is a sum of comparisons.
+SEMLOC_SIMD_CLONES
+void ColourRow(const float* __restrict r, const float* __restrict g, const float* __restrict b,
+               int n, const float* thresholds, int k, std::uint16_t* __restrict colour) {
+  for (int u = 0; u < n; ++u) colour[u] = 0;
+  const std::uint16_t kr = static_cast<std::uint16_t>(k * k), kg = static_cast<std::uint16_t>(k);
+  for (int i = 0; i < k - 1; ++i) {
+    const float t = thresholds[i];
+    for (int u = 0; u < n; ++u) {
+      colour[u] += (r[u] >= t ? kr : 0) + (g[u] >= t ? kg : 0) + (b[u] >= t ? 1 : 0);
+    }
+  }
+}
+
 }  // namespace
 
 HogeOptions SoftDetectorOptions::hoge() const {
@@ -172,10 +256,11 @@ struct DetectBuffers {
   std::vector<float> grey;              // the level's grey image.
   std::vector<std::uint16_t> colour;    // the level's HQC plane per pixel (rows of whole blocks).
   std::vector<float> rgb_row, scratch;  // one resampled row and the resampler's scratch.
+  std::vector<float> planar;            // one row as R, G, B rows.
   std::vector<float> histograms;        // one block row of HOGE histograms.
   std::vector<std::uint8_t> counts;     // one block row of HQC counts, [plane][bx].
   std::array<std::vector<float>, 2> rings;  // [feature][plane][ring row][column], sqrt(h_I).
-  std::vector<float> acc, correlation;      // one level row of eq. 3.
+  std::vector<float> correlation;           // one level row of eq. 3.
   std::vector<const float*> rows;           // one Entry list's feature rows...
   std::vector<float> weights;               // ...and weights.
   std::vector<float> maxima;  // eq. 3 maxima over levels, [template][variant][feature] base grid.
@@ -198,7 +283,6 @@ struct SoftDetector::Impl {
   std::vector<Level> levels;
   std::vector<char> row_in_band;  // per base row.
   internal::ColourQuantiser quantiser{4};
-  std::vector<float> sqrt_of_count;  // sqrt(n / block^2): HQC's sqrt(h_I) of n pixels.
   // Detect(rgb)'s workspace; a call that finds it taken uses a temporary one.
   std::mutex workspace_mutex;
   Workspace workspace;
@@ -289,10 +373,6 @@ SoftDetector::SoftDetector(const SoftDetectorOptions& options, std::vector<SoftT
 
   const int k = options.hqc_levels_per_channel;
   impl_->quantiser = internal::ColourQuantiser(k);
-  impl_->sqrt_of_count.resize(block * block + 1);
-  for (int n = 0; n <= block * block; ++n) {
-    impl_->sqrt_of_count[n] = std::sqrt(static_cast<float>(n) / (block * block));
-  }
   for (double scale : options.scales) {
     Level level;
     level.size = internal::PyramidLevelSize(camera.width, camera.height, scale, block);
@@ -316,6 +396,12 @@ SoftDetector::SoftDetector(const SoftDetectorOptions& options, std::vector<SoftT
         // The template does not fit otherwise: it adds nothing to the maximum over scales.
         tl.columns = internal::PlacementColumns(impl_->base.width_blocks, level.size.width_blocks,
                                                 t.width_blocks);
+        if (level.size.width_blocks == impl_->base.width_blocks) {
+          tl.rotation = tl.columns[0];
+          for (int x = 0; x < impl_->base.width_blocks; ++x) {
+            if (tl.columns[x] != (x + tl.rotation) % impl_->base.width_blocks) tl.rotation = -1;
+          }
+        }
         tl.row_start.assign(level.size.height_blocks + 1, 0);
         for (int r : rows) {
           if (r >= 0) ++tl.row_start[r + 1];
@@ -336,7 +422,9 @@ SoftDetector::SoftDetector(const SoftDetectorOptions& options, std::vector<SoftT
                 for (int tx = 0; tx < h.width_blocks; ++tx) {
                   const float value = h.at(tx, ty, bin);
                   if (!(value > 0.0f)) continue;
-                  entries[feature].push_back({bin, ty, tx, std::sqrt(value)});
+                  // 1 / b_T of eq. 3 folded into the weight.
+                  entries[feature].push_back(
+                      {bin, ty, tx, static_cast<float>(std::sqrt(value) / t.used_blocks)});
                   if (feature == 1) colour_used[bin] = 1;
                 }
               }
@@ -410,75 +498,46 @@ struct LevelRun {
   const Level& level;
   const std::vector<PreparedTemplate>& templates;
   const internal::ColourQuantiser& quantiser;
-  const std::vector<float>& sqrt_of_count;
   int num_variants = 0;
   int block = 0;
   int base_width = 0;
   size_t base_size = 0;
 };
 
-// Grey values (and their range) and HQC planes per pixel of a level, row by row from the
+// Grey values (and their range) and HQC colours per pixel of a level, row by row from the
 // panorama: its own pixels, a streamed area average, or (growing levels) a resampled copy.
 void LevelPixels(const LevelRun& run, const ImageRgb8& rgb, DetectBuffers& ws, float& lo,
                  float& hi) {
   const Level& level = run.level;
   const int w = level.size.width_px, h = level.size.height_px;
   const int block_rows_px = level.size.height_blocks * run.block;
-  const int k = run.quantiser.k();
-  const std::uint16_t* plane_of_colour = level.plane_of_colour.data();
   lo = std::numeric_limits<float>::infinity();
   hi = -lo;
-  if (level.is_input_size) {
-    std::array<int, 256> r_part, g_part;
-    for (int v = 0; v < 256; ++v) {
-      const int q = run.quantiser.Level8(static_cast<std::uint8_t>(v));
-      r_part[v] = q * k * k;
-      g_part[v] = q * k;
+  ImageF32 grown;
+  if (!level.is_input_size && !level.shrinks) grown = internal::ResizeArea(rgb, w, h);
+  GrowTo(ws.rgb_row, static_cast<size_t>(w) * 3);
+  GrowTo(ws.scratch, static_cast<size_t>(rgb.width) * 3);
+  GrowTo(ws.planar, static_cast<size_t>(w) * 3);
+  float* r = ws.planar.data();
+  float* g = r + w;
+  float* b = g + w;
+  for (int y = 0; y < h; ++y) {
+    if (level.is_input_size) {
+      Deinterleave(&rgb.data[static_cast<size_t>(y) * w * 3], w, r, g, b);
+    } else if (level.shrinks) {
+      level.resizer.Row(rgb.data.data(), y, ws.scratch.data(), ws.rgb_row.data());
+      Deinterleave(ws.rgb_row.data(), w, r, g, b);
+    } else {
+      Deinterleave(&grown.data[static_cast<size_t>(y) * w * 3], w, r, g, b);
     }
-    for (int y = 0; y < h; ++y) {
-      const std::uint8_t* row = &rgb.data[static_cast<size_t>(y) * w * 3];
-      float* grey = &ws.grey[static_cast<size_t>(y) * w];
-      for (int u = 0; u < w; ++u) {
-        grey[u] = 0.299f * static_cast<float>(row[3 * u]) +
-                  0.587f * static_cast<float>(row[3 * u + 1]) +
-                  0.114f * static_cast<float>(row[3 * u + 2]);
-      }
-      if (y < block_rows_px) {
-        std::uint16_t* colour = &ws.colour[static_cast<size_t>(y) * w];
-        for (int u = 0; u < w; ++u) {
-          colour[u] = plane_of_colour[r_part[row[3 * u]] + g_part[row[3 * u + 1]] +
-                                      run.quantiser.Level8(row[3 * u + 2])];
-        }
-      }
-    }
-  } else {
-    ImageF32 grown;
-    if (!level.shrinks) grown = internal::ResizeArea(rgb, w, h);
-    GrowTo(ws.rgb_row, static_cast<size_t>(w) * 3);
-    GrowTo(ws.scratch, static_cast<size_t>(rgb.width) * 3);
-    for (int y = 0; y < h; ++y) {
-      const float* row = ws.rgb_row.data();
-      if (level.shrinks) {
-        level.resizer.Row(rgb.data.data(), y, ws.scratch.data(), ws.rgb_row.data());
-      } else {
-        row = &grown.data[static_cast<size_t>(y) * w * 3];
-      }
-      float* grey = &ws.grey[static_cast<size_t>(y) * w];
-      for (int u = 0; u < w; ++u) {
-        grey[u] = 0.299f * row[3 * u] + 0.587f * row[3 * u + 1] + 0.114f * row[3 * u + 2];
-      }
-      if (y < block_rows_px) {
-        std::uint16_t* colour = &ws.colour[static_cast<size_t>(y) * w];
-        for (int u = 0; u < w; ++u) {
-          colour[u] =
-              plane_of_colour[run.quantiser.Index(row[3 * u], row[3 * u + 1], row[3 * u + 2])];
-        }
-      }
+    float* grey = &ws.grey[static_cast<size_t>(y) * w];
+    GreyRow(r, g, b, w, grey);
+    ExtendRange(grey, w, lo, hi);
+    if (y < block_rows_px) {
+      ColourRow(r, g, b, w, run.quantiser.thresholds().data(), run.quantiser.k(),
+                &ws.colour[static_cast<size_t>(y) * w]);
     }
   }
-  const auto [min, max] = std::minmax_element(ws.grey.begin(), ws.grey.begin() + size_t{1} * w * h);
-  lo = *min;
-  hi = *max;
 }
 
 // Eq. 3 at level row y for every template variant and feature from the feature rows held in the
@@ -489,7 +548,6 @@ void CorrelateRow(const LevelRun& run, int y, DetectBuffers& ws) {
   for (size_t t = 0; t < level.templates.size(); ++t) {
     const TemplateLevel& tl = level.templates[t];
     if (!tl.fits || tl.row_start[y] == tl.row_start[y + 1]) continue;
-    const double inverse_blocks = 1.0 / run.templates[t].used_blocks;  // b_T, eq. 3.
     for (int v = 0; v < run.num_variants; ++v) {
       for (int feature = 0; feature < 2; ++feature) {
         const std::vector<Entry>& entries = tl.entries[v][feature];
@@ -501,17 +559,21 @@ void CorrelateRow(const LevelRun& run, int y, DetectBuffers& ws) {
               rings + (static_cast<size_t>(e.plane) * ring + (y + e.ty) % ring) * stride + e.tx;
           ws.weights[i] = e.weight;
         }
-        AccumulateRows(ws.acc.data(), wb, ws.rows.data(), ws.weights.data(),
+        // Eq. 3's Corr (terms >= 0; at most 1 but for rounding), then its maxima over levels.
+        float* correlation = ws.correlation.data();
+        AccumulateRows(correlation, wb, ws.rows.data(), ws.weights.data(),
                        static_cast<int>(entries.size()));
-        for (int x = 0; x < wb; ++x) {
-          ws.correlation[x] =
-              std::clamp(static_cast<float>(ws.acc[x] * inverse_blocks), 0.0f, 1.0f);
-        }
         float* maxima = &ws.maxima[((t * run.num_variants + v) * 2 + feature) * run.base_size];
-        for (int i = tl.row_start[y]; i < tl.row_start[y + 1]; ++i) {
-          float* out = maxima + static_cast<size_t>(tl.base_rows[i]) * run.base_width;
-          for (int x = 0; x < run.base_width; ++x) {
-            out[x] = std::max(out[x], ws.correlation[tl.columns[x]]);
+        if (tl.rotation >= 0) {
+          std::copy(correlation, correlation + tl.rotation, correlation + wb);
+          MaxIntoRows(correlation + tl.rotation, maxima, run.base_width,
+                      &tl.base_rows[0] + tl.row_start[y], tl.row_start[y + 1] - tl.row_start[y]);
+        } else {
+          for (int i = tl.row_start[y]; i < tl.row_start[y + 1]; ++i) {
+            float* out = maxima + static_cast<size_t>(tl.base_rows[i]) * run.base_width;
+            for (int x = 0; x < run.base_width; ++x) {
+              out[x] = std::max(out[x], std::min(correlation[tl.columns[x]], 1.0f));
+            }
           }
         }
       }
@@ -535,8 +597,7 @@ void DetectLevel(const LevelRun& run, const ImageRgb8& rgb, internal::HogeRowFil
   GrowTo(ws.rings[1], static_cast<size_t>(std::max(hqc_planes, 1)) * ring * stride);
   GrowTo(ws.histograms, static_cast<size_t>(wb) * hoge_bins);
   GrowTo(ws.counts, static_cast<size_t>(hqc_planes + 1) * wb);
-  GrowTo(ws.acc, wb);
-  GrowTo(ws.correlation, wb);
+  GrowTo(ws.correlation, 2 * wb);  // room to repeat a rotation's first columns.
   size_t most_entries = 0;
   for (const TemplateLevel& tl : level.templates) {
     for (const auto& entries : tl.entries) {
@@ -555,25 +616,39 @@ void DetectLevel(const LevelRun& run, const ImageRgb8& rgb, internal::HogeRowFil
     hoge.BlockRow(by, ws.histograms.data());
     for (int bin = 0; bin < hoge_bins; ++bin) {
       float* row = &ws.rings[0][(static_cast<size_t>(bin) * ring + slot) * stride];
-      for (int bx = 0; bx < wb; ++bx) {
-        const float value = ws.histograms[static_cast<size_t>(bx) * hoge_bins + bin];
-        row[bx] = value > 0.0f ? std::sqrt(value) : 0.0f;
-      }
+      const float* hist = &ws.histograms[static_cast<size_t>(bin) * wb];
+      std::copy(hist, hist + wb, row);
+      SqrtInPlace(row, wb);  // histograms are >= 0.
       repeat_seam(row);
     }
     if (hqc_planes > 0) {
       std::uint8_t* counts = ws.counts.data();
       std::memset(counts, 0, static_cast<size_t>(hqc_planes + 1) * wb);
+      const std::uint16_t* plane_of_colour = level.plane_of_colour.data();
       for (int v = by * block; v < (by + 1) * block; ++v) {
         const std::uint16_t* colour = &ws.colour[static_cast<size_t>(v) * w];
         for (int bx = 0; bx < wb; ++bx) {
-          for (int u = bx * block; u < (bx + 1) * block; ++u) ++counts[colour[u] * wb + bx];
+          // Runs of one colour are added at once: neighbours mostly share a colour, and
+          // incrementing one counter pixel after pixel waits on the previous store each time.
+          const std::uint16_t* c = colour + bx * block;
+          int run_colour = c[0], run_length = 1;
+          for (int i = 1; i < block; ++i) {
+            if (c[i] == run_colour) {
+              ++run_length;
+            } else {
+              counts[plane_of_colour[run_colour] * wb + bx] += run_length;
+              run_colour = c[i], run_length = 1;
+            }
+          }
+          counts[plane_of_colour[run_colour] * wb + bx] += run_length;
         }
       }
+      const float pixels = static_cast<float>(block * block);
       for (int plane = 0; plane < hqc_planes; ++plane) {
         float* row = &ws.rings[1][(static_cast<size_t>(plane) * ring + slot) * stride];
         const std::uint8_t* c = counts + static_cast<size_t>(plane) * wb;
-        for (int bx = 0; bx < wb; ++bx) row[bx] = run.sqrt_of_count[c[bx]];
+        for (int bx = 0; bx < wb; ++bx) row[bx] = static_cast<float>(c[bx]) / pixels;
+        SqrtInPlace(row, wb);  // sqrt(h_I) of eq. 3.
         repeat_seam(row);
       }
     }
@@ -616,7 +691,6 @@ SoftDetection SoftDetector::Detect(const ImageRgb8& rgb, Workspace& workspace) c
     const LevelRun run{.level = level,
                        .templates = im.templates,
                        .quantiser = im.quantiser,
-                       .sqrt_of_count = im.sqrt_of_count,
                        .num_variants = num_variants,
                        .block = im.options.block_px,
                        .base_width = bw,

@@ -135,13 +135,154 @@ void HorizontalProducts(const float* vq, const float* vp, const float* vo, const
   }
 }
 
+// The same two kernels for a radius known at compile time: the taps unroll and the three sums
+// stay in registers, one pass over the row instead of one per tap.
+template <int R>
+[[gnu::always_inline]] inline void VerticalFactorsFixed(const float* const* rows, const float* q,
+                                                        const float* p, const float* o, int n,
+                                                        float* __restrict vq, float* __restrict vp,
+                                                        float* __restrict vo) {
+  constexpr int kTaps = 2 * R + 1;
+  const float* row[kTaps];
+  float wq[kTaps], wp[kTaps], wo[kTaps];
+  for (int j = 0; j < kTaps; ++j) row[j] = rows[j], wq[j] = q[j], wp[j] = p[j], wo[j] = o[j];
+#pragma GCC ivdep
+  for (int u = 0; u < n; ++u) {
+    float sq = 0.0f, sp = 0.0f, so = 0.0f;
+    for (int j = 0; j < kTaps; ++j) {
+      const float x = row[j][u];
+      sq += wq[j] * x;
+      sp += wp[j] * x;
+      so += wo[j] * x;
+    }
+    vq[u] = sq, vp[u] = sp, vo[u] = so;
+  }
+}
+
+template <int R>
+[[gnu::always_inline]] inline void HorizontalProductsFixed(const float* vq, const float* vp,
+                                                           const float* vo, const float* p,
+                                                           const float* q, const float* o, int n,
+                                                           float* __restrict products) {
+  constexpr int kTaps = 2 * R + 1;
+  float wp[kTaps], wq[kTaps], wo[kTaps];
+  for (int i = 0; i < kTaps; ++i) wp[i] = p[i], wq[i] = q[i], wo[i] = o[i];
+  float* __restrict saa = products;
+  float* __restrict sbb = products + n;
+  float* __restrict scc = products + 2 * n;
+  float* __restrict sab = products + 3 * n;
+  float* __restrict sac = products + 4 * n;
+  float* __restrict sbc = products + 5 * n;
+#pragma GCC ivdep
+  for (int u = 0; u < n; ++u) {
+    float a = 0.0f, b = 0.0f, c = 0.0f;
+    for (int i = 0; i < kTaps; ++i) {
+      a += wp[i] * vq[u + i];
+      b += wo[i] * vo[u + i];
+      c += wq[i] * vp[u + i];
+    }
+    saa[u] += a * a;
+    sbb[u] += b * b;
+    scc[u] += c * c;
+    sab[u] += a * b;
+    sac[u] += a * c;
+    sbc[u] += b * c;
+  }
+}
+
+#define SEMLOC_G2_FIXED(R)                                                                         \
+  SEMLOC_SIMD_CLONES void VerticalFactors##R(const float* const* rows, const float* q,             \
+                                             const float* p, const float* o, int n, float* vq,     \
+                                             float* vp, float* vo) {                               \
+    VerticalFactorsFixed<R>(rows, q, p, o, n, vq, vp, vo);                                         \
+  }                                                                                                \
+  SEMLOC_SIMD_CLONES void HorizontalProducts##R(const float* vq, const float* vp, const float* vo, \
+                                                const float* p, const float* q, const float* o,    \
+                                                int n, float* products) {                          \
+    HorizontalProductsFixed<R>(vq, vp, vo, p, q, o, n, products);                                  \
+  }
+SEMLOC_G2_FIXED(2)
+SEMLOC_G2_FIXED(3)
+SEMLOC_G2_FIXED(4)
+SEMLOC_G2_FIXED(5)
+SEMLOC_G2_FIXED(6)
+#undef SEMLOC_G2_FIXED
+
+using VerticalKernel = void (*)(const float* const*, const float*, const float*, const float*, int,
+                                float*, float*, float*);
+using HorizontalKernel = void (*)(const float*, const float*, const float*, const float*,
+                                  const float*, const float*, int, float*);
+// Kernels for radii 2 .. 6 (sigma 0.5 .. 2 px), nullptr otherwise.
+VerticalKernel VerticalKernelFor(int radius) {
+  switch (radius) {
+    case 2:
+      return VerticalFactors2;
+    case 3:
+      return VerticalFactors3;
+    case 4:
+      return VerticalFactors4;
+    case 5:
+      return VerticalFactors5;
+    case 6:
+      return VerticalFactors6;
+    default:
+      return nullptr;
+  }
+}
+HorizontalKernel HorizontalKernelFor(int radius) {
+  switch (radius) {
+    case 2:
+      return HorizontalProducts2;
+    case 3:
+      return HorizontalProducts3;
+    case 4:
+      return HorizontalProducts4;
+    case 5:
+      return HorizontalProducts5;
+    case 6:
+      return HorizontalProducts6;
+    default:
+      return nullptr;
+  }
+}
+
+// Energies of eq. 1 and histograms of eq. 2 for n blocks from their six product sums
+// (sums[k * n + bx]), written planar: histograms[bin * n + bx].
+SEMLOC_SIMD_CLONES
+void BlockHistogramsOf(const double* sums, int n, const SteeringWeights* steer, int orientations,
+                       double epsilon, double* __restrict energy, double* __restrict total,
+                       float* __restrict histograms) {
+  for (int bx = 0; bx < n; ++bx) total[bx] = 0.0;
+  for (int t = 0; t < orientations; ++t) {
+    // r_t = al a + be b + ga c, so sum r_t^2 is a quadratic form in the six product sums.
+    const double aa = steer[t].a * steer[t].a, bb = steer[t].b * steer[t].b;
+    const double cc = steer[t].c * steer[t].c, ab = 2.0 * steer[t].a * steer[t].b;
+    const double ac = 2.0 * steer[t].a * steer[t].c, bc = 2.0 * steer[t].b * steer[t].c;
+    double* e = energy + static_cast<size_t>(t) * n;
+    for (int bx = 0; bx < n; ++bx) {
+      const double value = aa * sums[bx] + bb * sums[n + bx] + cc * sums[2 * n + bx] +
+                           ab * sums[3 * n + bx] + ac * sums[4 * n + bx] + bc * sums[5 * n + bx];
+      e[bx] = value > 0.0 ? value : 0.0;
+      total[bx] += e[bx];
+    }
+  }
+  // total becomes 1 / (epsilon + total), eq. 2's normalisation.
+  for (int bx = 0; bx < n; ++bx) total[bx] = 1.0 / (epsilon + total[bx]);
+  for (int t = 0; t < orientations; ++t) {
+    const double* e = energy + static_cast<size_t>(t) * n;
+    float* h = histograms + static_cast<size_t>(t) * n;
+    for (int bx = 0; bx < n; ++bx) h[bx] = static_cast<float>(e[bx] * total[bx]);
+  }
+  float* h = histograms + static_cast<size_t>(orientations) * n;
+  for (int bx = 0; bx < n; ++bx) h[bx] = static_cast<float>(epsilon * total[bx]);
+}
+
 }  // namespace
 
 HogeRowFilter::HogeRowFilter(const HogeOptions& options)
     : options_(options),
       taps_(MakeG2Taps(options.sigma_px)),
-      steer_(SteeringOf(options.num_orientations)),
-      energy_(options.num_orientations) {}
+      steer_(SteeringOf(options.num_orientations)) {}
 
 void HogeRowFilter::Start(const float* grey, int width, int height, bool wrap_columns, float lo,
                           float hi) {
@@ -169,6 +310,8 @@ void HogeRowFilter::BlockRow(int by, float* histograms) {
   float* a = vo + padded;
   float* b = a + n;
   float* c = b + n;
+  const VerticalKernel vertical = VerticalKernelFor(r);
+  const HorizontalKernel horizontal = HorizontalKernelFor(r);
   std::fill(products_.begin(), products_.end(), 0.0f);
   std::vector<const float*>& rows = rows_;
   rows.resize(taps);
@@ -178,45 +321,45 @@ void HogeRowFilter::BlockRow(int by, float* histograms) {
                             cv::borderInterpolate(v + j - r, height_, cv::BORDER_REFLECT_101)) *
                             n;
     }
-    VerticalFactors(rows.data(), taps_.q.data(), taps_.p.data(), taps_.o.data(), taps, n, vq + r,
-                    vp + r, vo + r);
+    if (vertical) {
+      vertical(rows.data(), taps_.q.data(), taps_.p.data(), taps_.o.data(), n, vq + r, vp + r,
+               vo + r);
+    } else {
+      VerticalFactors(rows.data(), taps_.q.data(), taps_.p.data(), taps_.o.data(), taps, n, vq + r,
+                      vp + r, vo + r);
+    }
     for (int i = 0; i < padded; ++i) {
       if (i >= r && i < n + r) continue;
       const int from = column_of_padded_[i] + r;
       vq[i] = vq[from], vp[i] = vp[from], vo[i] = vo[from];
     }
-    HorizontalProducts(vq, vp, vo, taps_.p.data(), taps_.q.data(), taps_.o.data(), taps, n, a, b, c,
-                       products_.data());
-  }
-  const int bins = num_bins(), orientations = options_.num_orientations;
-  for (int bx = 0; bx < n / block; ++bx) {
-    double s[6];
-    for (int k = 0; k < 6; ++k) {
-      const float* row = &products_[static_cast<size_t>(k) * n + bx * block];
-      float sum = 0.0f;
-      for (int u = 0; u < block; ++u) sum += row[u];
-      s[k] = sum;
-    }
-    // Eq. 1 summed over the block for all orientations at once: the steered response is
-    // r_t = al a + be b + ga c, so sum r_t^2 is a quadratic form in the six product sums.
-    double total = 0.0;
-    for (int t = 0; t < orientations; ++t) {
-      const SteeringWeights& w = steer_[t];
-      const double e = w.a * w.a * s[0] + w.b * w.b * s[1] + w.c * w.c * s[2] +
-                       2.0 * (w.a * w.b * s[3] + w.a * w.c * s[4] + w.b * w.c * s[5]);
-      energy_[t] = std::max(0.0, e);
-      total += energy_[t];
-    }
-    float* h = histograms + static_cast<size_t>(bx) * bins;
-    const double denominator = epsilon_ + total;  // eq. 2.
-    // epsilon is 0 only for a constant image, whose energies are rounding noise.
-    if (epsilon_ > 0.0) {
-      for (int t = 0; t < orientations; ++t) h[t] = static_cast<float>(energy_[t] / denominator);
-      h[bins - 1] = static_cast<float>(epsilon_ / denominator);
+    if (horizontal) {
+      horizontal(vq, vp, vo, taps_.p.data(), taps_.q.data(), taps_.o.data(), n, products_.data());
     } else {
-      std::fill(h, h + bins - 1, 0.0f);
-      h[bins - 1] = 1.0f;  // a constant image: no structure at all.
+      HorizontalProducts(vq, vp, vo, taps_.p.data(), taps_.q.data(), taps_.o.data(), taps, n, a, b,
+                         c, products_.data());
     }
+  }
+  const int blocks = n / block;
+  sums_.resize(static_cast<size_t>(blocks) * 6);
+  energy_.resize(static_cast<size_t>(blocks) * (options_.num_orientations + 1));
+  for (int k = 0; k < 6; ++k) {
+    const float* row = &products_[static_cast<size_t>(k) * n];
+    for (int bx = 0; bx < blocks; ++bx) {
+      float sum = 0.0f;
+      for (int u = bx * block; u < (bx + 1) * block; ++u) sum += row[u];
+      sums_[static_cast<size_t>(k) * blocks + bx] = sum;
+    }
+  }
+  if (epsilon_ > 0.0) {
+    BlockHistogramsOf(
+        sums_.data(), blocks, steer_.data(), options_.num_orientations, epsilon_, energy_.data(),
+        energy_.data() + static_cast<size_t>(blocks) * options_.num_orientations, histograms);
+  } else {
+    // epsilon is 0 only for a constant image, whose energies are rounding noise: no structure.
+    std::fill(histograms, histograms + static_cast<size_t>(blocks) * options_.num_orientations,
+              0.0f);
+    std::fill_n(histograms + static_cast<size_t>(blocks) * options_.num_orientations, blocks, 1.0f);
   }
 }
 

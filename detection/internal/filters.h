@@ -62,6 +62,7 @@ class ColourQuantiser {
  public:
   explicit ColourQuantiser(int k);
   int k() const { return k_; }
+  const std::vector<float>& thresholds() const { return thresholds_; }
   int Level(float value) const {
     int level = 0;
     for (float t : thresholds_) level += value >= t;
@@ -89,8 +90,8 @@ class HogeRowFilter {
   // Starts on a row-major width x height grey image (kept by pointer until the next Start) whose
   // values lie in [lo, hi] (epsilon of eq. 2 comes from hi - lo, see HogeOptions).
   void Start(const float* grey, int width, int height, bool wrap_columns, float lo, float hi);
-  // Histograms of block row `by` (< height / block_px), [bx * num_bins() + bin] for
-  // bx < width / block_px.
+  // Histograms of block row `by` (< height / block_px), planar: [bin * blocks + bx] for
+  // bx < blocks = width / block_px.
   void BlockRow(int by, float* histograms);
 
  private:
@@ -104,7 +105,7 @@ class HogeRowFilter {
   std::vector<float> vq_, vp_, vo_;    // vertical factors of one row, padded.
   std::vector<float> products_;        // six product sums over a block row's pixel rows.
   std::vector<const float*> rows_;     // the vertical taps' image rows.
-  std::vector<double> energy_;
+  std::vector<double> sums_, energy_;  // per block of the row: six sums, energies and total.
 };
 
 }  // namespace semloc::detection::internal
