@@ -335,7 +335,8 @@ int DetectEval(const DetectEvalFlags& flags, std::ostream& out, std::ostream& er
       << report.ms_detect_per_frame << " ms soft detection per frame\n";
   if (dir) out << "wrote " << (*dir / "detect_eval.csv").string() << ", templates/, pictures/\n";
   if (flags.select_thresholds) {
-    const std::string csv = harness::HardThresholdsCsv(harness::SelectHardThresholds(report, options));
+    const std::string csv =
+        harness::HardThresholdsCsv(harness::SelectHardThresholds(report, options));
     out << "hard thresholds (F1-optimal on these frames):\n" << csv;
     if (dir) {
       const fs::path path = *dir / "hard_thresholds.csv";
@@ -565,13 +566,15 @@ int Run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   detect_eval->add_option("--scales", detect_eval_flags.scales, "pyramid scales, e.g. 1,0.75,0.5")
       ->delimiter(',');
   detect_eval
-      ->add_option("--band", detect_eval_flags.band_deg,
-                   "MIN_DEG,MAX_DEG elevation band of every class's 1D heatmap (instead of per-class bands)")
+      ->add_option(
+          "--band", detect_eval_flags.band_deg,
+          "MIN_DEG,MAX_DEG elevation band of every class's 1D heatmap (instead of per-class bands)")
       ->delimiter(',');
   detect_eval->add_option("--template-distance", detect_eval_flags.template_distance_m,
                           "metres from the instance the templates are cut at");
-  detect_eval->add_option("--first-frame", detect_eval_flags.first_frame,
-                          "first trajectory frame (with --stride 2: 0 = even, 1 = odd frames)")
+  detect_eval
+      ->add_option("--first-frame", detect_eval_flags.first_frame,
+                   "first trajectory frame (with --stride 2: 0 = even, 1 = odd frames)")
       ->check(CLI::NonNegativeNumber);
   detect_eval->add_flag("--no-class-bands", detect_eval_flags.no_class_bands,
                         "one elevation band for every class (--band) instead of per-class bands "

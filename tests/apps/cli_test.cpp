@@ -115,5 +115,31 @@ TEST(Cli, RenderWritesTheFiveFilesWithConsistentSizes) {
   EXPECT_EQ(mismatched, 0);
 }
 
+TEST(Cli, DetectEvalRejectsAMissingThresholdFileNamingIt) {
+  const Result r = RunSemloc({"detect-eval", kStation, "--hard-thresholds", "/nonexistent/t.csv"});
+  EXPECT_EQ(r.status, kExitBadInput);
+  EXPECT_THAT(r.err, HasSubstr("/nonexistent/t.csv"));
+}
+
+// One frame: the thresholds chosen on it are written, and read back by --hard-thresholds.
+TEST(Cli, DetectEvalSelectsThresholdsAndLoadsThemBack) {
+  const fs::path dir = TempDir("detect_eval_thresholds");
+  const Result chosen = RunSemloc({"detect-eval", kStation, "--frames", "1", "--first-frame", "1",
+                                   "--select-thresholds", "--out", dir.string()});
+  ASSERT_EQ(chosen.status, kExitOk) << chosen.err;
+  EXPECT_THAT(chosen.out, HasSubstr("class,threshold,f1"));
+  const fs::path csv = dir / "hard_thresholds.csv";
+  ASSERT_TRUE(fs::exists(csv));
+  std::ifstream in(csv);
+  std::string header;
+  std::getline(in, header);
+  EXPECT_EQ(header, "class,threshold,f1,true_positives,false_negatives,false_positives");
+  const Result loaded = RunSemloc({"detect-eval", kStation, "--frames", "1", "--detector", "hard",
+                                   "--hard-thresholds", csv.string()});
+  EXPECT_EQ(loaded.status, kExitOk) << loaded.err;
+  EXPECT_THAT(loaded.out, HasSubstr("hard,clock,"));
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace semloc::cli
