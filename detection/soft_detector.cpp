@@ -107,8 +107,18 @@ void KeepUsedBlocks(const std::vector<char>& used, BlockHistograms& h) {
 SEMLOC_SIMD_CLONES
 void AccumulateRows(float* __restrict acc, int n, const float* const* rows, const float* weights,
                     int count) {
-  std::memset(acc, 0, sizeof(float) * n);
   int i = 0;
+  if (count >= 4) {
+    const float* __restrict r0 = rows[0];
+    const float* __restrict r1 = rows[1];
+    const float* __restrict r2 = rows[2];
+    const float* __restrict r3 = rows[3];
+    const float w0 = weights[0], w1 = weights[1], w2 = weights[2], w3 = weights[3];
+    for (int x = 0; x < n; ++x) acc[x] = w0 * r0[x] + w1 * r1[x] + w2 * r2[x] + w3 * r3[x];
+    i = 4;
+  } else {
+    std::memset(acc, 0, sizeof(float) * n);
+  }
   for (; i + 4 <= count; i += 4) {
     const float* __restrict r0 = rows[i];
     const float* __restrict r1 = rows[i + 1];
@@ -179,6 +189,65 @@ SEMLOC_SIMD_CLONES
 void GreyRow(const float* __restrict r, const float* __restrict g, const float* __restrict b, int n,
              float* __restrict grey) {
   for (int u = 0; u < n; ++u) grey[u] = 0.299f * r[u] + 0.587f * g[u] + 0.114f * b[u];
+}
+
+// sqrt(h_I) of HQC (eq. 3) for one block row of B x B blocks into rows[plane * plane_stride + bx]
+// for the planes a block has (the others stay as they are): each pixel's count is the number of
+// pixels of the block with its plane, found by comparing all pairs (no counters, no branches).
+template <int B>
+[[gnu::always_inline]] inline void HqcBlockRow(const std::uint16_t* colour, int width,
+                                               int width_blocks,
+                                               const std::uint16_t* plane_of_colour,
+                                               const float* sqrt_of_count, float* rows,
+                                               size_t plane_stride) {
+  constexpr int kPixels = B * B;
+  for (int bx = 0; bx < width_blocks; ++bx) {
+    std::uint16_t plane[kPixels];
+    for (int v = 0; v < B; ++v) {
+      for (int i = 0; i < B; ++i) {
+        plane[v * B + i] = plane_of_colour[colour[static_cast<size_t>(v) * width + bx * B + i]];
+      }
+    }
+    std::uint16_t count[kPixels] = {};
+    for (int j = 0; j < kPixels; ++j) {
+      for (int i = 0; i < kPixels; ++i) count[i] += plane[i] == plane[j];
+    }
+    for (int i = 0; i < kPixels; ++i) rows[plane[i] * plane_stride + bx] = sqrt_of_count[count[i]];
+  }
+}
+
+SEMLOC_SIMD_CLONES
+void HqcBlockRow4(const std::uint16_t* colour, int width, int width_blocks,
+                  const std::uint16_t* plane_of_colour, const float* sqrt_of_count, float* rows,
+                  size_t plane_stride) {
+  HqcBlockRow<4>(colour, width, width_blocks, plane_of_colour, sqrt_of_count, rows, plane_stride);
+}
+
+// The same for any block size, counting runs of one colour along the block's rows.
+void HqcBlockRowAnySize(const std::uint16_t* colour, int width, int width_blocks, int block,
+                        const std::uint16_t* plane_of_colour, const float* sqrt_of_count,
+                        std::uint8_t* counts, int* touched, float* rows, size_t plane_stride) {
+  for (int bx = 0; bx < width_blocks; ++bx) {
+    int num_touched = 0;
+    for (int v = 0; v < block; ++v) {
+      const std::uint16_t* c = colour + static_cast<size_t>(v) * width + bx * block;
+      int run_colour = c[0], run_length = 1;
+      for (int i = 1; i <= block; ++i) {
+        if (i < block && c[i] == run_colour) {
+          ++run_length;
+          continue;
+        }
+        const int plane = plane_of_colour[run_colour];
+        if (counts[plane] == 0) touched[num_touched++] = plane;
+        counts[plane] += run_length;
+        if (i < block) run_colour = c[i], run_length = 1;
+      }
+    }
+    for (int i = 0; i < num_touched; ++i) {
+      rows[touched[i] * plane_stride + bx] = sqrt_of_count[counts[touched[i]]];
+      counts[touched[i]] = 0;
+    }
+  }
 }
 
 // maxima row r = max(maxima row r, min(values, 1)) for each listed base row r.
@@ -258,7 +327,8 @@ struct DetectBuffers {
   std::vector<float> rgb_row, scratch;  // one resampled row and the resampler's scratch.
   std::vector<float> planar;            // one row as R, G, B rows.
   std::vector<float> histograms;        // one block row of HOGE histograms.
-  std::vector<std::uint8_t> counts;     // one block row of HQC counts, [plane][bx].
+  std::vector<std::uint8_t> counts;     // one block's HQC counts per plane...
+  std::vector<int> touched;             // ...and the planes it has.
   std::array<std::vector<float>, 2> rings;  // [feature][plane][ring row][column], sqrt(h_I).
   std::vector<float> correlation;           // one level row of eq. 3.
   std::vector<const float*> rows;           // one Entry list's feature rows...
@@ -594,9 +664,14 @@ void DetectLevel(const LevelRun& run, const ImageRgb8& rgb, internal::HogeRowFil
   const int ring = level.ring_rows, stride = wb + level.pad, pad = level.pad;
   const int hoge_bins = hoge.num_bins(), hqc_planes = level.num_hqc_planes;
   GrowTo(ws.rings[0], static_cast<size_t>(hoge_bins) * ring * stride);
-  GrowTo(ws.rings[1], static_cast<size_t>(std::max(hqc_planes, 1)) * ring * stride);
+  GrowTo(ws.rings[1], static_cast<size_t>(hqc_planes + 1) * ring * stride);
   GrowTo(ws.histograms, static_cast<size_t>(wb) * hoge_bins);
-  GrowTo(ws.counts, static_cast<size_t>(hqc_planes + 1) * wb);
+  ws.counts.assign(hqc_planes + 1, 0);
+  GrowTo(ws.touched, static_cast<size_t>(block) * block);
+  std::vector<float> sqrt_of_count(block * block + 1);  // sqrt(h_I) of n pixels' colour.
+  for (int n = 0; n <= block * block; ++n) {
+    sqrt_of_count[n] = std::sqrt(static_cast<float>(n) / (block * block));
+  }
   GrowTo(ws.correlation, 2 * wb);  // room to repeat a rotation's first columns.
   size_t most_entries = 0;
   for (const TemplateLevel& tl : level.templates) {
@@ -622,35 +697,23 @@ void DetectLevel(const LevelRun& run, const ImageRgb8& rgb, internal::HogeRowFil
       repeat_seam(row);
     }
     if (hqc_planes > 0) {
-      std::uint8_t* counts = ws.counts.data();
-      std::memset(counts, 0, static_cast<size_t>(hqc_planes + 1) * wb);
-      const std::uint16_t* plane_of_colour = level.plane_of_colour.data();
-      for (int v = by * block; v < (by + 1) * block; ++v) {
-        const std::uint16_t* colour = &ws.colour[static_cast<size_t>(v) * w];
-        for (int bx = 0; bx < wb; ++bx) {
-          // Runs of one colour are added at once: neighbours mostly share a colour, and
-          // incrementing one counter pixel after pixel waits on the previous store each time.
-          const std::uint16_t* c = colour + bx * block;
-          int run_colour = c[0], run_length = 1;
-          for (int i = 1; i < block; ++i) {
-            if (c[i] == run_colour) {
-              ++run_length;
-            } else {
-              counts[plane_of_colour[run_colour] * wb + bx] += run_length;
-              run_colour = c[i], run_length = 1;
-            }
-          }
-          counts[plane_of_colour[run_colour] * wb + bx] += run_length;
-        }
-      }
-      const float pixels = static_cast<float>(block * block);
+      // A block has at most block^2 of the colours, mostly one or two: zero the rows, then
+      // write each block's few non-zero sqrt(h_I) (eq. 3) only. The last plane (colours no
+      // template has) takes writes but is never read.
+      float* rows = &ws.rings[1][static_cast<size_t>(slot) * stride];
+      const size_t plane_stride = static_cast<size_t>(ring) * stride;
       for (int plane = 0; plane < hqc_planes; ++plane) {
-        float* row = &ws.rings[1][(static_cast<size_t>(plane) * ring + slot) * stride];
-        const std::uint8_t* c = counts + static_cast<size_t>(plane) * wb;
-        for (int bx = 0; bx < wb; ++bx) row[bx] = static_cast<float>(c[bx]) / pixels;
-        SqrtInPlace(row, wb);  // sqrt(h_I) of eq. 3.
-        repeat_seam(row);
+        std::fill_n(rows + plane * plane_stride, wb, 0.0f);
       }
+      const std::uint16_t* colour = &ws.colour[static_cast<size_t>(by) * block * w];
+      if (block == 4) {
+        HqcBlockRow4(colour, w, wb, level.plane_of_colour.data(), sqrt_of_count.data(), rows,
+                     plane_stride);
+      } else {
+        HqcBlockRowAnySize(colour, w, wb, block, level.plane_of_colour.data(), sqrt_of_count.data(),
+                           ws.counts.data(), ws.touched.data(), rows, plane_stride);
+      }
+      for (int plane = 0; plane < hqc_planes; ++plane) repeat_seam(rows + plane * plane_stride);
     }
     if (by >= ring - 1) CorrelateRow(run, by - ring + 1, ws);
   }
