@@ -35,7 +35,8 @@ ImageF32 ResizeArea(const ImageRgb8& image, int width_px, int height_px);
 // The shrinking case of ResizeArea one output row at a time, so the detector never holds a
 // resampled pyramid level: output pixel x covers input [x, x + 1) * in / out per axis, each input
 // pixel weighted by its overlap (computed in integers, so exact tilings give exact zeros). Sums
-// run in a fixed order without FMA contraction: same input values, same bits.
+// run in a fixed order without FMA contraction: same input values, same bits. Input values must
+// be finite (zero weights pad the footprints).
 class AreaResizer {
  public:
   AreaResizer() = default;
@@ -50,9 +51,13 @@ class AreaResizer {
   void Row(const std::uint8_t* image, int y, float* scratch, float* out) const;
 
  private:
+  // Per output index: the first input index and `most` weights (the overlaps of inputs first,
+  // first + 1, ...; zero past the footprint, with their inputs clamped into the image).
   struct Taps {
-    std::vector<int> first, count, offset;  // per output index: first input index, taps, weights.
-    std::vector<float> weights;
+    int most = 0;
+    std::vector<int> first;
+    std::vector<float> weights;  // [output * most + tap].
+    std::vector<int> count;      // non-zero taps per output.
   };
   static Taps MakeTaps(int in, int out);
   template <typename T>

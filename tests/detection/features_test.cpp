@@ -155,6 +155,32 @@ TEST(PyramidResize, AveragesOverPixelFootprints) {
   }
 }
 
+TEST(PyramidResize, AveragesOverUnevenFootprintsUpToTheLastPixel) {
+  // 41 -> 13 and 23 -> 7: footprints of 3.15 and 3.29 px cover 4 or 5 pixels, the last ones
+  // ending exactly at the image's edge.
+  const ImageF32 image = ToFloatRgb(testing::RandomImage(41, 23, 1, 10), "t");
+  const ImageF32 small = internal::ResizeArea(image, 13, 7);
+  const double sx = 41.0 / 13, sy = 23.0 / 7;
+  for (int y = 0; y < 7; ++y) {
+    for (int x = 0; x < 13; ++x) {
+      for (int c = 0; c < 3; ++c) {
+        double sum = 0.0, area = 0.0;
+        for (int v = 0; v < 23; ++v) {
+          const double oy =
+              std::max(0.0, std::min(v + 1.0, (y + 1) * sy) - std::max(v * 1.0, y * sy));
+          for (int u = 0; u < 41; ++u) {
+            const double ox =
+                std::max(0.0, std::min(u + 1.0, (x + 1) * sx) - std::max(u * 1.0, x * sx));
+            sum += ox * oy * image.at(u, v, c);
+            area += ox * oy;
+          }
+        }
+        ASSERT_NEAR(small.at(x, y, c), sum / area, 1e-3) << x << ", " << y;
+      }
+    }
+  }
+}
+
 TEST(PyramidResize, EightBitInputGivesTheFloatInputsBits) {
   const ImageRgb8 image = testing::RandomImage(64, 24, 3, 12);
   for (auto [w, h] : {std::pair{48, 18}, std::pair{32, 12}, std::pair{40, 24}, std::pair{83, 31}}) {
