@@ -364,6 +364,7 @@ struct RunFlags {
   int first_frame = 0;
   std::optional<int> kidnap_step;
   std::optional<double> injection;
+  std::optional<double> sensor_reset;
   std::optional<double> gain;
   std::optional<double> tempering;
   std::optional<std::string> templates;
@@ -400,6 +401,12 @@ int RunLoop(const RunFlags& flags, std::ostream& out, std::ostream& err) {
                              .value = std::to_string(*flags.injection),
                              .expected = "expected a fraction of particles in [0, 1)"});
   }
+  if (flags.sensor_reset && !(*flags.sensor_reset >= 0.0 && *flags.sensor_reset <= 1.0)) {
+    throw InputError(Problem{.key = "--sensor-reset",
+                             .value = std::to_string(*flags.sensor_reset),
+                             .expected = "expected the share of injected particles drawn from "
+                                         "the observation, in [0, 1] (default 0.8)"});
+  }
   if (flags.dataset && flags.scene) {
     throw InputError(Problem{.key = "--dataset",
                              .value = *flags.dataset,
@@ -413,6 +420,7 @@ int RunLoop(const RunFlags& flags, std::ostream& out, std::ostream& err) {
     options.particle_filter.injection_alpha_slow = 0.05;
     options.particle_filter.injection_alpha_fast = 0.5;
   }
+  if (flags.sensor_reset) options.particle_filter.sensor_reset_share = *flags.sensor_reset;
   if (flags.gain) {
     if (!(*flags.gain > 0.0 && std::isfinite(*flags.gain))) {
       throw InputError(Problem{.key = "--gain",
@@ -615,6 +623,9 @@ int Run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
                   "teleport the robot half the trajectory ahead at this step");
   run->add_option("--injection", run_flags.injection,
                   "random-particle injection fraction per resampling (kidnapping recovery)");
+  run->add_option("--sensor-reset", run_flags.sensor_reset,
+                  "share of injected particles drawn around the grid localizer's modes for the "
+                  "current panorama (default 0.8; 0: uniform)");
   run->add_option("--gain", run_flags.gain, "particle filter likelihood gain (default 1)");
   run->add_option("--tempering", run_flags.tempering,
                   "tempering exponent on the expected object count (default 0.5)");

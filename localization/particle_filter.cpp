@@ -10,6 +10,7 @@
 #include <unordered_set>
 
 #include "core/error.h"
+#include "localization/bearings.h"
 #include "localization/internal/fast_math.h"
 
 namespace semloc::localization {
@@ -95,6 +96,27 @@ std::string ParticleFilterOptions::Validate() const {
   if (injection_alpha_slow > 0.0 && !(injection_alpha_fast > injection_alpha_slow)) {
     out << p << "injection_alpha_fast = " << Num(injection_alpha_fast)
         << ": must be > injection_alpha_slow (" << Num(injection_alpha_slow) << ")\n";
+  }
+  if (!(sensor_reset_share >= 0.0 && sensor_reset_share <= 1.0)) {
+    out << p << "sensor_reset_share = " << Num(sensor_reset_share) << ": must be in [0, 1]\n";
+  }
+  positive("sensor_reset_cell_m", sensor_reset_cell_m, " (metres)");
+  if (!(sensor_reset_heading_step > 0.0 && sensor_reset_heading_step <= 0.5 * kPi)) {
+    out << p << "sensor_reset_heading_step = " << Num(sensor_reset_heading_step)
+        << ": must be in (0, pi/2] (radians)\n";
+  }
+  if (sensor_reset_modes < 1) {
+    out << p << "sensor_reset_modes = " << sensor_reset_modes << ": must be >= 1\n";
+  }
+  non_negative("sensor_reset_sigma_xy_m", sensor_reset_sigma_xy_m, " (metres)");
+  non_negative("sensor_reset_sigma_yaw", sensor_reset_sigma_yaw, " (radians)");
+  if (!(sensor_reset_peak_threshold > 0.0 && sensor_reset_peak_threshold <= 1.0)) {
+    out << p << "sensor_reset_peak_threshold = " << Num(sensor_reset_peak_threshold)
+        << ": must be in (0, 1]\n";
+  }
+  non_negative("sensor_reset_peak_separation", sensor_reset_peak_separation, " (radians)");
+  if (sensor_reset_min_peaks < 2) {
+    out << p << "sensor_reset_min_peaks = " << sensor_reset_min_peaks << ": must be >= 2\n";
   }
   positive("kld_epsilon", kld_epsilon, "");
   positive("kld_z", kld_z, "");
@@ -185,6 +207,17 @@ ParticleFilter::ParticleFilter(const ParticleFilterOptions& options, const Objec
         (options_.tempering_exponent > 0.0
              ? std::pow(std::max(1.0, static_cast<double>(n)), options_.tempering_exponent)
              : 1.0);
+  }
+  const bool injects = options_.injection_fraction > 0.0 || options_.injection_alpha_slow > 0.0;
+  if (injects && options_.sensor_reset_share > 0.0) {
+    GridLocalizerOptions grid;
+    grid.cell_m = options_.sensor_reset_cell_m;
+    grid.heading_step = options_.sensor_reset_heading_step;
+    grid.max_range_m = options_.visibility_range_m;
+    grid.num_runner_ups = options_.sensor_reset_modes - 1;
+    grid.num_candidates = std::max(grid.num_candidates, options_.sensor_reset_modes);
+    reset_grid_ =
+        std::make_unique<GridLocalizer>(grid, map_, sample_min_, sample_max_, floor_plan_);
   }
   InitializeUniform();
 }
@@ -712,9 +745,18 @@ ParticleFilterSummary ParticleFilter::Update(const std::vector<BearingHeatmap>& 
     sum += w[i];
     sum2 += w[i] * w[i];
   }
-  // Capped so the running means stay finite for any gain.
-  const double average_likelihood =
-      std::exp(std::min(300.0, max_log - max_prior + std::log(sum) - std::log(prior_sum)));
+  // Relative to a pose explaining the observation exactly (s = e = observed energy, about
+  // the number of objects seen), capped so the running means stay finite for any gain.
+  double observed_energy = 0.0;
+  for (const BearingHeatmap& h : heatmaps) {
+    for (double v : h.values) observed_energy += v * v;
+  }
+  if (!observed.empty()) observed_energy /= observed.front().unit_energy;
+  const double reference_log_likelihood =
+      Combine(observed_energy, observed_energy,
+              std::max(1, static_cast<int>(std::lround(observed_energy))));
+  const double average_likelihood = std::exp(std::min(
+      300.0, max_log - max_prior + std::log(sum) - std::log(prior_sum) - reference_log_likelihood));
   if (options_.injection_alpha_slow > 0.0) {
     if (w_slow_ == 0.0) w_slow_ = w_fast_ = average_likelihood;
     w_slow_ += options_.injection_alpha_slow * (average_likelihood - w_slow_);
@@ -726,10 +768,13 @@ ParticleFilterSummary ParticleFilter::Update(const std::vector<BearingHeatmap>& 
   summary.estimate = modes.estimate;
   summary.num_modes = modes.num_modes;
   summary.modes = std::move(modes.modes);
-  if (summary.effective_sample_size < options_.resample_ess_fraction * n) {
-    ResampleWeights(w, sum, options_.num_particles);
+  const bool adaptive_injection = options_.injection_alpha_slow > 0.0 && w_slow_ > 0.0 &&
+                                  (1.0 - w_fast_ / w_slow_) * options_.num_particles >= 1.0;
+  if (summary.effective_sample_size < options_.resample_ess_fraction * n || adaptive_injection) {
+    ResampleWeights(w, sum, options_.num_particles, &heatmaps);
     summary.resampled = true;
     summary.num_injected = last_injected_;
+    summary.num_sensor_reset = last_sensor_reset_;
   }
   summary.num_particles = num_particles();
   summary.total_ms = MsSince(start);
@@ -742,21 +787,58 @@ void ParticleFilter::Resample(int count) {
   std::vector<double> w(n);
   double total = 0.0;
   for (int i = 0; i < n; ++i) total += (w[i] = std::exp(log_w_[i] - max_log));
-  ResampleWeights(w, total, count);
+  ResampleWeights(w, total, count, nullptr);
 }
 
-void ParticleFilter::ResampleWeights(const std::vector<double>& w, double total, int count) {
+double ParticleFilter::InjectionFraction() const {
+  double inject = options_.injection_fraction;
+  if (options_.injection_alpha_slow > 0.0 && w_slow_ > 0.0) {
+    inject = std::max(inject, 1.0 - w_fast_ / w_slow_);
+  }
+  return std::clamp(inject, 0.0, 1.0);
+}
+
+int ParticleFilter::AppendSensorReset(const std::vector<BearingHeatmap>& heatmaps, int count) {
+  LabelledBearings peaks;
+  for (const BearingHeatmap& h : heatmaps) {
+    const LabelledBearings p = PeaksOfHeatmap(h, options_.sensor_reset_peak_threshold,
+                                              options_.sensor_reset_peak_separation);
+    peaks.insert(peaks.end(), p.begin(), p.end());
+  }
+  if (static_cast<int>(peaks.size()) < options_.sensor_reset_min_peaks) return 0;
+  const GridLocalizerResult located = reset_grid_->Locate(peaks);
+  std::vector<Pose2> modes = {located.best.pose};
+  for (const GridPose& g : located.runner_ups) modes.push_back(g.pose);
+  std::normal_distribution<double> xy(0.0, 1.0);
+  for (int m = 0; m < count; ++m) {
+    const Pose2& mode = modes[m % modes.size()];
+    double x = mode.x, y = mode.y;
+    // A few tries to land on the free floor; the mode itself (free by construction) after.
+    for (int attempt = 0; attempt < 4; ++attempt) {
+      const double tx = mode.x + options_.sensor_reset_sigma_xy_m * xy(rng_);
+      const double ty = mode.y + options_.sensor_reset_sigma_xy_m * xy(rng_);
+      if (!floor_plan_ || floor_plan_->IsFree({tx, ty})) {
+        x = tx;
+        y = ty;
+        break;
+      }
+    }
+    next_x_.push_back(x);
+    next_y_.push_back(y);
+    next_yaw_.push_back(WrapAngle(mode.yaw + options_.sensor_reset_sigma_yaw * xy(rng_)));
+  }
+  return count;
+}
+
+void ParticleFilter::ResampleWeights(const std::vector<double>& w, double total, int count,
+                                     const std::vector<BearingHeatmap>* heatmaps) {
   const int n = num_particles();
   std::vector<double>& cumulative = scratch_cumulative_;
   cumulative.resize(n);
   double running = 0.0;
   for (int i = 0; i < n; ++i) cumulative[i] = (running += w[i]);
   total = running;
-  double inject = options_.injection_fraction;
-  if (options_.injection_alpha_slow > 0.0 && w_slow_ > 0.0) {
-    inject = std::max(inject, 1.0 - w_fast_ / w_slow_);
-  }
-  inject = std::clamp(inject, 0.0, 1.0);
+  const double inject = InjectionFraction();
   std::vector<double>&nx = next_x_, &ny = next_y_, &nyaw = next_yaw_;
   nx.clear();
   ny.clear();
@@ -811,8 +893,13 @@ void ParticleFilter::ResampleWeights(const std::vector<double>& w, double total,
     ny.resize(count - injected);
     nyaw.resize(count - injected);
   }
+  int sensor_reset = 0;
+  if (reset_grid_ && heatmaps && injected > 0) {
+    sensor_reset = AppendSensorReset(
+        *heatmaps, static_cast<int>(std::lround(options_.sensor_reset_share * injected)));
+  }
   std::uniform_real_distribution<double> heading(-kPi, kPi);
-  for (int m = 0; m < injected; ++m) {
+  for (int m = sensor_reset; m < injected; ++m) {
     const Eigen::Vector2d p = SamplePosition();
     nx.push_back(p.x());
     ny.push_back(p.y());
@@ -823,7 +910,7 @@ void ParticleFilter::ResampleWeights(const std::vector<double>& w, double total,
   yaw_.swap(nyaw);
   log_w_.assign(x_.size(), 0.0);
   last_injected_ = injected;
-  if (injected > 0) w_slow_ = w_fast_ = 0.0;  // restart the averages after recovering.
+  last_sensor_reset_ = sensor_reset;
 }
 
 ParticleFilterSummary ParticleFilter::Summarize() const {

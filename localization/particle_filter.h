@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <random>
 #include <string>
@@ -12,6 +13,7 @@
 #include "core/odometry.h"
 #include "core/pose2.h"
 #include "localization/floor_plan.h"
+#include "localization/grid_localizer.h"
 
 namespace semloc::localization {
 
@@ -100,13 +102,37 @@ struct ParticleFilterOptions {
   double resample_ess_fraction = 0.5;
 
   // Random-particle injection for kidnapping (beyond the paper): at each resampling, replace
-  // max(injection_fraction, 1 - w_fast / w_slow) of the particles with poses drawn uniformly
-  // over the free floor (augmented MCL; w_slow and w_fast are running means of the average
-  // likelihood with rates alpha_slow < alpha_fast). injection_fraction in [0, 1); alphas in
-  // [0, 1], both 0 switch the adaptive part off.
+  // max(injection_fraction, 1 - w_fast / w_slow) of the particles with fresh poses (augmented
+  // MCL, Thrun et al., Probabilistic Robotics 8.3.5; w_slow and w_fast are running means of
+  // the average likelihood with rates alpha_slow < alpha_fast). The average likelihood is
+  // taken relative to that of a pose explaining the observation exactly (s = e = the
+  // observed energy), so a step that shows fewer objects does not read as being lost. An
+  // update whose adaptive share injects at least one particle resamples whatever the ESS (a
+  // lost cloud can keep even weights). injection_fraction in [0, 1); alphas in [0, 1], both 0
+  // (the default) switch the adaptive part off.
   double injection_fraction = 0.0;
   double injection_alpha_slow = 0.0;
   double injection_alpha_fast = 0.0;
+  // Sensor resetting (Lenser and Veloso 2000; beyond the paper): this share, in [0, 1], of
+  // the injected particles is drawn around the poses the current observation supports, the
+  // rest uniformly over the free floor. Those poses are the best and runner-up modes
+  // (sensor_reset_modes >= 1 of them, equally often) of a seed 001 GridLocalizer over the
+  // floor (cells of sensor_reset_cell_m > 0, headings sensor_reset_heading_step in (0, pi/2],
+  // association within visibility_range_m, truncated loss) run on the heatmaps' peaks
+  // (PeaksOfHeatmap: >= sensor_reset_peak_threshold in (0, 1], sensor_reset_peak_separation
+  // >= 0 apart), spread by N(0, sensor_reset_sigma_xy_m^2) per axis and
+  // N(0, sensor_reset_sigma_yaw^2) (>= 0). Fewer than sensor_reset_min_peaks (>= 2) peaks:
+  // uniform only. A 0.5 m x 2 deg grid over the 88 m x 41 m station costs ~10 ms, run only at
+  // updates that inject. With the default injection (none) this does nothing.
+  double sensor_reset_share = 0.8;
+  double sensor_reset_cell_m = 0.5;
+  double sensor_reset_heading_step = DegToRad(2.0);
+  int sensor_reset_modes = 10;
+  double sensor_reset_sigma_xy_m = 0.3;
+  double sensor_reset_sigma_yaw = DegToRad(3.0);
+  double sensor_reset_peak_threshold = 0.5;
+  double sensor_reset_peak_separation = DegToRad(3.0);
+  int sensor_reset_min_peaks = 3;
 
   // KLD-sampling (Fox 2003; beyond the paper): at resampling, draw particles until the count
   // bounds the KL divergence to the histogram posterior by kld_epsilon with probability
@@ -146,10 +172,11 @@ struct ParticleFilterSummary {
   std::vector<PoseMode> modes;  // heaviest first.
   double effective_sample_size = 0.0;  // 1 / sum w^2 after weighting, before resampling.
   bool resampled = false;
-  int num_particles = 0;   // after this update (KLD-sampling may change it).
-  int num_injected = 0;    // random particles injected at this update's resampling.
-  double weight_ms = 0.0;  // wall time of the weights (eq. 6-7).
-  double total_ms = 0.0;   // wall time of the whole update.
+  int num_particles = 0;     // after this update (KLD-sampling may change it).
+  int num_injected = 0;      // random particles injected at this update's resampling.
+  int num_sensor_reset = 0;  // of those, drawn around the observation's grid modes.
+  double weight_ms = 0.0;    // wall time of the weights (eq. 6-7).
+  double total_ms = 0.0;     // wall time of the whole update.
 };
 
 // The particle filter of seed 000 IV over (x, y, yaw): motion model eq. 5, weights eq. 6-7
@@ -225,8 +252,15 @@ class ParticleFilter {
                             const std::vector<BearingHeatmap>& heatmaps) const;
   // Modes and estimate from relative weights w (sum `total`).
   ParticleFilterSummary SummarizeWeights(const std::vector<double>& w, double total) const;
-  // Low-variance resampling from relative weights w (sum `total`), with injection.
-  void ResampleWeights(const std::vector<double>& w, double total, int count);
+  // Low-variance resampling from relative weights w (sum `total`), with injection; sensor
+  // resetting draws from `heatmaps` when given.
+  void ResampleWeights(const std::vector<double>& w, double total, int count,
+                       const std::vector<BearingHeatmap>* heatmaps);
+  // The injection fraction for the next resampling (constant and adaptive parts).
+  double InjectionFraction() const;
+  // Appends `count` poses around the grid modes of `heatmaps`' peaks to next_*; returns how
+  // many it appended (0 if the peaks are too few).
+  int AppendSensorReset(const std::vector<BearingHeatmap>& heatmaps, int count);
   Eigen::Vector2d SamplePosition();
   void BuildVisibility();
   void BuildCandidates();
@@ -256,7 +290,9 @@ class ParticleFilter {
   std::vector<double> scratch_log_likelihood_, scratch_weight_, scratch_cumulative_;
   std::vector<double> next_x_, next_y_, next_yaw_;
   double w_slow_ = 0.0, w_fast_ = 0.0;
-  int last_injected_ = 0;
+  int last_injected_ = 0, last_sensor_reset_ = 0;
+  // Sensor resetting's grid over the floor (null when injection is off or the share is 0).
+  std::unique_ptr<GridLocalizer> reset_grid_;
 };
 
 }  // namespace semloc::localization

@@ -9,6 +9,7 @@
 
 #include "core/error.h"
 #include "localization/bearings.h"
+#include "localization/metrics.h"
 
 namespace semloc::localization {
 namespace {
@@ -274,6 +275,71 @@ TEST(ParticleFilterModes, ReportsTwoModesForTwoSeparatedClusters) {
   EXPECT_NEAR(summary.estimate.yaw, 0.2, 0.02);
   EXPECT_NEAR(summary.modes[0].mass, 1000.0 / 1600.0, 0.01);
   EXPECT_NEAR(summary.modes[1].pose.x, 15.0, 0.1);
+}
+
+// Kidnapping in a small asymmetric world: the cloud sits on the truth for three updates, then
+// 5 m away (the robot was carried off) while the observations stay the truth's. Augmented
+// MCL must inject 1 - w_fast / w_slow of the cloud, and sensor resetting must put the
+// injected particles where the observation says the robot is.
+struct KidnapWorld {
+  ObjectMap map = MapOf(3, {{1, {1, 1}}, {1, {8, 2}}, {2, {5, 9}}, {2, {2, 6}}, {3, {9, 8}}});
+  Pose2 truth{3.0, 3.0, 0.5};
+  Pose2 away{7.0, 6.0, -1.0};
+};
+
+struct KidnapOutcome {
+  ParticleFilterSummary lost;  // the update that finds the cloud lost.
+  ParticleFilterSummary next;  // the update after it.
+};
+
+KidnapOutcome Kidnap(double sensor_reset_share) {
+  KidnapWorld world;
+  ParticleFilterOptions options;
+  options.num_particles = 2000;
+  options.injection_alpha_slow = 0.05;
+  options.injection_alpha_fast = 0.5;
+  options.sensor_reset_share = sensor_reset_share;
+  options.sigma_v = 0.0;
+  options.sigma_w = 0.0;
+  // Sharp and untempered: a pose explaining all five objects scores 3 * 5 = 15 nats, so the
+  // lost cloud's average likelihood is a vanishing fraction of the tracked one's.
+  options.likelihood_gain = 3.0;
+  options.tempering_exponent = 0.0;
+  ParticleFilter filter(options, world.map, std::mt19937_64{7}, FloorPlan({0, 0}, {10, 10}, 0.1));
+  std::vector<BearingHeatmap> heatmaps;
+  for (int c = 1; c <= 3; ++c) heatmaps.push_back(filter.ExpectedHeatmap(world.truth, c, 360));
+  // Every particle on the truth: each update's average likelihood is the same L1.
+  filter.InitializeGaussian(world.truth, 0.0, 0.0);
+  for (int k = 0; k < 3; ++k) filter.Update(heatmaps);
+  // Carried off (SetParticles keeps w_slow and w_fast): every particle on `away`.
+  filter.SetParticles(std::vector<Pose2>(2000, world.away), std::vector<double>(2000, 1.0));
+  KidnapOutcome outcome;
+  outcome.lost = filter.Update(heatmaps);
+  outcome.next = filter.Update(heatmaps);
+  return outcome;
+}
+
+TEST(ParticleFilterKidnapping, AugmentedMclInjectsAndSensorResettingLandsOnTheTruth) {
+  const KidnapOutcome reset = Kidnap(0.8);
+  // On the truth, w_slow = w_fast = L1. Lost, the average likelihood falls to L2 << L1: w_fast = L1
+  // + 0.5 (L2 - L1), w_slow = L1 + 0.05 (L2 - L1), so the injected share 1 - w_fast / w_slow tends
+  // to 1 - 0.5 / 0.95 = 0.474 as L2 / L1 -> 0.
+  EXPECT_TRUE(reset.lost.resampled);
+  EXPECT_NEAR(reset.lost.num_injected / 2000.0, 0.474, 0.01);
+  EXPECT_EQ(reset.lost.num_sensor_reset, std::lround(0.8 * reset.lost.num_injected));
+  // One update later the dominant mode is the truth, holding most of the weight.
+  const PoseError reset_error = ComputePoseError(reset.next.estimate, KidnapWorld{}.truth);
+  EXPECT_LT(reset_error.position_m, 0.2);
+  EXPECT_LT(RadToDeg(reset_error.heading), 2.0);
+  ASSERT_GE(reset.next.num_modes, 1);
+  EXPECT_GT(reset.next.modes[0].mass, 0.9);
+
+  // The same with uniform injection: ~950 particles over 100 m^2 x 360 deg are too sparse
+  // to hold the truth after one update.
+  const KidnapOutcome uniform = Kidnap(0.0);
+  EXPECT_EQ(uniform.lost.num_injected, reset.lost.num_injected);
+  EXPECT_EQ(uniform.lost.num_sensor_reset, 0);
+  EXPECT_GT(ComputePoseError(uniform.next.estimate, KidnapWorld{}.truth).position_m, 0.5);
 }
 
 std::string ErrorOf(const ParticleFilterOptions& options, const ObjectMap& map) {
