@@ -86,6 +86,25 @@ TEST(Hoge, MatchesTheReferenceLoops) {
   }
 }
 
+TEST(Hoge, MatchesTheReferenceLoopsForEverySigmaKernel) {
+  // sigma 0.5 .. 2 px have kernels unrolled per radius (2 .. 6), 2.5 px the general loops; 3 px
+  // mirrors more than once at the borders of this 28 x 10 image.
+  const ImageF32 grey = GreyOf(ToFloatRgb(testing::RandomImage(28, 10, 3, 6), "test"));
+  for (double sigma : {0.5, 1.0, 1.5, 2.0, 2.5, 3.0}) {
+    HogeOptions options;
+    options.sigma_px = sigma;
+    for (bool wrap : {false, true}) {
+      const BlockHistograms fast = ComputeHoge(grey, options, wrap);
+      const reference::Histograms slow = reference::Hoge(grey, options, wrap);
+      ASSERT_EQ(fast.values.size(), slow.values.size());
+      for (size_t i = 0; i < fast.values.size(); ++i) {
+        ASSERT_NEAR(fast.values[i], slow.values[i], 1e-5)
+            << "sigma " << sigma << " value " << i << " wrap " << wrap;
+      }
+    }
+  }
+}
+
 TEST(Hqc, EveryBlockHistogramSumsToOneOver64Colours) {
   const BlockHistograms h = ComputeHqc(ToFloatRgb(testing::RandomImage(40, 24, 3, 8), "t"), {});
   ASSERT_EQ(h.num_bins, 64);

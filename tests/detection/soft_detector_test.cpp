@@ -79,6 +79,60 @@ TEST(SoftDetector, AgreesWithTheReferenceOnRandomImagesAtEveryScaleWithFlips) {
   }
 }
 
+TEST(SoftDetector, AgreesWithTheReferenceForOtherBlocksSigmasAndColourLevels) {
+  // Block 4 has its own HQC kernel, other sizes the general one; sigma 1.5 px is the station's.
+  const PanoramaCamera camera = SmallCamera();
+  const ImageRgb8 panorama = testing::RandomImage(camera.width, camera.height, 5, 51);
+  const std::vector<SoftTemplate> templates = {{"a", 1, testing::RandomImage(21, 15, 4, 52)},
+                                               {"b", 2, Crop(panorama, 240, 30, 30, 18)}};
+  struct Case {
+    int block;
+    double sigma;
+    int levels;
+  };
+  for (const Case& c : {Case{4, 1.5, 4}, Case{3, 1.0, 3}, Case{5, 0.8, 5}}) {
+    SoftDetectorOptions options;
+    options.block_px = c.block;
+    options.sigma_px = c.sigma;
+    options.hqc_levels_per_channel = c.levels;
+    options.scales = {0.7};  // a resampled level; level 1 has the other tests.
+    options.num_bins = 90;
+    SCOPED_TRACE("block " + std::to_string(c.block));
+    ExpectAgreement(SoftDetector(options, templates, camera).Detect(panorama),
+                    reference::Detect(panorama, camera, templates, options));
+  }
+}
+
+void ExpectSameBits(const SoftDetection& a, const SoftDetection& b) {
+  ASSERT_EQ(a.classes.size(), b.classes.size());
+  for (size_t k = 0; k < a.classes.size(); ++k) {
+    EXPECT_EQ(a.classes[k].heatmap, b.classes[k].heatmap);
+    EXPECT_EQ(a.classes[k].hoge, b.classes[k].hoge);
+    EXPECT_EQ(a.classes[k].hqc, b.classes[k].hqc);
+    EXPECT_EQ(a.classes[k].bearing.values, b.classes[k].bearing.values);
+  }
+}
+
+TEST(SoftDetector, ReusedWorkspaceGivesTheSameBitsAsAFreshOne) {
+  const PanoramaCamera camera = SmallCamera();
+  const ImageRgb8 first = testing::RandomImage(camera.width, camera.height, 5, 61);
+  const ImageRgb8 second = testing::RandomImage(camera.width, camera.height, 3, 62);
+  const std::vector<SoftTemplate> templates = {{"a", 1, Crop(first, 30, 10, 24, 20)},
+                                               {"b", 2, testing::RandomImage(12, 30, 4, 63)}};
+  const SoftDetector detector({}, templates, camera);
+  SoftDetector::Workspace workspace;
+  const SoftDetection fresh = detector.Detect(first, workspace);
+  detector.Detect(second, workspace);
+  ExpectSameBits(detector.Detect(first, workspace), fresh);
+  ExpectSameBits(detector.Detect(first), fresh);  // the detector's own workspace.
+  // A workspace that served a detector of another size.
+  PanoramaCamera wide = camera;
+  wide.width = 512;
+  SoftDetector::Workspace other;
+  SoftDetector({}, templates, wide).Detect(testing::RandomImage(512, 64, 4, 64), other);
+  ExpectSameBits(detector.Detect(first, other), fresh);
+}
+
 TEST(SoftDetector, AgreesWithTheReferenceWithoutFlipsAndInAnElevationBand) {
   const PanoramaCamera camera = SmallCamera();
   const ImageRgb8 panorama = testing::RandomImage(camera.width, camera.height, 7, 31);
