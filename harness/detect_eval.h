@@ -35,19 +35,22 @@ struct DetectEvalOptions {
   // ClassHeightsOf(scene)), from the nearest distance the pyramid matches at template size
   // (cut_options.distance_m times the smallest scale) to max_range_m, widened by
   // class_band_margin_blocks block rows (half a block: the heatmap's rows are whole blocks). The
-  // soft options' band is then unused. On the station (45 frames) this raised AUC from 0.84 /
-  // 0.77 / 0.92 / 0.83 to 0.89 / 0.83 / 0.95 / 0.89 (clock / trashcan / payphone / ticket
-  // machine, 16 m templates): the soft floor is set by clutter at other heights.
+  // soft options' band is then unused. On the station's even frames (45, 16 m templates) this
+  // raised AUC from 0.84 / 0.77 / 0.92 / 0.83 (one band, -8..20 deg) to 0.90 / 0.84 / 0.96 / 0.91
+  // (clock / trashcan / payphone / ticket machine): the soft floor is set by clutter at other
+  // heights. Margins of 1 and 2 deg instead of half a block (0.35 deg) lost 0.01-0.03.
   bool class_bands = true;
   std::map<std::string, detection::ClassHeightRange> class_heights;
   double class_band_margin_blocks = 0.5;
-  // Hard detector (seed 000 Fig. 8). The per-class thresholds are F1-optimal on the held-out odd
-  // trajectory frames of the shipped station (`semloc detect-eval scenes/station.yaml
-  // --first-frame 1 --stride 2 --select-thresholds`), the README's table is of the even frames;
-  // other classes use default_threshold.
+  // Hard detector (seed 000 Fig. 8: a threshold "chosen appropriately for each object category").
+  // The per-class thresholds are the F1-optimal ones (detection::ChooseHardThreshold) on the
+  // held-out odd trajectory frames of the shipped station, `semloc detect-eval scenes/station.yaml
+  // --first-frame 1 --stride 2 --select-thresholds --out DIR` (F1 there 0.88 / 0.71 / 0.75 /
+  // 0.72); the README's table and the CI test are of the even frames. Other classes (other scenes)
+  // use default_threshold; --hard-thresholds FILE replaces these.
   detection::HardDetectorOptions hard_options = {
       .thresholds = {
-          {"clock", 0.75}, {"trashcan", 0.89}, {"payphone", 0.65}, {"ticket_machine", 0.61}}};
+          {"clock", 0.63}, {"trashcan", 0.72}, {"payphone", 0.56}, {"ticket_machine", 0.53}}};
   detection::HeatmapEvalOptions eval_options;
   // Landmarks that count (issue 4): within this range and at least this visible.
   double max_range_m = 20.0;

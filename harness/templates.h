@@ -13,10 +13,14 @@ namespace semloc::harness {
 // Options of CutTemplates (`semloc templates`).
 struct TemplateCutOptions {
   // The exemplar is rendered from this far in front of the instance (metres, > 0), at camera
-  // height, looking at it. Seed 000 used hand-picked photographs; this distance is the middle of
-  // the 10..20 m at which the station's landmarks are seen from its lanes, so that pyramid levels
-  // 1, 0.75 and 0.5 cover 8..16 m and the rest is taken up by the block histograms.
-  double distance_m = 16.0;
+  // height, looking at it. Seed 000 used hand-picked photographs. Pyramid levels 1, 0.75 and 0.5
+  // match objects at template size from 7, 10.5 and 14 m; farther ones (up to detect-eval's 20 m)
+  // are at most 30 % smaller, which the block histograms absorb. 14 m was chosen on held-out
+  // frames (the station's odd trajectory frames, `semloc detect-eval --first-frame 1 --stride 2
+  // --template-distance D`): the worst class's AUC was 0.832 / 0.853 / 0.866 / 0.860 / 0.849 /
+  // 0.862 / 0.834 for D = 12 .. 18 m; the trashcan is 14 x 16 px (3 x 4 blocks) there instead of
+  // 14 x 14 (3 x 3) at 16 m.
+  double distance_m = 14.0;
   int margin_px = 1;  // background kept around the instance's pixel box (pixels, >= 0).
   // Give each template the instance's mask from the render (SoftTemplate::mask), so blocks of
   // background around and behind the exemplar do not count.

@@ -1,12 +1,11 @@
 // Acceptance test of issue 4 on the shipped station: soft heatmaps along its trajectory, with its
 // default (mild) degradations, scored against ground truth. Needs an OpenGL (OSMesa) context.
 //
-// The asserted values are regression floors just under what the detector measures now, not the
-// issue's goals: the issue asks for AUC >= 0.85 for every class, which is NOT met yet for the
-// clock and the trashcan (measured 0.848 / 0.760 / 0.914 / 0.868 for clock / trashcan / payphone /
-// ticket_machine with masked templates, sigma 1.5 px and the -8..20 deg band). The test prints
-// each goal beside the measured value so the gap stays visible; raise a floor only to a value
-// that was measured, with margin.
+// It asserts the issue's goals: recall >= 0.8 for clocks and ticket machines and >= 0.6 for
+// trashcans and payphones, AUC >= 0.85 for every class, with detect-eval's defaults (templates cut
+// at 14 m, masked; sigma 1.5 px; per-class elevation bands from the class heights). Measured on
+// these 45 frames: recall 1.00 / 0.99 / 1.00 / 0.95, AUC 0.891 / 0.853 / 0.929 / 0.941 (clock /
+// trashcan / payphone / ticket_machine). The trashcan's AUC is the closest to its goal.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -18,42 +17,38 @@
 namespace semloc::harness {
 namespace {
 
-struct ClassBounds {
-  double goal_recall;  // issue 4.
-  double min_recall;   // regression floor, under the measured value.
-  double goal_auc;     // issue 4.
-  double min_auc;      // regression floor, under the measured value.
+struct ClassGoals {
+  double min_recall;  // issue 4.
+  double min_auc;     // issue 4.
 };
 
-TEST(StationDetectEval, SoftHeatmapsStayAboveTheMeasuredRecallAndAuc) {
+TEST(StationDetectEval, SoftHeatmapsMeetTheIssueRecallAndAuc) {
   const scenes::SceneDescription scene =
       scenes::LoadScene(std::string(SEMLOC_SOURCE_DIR) + "/scenes/station.yaml");
   DetectEvalOptions options;
-  options.hard = false;
-  // Every second frame of the 90 (45 panoramas, every 4 m) keeps the test near a minute on two
-  // cores; the README's table is of the same subset.
+  // Every second frame of the 90 (the even ones, 45 panoramas, every 4 m) keeps the test near a
+  // minute on two cores; the README's table is of the same subset. The hard thresholds were chosen
+  // on the odd frames, so the hard rows printed here are held-out figures.
   options.frame_stride = 2;
   options.picture_stride = 0;
   const DetectEvalReport report = RunDetectEval(scene, options);
   ASSERT_TRUE(report.degraded);
   ASSERT_EQ(report.frames, 45);
-  // Measured recall 1.00 / 0.975 / 1.00 / 0.808, AUC 0.848 / 0.760 / 0.914 / 0.868.
-  const std::map<std::string, ClassBounds> bounds = {{"clock", {0.8, 0.95, 0.85, 0.83}},
-                                                     {"trashcan", {0.6, 0.93, 0.85, 0.74}},
-                                                     {"payphone", {0.6, 0.95, 0.85, 0.89}},
-                                                     {"ticket_machine", {0.8, 0.78, 0.85, 0.85}}};
-  ASSERT_EQ(report.rows.size(), 4u);
+  const std::map<std::string, ClassGoals> goals = {{"clock", {0.8, 0.85}},
+                                                   {"trashcan", {0.6, 0.85}},
+                                                   {"payphone", {0.6, 0.85}},
+                                                   {"ticket_machine", {0.8, 0.85}}};
+  ASSERT_EQ(report.rows.size(), 8u);  // soft, then hard.
   for (const DetectEvalRow& row : report.rows) {
-    SCOPED_TRACE(row.class_name);
-    const ClassBounds& b = bounds.at(row.class_name);
-    std::printf(
-        "%-15s recall %.3f (floor %.2f, issue goal %.2f)  AUC %.3f (floor %.2f, issue goal "
-        "%.2f%s)\n",
-        row.class_name.c_str(), row.result.recall, b.min_recall, b.goal_recall, row.result.auc,
-        b.min_auc, b.goal_auc, row.result.auc >= b.goal_auc ? ", met" : ", NOT met");
+    SCOPED_TRACE(row.detector + " " + row.class_name);
+    const ClassGoals& g = goals.at(row.class_name);
+    std::printf("%s %-15s n %3d  recall %.3f  AUC %.3f  false peaks/pano %.1f\n",
+                row.detector.c_str(), row.class_name.c_str(), row.result.n_landmarks,
+                row.result.recall, row.result.auc, row.result.false_peaks_per_panorama);
     EXPECT_GT(row.result.n_landmarks, 0);
-    EXPECT_GE(row.result.recall, b.min_recall);
-    EXPECT_GE(row.result.auc, b.min_auc);
+    if (row.detector != "soft") continue;  // the issue sets goals for the soft heatmaps.
+    EXPECT_GE(row.result.recall, g.min_recall);
+    EXPECT_GE(row.result.auc, g.min_auc);
   }
 }
 
