@@ -7,6 +7,7 @@
 #include <cstring>
 #include <limits>
 #include <mutex>
+#include <opencv2/core.hpp>
 #include <sstream>
 #if defined(__SSE2__)
 #include <immintrin.h>
@@ -338,7 +339,9 @@ struct DetectBuffers {
 
 }  // namespace
 
-struct SoftDetector::Workspace::Buffers : DetectBuffers {};
+struct SoftDetector::Workspace::Buffers : DetectBuffers {
+  std::vector<DetectBuffers> others;  // for the second and further threads.
+};
 
 SoftDetector::Workspace::Workspace() : buffers_(std::make_unique<Buffers>()) {}
 SoftDetector::Workspace::~Workspace() = default;
@@ -723,6 +726,11 @@ void DetectLevel(const LevelRun& run, const ImageRgb8& rgb, internal::HogeRowFil
 }  // namespace
 
 SoftDetection SoftDetector::Detect(const ImageRgb8& rgb, Workspace& workspace) const {
+  return Detect(rgb, workspace, 1);
+}
+
+SoftDetection SoftDetector::Detect(const ImageRgb8& rgb, Workspace& workspace,
+                                   int max_threads) const {
   const Impl& im = *impl_;
   if (rgb.empty() || rgb.width < 1 || rgb.height < 1) {
     throw InputError(
@@ -746,19 +754,59 @@ SoftDetection SoftDetector::Detect(const ImageRgb8& rgb, Workspace& workspace) c
   const int num_variants = im.options.match_mirrored ? 2 : 1;
   const int bw = im.base.width_blocks, bh = im.base.height_blocks;
   const size_t base_size = static_cast<size_t>(bw) * bh;
-  ws.maxima.assign(base_size * num_templates * num_variants * 2, 0.0f);
 
-  internal::HogeRowFilter hoge(im.options.hoge());
-  for (const Level& level : im.levels) {
-    if (!level.any_fits) continue;
-    const LevelRun run{.level = level,
-                       .templates = im.templates,
-                       .quantiser = im.quantiser,
-                       .num_variants = num_variants,
-                       .block = im.options.block_px,
-                       .base_width = bw,
-                       .base_size = base_size};
-    DetectLevel(run, rgb, hoge, ws);
+  // Levels in groups of about equal pixel counts (largest first, each to the lightest group):
+  // one group per thread, each with its own buffers and maxima, merged by max (exact, so the
+  // result has the same bits for any number of threads).
+  std::vector<std::vector<int>> groups(std::max(1, max_threads));
+  {
+    std::vector<int> order;
+    for (int l = 0; l < static_cast<int>(im.levels.size()); ++l) {
+      if (im.levels[l].any_fits) order.push_back(l);
+    }
+    const auto pixels = [&](int l) {
+      return static_cast<double>(im.levels[l].size.width_px) * im.levels[l].size.height_px;
+    };
+    std::stable_sort(order.begin(), order.end(),
+                     [&](int a, int b) { return pixels(a) > pixels(b); });
+    std::vector<double> load(groups.size(), 0.0);
+    for (int l : order) {
+      const size_t g = std::min_element(load.begin(), load.end()) - load.begin();
+      groups[g].push_back(l);
+      load[g] += pixels(l);
+    }
+    while (groups.size() > 1 && groups.back().empty()) groups.pop_back();
+  }
+  if (ws.others.size() + 1 < groups.size()) ws.others.resize(groups.size() - 1);
+  const auto run_group = [&](int g) {
+    DetectBuffers& buffers = g == 0 ? ws : ws.others[g - 1];
+    buffers.maxima.assign(base_size * num_templates * num_variants * 2, 0.0f);
+    internal::HogeRowFilter hoge(im.options.hoge());
+    for (int l : groups[g]) {
+      const LevelRun run{.level = im.levels[l],
+                         .templates = im.templates,
+                         .quantiser = im.quantiser,
+                         .num_variants = num_variants,
+                         .block = im.options.block_px,
+                         .base_width = bw,
+                         .base_size = base_size};
+      DetectLevel(run, rgb, hoge, buffers);
+    }
+  };
+  const int num_groups = static_cast<int>(groups.size());
+  if (num_groups == 1) {
+    run_group(0);
+  } else {
+    cv::parallel_for_(
+        cv::Range(0, num_groups),
+        [&](const cv::Range& range) {
+          for (int g = range.start; g < range.end; ++g) run_group(g);
+        },
+        num_groups);
+    for (int g = 1; g < num_groups; ++g) {
+      const std::vector<float>& other = ws.others[g - 1].maxima;
+      for (size_t i = 0; i < ws.maxima.size(); ++i) ws.maxima[i] = std::max(ws.maxima[i], other[i]);
+    }
   }
 
   SoftDetection detection;

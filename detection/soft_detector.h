@@ -107,6 +107,9 @@ class SoftDetector {
   SoftDetection Detect(const ImageRgb8& rgb) const;
   // The same with the caller's workspace; the result does not depend on its history.
   SoftDetection Detect(const ImageRgb8& rgb, Workspace& workspace) const;
+  // The same on up to `max_threads` threads (pyramid levels side by side, on OpenCV's thread
+  // pool, so cv::setNumThreads also bounds it); the same bits for any number of threads.
+  SoftDetection Detect(const ImageRgb8& rgb, Workspace& workspace, int max_threads) const;
   // The same for a panorama (its rgb; its camera must have the detector's size).
   SoftDetection Detect(const Panorama& panorama) const;
 

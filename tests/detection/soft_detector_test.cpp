@@ -113,7 +113,7 @@ void ExpectSameBits(const SoftDetection& a, const SoftDetection& b) {
   }
 }
 
-TEST(SoftDetector, ReusedWorkspaceGivesTheSameBitsAsAFreshOne) {
+TEST(SoftDetector, ReusedWorkspaceOrMoreThreadsGiveTheSameBitsAsAFreshWorkspace) {
   const PanoramaCamera camera = SmallCamera();
   const ImageRgb8 first = testing::RandomImage(camera.width, camera.height, 5, 61);
   const ImageRgb8 second = testing::RandomImage(camera.width, camera.height, 3, 62);
@@ -124,7 +124,9 @@ TEST(SoftDetector, ReusedWorkspaceGivesTheSameBitsAsAFreshOne) {
   const SoftDetection fresh = detector.Detect(first, workspace);
   detector.Detect(second, workspace);
   ExpectSameBits(detector.Detect(first, workspace), fresh);
-  ExpectSameBits(detector.Detect(first), fresh);  // the detector's own workspace.
+  ExpectSameBits(detector.Detect(first), fresh);                // the detector's own workspace.
+  ExpectSameBits(detector.Detect(first, workspace, 2), fresh);  // levels on two threads...
+  ExpectSameBits(detector.Detect(first, workspace, 5), fresh);  // ...or one each.
   // A workspace that served a detector of another size.
   PanoramaCamera wide = camera;
   wide.width = 512;
