@@ -120,6 +120,23 @@ void AccumulateRows(float* __restrict acc, int n, const float* const* rows, cons
   } else {
     std::memset(acc, 0, sizeof(float) * n);
   }
+  for (; i + 8 <= count; i += 8) {
+    const float* __restrict r0 = rows[i];
+    const float* __restrict r1 = rows[i + 1];
+    const float* __restrict r2 = rows[i + 2];
+    const float* __restrict r3 = rows[i + 3];
+    const float* __restrict r4 = rows[i + 4];
+    const float* __restrict r5 = rows[i + 5];
+    const float* __restrict r6 = rows[i + 6];
+    const float* __restrict r7 = rows[i + 7];
+    const float w0 = weights[i], w1 = weights[i + 1], w2 = weights[i + 2], w3 = weights[i + 3];
+    const float w4 = weights[i + 4], w5 = weights[i + 5], w6 = weights[i + 6];
+    const float w7 = weights[i + 7];
+    for (int x = 0; x < n; ++x) {
+      acc[x] += (w0 * r0[x] + w1 * r1[x] + w2 * r2[x] + w3 * r3[x]) +
+                (w4 * r4[x] + w5 * r5[x] + w6 * r6[x] + w7 * r7[x]);
+    }
+  }
   for (; i + 4 <= count; i += 4) {
     const float* __restrict r0 = rows[i];
     const float* __restrict r1 = rows[i + 1];
