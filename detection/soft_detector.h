@@ -72,12 +72,12 @@ struct SoftDetection {
 
 // Turns a panorama into one BearingHeatmap per template class (seed 000 eq. 1-4): HOGE and HQC
 // block histograms on an image pyramid, Bhattacharyya correlation with each template (and its
-// mirror) wrapping across the panorama seam, computed through cached DFT spectra.
-// Not thread-safe to share across threads only in the sense that Detect is const and keeps no
-// state: one detector can serve several threads.
+// mirror) wrapping across the panorama seam, computed directly on the block grid (templates are
+// a few dozen blocks, so its cost grows with their area). Detect is const and its result depends
+// on the input only: one detector can serve several threads.
 class SoftDetector {
  public:
-  // Prepares template features and spectra for panoramas of `camera`'s size. Throws
+  // Prepares template features for panoramas of `camera`'s size. Throws
   // InputError for invalid options or camera, and for a template that is empty, not 8-bit
   // 3-channel, smaller than one block, or larger than the panorama; the message names the class.
   SoftDetector(const SoftDetectorOptions& options, std::vector<SoftTemplate> templates,
