@@ -10,8 +10,10 @@ add_library(semloc_localization
 )
 add_library(semloc::localization ALIAS semloc_localization)
 target_link_libraries(semloc_localization PUBLIC semloc::core Eigen3::Eigen)
-# The particle filter's per-candidate bearing loop vectorises only if GCC may if-convert
-# floating-point selects, which trapping math forbids; nothing here uses FP exceptions.
+# The particle filter's per-candidate bearing loop and the grid localizer's heading windows
+# vectorise only if GCC may if-convert floating-point selects, which trapping math forbids;
+# nothing here uses FP exceptions.
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  set_source_files_properties(particle_filter.cpp PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
+  set_source_files_properties(particle_filter.cpp grid_localizer.cpp
+                              PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
 endif()

@@ -316,9 +316,12 @@ GridLocalizerResult GridLocalizer::Locate(const LabelledBearings& bearings) cons
   }
   std::vector<double> world_bearing(relevant.size());
   std::vector<char> in_range(relevant.size());
+  // Per cell, total[h] = base + the sum over measurements of their best (negative) offset
+  // below the miss cost at heading h; scratch holds one measurement's, over the windows of
+  // its candidates (`windows`: first headings), min over candidates, 0 where none reaches.
   std::vector<double> total(H), scratch(H, 0.0);
-  std::vector<int> touched;
-  touched.reserve(H);
+  std::vector<int> windows;
+  const int window_length = 2 * window + 1;
   std::vector<int> best_heading(static_cast<std::size_t>(cols_) * rows_, 0);
   result.cost_map.assign(static_cast<std::size_t>(cols_) * rows_,
                          std::numeric_limits<float>::infinity());
@@ -338,36 +341,60 @@ GridLocalizerResult GridLocalizer::Locate(const LabelledBearings& bearings) cons
       for (std::size_t k = 0; k < used.size(); ++k) {
         // Heading theta makes instance l appear at beta_l - theta; the residual of measurement
         // k is phi_k - (beta_l - theta) = theta - (beta_l - phi_k).
+        windows.clear();
         for (int i : candidates[k]) {
           if (!in_range[i]) continue;
           const double theta = internal::WrapNear(world_bearing[i] - used[k].bearing);
           // Grid heading h is -pi + h * step.
           const double u = (theta + kPi) * inv_step;
           const int centre = static_cast<int>(u + 0.5);
-          int h = centre - window;
-          if (h < 0) h += H;
-          double residual = (centre - window - u) * step;
-          for (int o = -window; o <= window; ++o, residual += step) {
-            if (residual * residual < cap2) {
-              const double value = residual * residual - cap2;
-              if (scratch[h] == 0.0) touched.push_back(h);
-              if (value < scratch[h]) scratch[h] = value;
+          int h0 = centre - window;
+          if (h0 < 0) h0 += H;
+          const double r0 = (centre - window - u) * step;
+          // Branch-free over the window (vectorises), in at most two runs at the wrap.
+          auto apply = [&](double* out, int o_begin, int o_end) {
+            for (int o = o_begin; o < o_end; ++o) {
+              const double residual = r0 + o * step;
+              double value = residual * residual - cap2;
+              value = value < 0.0 ? value : 0.0;
+              double& slot = out[o - o_begin];
+              slot = value < slot ? value : slot;
             }
-            if (++h == H) h = 0;
+          };
+          const int first_run = std::min(window_length, H - h0);
+          apply(&scratch[h0], 0, first_run);
+          if (first_run < window_length) apply(&scratch[0], first_run, window_length);
+          windows.push_back(h0);
+        }
+        // Adding the zeros outside the reach changes nothing, and zeroing after the first
+        // window makes an overlapping window add nothing twice.
+        for (int h0 : windows) {
+          const int first_run = std::min(window_length, H - h0);
+          for (int o = 0; o < first_run; ++o) {
+            total[h0 + o] += scratch[h0 + o];
+            scratch[h0 + o] = 0.0;
+          }
+          for (int o = 0; o < window_length - first_run; ++o) {
+            total[o] += scratch[o];
+            scratch[o] = 0.0;
           }
         }
-        for (int h : touched) {
-          total[h] += scratch[h];
-          scratch[h] = 0.0;
-        }
-        touched.clear();
       }
+      // The first heading of least total.
+      // Four partial minima: one chain of dependent mins would take H latencies.
+      double partial[4] = {total[0], total[0], total[0], total[0]};
+      int h = 0;
+      for (; h + 4 <= H; h += 4) {
+        for (int j = 0; j < 4; ++j)
+          partial[j] = total[h + j] < partial[j] ? total[h + j] : partial[j];
+      }
+      for (; h < H; ++h) partial[0] = total[h] < partial[0] ? total[h] : partial[0];
+      const double best_total =
+          std::min(std::min(partial[0], partial[1]), std::min(partial[2], partial[3]));
       int best = 0;
-      for (int h = 1; h < H; ++h) {
-        if (total[h] < total[best]) best = h;
-      }
+      while (total[best] != best_total) ++best;
       const std::size_t index = static_cast<std::size_t>(r) * cols_ + c;
-      result.cost_map[index] = static_cast<float>(total[best]);
+      result.cost_map[index] = static_cast<float>(best_total);
       best_heading[index] = best;
     }
   }

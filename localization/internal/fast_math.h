@@ -12,16 +12,18 @@ inline double FastAtan2(double y, double x) {
   const double ax = std::abs(x), ay = std::abs(y);
   const double hi = ax > ay ? ax : ay;
   const double lo = ax > ay ? ay : ax;
-  const double t = hi > 0.0 ? lo / hi : 0.0;
+  const double t = lo / (hi > 0.0 ? hi : 1.0);
   const double t2 = t * t;
   // Minimax polynomial for atan on [0, 1].
   double r =
       t * (0.99997726 +
            t2 * (-0.33262347 +
                  t2 * (0.19354346 + t2 * (-0.11643287 + t2 * (0.05265332 + t2 * -0.01172120)))));
-  if (ay > ax) r = 0.5 * kPi - r;
-  if (x < 0.0) r = kPi - r;
-  return y < 0.0 ? -r : r;
+  // Selects between constants only (exactly c - r and -r): GCC will not if-convert a
+  // conditional subtraction under trapping math, and loops would not vectorise.
+  r = r * (ay > ax ? -1.0 : 1.0) + (ay > ax ? 0.5 * kPi : 0.0);
+  r = r * (x < 0.0 ? -1.0 : 1.0) + (x < 0.0 ? kPi : 0.0);
+  return r * (y < 0.0 ? -1.0 : 1.0);
 }
 
 // FastAtan2 in float, written so a loop over arrays vectorises (no branches; the same
