@@ -234,11 +234,46 @@ template <int B>
   }
 }
 
+// HqcBlockRow<4> with SSE2: a block's 16 colours are two vectors; pixels of equal colours have
+// equal planes (the colours no template has share the never-read last plane, whose values do not
+// matter), so raw colours are compared and each pixel's plane is looked up only for its store.
 SEMLOC_SIMD_CLONES
 void HqcBlockRow4(const std::uint16_t* colour, int width, int width_blocks,
                   const std::uint16_t* plane_of_colour, const float* sqrt_of_count, float* rows,
                   size_t plane_stride) {
+#if defined(__SSE2__)
+  for (int bx = 0; bx < width_blocks; ++bx) {
+    const std::uint16_t* c = colour + bx * 4;
+    const auto load = [&](int v) {
+      return _mm_loadl_epi64(reinterpret_cast<const __m128i*>(c + static_cast<size_t>(v) * width));
+    };
+    const __m128i lo = _mm_unpacklo_epi64(load(0), load(1));
+    const __m128i hi = _mm_unpacklo_epi64(load(2), load(3));
+    alignas(16) std::uint16_t pixel[16];
+    _mm_store_si128(reinterpret_cast<__m128i*>(pixel), lo);
+    _mm_store_si128(reinterpret_cast<__m128i*>(pixel + 8), hi);
+    const __m128i first = _mm_set1_epi16(static_cast<short>(pixel[0]));
+    if (_mm_movemask_epi8(_mm_and_si128(_mm_cmpeq_epi16(lo, first), _mm_cmpeq_epi16(hi, first))) ==
+        0xFFFF) {
+      rows[plane_of_colour[pixel[0]] * plane_stride + bx] = sqrt_of_count[16];  // one colour.
+      continue;
+    }
+    __m128i count_lo = _mm_setzero_si128(), count_hi = _mm_setzero_si128();
+    for (int j = 0; j < 16; ++j) {
+      const __m128i p = _mm_set1_epi16(static_cast<short>(pixel[j]));
+      count_lo = _mm_sub_epi16(count_lo, _mm_cmpeq_epi16(lo, p));  // equal lanes are -1.
+      count_hi = _mm_sub_epi16(count_hi, _mm_cmpeq_epi16(hi, p));
+    }
+    alignas(16) std::uint16_t count[16];
+    _mm_store_si128(reinterpret_cast<__m128i*>(count), count_lo);
+    _mm_store_si128(reinterpret_cast<__m128i*>(count + 8), count_hi);
+    for (int i = 0; i < 16; ++i) {
+      rows[plane_of_colour[pixel[i]] * plane_stride + bx] = sqrt_of_count[count[i]];
+    }
+  }
+#else
   HqcBlockRow<4>(colour, width, width_blocks, plane_of_colour, sqrt_of_count, rows, plane_stride);
+#endif
 }
 
 // The same for any block size, counting runs of one colour along the block's rows.
