@@ -21,12 +21,16 @@ namespace semloc::harness {
 struct DetectEvalOptions {
   bool soft = true;  // evaluate the soft heatmaps,
   bool hard = true;  // and the hard detector's binary heatmaps made from them.
-  // The soft detector's defaults, except two values measured on the station (45 frames, stride
-  // 4 runs of detect-eval): a G2 sigma of 1.5 px (1.0 gave AUC 0.01-0.02 lower for three classes)
-  // and the elevation band of the 1D heatmaps, -8..20 deg, where landmarks 0..6 m high are seen
-  // from 10..20 m by a camera 1.6 m up; -15..25 deg let floor and vault texture in (AUC 0.02-0.06
-  // lower), -10..15 cut off the clocks high on the walls.
+  // The soft detector's defaults, except three values measured on the station: a G2 sigma of
+  // 1.5 px (1.0 gave AUC 0.01-0.02 lower for three classes; 2.0 is within 0.005 of 1.5), a mask
+  // coverage of 0.75 (a block counts only if three quarters of it is object: half-covered
+  // silhouette blocks carry the background's colours into HQC; on the held-out odd frames, 14 m
+  // templates, clock / payphone AUC 0.875 / 0.954 -> 0.898 / 0.963, the others unchanged) and the
+  // band -8..20 deg, used only with class_bands off (--no-class-bands, --band): landmarks 0..6 m
+  // high are seen there from 10..20 m by a camera 1.6 m up; -15..25 deg let floor and vault
+  // texture in (AUC 0.02-0.06 lower), -10..15 cut off the clocks high on the walls.
   detection::SoftDetectorOptions soft_options = {.sigma_px = 1.5,
+                                                 .min_mask_coverage = 0.75,
                                                  .band_min_elevation = -0.13962634015954636,
                                                  .band_max_elevation = 0.3490658503988659};
   // Per-class elevation bands (an option beside seed 000, which takes the whole column): each
@@ -45,12 +49,12 @@ struct DetectEvalOptions {
   // Hard detector (seed 000 Fig. 8: a threshold "chosen appropriately for each object category").
   // The per-class thresholds are the F1-optimal ones (detection::ChooseHardThreshold) on the
   // held-out odd trajectory frames of the shipped station, `semloc detect-eval scenes/station.yaml
-  // --first-frame 1 --stride 2 --select-thresholds --out DIR` (F1 there 0.88 / 0.71 / 0.75 /
-  // 0.72); the README's table and the CI test are of the even frames. Other classes (other scenes)
+  // --first-frame 1 --stride 2 --select-thresholds --out DIR` (F1 there 0.84 / 0.69 / 0.88 /
+  // 0.62); the README's table and the CI test are of the even frames. Other classes (other scenes)
   // use default_threshold; --hard-thresholds FILE replaces these.
   detection::HardDetectorOptions hard_options = {
       .thresholds = {
-          {"clock", 0.63}, {"trashcan", 0.72}, {"payphone", 0.56}, {"ticket_machine", 0.53}}};
+          {"clock", 0.64}, {"trashcan", 0.76}, {"payphone", 0.51}, {"ticket_machine", 0.55}}};
   detection::HeatmapEvalOptions eval_options;
   // Landmarks that count (issue 4): within this range and at least this visible.
   double max_range_m = 20.0;

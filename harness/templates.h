@@ -21,7 +21,12 @@ struct TemplateCutOptions {
   // 0.862 / 0.834 for D = 12 .. 18 m; the trashcan is 14 x 16 px (3 x 4 blocks) there instead of
   // 14 x 14 (3 x 3) at 16 m.
   double distance_m = 14.0;
-  int margin_px = 1;  // background kept around the instance's pixel box (pixels, >= 0).
+  // Background kept around the instance's pixel box (pixels, >= 0). 0: with a mask the
+  // background does not count anyway, and the detector crops a template to its central whole
+  // blocks, so a margin only pushes object pixels out of the crop (the station's trashcan, 14 px
+  // wide at 14 m, lost a column of object on each side). Chosen on the held-out odd frames: the
+  // worst class's AUC was 0.875 / 0.866 / 0.864 for margins 0 / 1 / 2.
+  int margin_px = 0;
   // Give each template the instance's mask from the render (SoftTemplate::mask), so blocks of
   // background around and behind the exemplar do not count.
   bool mask = true;
