@@ -3,10 +3,10 @@
 //
 // It asserts the goals: recall >= 0.8 for clocks and ticket machines and >= 0.6 for
 // trashcans and payphones, AUC >= 0.85 for every class, with detect-eval's defaults (templates cut
-// at 14 m without margin, masked, blocks counting when 3/4 covered; sigma 1.5 px; per-class
-// elevation bands from the class heights). Measured on
-// these 45 frames: recall 1.00 / 0.99 / 1.00 / 0.95, AUC 0.891 / 0.853 / 0.929 / 0.941 (clock /
-// trashcan / payphone / ticket_machine). The trashcan's AUC is the closest to its goal.
+// at 14 m without margin, masked, a block counting when 3/4 covered; sigma 1.5 px; per-class
+// elevation bands from the class heights). Measured on these 45 frames: recall 1.00 / 0.97 / 1.00 /
+// 0.95, AUC 0.911 / 0.867 / 0.965 / 0.919 (clock / trashcan / payphone / ticket_machine). The
+// trashcan's AUC is the closest to its goal.
 #include <gtest/gtest.h>
 
 #include <cstdio>
