@@ -386,6 +386,7 @@ struct DetectBuffers {
   std::vector<float> correlation;           // one level row of eq. 3.
   std::vector<const float*> rows;           // one Entry list's feature rows...
   std::vector<float> weights;               // ...and weights.
+  std::vector<int> slot_of;                 // ring slot per template row.
   std::vector<float> maxima;  // eq. 3 maxima over levels, [template][variant][feature] base grid.
 };
 
@@ -670,6 +671,8 @@ void LevelPixels(const LevelRun& run, const ImageRgb8& rgb, DetectBuffers& ws, f
 void CorrelateRow(const LevelRun& run, int y, DetectBuffers& ws) {
   const Level& level = run.level;
   const int wb = level.size.width_blocks, ring = level.ring_rows, stride = wb + level.pad;
+  int* slot_of = ws.slot_of.data();  // ring slot of level row y + ty.
+  for (int ty = 0; ty < ring; ++ty) slot_of[ty] = (y + ty) % ring;
   for (size_t t = 0; t < level.templates.size(); ++t) {
     const TemplateLevel& tl = level.templates[t];
     if (!tl.fits || tl.row_start[y] == tl.row_start[y + 1]) continue;
@@ -681,7 +684,7 @@ void CorrelateRow(const LevelRun& run, int y, DetectBuffers& ws) {
         for (size_t i = 0; i < entries.size(); ++i) {
           const Entry& e = entries[i];
           ws.rows[i] =
-              rings + (static_cast<size_t>(e.plane) * ring + (y + e.ty) % ring) * stride + e.tx;
+              rings + (static_cast<size_t>(e.plane) * ring + slot_of[e.ty]) * stride + e.tx;
           ws.weights[i] = e.weight;
         }
         // Eq. 3's Corr (terms >= 0; at most 1 but for rounding), then its maxima over levels.
@@ -736,6 +739,7 @@ void DetectLevel(const LevelRun& run, const ImageRgb8& rgb, internal::HogeRowFil
   }
   GrowTo(ws.rows, most_entries);
   GrowTo(ws.weights, most_entries);
+  GrowTo(ws.slot_of, ring);
 
   hoge.Start(ws.grey.data(), w, h, /*wrap_columns=*/true, lo, hi);
   auto repeat_seam = [&](float* row) {
