@@ -67,6 +67,9 @@ def main(folder):
         back = [r for r in kid
                 if r["reconverged_step"] is not None and r["reconverged_step"] - r["kidnap_step"] <= 20]
         line += f"; reconverged within 20 steps of the kidnapping: {len(back)}/{len(kid)}"
+        after = [r["reconverged_step"] - r["kidnap_step"] for r in kid if r["reconverged_step"] is not None]
+        if after:
+            line += f" (median {statistics.median(after)} steps after it, max {max(after)})"
         either = sum(1 for d, r in zip(dirs, runs)
                      if "kidnap_step" in r and settles_on_truth_or_twin(d, r["kidnap_step"], 20))
         line += f" (on the true pose or its twin: {either}/{len(kid)})"
