@@ -663,9 +663,29 @@ void ParticleFilter::ComputeLogLikelihoods(const std::vector<BearingHeatmap>& he
   bool fast = true;
   for (const ObservedClass& oc : observed) fast = fast && oc.fast;
   const int n = num_particles();
-  for (int i = 0; i < n; ++i) {
-    out[i] = fast ? FastLogLikelihood(x_[i], y_[i], yaw_[i], observed)
-                  : NaiveLogLikelihood(x_[i], y_[i], yaw_[i], heatmaps);
+  if (!fast) {
+    for (int i = 0; i < n; ++i) out[i] = NaiveLogLikelihood(x_[i], y_[i], yaw_[i], heatmaps);
+    return;
+  }
+  // Visit the particles cell by cell (a counting sort on a coarse grid): the cells' candidate
+  // lists and visibility rows are then read in order instead of at random across megabytes.
+  const int cells = vis_cols_ * vis_rows_;
+  std::vector<int>&start = scratch_cell_start_, &order = scratch_order_;
+  start.assign(cells + 2, 0);
+  order.resize(n);
+  const double inv_cell = 1.0 / options_.visibility_cell_m;
+  auto cell_of = [&](int i) {
+    const double fx = (x_[i] - sample_min_.x()) * inv_cell,
+                 fy = (y_[i] - sample_min_.y()) * inv_cell;
+    if (!(fx >= 0.0 && fy >= 0.0 && fx < vis_cols_ && fy < vis_rows_)) return cells;
+    return static_cast<int>(fy) * vis_cols_ + static_cast<int>(fx);
+  };
+  for (int i = 0; i < n; ++i) ++start[cell_of(i) + 1];
+  for (int c = 0; c <= cells; ++c) start[c + 1] += start[c];
+  for (int i = 0; i < n; ++i) order[start[cell_of(i)]++] = i;
+  for (int j = 0; j < n; ++j) {
+    const int i = order[j];
+    out[i] = FastLogLikelihood(x_[i], y_[i], yaw_[i], observed);
   }
 }
 

@@ -289,6 +289,7 @@ class ParticleFilter {
   std::vector<double> x_, y_, yaw_, log_w_;
   std::vector<double> scratch_log_likelihood_, scratch_weight_, scratch_cumulative_;
   std::vector<double> next_x_, next_y_, next_yaw_;
+  mutable std::vector<int> scratch_cell_start_, scratch_order_;  // ComputeLogLikelihoods.
   double w_slow_ = 0.0, w_fast_ = 0.0;
   int last_injected_ = 0, last_sensor_reset_ = 0;
   // Sensor resetting's grid over the floor (null when injection is off or the share is 0).
