@@ -4,8 +4,11 @@
 //   10,000 particles against 4 soft heatmaps of 360 bins in the shipped station (27 landmarks,
 //   4 classes); the cloud is restored before every iteration so each update sees the same
 //   uniform cloud. Goal <= 2 ms.
-// - pf_weights_fast / pf_weights_naive: the weights alone, with the per-update correlation
-//   tables and per-particle lookups vs rendering each particle's expected heatmaps.
+// - pf_weights_fast / pf_weights_naive: the weights alone. Fast: per-update correlation tables;
+//   per particle, its floor cell's list of landmarks in range and not occluded, their bearings
+//   in float (vectorised), one table lookup per bump and, where two bumps of a class overlap,
+//   the bins of each beyond their midpoint; particles visited cell by cell. Naive: each
+//   particle's expected heatmaps rendered in full (eq. 7) and correlated.
 // - grid_station / grid_office: GridLocalizer::Locate over the whole 88 m x 41 m station and
 //   the 10 m x 10 m office at 10 cm x 1 deg from oracle bearings of one pose. Goals 1 s, 100 ms.
 //
@@ -20,6 +23,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
 #include <random>
 #include <vector>
@@ -153,7 +157,7 @@ double Median(std::vector<double> v) {
 void PrintSummary() {
   PfSetup& pf = Pf();
   std::vector<double> update, fast, naive, station, office;
-  for (int round = 0; round < 7; ++round) {
+  for (int round = 0; round < 9; ++round) {
     pf.filter.SetParticles(pf.poses, pf.weights);
     update.push_back(Ms([&] { pf.filter.Update(pf.heatmaps); }));
     pf.filter.SetParticles(pf.poses, pf.weights);
@@ -164,7 +168,10 @@ void PrintSummary() {
     if (round < 3) station.push_back(Ms([&] { Station().localizer.Locate(Station().bearings); }));
     office.push_back(Ms([&] { Office().localizer.Locate(Office().bearings); }));
   }
-  std::printf("\nInterleaved medians of thread CPU time (one thread):\n");
+  double load[1] = {0.0};
+  getloadavg(load, 1);
+  std::printf("\nInterleaved medians of thread CPU time (one thread; load average %.1f):\n",
+              load[0]);
   std::printf(
       "  PF update, 10,000 particles, 4 classes, 27 landmarks, 360 bins: %.2f ms (goal 2 ms)\n",
       Median(update));
