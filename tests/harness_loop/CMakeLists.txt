@@ -11,3 +11,7 @@ semloc_add_test(harness_loop_visibility_test
 semloc_add_test(harness_loop_input_test
   SOURCES bad_input_test.cpp floor_plan_builder_test.cpp
   LIBS semloc::harness semloc::cli semloc::localization semloc::scenes semloc::core)
+semloc_add_test(harness_loop_kidnap_test
+  SOURCES kidnap_test.cpp
+  LIBS semloc::harness semloc::localization semloc::scenes semloc::core
+  LABELS gl)
