@@ -159,7 +159,8 @@ template <int R>
   }
 }
 
-template <int R>
+// kFirst: the block row's first pixel row, whose products start the sums (no zeroing pass).
+template <int R, bool kFirst>
 [[gnu::always_inline]] inline void HorizontalProductsFixed(const float* vq, const float* vp,
                                                            const float* vo, const float* p,
                                                            const float* q, const float* o, int n,
@@ -181,12 +182,13 @@ template <int R>
       b += wo[i] * vo[u + i];
       c += wq[i] * vp[u + i];
     }
-    saa[u] += a * a;
-    sbb[u] += b * b;
-    scc[u] += c * c;
-    sab[u] += a * b;
-    sac[u] += a * c;
-    sbc[u] += b * c;
+    if (kFirst) {
+      saa[u] = a * a, sbb[u] = b * b, scc[u] = c * c;
+      sab[u] = a * b, sac[u] = a * c, sbc[u] = b * c;
+    } else {
+      saa[u] += a * a, sbb[u] += b * b, scc[u] += c * c;
+      sab[u] += a * b, sac[u] += a * c, sbc[u] += b * c;
+    }
   }
 }
 
@@ -198,8 +200,9 @@ template <int R>
   }                                                                                                \
   SEMLOC_SIMD_CLONES void HorizontalProducts##R(const float* vq, const float* vp, const float* vo, \
                                                 const float* p, const float* q, const float* o,    \
-                                                int n, float* products) {                          \
-    HorizontalProductsFixed<R>(vq, vp, vo, p, q, o, n, products);                                  \
+                                                int n, float* products, bool first) {              \
+    if (first) return HorizontalProductsFixed<R, true>(vq, vp, vo, p, q, o, n, products);          \
+    HorizontalProductsFixed<R, false>(vq, vp, vo, p, q, o, n, products);                           \
   }
 SEMLOC_G2_FIXED(2)
 SEMLOC_G2_FIXED(3)
@@ -211,7 +214,7 @@ SEMLOC_G2_FIXED(6)
 using VerticalKernel = void (*)(const float* const*, const float*, const float*, const float*, int,
                                 float*, float*, float*);
 using HorizontalKernel = void (*)(const float*, const float*, const float*, const float*,
-                                  const float*, const float*, int, float*);
+                                  const float*, const float*, int, float*, bool);
 // Kernels for radii 2 .. 6 (sigma 0.5 .. 2 px), nullptr otherwise.
 VerticalKernel VerticalKernelFor(int radius) {
   switch (radius) {
@@ -312,7 +315,7 @@ void HogeRowFilter::BlockRow(int by, float* histograms) {
   float* c = b + n;
   const VerticalKernel vertical = VerticalKernelFor(r);
   const HorizontalKernel horizontal = HorizontalKernelFor(r);
-  std::fill(products_.begin(), products_.end(), 0.0f);
+  if (!horizontal) std::fill(products_.begin(), products_.end(), 0.0f);
   std::vector<const float*>& rows = rows_;
   rows.resize(taps);
   for (int v = by * block; v < (by + 1) * block; ++v) {
@@ -334,7 +337,8 @@ void HogeRowFilter::BlockRow(int by, float* histograms) {
       vq[i] = vq[from], vp[i] = vp[from], vo[i] = vo[from];
     }
     if (horizontal) {
-      horizontal(vq, vp, vo, taps_.p.data(), taps_.q.data(), taps_.o.data(), n, products_.data());
+      horizontal(vq, vp, vo, taps_.p.data(), taps_.q.data(), taps_.o.data(), n, products_.data(),
+                 v == by * block);
     } else {
       HorizontalProducts(vq, vp, vo, taps_.p.data(), taps_.q.data(), taps_.o.data(), taps, n, a, b,
                          c, products_.data());
