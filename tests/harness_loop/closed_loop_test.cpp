@@ -30,7 +30,7 @@ const std::string kStation = std::string(SEMLOC_SOURCE_DIR) + "/scenes/station.y
 // --steps 40 --first-frame 55 --width 512 --height 128`: 13 / 20 succeed (converged, final
 // error < 1 m and < 10 deg; 9 / 20 also converge by step 30 as asserted here) and no failure
 // ends on the twin. Five settle on one mode 1-5 m off the true pose on the westward south lane
-// (three to five landmarks in view, three west of x = 22); two are lost elsewhere. With the
+// (three to six landmarks in view, three west of x = 22); two are lost elsewhere. With the
 // symmetric layout the same filter succeeded for 11 / 20, and 3 of its 9 failures ended within
 // 1 m of the twin (a fourth 3.4 m from it). The seed is fixed to one whose run is typical of
 // the successes (converged at step 21, final error 0.68 m; medians over the successes 24 and
