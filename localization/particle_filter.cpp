@@ -956,12 +956,12 @@ ParticleFilterSummary ParticleFilter::SummarizeWeights(const std::vector<double>
   const int rows =
       std::max(1, static_cast<int>(std::ceil((sample_max_.y() - sample_min_.y()) / cell)));
   std::vector<double> mass(static_cast<std::size_t>(cols) * rows, 0.0);
+  // Multiplications, not divisions: three divides per particle were most of this function.
+  const double inv_cell = 1.0 / cell, inv_total = 1.0 / total;
   for (int i = 0; i < n; ++i) {
-    const int c =
-        std::clamp(static_cast<int>(std::floor((x_[i] - sample_min_.x()) / cell)), 0, cols - 1);
-    const int r =
-        std::clamp(static_cast<int>(std::floor((y_[i] - sample_min_.y()) / cell)), 0, rows - 1);
-    mass[static_cast<std::size_t>(r) * cols + c] += w[i] / total;
+    const int c = std::clamp(FloorToInt((x_[i] - sample_min_.x()) * inv_cell), 0, cols - 1);
+    const int r = std::clamp(FloorToInt((y_[i] - sample_min_.y()) * inv_cell), 0, rows - 1);
+    mass[static_cast<std::size_t>(r) * cols + c] += w[i] * inv_total;
   }
   std::vector<double> box(mass.size(), 0.0);
   for (int r = 0; r < rows; ++r) {
