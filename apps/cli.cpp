@@ -291,7 +291,7 @@ int DetectEval(const DetectEvalFlags& flags, std::ostream& out, std::ostream& er
   options.max_frames = flags.frames;
   options.first_frame = flags.first_frame;
   options.frame_stride = flags.stride;
-  options.class_bands = !flags.no_class_bands && !flags.band_deg;
+  options.class_bands.enabled = !flags.no_class_bands && !flags.band_deg;
   options.keep_heatmaps = flags.select_thresholds;
   if (flags.hard_thresholds) {
     options.hard_options.thresholds = harness::ReadHardThresholds(*flags.hard_thresholds);

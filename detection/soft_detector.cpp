@@ -407,7 +407,7 @@ struct SoftDetector::Impl {
   internal::LevelSize base;
   std::vector<PreparedTemplate> templates;
   std::vector<Level> levels;
-  std::vector<char> row_in_band;  // per base row.
+  std::vector<std::vector<char>> row_in_band;  // per template, per base row.
   internal::ColourQuantiser quantiser{4};
   // Detect(rgb)'s workspace; a call that finds it taken uses a temporary one.
   std::mutex workspace_mutex;
@@ -460,6 +460,13 @@ SoftDetector::SoftDetector(const SoftDetectorOptions& options, std::vector<SoftT
            .value = std::to_string(im.width) + "x" + std::to_string(im.height) + " px",
            .expected = "expected at most the panorama's " + std::to_string(camera.width) + "x" +
                        std::to_string(camera.height) + " px"});
+    }
+    if (t.band && !(t.band->min_elevation <= t.band->max_elevation &&
+                    std::isfinite(t.band->min_elevation) && std::isfinite(t.band->max_elevation))) {
+      problems.push_back({.key = key + " band",
+                          .value = std::to_string(t.band->min_elevation) + ".." +
+                                   std::to_string(t.band->max_elevation),
+                          .expected = "expected finite elevations (radians) with min <= max"});
     }
   }
   if (!problems.empty()) throw InputError(std::move(problems));
@@ -581,12 +588,15 @@ SoftDetector::SoftDetector(const SoftDetectorOptions& options, std::vector<SoftT
     impl_->levels.push_back(std::move(level));
   }
 
-  impl_->row_in_band.resize(impl_->base.height_blocks);
   const double row_px = static_cast<double>(camera.height) / impl_->base.height_px * block;
-  for (int y = 0; y < impl_->base.height_blocks; ++y) {
-    const double elevation = camera.ElevationOfY((y + 0.5) * row_px);
-    impl_->row_in_band[y] =
-        elevation >= options.band_min_elevation && elevation <= options.band_max_elevation;
+  for (const SoftTemplate& t : templates) {
+    const ElevationBand band =
+        t.band.value_or(ElevationBand{options.band_min_elevation, options.band_max_elevation});
+    std::vector<char>& in_band = impl_->row_in_band.emplace_back(impl_->base.height_blocks);
+    for (int y = 0; y < impl_->base.height_blocks; ++y) {
+      const double elevation = camera.ElevationOfY((y + 0.5) * row_px);
+      in_band[y] = elevation >= band.min_elevation && elevation <= band.max_elevation;
+    }
   }
 }
 
@@ -886,7 +896,7 @@ SoftDetection SoftDetector::Detect(const ImageRgb8& rgb, Workspace& workspace,
     }
     std::vector<float> columns(bw, 0.0f);
     for (int y = 0; y < bh; ++y) {
-      if (!im.row_in_band[y]) continue;
+      if (!im.row_in_band[t][y]) continue;
       const float* row = &maps.heatmap.data[static_cast<size_t>(y) * bw];
       for (int x = 0; x < bw; ++x) columns[x] = std::max(columns[x], row[x]);
     }

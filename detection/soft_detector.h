@@ -1,6 +1,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,8 +27,8 @@ struct SoftDetectorOptions {
   // A masked template's block counts when at least this fraction of its pixels is object.
   double min_mask_coverage = 0.5;
   int num_bins = 360;  // BearingHeatmap bins (1 degree each).
-  // Rows whose centre elevation lies in this band (radians) feed the 1D heatmaps (seed 000
-  // takes the whole column).
+  // Rows whose centre elevation lies in this band (radians) feed the 1D heatmaps of templates
+  // without a band of their own (SoftTemplate::band; seed 000 takes the whole column).
   double band_min_elevation = -1.5707963267948966;
   double band_max_elevation = 1.5707963267948966;
 
@@ -35,6 +36,13 @@ struct SoftDetectorOptions {
   HqcOptions hqc() const;
   // Every violated constraint, one per line, or "" if valid.
   std::string Validate() const;
+};
+
+// An elevation band (radians above the camera's horizontal plane), min <= max; the rows of a
+// 2D heatmap whose centre elevation lies in it (bounds included) feed the 1D heatmap.
+struct ElevationBand {
+  double min_elevation = 0.0;
+  double max_elevation = 0.0;
 };
 
 // One exemplar of a landmark class (seed 000 V-A: a single example per class), as an 8-bit RGB
@@ -49,6 +57,12 @@ struct SoftTemplate {
   // with whatever stood behind the exemplar (seed 000 V-A notes this for its trashcan). Empty:
   // every block counts, as in seed 000.
   ImageRgb8 mask;
+  // Optional elevation band of this class's 1D heatmap (ClassHeatmaps::bearing), replacing
+  // SoftDetectorOptions' band for it. An extension beside seed 000, which takes the whole column:
+  // a class known to appear only at some heights (a clock high on a wall, see
+  // ElevationBandOfHeights in detection/templates.h) then takes its column maxima only there, so
+  // clutter at other heights does not raise its heatmap. The 2D heatmap is not affected.
+  std::optional<ElevationBand> band;
 };
 
 // Heatmaps of one class in one panorama.
@@ -62,7 +76,9 @@ struct ClassHeatmaps {
   // Eq. 3 per feature (maximum over scales and, for display, over both template variants).
   ImageF32 hoge;
   ImageF32 hqc;
-  BearingHeatmap bearing;  // column maxima of `heatmap` in the elevation band, in bins.
+  // Column maxima of `heatmap` in the template's elevation band (SoftTemplate::band, else the
+  // options' band), in bins.
+  BearingHeatmap bearing;
 };
 
 struct SoftDetection {
@@ -79,7 +95,8 @@ class SoftDetector {
  public:
   // Prepares template features for panoramas of `camera`'s size. Throws
   // InputError for invalid options or camera, and for a template that is empty, not 8-bit
-  // 3-channel, smaller than one block, or larger than the panorama; the message names the class.
+  // 3-channel, smaller than one block, or larger than the panorama, or whose band is not finite
+  // with min <= max; the message names the class.
   SoftDetector(const SoftDetectorOptions& options, std::vector<SoftTemplate> templates,
                const PanoramaCamera& camera);
   ~SoftDetector();

@@ -39,18 +39,12 @@ struct ClassHeightRange {
   double max_centre_m = 0.0;
 };
 
-// An elevation band (radians above the camera's horizontal plane), min < max.
-struct ElevationBand {
-  double min_elevation = 0.0;
-  double max_elevation = 0.0;
-};
-
 // The elevations at which the centre of an object of `heights` is seen by a camera
 // `camera_height_m` above the floor from horizontal distances near_m .. far_m (0 < near_m <=
 // far_m), widened by `margin` (radians, >= 0) on both sides. Seed 000 takes the whole column
-// (Sec. IV); this is an option of the evaluation (detect-eval), not one of its equations: the
-// columns' maxima are taken only where the class can appear, so clutter at other heights (floor
-// texture for a clock, wall posters for a trashcan) does not raise its 1D heatmap.
+// (Sec. IV); this is an option beside its equations (SoftTemplate::band, set by detect-eval and
+// semloc run): the columns' maxima are taken only where the class can appear, so clutter at other
+// heights (floor texture for a clock, wall posters for a trashcan) does not raise its 1D heatmap.
 // Throws InputError if the arguments break these constraints.
 ElevationBand ElevationBandOfHeights(const ClassHeightRange& heights, double camera_height_m,
                                      double near_m, double far_m, double margin);

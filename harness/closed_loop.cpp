@@ -120,7 +120,11 @@ ClosedLoopResult RunLoop(
 
   std::unique_ptr<detection::SoftDetector> soft;
   if (NeedsImages(options)) {
-    soft = std::make_unique<detection::SoftDetector>(options.soft, options.templates, camera);
+    std::vector<detection::SoftTemplate> templates = options.templates;
+    SetClassBands(templates, options.class_bands, ClassHeightsOf(map, class_extents), camera,
+                  camera_height, options.soft, options.template_distance_m,
+                  options.particle_filter.visibility_range_m);
+    soft = std::make_unique<detection::SoftDetector>(options.soft, std::move(templates), camera);
   }
   std::unique_ptr<OracleDetector> oracle;
   if (NeedsOracle(options)) {
@@ -363,6 +367,10 @@ std::string ClosedLoopOptions::Validate() const {
   }
   bool images = false;
   for (DetectorKind d : detectors) images = images || d != DetectorKind::kOracle;
+  if (!(template_distance_m > 0.0)) {
+    errors << "ClosedLoopOptions.template_distance_m = " << template_distance_m
+           << ": must be > 0 (metres)\n";
+  }
   if (images && templates.empty()) {
     errors << "ClosedLoopOptions.templates: empty: the soft and hard detectors need one template "
               "per class\n";
@@ -370,7 +378,7 @@ std::string ClosedLoopOptions::Validate() const {
   std::string text = errors.str();
   for (const std::string& v :
        {localizer == LocalizerKind::kParticleFilter ? particle_filter.Validate() : grid.Validate(),
-        oracle.Validate(), images ? soft.Validate() : std::string(),
+        oracle.Validate(), images ? soft.Validate() + class_bands.Validate() : std::string(),
         images ? hard.Validate() : std::string()}) {
     if (!v.empty()) text += v + "\n";
   }

@@ -12,6 +12,7 @@
 #include "core/pose2.h"
 #include "detection/hard_detector.h"
 #include "detection/soft_detector.h"
+#include "harness/detect_eval.h"
 #include "harness/floor_plan_builder.h"
 #include "harness/oracle_detector.h"
 #include "localization/floor_plan.h"
@@ -69,10 +70,15 @@ struct ClosedLoopOptions {
   localization::ParticleFilterOptions particle_filter;
   localization::GridLocalizerOptions grid;
   OracleDetectorOptions oracle;
-  // The elevation band is detect-eval's (-15..25 deg: landmarks 0..6 m high at 10..20 m).
-  detection::SoftDetectorOptions soft = {.band_min_elevation = -0.2617993877991494,
-                                         .band_max_elevation = 0.4363323129985824};
-  detection::HardDetectorOptions hard;
+  // Detector settings: detect-eval's (TunedSoftDetectorOptions, TunedHardDetectorOptions), and
+  // per-class elevation bands from the map's class heights (ClassHeightsOf the map and the
+  // classes' vertical extents: the detector learns how high each class hangs, not where its
+  // objects are) for templates cut template_distance_m from their instance, up to the particle
+  // filter's visibility range. A template that already has a band keeps it.
+  detection::SoftDetectorOptions soft = TunedSoftDetectorOptions();
+  detection::HardDetectorOptions hard = TunedHardDetectorOptions();
+  ClassBandOptions class_bands;
+  double template_distance_m = TemplateCutOptions{}.distance_m;
   // Grid localizer with soft heatmaps: peaks at least this high, this far apart (radians).
   double grid_peak_threshold = 0.5;
   double grid_peak_separation = 0.05235987755982988;  // 3 deg.

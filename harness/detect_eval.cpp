@@ -91,10 +91,108 @@ void WritePicture(const fs::path& path, const Panorama& panorama,
 
 }  // namespace
 
+detection::SoftDetectorOptions TunedSoftDetectorOptions() {
+  return {.sigma_px = 1.5,
+          .min_mask_coverage = 0.75,
+          .band_min_elevation = DegToRad(-8.0),
+          .band_max_elevation = DegToRad(20.0)};
+}
+
+detection::HardDetectorOptions TunedHardDetectorOptions() {
+  return {.thresholds = {
+              {"clock", 0.64}, {"trashcan", 0.76}, {"payphone", 0.51}, {"ticket_machine", 0.55}}};
+}
+
+std::string ClassBandOptions::Validate() const {
+  std::ostringstream out;
+  if (!(margin_blocks >= 0.0 && std::isfinite(margin_blocks))) {
+    out << "ClassBandOptions.margin_blocks = " << margin_blocks << ": must be >= 0\n";
+  }
+  for (const auto& [name, h] : heights) {
+    if (!(h.min_centre_m <= h.max_centre_m && std::isfinite(h.min_centre_m) &&
+          std::isfinite(h.max_centre_m))) {
+      out << "ClassBandOptions.heights[" << name << "] = " << h.min_centre_m << ".."
+          << h.max_centre_m << ": must be finite with min <= max\n";
+    }
+  }
+  return out.str();
+}
+
+std::map<std::string, detection::ClassHeightRange> ClassHeightsOf(
+    const ObjectMap& map,
+    const std::vector<localization::ParticleFilterOptions::VerticalExtent>& extents) {
+  if (extents.size() < map.class_names.size()) {
+    throw InputError(Problem{.key = "class vertical extents",
+                             .value = std::to_string(extents.size()),
+                             .expected = "expected one per class of the map (" +
+                                         std::to_string(map.class_names.size()) + ")"});
+  }
+  std::map<std::string, detection::ClassHeightRange> heights;
+  for (size_t c = 0; c < map.class_names.size(); ++c) {
+    const double middle = 0.5 * (extents[c].bottom_m + extents[c].top_m);
+    bool any = false;
+    detection::ClassHeightRange range;
+    for (const Landmark& l : map.landmarks) {
+      if (l.class_id != static_cast<int>(c) + 1) continue;
+      const double z = l.xyz_world.z() + middle;
+      range.min_centre_m = any ? std::min(range.min_centre_m, z) : z;
+      range.max_centre_m = any ? std::max(range.max_centre_m, z) : z;
+      any = true;
+    }
+    if (any) heights[map.class_names[c]] = range;
+  }
+  return heights;
+}
+
+std::vector<detection::ElevationBand> SetClassBands(
+    std::vector<detection::SoftTemplate>& templates, const ClassBandOptions& options,
+    std::map<std::string, detection::ClassHeightRange> heights, const PanoramaCamera& camera,
+    double camera_height_m, const detection::SoftDetectorOptions& soft, double template_distance_m,
+    double max_range_m) {
+  ThrowIfInvalid(options.Validate() + soft.Validate());
+  std::vector<detection::ElevationBand> bands;
+  if (!options.enabled) {
+    for (const detection::SoftTemplate& t : templates) {
+      bands.push_back(t.band.value_or(
+          detection::ElevationBand{soft.band_min_elevation, soft.band_max_elevation}));
+    }
+    return bands;
+  }
+  if (!(template_distance_m > 0.0 && max_range_m > 0.0)) {
+    throw InputError(
+        Problem{.key = "template distance, visibility range",
+                .value = std::to_string(template_distance_m) + ", " + std::to_string(max_range_m),
+                .expected = "expected distances > 0 (metres)"});
+  }
+  for (const auto& [name, h] : options.heights) heights[name] = h;
+  const double smallest_scale = *std::min_element(soft.scales.begin(), soft.scales.end());
+  const double near_m = std::min(template_distance_m * smallest_scale, max_range_m);
+  // margin_blocks block rows in elevation at the horizon (where the landmarks are).
+  const double y0 = camera.YOfElevation(0.0);
+  const double margin = std::abs(camera.ElevationOfY(y0) -
+                                 camera.ElevationOfY(y0 + options.margin_blocks * soft.block_px));
+  for (detection::SoftTemplate& t : templates) {
+    if (t.band) {
+      bands.push_back(*t.band);
+      continue;
+    }
+    const auto it = heights.find(t.class_name);
+    if (it == heights.end()) {
+      throw InputError(Problem{.key = "class heights",
+                               .value = t.class_name,
+                               .expected = "expected a height range for every class"});
+    }
+    t.band =
+        detection::ElevationBandOfHeights(it->second, camera_height_m, near_m, max_range_m, margin);
+    bands.push_back(*t.band);
+  }
+  return bands;
+}
+
 std::string DetectEvalOptions::Validate() const {
   std::ostringstream out;
   out << soft_options.Validate() << hard_options.Validate() << eval_options.Validate()
-      << cut_options.Validate();
+      << cut_options.Validate() << class_bands.Validate();
   if (!soft && !hard) out << "DetectEvalOptions: neither soft nor hard: evaluate at least one\n";
   if (!(max_range_m > 0.0))
     out << "DetectEvalOptions.max_range_m = " << max_range_m << ": must be > 0\n";
@@ -110,17 +208,6 @@ std::string DetectEvalOptions::Validate() const {
   if (max_frames < 0) out << "DetectEvalOptions.max_frames = " << max_frames << ": must be >= 0\n";
   if (picture_stride < 0) {
     out << "DetectEvalOptions.picture_stride = " << picture_stride << ": must be >= 0\n";
-  }
-  if (!(class_band_margin_blocks >= 0.0 && std::isfinite(class_band_margin_blocks))) {
-    out << "DetectEvalOptions.class_band_margin_blocks = " << class_band_margin_blocks
-        << ": must be >= 0\n";
-  }
-  for (const auto& [name, h] : class_heights) {
-    if (!(h.min_centre_m <= h.max_centre_m && std::isfinite(h.min_centre_m) &&
-          std::isfinite(h.max_centre_m))) {
-      out << "DetectEvalOptions.class_heights[" << name << "] = " << h.min_centre_m << ".."
-          << h.max_centre_m << ": must be finite with min <= max\n";
-    }
   }
   return out.str();
 }
@@ -153,36 +240,13 @@ DetectEvalReport RunDetectEval(const scenes::SceneDescription& scene,
   for (const auto& c : scene.classes) names.push_back(c.name);
   report.templates = options.templates_dir ? detection::ReadTemplates(*options.templates_dir, names)
                                            : CutTemplates(scene, camera, options.cut_options);
+  report.bands = SetClassBands(report.templates, options.class_bands,
+                               options.class_bands.enabled
+                                   ? ClassHeightsOf(scene)
+                                   : std::map<std::string, detection::ClassHeightRange>{},
+                               camera, scene.robot.camera_height, options.soft_options,
+                               options.cut_options.distance_m, options.max_range_m);
   const detection::SoftDetector detector(options.soft_options, report.templates, camera);
-  const int block = options.soft_options.block_px;
-  if (options.class_bands) {
-    std::map<std::string, detection::ClassHeightRange> heights = ClassHeightsOf(scene);
-    for (const auto& [name, h] : options.class_heights) heights[name] = h;
-    const double smallest_scale =
-        *std::min_element(options.soft_options.scales.begin(), options.soft_options.scales.end());
-    const double near_m =
-        std::min(options.cut_options.distance_m * smallest_scale, options.max_range_m);
-    // Half a block row in elevation at the horizon (where the landmarks are).
-    const double y0 = camera.YOfElevation(0.0);
-    const double margin =
-        std::abs(camera.ElevationOfY(y0) -
-                 camera.ElevationOfY(y0 + options.class_band_margin_blocks * block));
-    for (const auto& t : report.templates) {
-      const auto it = heights.find(t.class_name);
-      if (it == heights.end()) {
-        throw InputError(Problem{.key = "class_heights",
-                                 .value = t.class_name,
-                                 .expected = "expected a height range for every class"});
-      }
-      report.bands.push_back(detection::ElevationBandOfHeights(
-          it->second, scene.robot.camera_height, near_m, options.max_range_m, margin));
-    }
-  } else {
-    for (size_t k = 0; k < report.templates.size(); ++k) {
-      report.bands.push_back(
-          {options.soft_options.band_min_elevation, options.soft_options.band_max_elevation});
-    }
-  }
   const sim::DegradationOptions degradation = sim::DegradationOptionsOf(scene);
   report.degraded = options.degrade && !degradation.IsIdentity();
   const double speed = scene.trajectory ? scene.trajectory->speed : 0.0;
@@ -213,12 +277,7 @@ DetectEvalReport RunDetectEval(const scenes::SceneDescription& scene,
     detect_ms += MsSince(start);
 
     std::vector<BearingHeatmap> soft_maps;
-    for (size_t k = 0; k < detection.classes.size(); ++k) {
-      soft_maps.push_back(options.class_bands ? detection::BandedBearingHeatmap(
-                                                    detection.classes[k], camera, block,
-                                                    report.bands[k], options.soft_options.num_bins)
-                                              : detection.classes[k].bearing);
-    }
+    for (const detection::ClassHeatmaps& c : detection.classes) soft_maps.push_back(c.bearing);
     const detection::HardResult hard =
         detection::DetectHard(soft_maps, names, options.hard_options);
     std::vector<std::vector<detection::LandmarkTruth>> truths(num_classes);
@@ -270,23 +329,7 @@ DetectEvalReport RunDetectEval(const scenes::SceneDescription& scene,
 
 std::map<std::string, detection::ClassHeightRange> ClassHeightsOf(
     const scenes::SceneDescription& scene) {
-  const auto extents = ClassVerticalExtents(scene);
-  std::map<std::string, detection::ClassHeightRange> heights;
-  for (const scenes::LandmarkClass& c : scene.classes) {
-    const auto& e = extents.at(c.class_id - 1);
-    const double middle = 0.5 * (e.bottom_m + e.top_m);
-    bool any = false;
-    detection::ClassHeightRange range;
-    for (const scenes::ObjectInstance& o : scene.objects) {
-      if (o.class_id != c.class_id) continue;
-      const double z = o.placement.xyz.z() + middle;
-      range.min_centre_m = any ? std::min(range.min_centre_m, z) : z;
-      range.max_centre_m = any ? std::max(range.max_centre_m, z) : z;
-      any = true;
-    }
-    if (any) heights[c.name] = range;
-  }
-  return heights;
+  return ClassHeightsOf(scene.MakeObjectMap(), ClassVerticalExtents(scene));
 }
 
 std::map<std::string, detection::ThresholdChoice> SelectHardThresholds(

@@ -8,53 +8,86 @@
 #include <string>
 #include <vector>
 
+#include "core/object_map.h"
+#include "core/panorama_camera.h"
 #include "detection/evaluation.h"
 #include "detection/hard_detector.h"
 #include "detection/soft_detector.h"
 #include "detection/templates.h"
 #include "harness/templates.h"
+#include "localization/particle_filter.h"
 #include "scenes/scene.h"
 
 namespace semloc::harness {
+
+// Detector settings chosen with detect-eval on the shipped station, the one source of defaults
+// for `semloc detect-eval` (DetectEvalOptions) and `semloc run` (ClosedLoopOptions).
+//
+// The soft detector's defaults, except three values: a G2 sigma of 1.5 px (1.0 gave AUC
+// 0.01-0.02 lower for three classes; 2.0 is within 0.005 of 1.5), a mask coverage of 0.75 (a
+// block counts only if three quarters of it is object: half-covered silhouette blocks carry the
+// background's colours into HQC; on the held-out odd frames, 14 m templates, clock / payphone AUC
+// 0.875 / 0.954 -> 0.898 / 0.963, the others unchanged) and the band -8..20 deg, used only for
+// templates without a class band (ClassBandOptions off, --no-class-bands, --band): landmarks
+// 0..6 m high are seen there from 10..20 m by a camera 1.6 m up; -15..25 deg let floor and vault
+// texture in (AUC 0.02-0.06 lower), -10..15 cut off the clocks high on the walls.
+detection::SoftDetectorOptions TunedSoftDetectorOptions();
+// Hard detector (seed 000 Fig. 8: a threshold "chosen appropriately for each object category").
+// The per-class thresholds are the F1-optimal ones (detection::ChooseHardThreshold) on the
+// held-out odd trajectory frames of the shipped station, `semloc detect-eval scenes/station.yaml
+// --first-frame 1 --stride 2 --select-thresholds --out DIR` (F1 there 0.84 / 0.69 / 0.88 / 0.62
+// for clock / trashcan / payphone / ticket machine); the README's table and the CI test are of
+// the even frames. Other classes (other scenes) use default_threshold.
+detection::HardDetectorOptions TunedHardDetectorOptions();
+
+// Per-class elevation bands (SoftTemplate::band, an option beside seed 000, which takes the whole
+// column): each class's 1D heatmap takes its column maxima only where the centre of one of its
+// objects can appear (detection::ElevationBandOfHeights) for its height range, from the nearest
+// distance the pyramid matches at template size (the templates' cut distance times the smallest
+// scale) to the visibility range, widened by margin_blocks block rows (half a block: the
+// heatmap's rows are whole blocks). On the station's even frames (45, 16 m templates) this
+// raised AUC from 0.84 / 0.77 / 0.92 / 0.83 (one band, -8..20 deg) to 0.90 / 0.84 / 0.96 / 0.91
+// (clock / trashcan / payphone / ticket machine): the soft floor is set by clutter at other
+// heights. Margins of 1 and 2 deg instead of half a block (0.35 deg) lost 0.01-0.03.
+struct ClassBandOptions {
+  bool enabled = true;  // off: every class uses SoftDetectorOptions' band.
+  // Height ranges replacing those derived from the map (ClassHeightsOf), per class name.
+  std::map<std::string, detection::ClassHeightRange> heights;
+  double margin_blocks = 0.5;
+
+  std::string Validate() const;  // "ClassBandOptions.field = value; must be ..." lines.
+};
+
+// Per class of `map`, the range of heights above the floor of its objects' centres: each
+// instance's z plus the middle of its class's vertical extent (`extents`, index class_id - 1,
+// e.g. ClassVerticalExtents). This is what a user would write down for a real station ("clocks
+// hang 5.5 m up"); the detector gets no positions. Classes without an instance are left out.
+// Throws InputError if `extents` has fewer entries than the map has classes.
+std::map<std::string, detection::ClassHeightRange> ClassHeightsOf(
+    const ObjectMap& map,
+    const std::vector<localization::ParticleFilterOptions::VerticalExtent>& extents);
+
+// Sets SoftTemplate::band of every template without one (matched by class name) from `heights`
+// (with options.heights replacing entries) for a camera `camera_height_m` above the floor,
+// templates cut template_distance_m (> 0) from their instance, the pyramid of `soft` and
+// landmarks up to max_range_m; returns each template's band. With !options.enabled the templates
+// are left as they are and the soft options' band is returned for those without one. Throws
+// InputError for a class with no height range, or invalid arguments.
+std::vector<detection::ElevationBand> SetClassBands(
+    std::vector<detection::SoftTemplate>& templates, const ClassBandOptions& options,
+    std::map<std::string, detection::ClassHeightRange> heights, const PanoramaCamera& camera,
+    double camera_height_m, const detection::SoftDetectorOptions& soft, double template_distance_m,
+    double max_range_m);
 
 // Options of RunDetectEval (`semloc detect-eval`).
 struct DetectEvalOptions {
   bool soft = true;  // evaluate the soft heatmaps,
   bool hard = true;  // and the hard detector's binary heatmaps made from them.
-  // The soft detector's defaults, except three values measured on the station: a G2 sigma of
-  // 1.5 px (1.0 gave AUC 0.01-0.02 lower for three classes; 2.0 is within 0.005 of 1.5), a mask
-  // coverage of 0.75 (a block counts only if three quarters of it is object: half-covered
-  // silhouette blocks carry the background's colours into HQC; on the held-out odd frames, 14 m
-  // templates, clock / payphone AUC 0.875 / 0.954 -> 0.898 / 0.963, the others unchanged) and the
-  // band -8..20 deg, used only with class_bands off (--no-class-bands, --band): landmarks 0..6 m
-  // high are seen there from 10..20 m by a camera 1.6 m up; -15..25 deg let floor and vault
-  // texture in (AUC 0.02-0.06 lower), -10..15 cut off the clocks high on the walls.
-  detection::SoftDetectorOptions soft_options = {.sigma_px = 1.5,
-                                                 .min_mask_coverage = 0.75,
-                                                 .band_min_elevation = -0.13962634015954636,
-                                                 .band_max_elevation = 0.3490658503988659};
-  // Per-class elevation bands (an option beside seed 000, which takes the whole column): each
-  // class's 1D heatmap takes its column maxima only where the centre of one of its objects can
-  // appear (detection::ElevationBandOfHeights) for its height range (class_heights, else
-  // ClassHeightsOf(scene)), from the nearest distance the pyramid matches at template size
-  // (cut_options.distance_m times the smallest scale) to max_range_m, widened by
-  // class_band_margin_blocks block rows (half a block: the heatmap's rows are whole blocks). The
-  // soft options' band is then unused. On the station's even frames (45, 16 m templates) this
-  // raised AUC from 0.84 / 0.77 / 0.92 / 0.83 (one band, -8..20 deg) to 0.90 / 0.84 / 0.96 / 0.91
-  // (clock / trashcan / payphone / ticket machine): the soft floor is set by clutter at other
-  // heights. Margins of 1 and 2 deg instead of half a block (0.35 deg) lost 0.01-0.03.
-  bool class_bands = true;
-  std::map<std::string, detection::ClassHeightRange> class_heights;
-  double class_band_margin_blocks = 0.5;
-  // Hard detector (seed 000 Fig. 8: a threshold "chosen appropriately for each object category").
-  // The per-class thresholds are the F1-optimal ones (detection::ChooseHardThreshold) on the
-  // held-out odd trajectory frames of the shipped station, `semloc detect-eval scenes/station.yaml
-  // --first-frame 1 --stride 2 --select-thresholds --out DIR` (F1 there 0.84 / 0.69 / 0.88 /
-  // 0.62); the README's table and the CI test are of the even frames. Other classes (other scenes)
-  // use default_threshold; --hard-thresholds FILE replaces these.
-  detection::HardDetectorOptions hard_options = {
-      .thresholds = {
-          {"clock", 0.64}, {"trashcan", 0.76}, {"payphone", 0.51}, {"ticket_machine", 0.55}}};
+  detection::SoftDetectorOptions soft_options = TunedSoftDetectorOptions();
+  // Class bands from the scene's class heights (ClassHeightsOf(scene)), up to max_range_m.
+  ClassBandOptions class_bands;
+  // --hard-thresholds FILE replaces the thresholds.
+  detection::HardDetectorOptions hard_options = TunedHardDetectorOptions();
   detection::HeatmapEvalOptions eval_options;
   // Landmarks that count (issue 4): within this range and at least this visible.
   double max_range_m = 20.0;
@@ -99,10 +132,8 @@ struct DetectEvalReport {
   std::vector<std::vector<std::vector<detection::LandmarkTruth>>> truths;
 };
 
-// Per class of `scene`, the range of heights above the floor of its objects' centres: each
-// instance's z plus the middle of its class mesh's vertical extent (ClassVerticalExtents). This is
-// what a user would write down for a real station ("clocks hang 5.5 m up"); no positions are used.
-// Throws std::runtime_error if a mesh cannot be loaded.
+// ClassHeightsOf(scene.MakeObjectMap(), ClassVerticalExtents(scene)). Throws std::runtime_error
+// if a mesh cannot be loaded.
 std::map<std::string, detection::ClassHeightRange> ClassHeightsOf(
     const scenes::SceneDescription& scene);
 

@@ -149,6 +149,36 @@ TEST(SoftDetector, AgreesWithTheReferenceWithoutFlipsAndInAnElevationBand) {
                   reference::Detect(panorama, camera, templates, options));
 }
 
+TEST(SoftDetector, TemplateBandReplacesTheOptionsBandForItsClassOnly) {
+  const PanoramaCamera camera = SmallCamera();
+  const ImageRgb8 panorama = testing::RandomImage(camera.width, camera.height, 7, 33);
+  const ImageRgb8 image = testing::RandomImage(16, 16, 5, 34);
+  const ElevationBand band{0.1, 0.4};
+  std::vector<SoftTemplate> templates = {{"banded", 1, image}, {"whole", 2, image}};
+  templates[0].band = band;
+  const SoftDetection detection = SoftDetector({}, templates, camera).Detect(panorama);
+  // The banded class: its 2D heatmap's maxima over the rows inside the band only.
+  const ClassHeatmaps& banded = detection.classes[0];
+  EXPECT_EQ(banded.bearing.values,
+            BandedBearingHeatmap(banded, camera, 4, band, banded.bearing.num_bins()).values);
+  // The 2D heatmaps are the same; the other class takes the options' band (the whole column).
+  EXPECT_EQ(banded.heatmap.data, detection.classes[1].heatmap.data);
+  const ClassHeatmaps& whole = detection.classes[1];
+  EXPECT_EQ(whole.bearing.values,
+            BandedBearingHeatmap(whole, camera, 4, {-kPi, kPi}, whole.bearing.num_bins()).values);
+  EXPECT_NE(banded.bearing.values, whole.bearing.values);
+  // An inverted or NaN band is refused, naming the class.
+  templates[0].band = ElevationBand{0.4, 0.1};
+  try {
+    SoftDetector({}, templates, camera);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("banded"));
+  }
+  templates[0].band = ElevationBand{std::nan(""), 0.1};
+  EXPECT_THROW(SoftDetector({}, templates, camera), InputError);
+}
+
 TEST(SoftDetector, TemplateAcrossTheSeamPeaksAtTheSeamAndAgreesWithTheReference) {
   const PanoramaCamera camera = SmallCamera();
   ImageRgb8 panorama = testing::RandomImage(camera.width, camera.height, 6, 41);
