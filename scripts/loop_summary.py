@@ -59,7 +59,8 @@ def main(folder):
             f"{statistics.median(conv) if conv else 'n/a'}, median error after convergence "
             f"{statistics.median(err) if err else float('nan'):.2f} m (successful runs)")
     # Failures that end within 1 m of the 180-degree twin of the true pose about the hall
-    # centre (the station's symmetry, scenes/station.yaml): ambiguity, not a broken filter.
+    # centre: the hall itself is symmetric and most landmarks nearly so (scenes/station.yaml
+    # breaks the symmetry in six placements), so a count here means look-alike ambiguity.
     twins = sum(1 for d, r in zip(dirs, runs) if not r["succeeded"] and on_twin(d))
     line += f"; failures on the twin pose: {twins}/{len(runs) - len(ok)}"
     kid = [r for r in runs if "kidnap_step" in r]
