@@ -12,3 +12,10 @@ add_library(semloc::detection ALIAS semloc_detection)
 target_link_libraries(semloc_detection
   PUBLIC semloc::core
   PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)
+# No FMA contraction: the hot loops' AVX-512 / AVX2 clones (internal/filters.h) then compute every
+# lane with the same roundings as the baseline x86-64 version, so a panorama gives the same bits
+# on every CPU (tests/detection/isa_bits_test). With contraction, about half the heatmap values
+# differed in the last bits (up to 2e-6 in HOGE) between an AVX2 and a pre-AVX2 machine.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(semloc_detection PRIVATE -ffp-contract=off)
+endif()

@@ -55,10 +55,13 @@ namespace {
 
 // Compiled for AVX2 without FMA as well as for baseline x86-64: no FMA means no contraction, so
 // every version gives the same bits (the detector and the reference must see the same levels).
+// A build may define SEMLOC_NO_FMA_CLONES itself (tests/detection/isa_bits: one ISA per binary).
+#ifndef SEMLOC_NO_FMA_CLONES
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
 #define SEMLOC_NO_FMA_CLONES __attribute__((target_clones("avx2", "default")))
 #else
 #define SEMLOC_NO_FMA_CLONES
+#endif
 #endif
 
 // scratch = sum over taps k of weights[k] * rows[k] (n values), in tap order.

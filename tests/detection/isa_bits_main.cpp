@@ -1,0 +1,76 @@
+// Prints a 64-bit FNV-1a hash of every bit the soft detector returns (2D heatmaps, HOGE and HQC
+// maps, 1D heatmaps) for fixed random panoramas and templates. tests/detection/CMakeLists.txt
+// builds it once against the shipped library (hot loops picked at load time) and once per
+// instruction set with the loops compiled for that set only; isa_bits_compare.cmake checks that
+// all give the same hash. Exits 77 (skipped) when the CPU lacks the binary's instruction set.
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <vector>
+
+#include "detection/soft_detector.h"
+#include "tests/detection/test_images.h"
+
+#ifndef SEMLOC_ISA_BITS_LEVEL
+#define SEMLOC_ISA_BITS_LEVEL ""
+#endif
+
+namespace semloc::detection {
+namespace {
+
+struct Fnv {
+  std::uint64_t hash = 14695981039346656037ull;
+  void Add(const void* data, size_t bytes) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    for (size_t i = 0; i < bytes; ++i) hash = (hash ^ p[i]) * 1099511628211ull;
+  }
+};
+
+void AddDetection(const SoftDetection& d, Fnv& fnv) {
+  for (const ClassHeatmaps& c : d.classes) {
+    for (const ImageF32* im : {&c.heatmap, &c.hoge, &c.hqc})
+      fnv.Add(im->data.data(), im->data.size() * sizeof(float));
+    fnv.Add(c.bearing.values.data(), c.bearing.values.size() * sizeof(double));
+  }
+}
+
+int Main() {
+  const char* level = SEMLOC_ISA_BITS_LEVEL;
+  if (level[0] != '\0') {
+    __builtin_cpu_init();
+    const bool supported = std::strcmp(level, "x86-64-v4") == 0
+                               ? __builtin_cpu_supports("x86-64-v4")
+                               : __builtin_cpu_supports("x86-64-v3");
+    if (!supported) {
+      std::printf("CPU lacks %s\n", level);
+      return 77;
+    }
+  }
+  PanoramaCamera camera;
+  camera.width = 512;
+  camera.height = 128;
+  const ImageRgb8 panorama = testing::RandomImage(camera.width, camera.height, 5, 7);
+  std::vector<SoftTemplate> templates = {{"a", 1, testing::RandomImage(24, 32, 4, 8)},
+                                         {"b", 2, testing::RandomImage(16, 16, 3, 9)}};
+  // A masked template (an ellipse) with a band of its own.
+  templates[1].mask = ImageRgb8(16, 16, 1);
+  for (int v = 0; v < 16; ++v)
+    for (int u = 0; u < 16; ++u)
+      templates[1].mask.at(u, v, 0) =
+          (u - 7.5) * (u - 7.5) / 64.0 + (v - 7.5) * (v - 7.5) / 40.0 < 1;
+  templates[1].band = ElevationBand{-0.2, 0.3};
+  Fnv fnv;
+  for (double sigma : {1.0, 1.5}) {
+    SoftDetectorOptions options;
+    options.sigma_px = sigma;
+    options.min_mask_coverage = 0.75;
+    AddDetection(SoftDetector(options, templates, camera).Detect(panorama), fnv);
+  }
+  std::printf("%016llx\n", static_cast<unsigned long long>(fnv.hash));
+  return 0;
+}
+
+}  // namespace
+}  // namespace semloc::detection
+
+int main() { return semloc::detection::Main(); }
