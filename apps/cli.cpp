@@ -368,6 +368,7 @@ struct RunFlags {
   std::optional<double> gain;
   std::optional<double> tempering;
   std::optional<std::string> templates;
+  std::optional<std::string> soft_stretch;
   bool no_degrade = false;
 };
 
@@ -430,6 +431,16 @@ int RunLoop(const RunFlags& flags, std::ostream& out, std::ostream& err) {
     options.particle_filter.likelihood_gain = *flags.gain;
   }
   if (flags.tempering) options.particle_filter.tempering_exponent = *flags.tempering;
+  if (flags.soft_stretch) {
+    if (*flags.soft_stretch != "max" && *flags.soft_stretch != "threshold" &&
+        *flags.soft_stretch != "none") {
+      throw InputError(Problem{.key = "--soft-stretch",
+                               .value = *flags.soft_stretch,
+                               .expected = "expected max, threshold or none"});
+    }
+    options.soft_contrast_stretch = *flags.soft_stretch != "none";
+    options.soft_stretch_to_threshold = *flags.soft_stretch == "threshold";
+  }
   options.num_steps = flags.steps;
   options.seed = flags.seed;
   options.first_frame = flags.first_frame;
@@ -631,6 +642,9 @@ int Run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
                   "tempering exponent on the expected object count (default 0.5)");
   run->add_option("--templates", run_flags.templates,
                   "folder of <class>.png templates (default: cut from the scene)");
+  run->add_option("--soft-stretch", run_flags.soft_stretch,
+                  "soft heatmaps into the filter: none | max (median..maximum -> 0..1) | "
+                  "threshold (median..the class's hard threshold -> 0..1)");
   run->add_flag("--no-degrade", run_flags.no_degrade, "skip the scene's image degradations");
 
   try {

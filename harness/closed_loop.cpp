@@ -84,13 +84,15 @@ std::optional<int> ReconvergedStep(const std::vector<StepRecord>& steps, int kid
   return *k + kidnap_step - 1;
 }
 
-// clamp((z - median) / (max - median), 0, 1) in place; a flat heatmap becomes all zeros.
-void StretchContrast(BearingHeatmap& heatmap) {
+// clamp((z - median) / (top - median), 0, 1) in place, top = the maximum or, if given, the
+// threshold; a flat heatmap (or a threshold not above the median) becomes all zeros.
+void StretchContrast(BearingHeatmap& heatmap, std::optional<double> threshold = std::nullopt) {
   std::vector<double> sorted = heatmap.values;
   if (sorted.empty()) return;
   std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
   const double median = sorted[sorted.size() / 2];
-  const double top = *std::max_element(heatmap.values.begin(), heatmap.values.end());
+  const double top =
+      threshold ? *threshold : *std::max_element(heatmap.values.begin(), heatmap.values.end());
   const double span = top - median;
   for (double& v : heatmap.values)
     v = span > 1e-9 ? std::clamp((v - median) / span, 0.0, 1.0) : 0.0;
@@ -207,7 +209,15 @@ ClosedLoopResult RunLoop(
         if (kind == DetectorKind::kSoft) {
           heatmaps = std::move(soft_maps);
           if (options.soft_contrast_stretch) {
-            for (BearingHeatmap& h : heatmaps) StretchContrast(h);
+            for (size_t c = 0; c < heatmaps.size(); ++c) {
+              std::optional<double> threshold;
+              if (options.soft_stretch_to_threshold) {
+                const auto it = options.hard.thresholds.find(names[c]);
+                threshold = it != options.hard.thresholds.end() ? it->second
+                                                                : options.hard.default_threshold;
+              }
+              StretchContrast(heatmaps[c], threshold);
+            }
           }
           bearings_from_heatmaps = true;
         } else {

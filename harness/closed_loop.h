@@ -88,6 +88,12 @@ struct ClosedLoopOptions {
   // objects; eq. 6 takes the raw values (seed 000 is silent on their scale). The hard detector
   // always thresholds the raw ones.
   bool soft_contrast_stretch = true;
+  // With the stretch: its top is the class's hard threshold (`hard`, chosen F1-optimal on
+  // held-out frames) instead of the heatmap's maximum, i.e. clamp((z - median) / (threshold -
+  // median), 0, 1) (all zeros if the threshold is not above the median). Stretching to the
+  // maximum makes every class peak at 1 in every panorama, also where none of it is in view, and
+  // lowers a true landmark that a brighter clutter peak outshines.
+  bool soft_stretch_to_threshold = false;
   // Templates for soft/hard (class ids of the map); required when either is in `detectors`.
   std::vector<detection::SoftTemplate> templates;
   FloorPlanBuildOptions floor_plan;

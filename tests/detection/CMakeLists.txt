@@ -48,3 +48,8 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_
            COMMAND ${CMAKE_COMMAND} "-DBINARIES=${isa_binaries}"
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/isa_bits_compare.cmake)
 endif()
+
+# The detector defaults shared by detect-eval and semloc run (harness/detect_eval.h).
+semloc_add_test(detection_defaults_test
+  SOURCES detector_defaults_test.cpp
+  LIBS semloc::harness)
