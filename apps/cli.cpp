@@ -369,6 +369,7 @@ struct RunFlags {
   std::optional<double> tempering;
   std::optional<std::string> templates;
   std::optional<std::string> soft_stretch;
+  std::optional<double> soft_tophat_deg;
   bool no_degrade = false;
 };
 
@@ -431,6 +432,14 @@ int RunLoop(const RunFlags& flags, std::ostream& out, std::ostream& err) {
     options.particle_filter.likelihood_gain = *flags.gain;
   }
   if (flags.tempering) options.particle_filter.tempering_exponent = *flags.tempering;
+  if (flags.soft_tophat_deg) {
+    if (!(*flags.soft_tophat_deg >= 0.0 && *flags.soft_tophat_deg < 180.0)) {
+      throw InputError(Problem{.key = "--soft-tophat",
+                               .value = std::to_string(*flags.soft_tophat_deg),
+                               .expected = "expected a width in degrees in [0, 180) (0: off)"});
+    }
+    options.soft_tophat_width = DegToRad(*flags.soft_tophat_deg);
+  }
   if (flags.soft_stretch) {
     if (*flags.soft_stretch != "max" && *flags.soft_stretch != "threshold" &&
         *flags.soft_stretch != "none") {
@@ -645,6 +654,9 @@ int Run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   run->add_option("--soft-stretch", run_flags.soft_stretch,
                   "soft heatmaps into the filter: none | max (median..maximum -> 0..1) | "
                   "threshold (median..the class's hard threshold -> 0..1)");
+  run->add_option("--soft-tophat", run_flags.soft_tophat_deg,
+                  "soft heatmaps into the filter: white top-hat of this width, degrees (keeps "
+                  "peaks narrower than it; 0: off)");
   run->add_flag("--no-degrade", run_flags.no_degrade, "skip the scene's image degradations");
 
   try {

@@ -84,6 +84,28 @@ std::optional<int> ReconvergedStep(const std::vector<StepRecord>& steps, int kid
   return *k + kidnap_step - 1;
 }
 
+// z - opening(z) in place (circular bins), the opening a minimum then a maximum over windows of
+// `width` radians: what remains are the peaks narrower than the window.
+void WhiteTopHat(BearingHeatmap& heatmap, double width) {
+  const int n = heatmap.num_bins();
+  const int half = static_cast<int>(std::lround(0.5 * width / (2.0 * kPi / n)));
+  if (half < 1 || n < 2 * half + 1) return;
+  auto window = [&](const std::vector<double>& in, bool take_min) {
+    std::vector<double> out(n);
+    for (int b = 0; b < n; ++b) {
+      double v = in[b];
+      for (int d = -half; d <= half; ++d) {
+        const double w = in[((b + d) % n + n) % n];
+        v = take_min ? std::min(v, w) : std::max(v, w);
+      }
+      out[b] = v;
+    }
+    return out;
+  };
+  const std::vector<double> opening = window(window(heatmap.values, true), false);
+  for (int b = 0; b < n; ++b) heatmap.values[b] = std::max(0.0, heatmap.values[b] - opening[b]);
+}
+
 // clamp((z - median) / (top - median), 0, 1) in place, top = the maximum or, if given, the
 // threshold; a flat heatmap (or a threshold not above the median) becomes all zeros.
 void StretchContrast(BearingHeatmap& heatmap, std::optional<double> threshold = std::nullopt) {
@@ -208,6 +230,9 @@ ClosedLoopResult RunLoop(
         }
         if (kind == DetectorKind::kSoft) {
           heatmaps = std::move(soft_maps);
+          if (options.soft_tophat_width > 0.0) {
+            for (BearingHeatmap& h : heatmaps) WhiteTopHat(h, options.soft_tophat_width);
+          }
           if (options.soft_contrast_stretch) {
             for (size_t c = 0; c < heatmaps.size(); ++c) {
               std::optional<double> threshold;
@@ -370,6 +395,10 @@ std::string ClosedLoopOptions::Validate() const {
   if (!(grid_peak_threshold >= 0.0 && grid_peak_threshold <= 1.0)) {
     errors << "ClosedLoopOptions.grid_peak_threshold = " << grid_peak_threshold
            << ": must be in [0, 1]\n";
+  }
+  if (!(soft_tophat_width >= 0.0 && soft_tophat_width < kPi)) {
+    errors << "ClosedLoopOptions.soft_tophat_width = " << soft_tophat_width
+           << ": must be in [0, pi) (radians; 0 = off)\n";
   }
   if (!(grid_peak_separation >= 0.0)) {
     errors << "ClosedLoopOptions.grid_peak_separation = " << grid_peak_separation

@@ -94,6 +94,12 @@ struct ClosedLoopOptions {
   // maximum makes every class peak at 1 in every panorama, also where none of it is in view, and
   // lowers a true landmark that a brighter clutter peak outshines.
   bool soft_stretch_to_threshold = false;
+  // Soft heatmaps into the particle filter, before the stretch: a white top-hat of this width
+  // (radians; 0 = off), z - opening(z), which keeps peaks narrower than the width and removes
+  // plateaus wider than it. A landmark 7-20 m away spans 2-8 deg; clutter such as a wall seen
+  // close gives plateaus of 30-60 deg that eq. 6 would read as "an object at any of these
+  // bearings" (seed 000 is silent).
+  double soft_tophat_width = 0.0;
   // Templates for soft/hard (class ids of the map); required when either is in `detectors`.
   std::vector<detection::SoftTemplate> templates;
   FloorPlanBuildOptions floor_plan;
