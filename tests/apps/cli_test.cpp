@@ -141,5 +141,14 @@ TEST(Cli, DetectEvalSelectsThresholdsAndLoadsThemBack) {
   fs::remove_all(dir);
 }
 
+TEST(Cli, RunRejectsAnUnknownSoftStretchOrANegativeTopHat) {
+  const Result stretch = RunSemloc({"run", kStation, "--soft-stretch", "median"});
+  EXPECT_EQ(stretch.status, kExitBadInput);
+  EXPECT_THAT(stretch.err, HasSubstr("--soft-stretch"));
+  const Result tophat = RunSemloc({"run", kStation, "--soft-tophat", "-3"});
+  EXPECT_EQ(tophat.status, kExitBadInput);
+  EXPECT_THAT(tophat.err, HasSubstr("--soft-tophat"));
+}
+
 }  // namespace
 }  // namespace semloc::cli
