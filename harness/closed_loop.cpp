@@ -165,8 +165,12 @@ ClosedLoopResult RunLoop(
   std::unique_ptr<localization::GridLocalizer> grid;
   if (options.localizer == LocalizerKind::kParticleFilter) {
     for (size_t d = 0; d < options.detectors.size(); ++d) {
+      localization::ParticleFilterOptions detector_options = filter_options;
+      if (options.detectors[d] == DetectorKind::kSoft && options.soft_likelihood_gain) {
+        detector_options.likelihood_gain = *options.soft_likelihood_gain;
+      }
       filters.push_back(std::make_unique<localization::ParticleFilter>(
-          filter_options, map,
+          detector_options, map,
           std::mt19937_64(Stream(options.seed, kFilterStream, static_cast<int>(d))), floor_plan));
     }
   } else {
@@ -395,6 +399,11 @@ std::string ClosedLoopOptions::Validate() const {
   if (!(grid_peak_threshold >= 0.0 && grid_peak_threshold <= 1.0)) {
     errors << "ClosedLoopOptions.grid_peak_threshold = " << grid_peak_threshold
            << ": must be in [0, 1]\n";
+  }
+  if (soft_likelihood_gain &&
+      !(*soft_likelihood_gain > 0.0 && std::isfinite(*soft_likelihood_gain))) {
+    errors << "ClosedLoopOptions.soft_likelihood_gain = " << *soft_likelihood_gain
+           << ": must be > 0\n";
   }
   if (!(soft_tophat_width >= 0.0 && soft_tophat_width < kPi)) {
     errors << "ClosedLoopOptions.soft_tophat_width = " << soft_tophat_width
