@@ -430,7 +430,7 @@ int RunLoop(const RunFlags& flags, std::ostream& out, std::ostream& err) {
                                .expected = "expected a likelihood gain > 0"});
     }
     options.particle_filter.likelihood_gain = *flags.gain;
-    options.soft_likelihood_gain = *flags.gain;  // --gain sets the soft detector's too.
+    options.image_likelihood_gain = *flags.gain;  // --gain sets the image detectors' too.
   }
   if (flags.tempering) options.particle_filter.tempering_exponent = *flags.tempering;
   if (flags.soft_tophat_deg) {
@@ -647,8 +647,9 @@ int Run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   run->add_option("--sensor-reset", run_flags.sensor_reset,
                   "share of injected particles drawn around the grid localizer's modes for the "
                   "current panorama (default 0.8; 0: uniform)");
-  run->add_option("--gain", run_flags.gain,
-                  "particle filter likelihood gain (default 1; 0.5 for the soft detector)");
+  run->add_option(
+      "--gain", run_flags.gain,
+      "particle filter likelihood gain (default 1 for the oracle, 0.5 for soft and hard)");
   run->add_option("--tempering", run_flags.tempering,
                   "tempering exponent on the expected object count (default 0.5)");
   run->add_option("--templates", run_flags.templates,

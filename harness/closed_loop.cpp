@@ -166,8 +166,8 @@ ClosedLoopResult RunLoop(
   if (options.localizer == LocalizerKind::kParticleFilter) {
     for (size_t d = 0; d < options.detectors.size(); ++d) {
       localization::ParticleFilterOptions detector_options = filter_options;
-      if (options.detectors[d] == DetectorKind::kSoft && options.soft_likelihood_gain) {
-        detector_options.likelihood_gain = *options.soft_likelihood_gain;
+      if (options.detectors[d] != DetectorKind::kOracle && options.image_likelihood_gain) {
+        detector_options.likelihood_gain = *options.image_likelihood_gain;
       }
       filters.push_back(std::make_unique<localization::ParticleFilter>(
           detector_options, map,
@@ -400,9 +400,9 @@ std::string ClosedLoopOptions::Validate() const {
     errors << "ClosedLoopOptions.grid_peak_threshold = " << grid_peak_threshold
            << ": must be in [0, 1]\n";
   }
-  if (soft_likelihood_gain &&
-      !(*soft_likelihood_gain > 0.0 && std::isfinite(*soft_likelihood_gain))) {
-    errors << "ClosedLoopOptions.soft_likelihood_gain = " << *soft_likelihood_gain
+  if (image_likelihood_gain &&
+      !(*image_likelihood_gain > 0.0 && std::isfinite(*image_likelihood_gain))) {
+    errors << "ClosedLoopOptions.image_likelihood_gain = " << *image_likelihood_gain
            << ": must be > 0\n";
   }
   if (!(soft_tophat_width >= 0.0 && soft_tophat_width < kPi)) {

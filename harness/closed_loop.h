@@ -100,15 +100,17 @@ struct ClosedLoopOptions {
   // close gives plateaus of 30-60 deg that eq. 6 would read as "an object at any of these
   // bearings" (seed 000 is silent). On the four seeds of 1-20 that failed without it (the
   // station, gain 1), it turned all four into successes, but as many others failed instead:
-  // alone it is neutral (14/20 either way); with the soft gain below it helps.
+  // alone it is neutral (14/20 either way); with image_likelihood_gain 0.5 it helps.
   double soft_tophat_width = 0.2617993877991494;  // 15 deg.
-  // The soft detector's particle filter takes this likelihood gain instead of
-  // particle_filter.likelihood_gain (nullopt: that one). The soft heatmaps carry 6-27 false
-  // peaks per class and panorama at the station (detect-eval), so the same inner product is
-  // weaker evidence than the oracle's; with gain 1 the filter collapsed onto a wrong mode it then
-  // tracked to the end. Measured with the top-hat on seeds 1-40 (semloc run defaults otherwise):
-  // see the README's localization table.
-  std::optional<double> soft_likelihood_gain = 0.5;
+  // The soft and hard detectors' particle filters take this likelihood gain instead of
+  // particle_filter.likelihood_gain (nullopt: that one; the oracle always takes that one). The
+  // soft heatmaps carry 6-27 false peaks per class and panorama at the station (detect-eval),
+  // the hard ones miss 20-70 % of the landmarks, so the same inner product is weaker evidence
+  // than the oracle's; with gain 1 the filter collapsed within 20-30 steps onto a wrong mode it
+  // then tracked to the end. Station, 10,000 particles, 60 steps, seeds 1-20 / 21-40: soft
+  // (with the top-hat) 14/20 -> 18/20 and 11/20 -> 13/20 (the gain alone on 1-20: 16/20), hard
+  // 10/20 -> 17/20 and 10/20 -> 17/20 (README).
+  std::optional<double> image_likelihood_gain = 0.5;
   // Templates for soft/hard (class ids of the map); required when either is in `detectors`.
   std::vector<detection::SoftTemplate> templates;
   FloorPlanBuildOptions floor_plan;
