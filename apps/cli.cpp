@@ -418,9 +418,12 @@ int RunLoop(const RunFlags& flags, std::ostream& out, std::ostream& err) {
   options.particle_filter.num_particles = flags.particles;
   if (flags.sigma_deg) options.particle_filter.sigma = DegToRad(*flags.sigma_deg);
   if (flags.injection) {
+    // 0 switches injection off entirely (seed 000's filter); otherwise the loop's augmented MCL
+    // (harness::DefaultLoopFilterOptions) with this floor.
+    const bool off = *flags.injection == 0.0;
     options.particle_filter.injection_fraction = *flags.injection;
-    options.particle_filter.injection_alpha_slow = 0.05;
-    options.particle_filter.injection_alpha_fast = 0.5;
+    options.particle_filter.injection_alpha_slow = off ? 0.0 : 0.05;
+    options.particle_filter.injection_alpha_fast = off ? 0.0 : 0.5;
   }
   if (flags.sensor_reset) options.particle_filter.sensor_reset_share = *flags.sensor_reset;
   if (flags.gain) {
@@ -642,8 +645,10 @@ int Run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
       ->check(CLI::NonNegativeNumber);
   run->add_option("--kidnap-step", run_flags.kidnap_step,
                   "teleport the robot half the trajectory ahead at this step");
-  run->add_option("--injection", run_flags.injection,
-                  "random-particle injection fraction per resampling (kidnapping recovery)");
+  run->add_option(
+      "--injection", run_flags.injection,
+      "random-particle injection floor per resampling, with augmented MCL and "
+      "sensor resetting (kidnapping recovery; default 0.02; 0: off, seed 000's filter)");
   run->add_option("--sensor-reset", run_flags.sensor_reset,
                   "share of injected particles drawn around the grid localizer's modes for the "
                   "current panorama (default 0.8; 0: uniform)");

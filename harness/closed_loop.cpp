@@ -378,6 +378,14 @@ LocalizerKind ParseLocalizerKind(const std::string& text, const std::string& fla
   throw InputError(Problem{.key = flag, .value = text, .expected = "expected pf or grid"});
 }
 
+localization::ParticleFilterOptions DefaultLoopFilterOptions() {
+  localization::ParticleFilterOptions options;
+  options.injection_fraction = 0.02;
+  options.injection_alpha_slow = 0.05;
+  options.injection_alpha_fast = 0.5;
+  return options;
+}
+
 std::string ClosedLoopOptions::Validate() const {
   std::ostringstream errors;
   if (detectors.empty()) errors << "ClosedLoopOptions.detectors: empty: expected at least one\n";

@@ -48,6 +48,9 @@ struct StepProgress {
   std::vector<localization::PoseError> errors;  // one per detector, in options order.
 };
 
+// The closed loop's particle filter defaults (see ClosedLoopOptions::particle_filter).
+localization::ParticleFilterOptions DefaultLoopFilterOptions();
+
 // Options of RunClosedLoop.
 struct ClosedLoopOptions {
   // Each detector drives its own localizer on the same frames (same true path, same odometry,
@@ -67,7 +70,13 @@ struct ClosedLoopOptions {
   std::optional<int> height;
   bool degrade = true;  // apply the scene's degradations (live simulation, soft/hard only).
 
-  localization::ParticleFilterOptions particle_filter;
+  // The filter as seed 000 describes it, plus kidnapping recovery on by default: injection
+  // 0.02 with augmented MCL (alpha_slow 0.05, alpha_fast 0.5) and sensor resetting (the
+  // library's share 0.8). Beyond the paper; chosen because on the station (10,000 particles,
+  // 60 steps, 20 seeds) it raised global-localization success from 16/20 to 20/20 (oracle),
+  // 18/20 to 20/20 (soft) and 17/20 to 19/20 (hard), and kidnapping recovery within 20 steps
+  // from 1/20 to 20/20. injection_fraction = alpha_slow = alpha_fast = 0 is seed 000's filter.
+  localization::ParticleFilterOptions particle_filter = DefaultLoopFilterOptions();
   localization::GridLocalizerOptions grid;
   OracleDetectorOptions oracle;
   // Detector settings: detect-eval's (TunedSoftDetectorOptions, TunedHardDetectorOptions), and

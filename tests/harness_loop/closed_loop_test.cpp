@@ -23,19 +23,16 @@ const std::string kStation = std::string(SEMLOC_SOURCE_DIR) + "/scenes/station.y
 
 // The CI closed loop of issue 5: station, oracle, 2,000 particles, 40 steps. Small panoramas
 // are enough because the oracle reads the ground truth, not the pixels. The station's landmarks
-// are near-symmetric but have no exact 180-degree twin (scenes/station.yaml header); before
-// that symmetry was broken, the filter collapsed on the true pose or its twin, decided mostly
-// by its initial cloud. Measured with this start frame (the north lane; the booth's doorway
-// comes at step ~10) over seeds 1..20 with `semloc run --detector oracle --particles 2000
-// --steps 40 --first-frame 55 --width 512 --height 128`: 13 / 20 succeed (converged, final
-// error < 1 m and < 10 deg; 9 / 20 also converge by step 30 as asserted here) and no failure
-// ends on the twin. Five settle on one mode 1-5 m off the true pose on the westward south lane
-// (three to six landmarks in view, three west of x = 22); two are lost elsewhere. With the
-// symmetric layout the same filter succeeded for 11 / 20, and 3 of its 9 failures ended within
-// 1 m of the twin (a fourth 3.4 m from it). The seed is fixed to one whose run is typical of
-// the successes (converged at step 21, final error 0.68 m; medians over the successes 24 and
-// 0.64 m), and a run is deterministic for a seed, so the test guards the whole loop against
-// regressions.
+// are near-symmetric but have no exact 180-degree twin (scenes/station.yaml header). The loop's
+// default filter injects particles (augmented MCL with sensor resetting, ClosedLoopOptions::
+// particle_filter). Measured with this start frame (the north lane; the booth's doorway comes at
+// step ~10) over seeds 1..20 with `semloc run --detector oracle --particles 2000 --steps 40
+// --first-frame 55 --width 512 --height 128`: 20 / 20 succeed (converged, final error < 1 m and
+// < 10 deg), all converged by step 23 (median 15), final errors 0.02-0.45 m. Without injection
+// (`--injection 0`, seed 000's filter) 13 / 20 succeeded, 9 of them converged by step 30: five
+// failures settled on one mode 1-5 m off the true pose on the westward south lane and two were
+// lost. The seed is fixed (converged at step 20, final error 0.11 m), and a run is
+// deterministic for a seed, so the test guards the whole loop against regressions.
 ClosedLoopOptions CiOptions() {
   ClosedLoopOptions options;
   options.detectors = {DetectorKind::kOracle};
