@@ -154,19 +154,41 @@ ImageF32 Grey(const ImageF32& rgb) {
 ImageRgb8 Crop(const ImageRgb8& image, int B) {
   const int w = image.width / B * B, h = image.height / B * B;
   const int u0 = (image.width - w) / 2, v0 = (image.height - h) / 2;
-  ImageRgb8 out(w, h, 3);
+  ImageRgb8 out(w, h, image.channels);
   for (int v = 0; v < h; ++v)
     for (int u = 0; u < w; ++u)
-      for (int c = 0; c < 3; ++c) out.at(u, v, c) = image.at(u0 + u, v0 + v, c);
+      for (int c = 0; c < image.channels; ++c) out.at(u, v, c) = image.at(u0 + u, v0 + v, c);
   return out;
 }
 
+// SoftTemplate::mask, read literally: a block takes part when at least min_coverage of its
+// pixels are non-zero; the others' histograms are zeroed. Returns the number taking part.
+int KeepMaskedBlocks(const ImageRgb8& mask, int B, double min_coverage, Histograms& h) {
+  int used = 0;
+  for (int by = 0; by < h.height_blocks; ++by) {
+    for (int bx = 0; bx < h.width_blocks; ++bx) {
+      int covered = 0;
+      for (int v = by * B; v < (by + 1) * B; ++v)
+        for (int u = bx * B; u < (bx + 1) * B; ++u) covered += mask.at(u, v) != 0 ? 1 : 0;
+      if (covered >= min_coverage * B * B) {
+        ++used;
+        continue;
+      }
+      for (int bin = 0; bin < h.num_bins; ++bin) {
+        h.values[(static_cast<size_t>(by) * h.width_blocks + bx) * h.num_bins + bin] = 0.0;
+      }
+    }
+  }
+  return used;
+}
+
 // Eq. 3 at one pyramid level, before the maximum over levels: Corr(sqrt F(I^s), sqrt F(T)) / b_T
-// for every top-left placement (bx, by), columns wrapping across the seam.
-std::vector<double> Correlation(const Histograms& image, const Histograms& templ) {
+// for every top-left placement (bx, by), columns wrapping across the seam. Blocks a mask leaves
+// out have all-zero template histograms, so they add nothing; b_T = used_blocks counts the rest.
+std::vector<double> Correlation(const Histograms& image, const Histograms& templ, int used_blocks) {
   const int rows = image.height_blocks - templ.height_blocks + 1;
   std::vector<double> out(static_cast<size_t>(std::max(rows, 0)) * image.width_blocks, 0.0);
-  const double blocks = templ.width_blocks * templ.height_blocks;
+  const double blocks = used_blocks;
   for (int by = 0; by < rows; ++by) {
     for (int bx = 0; bx < image.width_blocks; ++bx) {
       double sum = 0.0;
@@ -195,15 +217,24 @@ std::vector<ClassResult> Detect(const ImageRgb8& rgb, const PanoramaCamera& came
   std::vector<ClassResult> results;
   for (const SoftTemplate& t : templates) {
     std::vector<ImageRgb8> variants = {Crop(t.image, B)};
-    if (options.match_mirrored) variants.push_back(MirrorImage(variants[0]));
+    std::vector<ImageRgb8> masks = {t.mask.empty() ? ImageRgb8() : Crop(t.mask, B)};
+    if (options.match_mirrored) {
+      variants.push_back(MirrorImage(variants[0]));
+      masks.push_back(t.mask.empty() ? ImageRgb8() : MirrorImage(masks[0]));
+    }
     ClassResult result;
     result.width_blocks = base.width_blocks;
     result.height_blocks = base.height_blocks;
     result.heatmap.assign(static_cast<size_t>(base.width_blocks) * base.height_blocks, 0.0);
-    for (const ImageRgb8& variant : variants) {
-      const ImageF32 tf = ToFloat(variant);
-      const Histograms th = Hoge(Grey(tf), options.hoge(), false);
-      const Histograms tq = Hqc(tf, options.hqc());
+    for (size_t v = 0; v < variants.size(); ++v) {
+      const ImageF32 tf = ToFloat(variants[v]);
+      Histograms th = Hoge(Grey(tf), options.hoge(), false);
+      Histograms tq = Hqc(tf, options.hqc());
+      int used = th.width_blocks * th.height_blocks;
+      if (!masks[v].empty()) {
+        used = KeepMaskedBlocks(masks[v], B, options.min_mask_coverage, th);
+        KeepMaskedBlocks(masks[v], B, options.min_mask_coverage, tq);
+      }
       std::vector<double> h_hoge(result.heatmap.size(), 0.0), h_hqc(result.heatmap.size(), 0.0);
       for (double scale : options.scales) {
         const internal::LevelSize size =
@@ -212,7 +243,7 @@ std::vector<ClassResult> Detect(const ImageRgb8& rgb, const PanoramaCamera& came
         const ImageF32 level = internal::ResizeArea(full, size.width_px, size.height_px);
         const Histograms ih = Hoge(Grey(level), options.hoge(), true);
         const Histograms iq = Hqc(level, options.hqc());
-        const std::vector<double> ch = Correlation(ih, th), cq = Correlation(iq, tq);
+        const std::vector<double> ch = Correlation(ih, th, used), cq = Correlation(iq, tq, used);
         const std::vector<int> columns =
             internal::PlacementColumns(base.width_blocks, size.width_blocks, th.width_blocks);
         const std::vector<int> rows = internal::PlacementRows(
@@ -236,9 +267,9 @@ std::vector<ClassResult> Detect(const ImageRgb8& rgb, const PanoramaCamera& came
     const double row_px = static_cast<double>(camera.height) / base.height_px * B;
     for (int y = 0; y < base.height_blocks; ++y) {
       const double elevation = camera.ElevationOfY((y + 0.5) * row_px);
-      if (elevation < options.band_min_elevation || elevation > options.band_max_elevation) {
-        continue;
-      }
+      const double band_min = t.band ? t.band->min_elevation : options.band_min_elevation;
+      const double band_max = t.band ? t.band->max_elevation : options.band_max_elevation;
+      if (elevation < band_min || elevation > band_max) continue;
       for (int x = 0; x < base.width_blocks; ++x) {
         columns[x] = std::max<float>(
             columns[x], result.heatmap[static_cast<size_t>(y) * base.width_blocks + x]);

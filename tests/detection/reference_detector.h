@@ -4,7 +4,8 @@
 // SoftDetector: direct 2D convolution with each of the 8 steered filters (no separable basis, no
 // block-sum quadratic form), direct spatial correlation (no DFT), in double precision. It shares
 // with the fast detector only the pyramid bookkeeping of detection/internal/geometry.h (tested on
-// its own) so that both quantise bit-identical pyramid images.
+// its own) so that both quantise bit-identical pyramid images. It reads SoftTemplate::mask and
+// SoftTemplate::band literally (masked-out blocks zeroed, b_T their complement).
 
 #include <cstddef>  // core/image.h uses size_t without including it.
 #include <vector>

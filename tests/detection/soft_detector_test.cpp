@@ -79,6 +79,41 @@ TEST(SoftDetector, AgreesWithTheReferenceOnRandomImagesAtEveryScaleWithFlips) {
   }
 }
 
+// An elliptical object mask of `width` x `height` (1 channel, 255 inside), as `semloc
+// templates` stores a rendered instance's silhouette.
+ImageRgb8 EllipseMask(int width, int height) {
+  ImageRgb8 mask(width, height, 1);
+  for (int v = 0; v < height; ++v) {
+    for (int u = 0; u < width; ++u) {
+      const double x = (u + 0.5) / width * 2.0 - 1.0, y = (v + 0.5) / height * 2.0 - 1.0;
+      mask.at(u, v) = x * x + y * y <= 1.0 ? 255 : 0;
+    }
+  }
+  return mask;
+}
+
+// The configuration detect-eval and semloc run use: masked templates (only blocks mostly on the
+// object take part, b_T counts them) and a per-template elevation band.
+TEST(SoftDetector, AgreesWithTheReferenceForMaskedTemplatesAndTemplateBands) {
+  const PanoramaCamera camera = SmallCamera();
+  const ImageRgb8 panorama = testing::RandomImage(camera.width, camera.height, 5, 41);
+  std::vector<SoftTemplate> templates = {
+      {"a", 1, testing::RandomImage(24, 20, 4, 42), EllipseMask(24, 20)},
+      {"b", 2, Crop(panorama, 60, 12, 22, 17), EllipseMask(22, 17)},  // cropped to 20 x 16.
+      {"c", 3, testing::RandomImage(16, 28, 3, 43)},                  // no mask: every block.
+  };
+  templates[1].band = ElevationBand{.min_elevation = -0.3, .max_elevation = 0.2};
+  for (double coverage : {0.5, 0.75, 1.0}) {
+    SoftDetectorOptions options;
+    options.min_mask_coverage = coverage;
+    options.num_bins = 90;
+    const SoftDetector detector(options, templates, camera);
+    SCOPED_TRACE("min_mask_coverage = " + std::to_string(coverage));
+    ExpectAgreement(detector.Detect(panorama),
+                    reference::Detect(panorama, camera, templates, options));
+  }
+}
+
 TEST(SoftDetector, AgreesWithTheReferenceForOtherBlocksSigmasAndColourLevels) {
   // Block 4 has its own HQC kernel, other sizes the general one; sigma 1.5 px is the station's.
   const PanoramaCamera camera = SmallCamera();
