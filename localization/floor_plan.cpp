@@ -155,26 +155,40 @@ bool FloorPlan::IsFree(const Eigen::Vector2d& point) const {
   return !CellOccupied(col, row);
 }
 
+namespace {
+
+// Walks the segment from `from` along `delta` for `usable` of its `length` metres in half-cell
+// steps, which visit every cell it crosses except corner clips (a cell-sized obstacle cannot
+// hide behind those). Cells outside the floor are skipped: outside is not an obstacle for sight
+// (landmarks hang on the boundary walls). Returns false at the first cell for which
+// `blocks(cell_index, t)` is true (t: fraction of `length`), else true.
+template <typename Blocks>
+bool SegmentClear(const Eigen::Vector2d& from, const Eigen::Vector2d& delta, double length,
+                  double usable, const Eigen::Vector2d& floor_min, double resolution, int cols,
+                  int rows, const Blocks& blocks) {
+  const double step = 0.5 * resolution;
+  const int steps = static_cast<int>(std::ceil(usable / step));
+  for (int i = 0; i <= steps; ++i) {
+    const double t = std::min(usable, i * step) / length;
+    const Eigen::Vector2d p = from + t * delta;
+    const int col = static_cast<int>(std::floor((p.x() - floor_min.x()) / resolution));
+    const int row = static_cast<int>(std::floor((p.y() - floor_min.y()) / resolution));
+    if (col < 0 || row < 0 || col >= cols || row >= rows) continue;
+    if (blocks(static_cast<std::size_t>(row) * cols + col, t)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 bool FloorPlan::LineOfSight(const Eigen::Vector2d& from, const Eigen::Vector2d& to,
                             double end_clearance_m) const {
   const Eigen::Vector2d delta = to - from;
   const double length = delta.norm();
   const double usable = length - end_clearance_m;
   if (usable <= 0.0) return true;
-  // Half-cell steps visit every cell a segment crosses except corner clips, which a cell-sized
-  // obstacle cannot hide behind.
-  const double step = 0.5 * resolution_m_;
-  const int steps = static_cast<int>(std::ceil(usable / step));
-  for (int i = 0; i <= steps; ++i) {
-    const double t = std::min(usable, i * step) / length;
-    const Eigen::Vector2d p = from + t * delta;
-    const int col = static_cast<int>(std::floor((p.x() - floor_min_.x()) / resolution_m_));
-    const int row = static_cast<int>(std::floor((p.y() - floor_min_.y()) / resolution_m_));
-    // Outside the floor is not an obstacle for sight (landmarks hang on the boundary walls).
-    if (col < 0 || row < 0 || col >= cols_ || row >= rows_) continue;
-    if (occupied_[static_cast<std::size_t>(row) * cols_ + col]) return false;
-  }
-  return true;
+  return SegmentClear(from, delta, length, usable, floor_min_, resolution_m_, cols_, rows_,
+                      [&](std::size_t cell, double) { return occupied_[cell] != 0; });
 }
 
 bool FloorPlan::LineOfSight3d(const Eigen::Vector3d& from, const Eigen::Vector3d& to,
@@ -186,21 +200,14 @@ bool FloorPlan::LineOfSight3d(const Eigen::Vector3d& from, const Eigen::Vector3d
   const double length = delta.norm();
   const double usable = length - end_clearance_m;
   if (usable <= 0.0) return true;
-  const double step = 0.5 * resolution_m_;
-  const int steps = static_cast<int>(std::ceil(usable / step));
-  for (int i = 0; i <= steps; ++i) {
-    const double t = std::min(usable, i * step) / length;
-    const Eigen::Vector2d p = from.head<2>() + t * delta;
-    const int col = static_cast<int>(std::floor((p.x() - floor_min_.x()) / resolution_m_));
-    const int row = static_cast<int>(std::floor((p.y() - floor_min_.y()) / resolution_m_));
-    if (col < 0 || row < 0 || col >= cols_ || row >= rows_) continue;
-    const std::uint64_t mask = layers_[static_cast<std::size_t>(row) * cols_ + col];
-    if (mask == 0) continue;
-    const double z = from.z() + t * (to.z() - from.z());
-    const int layer = static_cast<int>(std::floor(z / layer_height_m_));
-    if (layer >= 0 && layer < kMaxLayers && ((mask >> layer) & 1u)) return false;
-  }
-  return true;
+  return SegmentClear(from.head<2>(), delta, length, usable, floor_min_, resolution_m_, cols_,
+                      rows_, [&](std::size_t cell, double t) {
+                        const std::uint64_t mask = layers_[cell];
+                        if (mask == 0) return false;
+                        const double z = from.z() + t * (to.z() - from.z());
+                        const int layer = static_cast<int>(std::floor(z / layer_height_m_));
+                        return layer >= 0 && layer < kMaxLayers && ((mask >> layer) & 1u) != 0;
+                      });
 }
 
 Eigen::Vector2d FloorPlan::SampleFree(std::mt19937_64& rng) const {
