@@ -43,6 +43,23 @@ TEST(SemlocRunBadInput, NonPositiveSigmaExitsTwo) {
   }
 }
 
+TEST(SemlocRunBadInput, InjectionOutsideZeroOneExitsTwoNamingTheFlag) {
+  for (const char* injection : {"1", "1.5", "-0.1"}) {
+    const Result r =
+        RunSemloc({"run", "--detector", "oracle", std::string("--injection=") + injection});
+    EXPECT_EQ(r.status, kExitBadInput) << injection;
+    EXPECT_THAT(r.err, HasSubstr("--injection")) << injection;
+    EXPECT_THAT(r.err, HasSubstr("expected a fraction of particles in [0, 1)")) << injection;
+  }
+}
+
+TEST(SemlocRunBadInput, SensorResetShareOutsideZeroOneExitsTwoNamingTheFlag) {
+  const Result r = RunSemloc({"run", "--detector", "oracle", "--sensor-reset", "2"});
+  EXPECT_EQ(r.status, kExitBadInput);
+  EXPECT_THAT(r.err, HasSubstr("--sensor-reset"));
+  EXPECT_THAT(r.err, HasSubstr("in [0, 1]"));
+}
+
 TEST(SemlocRunBadInput, FeatureDetectorExitsTwoSayingItComesLater) {
   const Result r = RunSemloc({"run", "--detector", "features"});
   EXPECT_EQ(r.status, kExitBadInput);
