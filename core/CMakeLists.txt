@@ -16,6 +16,7 @@ add_library(semloc_core
   panorama_camera.cpp panorama_camera.h
   pcd_io.cpp pcd_io.h
   pose2.cpp pose2.h
+  random.h
 )
 add_library(semloc::core ALIAS semloc_core)
 target_include_directories(semloc_core PUBLIC ${SEMLOC_SOURCE_DIR})

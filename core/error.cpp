@@ -17,21 +17,23 @@ std::string JoinProblems(const std::vector<Problem>& problems) {
 }  // namespace
 
 std::string Problem::ToString() const {
-  std::string text;
+  // A stream rather than chained `+` on temporaries: GCC 12 misreads those as overlapping
+  // copies (-Wrestrict) when inlined.
+  std::ostringstream text;
   if (!file.empty()) {
-    text += file;
-    if (line > 0) text += ":" + std::to_string(line);
-    text += ": ";
+    text << file;
+    if (line > 0) text << ":" << line;
+    text << ": ";
   }
   if (!key.empty()) {
-    text += key;
-    if (!value.empty()) text += " = " + value;
-    text += ": ";
+    text << key;
+    if (!value.empty()) text << " = " << value;
+    text << ": ";
   } else if (!value.empty()) {
-    text += value + ": ";
+    text << value << ": ";
   }
-  text += expected;
-  return text;
+  text << expected;
+  return text.str();
 }
 
 InputError::InputError(std::vector<Problem> problems)

@@ -12,6 +12,7 @@
 
 #include "core/angles.h"
 #include "core/error.h"
+#include "core/random.h"
 #include "harness/dataset_job.h"
 #include "harness/report.h"
 #include "localization/bearings.h"

@@ -12,6 +12,7 @@
 
 #include "core/dataset.h"
 #include "core/error.h"
+#include "core/random.h"
 #include "sim/degradation.h"
 #include "sim/laser.h"
 #include "sim/odometry.h"
@@ -23,22 +24,6 @@ namespace semloc::harness {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::uint64_t SplitMix64(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ull;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
-}
-
-// Streams of the run that are not per frame; distinct constants so that they never coincide
-// with each other or with a frame's stream.
-constexpr std::uint64_t kSettlingStream = 0x5e771e5e771e0001ull;
-constexpr std::uint64_t kOdometryStream = 0x0d0e7e50d0e70002ull;
-
-std::uint64_t StreamSeed(std::uint64_t seed, std::uint64_t stream) {
-  return SplitMix64(seed ^ SplitMix64(stream));
-}
 
 // `out` without a trailing separator, so that its filename() names the folder.
 fs::path NormalizedOut(const fs::path& out) {
@@ -158,10 +143,6 @@ std::string DatasetJobOptions::Validate() const {
   return text;
 }
 
-std::uint64_t FrameSeed(std::uint64_t seed, int frame_index) {
-  return SplitMix64(seed ^ SplitMix64(static_cast<std::uint64_t>(frame_index)));
-}
-
 std::pair<int, int> ParseShard(const std::string& text, const std::string& flag) {
   int index = -1;
   int count = 0;
@@ -190,7 +171,7 @@ DatasetJobSummary RunDatasetJob(const scenes::SceneDescription& input_scene, con
   scenes::SceneDescription scene = input_scene;
   DatasetJobSummary summary;
   if (!scene.clutter.empty()) {
-    std::mt19937_64 rng(StreamSeed(options.seed, kSettlingStream));
+    std::mt19937_64 rng(DeriveSeed(options.seed, streams::kSettling));
     scene = sim::SettleClutter(scene, sim::SettlingOptions{}, rng).scene;
     summary.settled_clutter = true;
   }
@@ -237,7 +218,7 @@ DatasetJobSummary RunDatasetJob(const scenes::SceneDescription& input_scene, con
   const size_t last_reading = path.frames[num_frames - 1].odometry_index;
   const std::vector<OdometrySample> truth(path.odometry.begin(),
                                           path.odometry.begin() + last_reading + 1);
-  std::mt19937_64 odometry_rng(StreamSeed(options.seed, kOdometryStream));
+  std::mt19937_64 odometry_rng(DeriveSeed(options.seed, streams::kOdometry));
   const std::vector<OdometrySample> measured =
       sim::MeasureOdometry(truth, sim::OdometryNoiseOptionsOf(scene), odometry_rng);
 
@@ -262,7 +243,7 @@ DatasetJobSummary RunDatasetJob(const scenes::SceneDescription& input_scene, con
   for (int i = options.shard_index; i < num_frames; i += options.shard_count) ++to_write;
   for (int i = options.shard_index; i < num_frames; i += options.shard_count) {
     const sim::RobotFrame& robot_frame = path.frames[i];
-    std::mt19937_64 rng(FrameSeed(options.seed, i));
+    std::mt19937_64 rng(DeriveSeed(options.seed, streams::kFrame, i));
 
     sim::RenderedFrame rendered = simulator.Render(robot_frame.T_world_robot, camera);
     DatasetFrame frame;

@@ -16,7 +16,8 @@ struct DatasetJobOptions {
   // First N frames of the trajectory; 0 = all of them. Must not exceed the frames available.
   int num_frames = 0;
   // Seeds every random draw: settling, odometry noise and, per frame, lasers and degradations
-  // (FrameSeed), so a frame's content does not depend on which other frames a run writes.
+  // (DeriveSeed of core/random.h), so a frame's content does not depend on which other frames a run
+  // writes.
   std::uint64_t seed = 1;
   // Shard `shard_index` of `shard_count` writes the frames with index % shard_count ==
   // shard_index, plus every per-dataset file (meta.json, scene.yaml, map.json,
@@ -72,10 +73,6 @@ struct DatasetJobSummary {
 // trajectory's frames; InputError or std::runtime_error from simulation and I/O.
 DatasetJobSummary RunDatasetJob(const scenes::SceneDescription& scene,
                                 const std::filesystem::path& out, const DatasetJobOptions& options);
-
-// The seed of frame `frame_index`'s generator: SplitMix64 of the run's seed mixed with the
-// index, so frames are independent streams and any shard reproduces them.
-std::uint64_t FrameSeed(std::uint64_t seed, int frame_index);
 
 // The shard of "I/N" (`flag` names it in errors). Throws InputError unless 0 <= I < N.
 std::pair<int, int> ParseShard(const std::string& text, const std::string& flag = "--shard");

@@ -8,6 +8,7 @@
 
 #include "core/angles.h"
 #include "core/error.h"
+#include "core/random.h"
 #include "scenes/internal/field_reader.h"
 #include "scenes/internal/yaml_tree.h"
 #include "scenes/mesh.h"
@@ -70,14 +71,6 @@ constexpr double kMaxElevationDeg = 89.0;
 
 // Which list an entry belongs to; mixed into the seeds of entries that do not give one.
 enum class Section : std::uint64_t { kStructure = 1, kObjects = 2, kDistractors = 3, kClutter = 4 };
-
-// SplitMix64 finaliser: decorrelates seeds derived from (scene seed, section, index).
-std::uint64_t MixSeed(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
 
 bool IsClassName(const std::string& name) {
   if (name.empty() || !(name[0] >= 'a' && name[0] <= 'z')) return false;
@@ -235,9 +228,9 @@ class SceneParser {
       ParseVariationKeys(*node, variation, has_seed);
     }
     if (!has_seed) {
-      variation.seed =
-          MixSeed(scene_.variation.seed ^ MixSeed(static_cast<std::uint64_t>(section) << 32 |
-                                                  static_cast<std::uint64_t>(index)));
+      // The section is the stream (high 32 bits), the entry's index its element.
+      variation.seed = DeriveSeed(scene_.variation.seed, static_cast<std::uint64_t>(section) << 32,
+                                  static_cast<std::uint64_t>(index));
     }
     return variation;
   }
@@ -842,6 +835,15 @@ void CheckMeshes(const std::vector<MeshUse>& uses, std::vector<Problem>& problem
   }
 }
 
+// Each class's vertical extent from its mesh (imported again: CheckMeshes keeps no assets).
+void SetClassExtents(SceneDescription& scene) {
+  MeshCache meshes;
+  for (LandmarkClass& c : scene.classes) {
+    const Eigen::AlignedBox3f& bounds = meshes.Get(c.mesh)->bounds;
+    c.extent = VerticalExtent{.bottom_m = bounds.min().z(), .top_m = bounds.max().z()};
+  }
+}
+
 }  // namespace
 
 std::string SourceLocation::ToString() const {
@@ -857,6 +859,7 @@ SceneDescription LoadScene(const fs::path& path, const LoadSceneOptions& options
     SceneParser parser(problems);
     scene = parser.Parse(*tree);
     if (options.check_meshes) CheckMeshes(parser.mesh_uses(), problems);
+    if (options.check_meshes && problems.empty()) SetClassExtents(scene);
   }
   if (!problems.empty()) {
     // File order reads best; a file included twice must not repeat its problems.
@@ -880,8 +883,12 @@ SceneDescription LoadScene(const fs::path& path, const LoadSceneOptions& options
 
 ObjectMap SceneDescription::MakeObjectMap() const {
   ObjectMap map;
-  for (const LandmarkClass& landmark_class : classes)
+  const bool extents = std::all_of(classes.begin(), classes.end(),
+                                   [](const LandmarkClass& c) { return c.extent.has_value(); });
+  for (const LandmarkClass& landmark_class : classes) {
     map.class_names.push_back(landmark_class.name);
+    if (extents) map.class_extents.push_back(*landmark_class.extent);
+  }
   for (const ObjectInstance& object : objects) {
     map.landmarks.push_back(Landmark{.instance_id = object.instance_id,
                                      .class_id = object.class_id,

@@ -9,6 +9,7 @@
 
 #include "core/angles.h"
 #include "core/error.h"
+#include "core/random.h"
 
 namespace semloc::sim {
 namespace {
@@ -18,12 +19,6 @@ constexpr int kDrawsPerBeam = 5;
 // Beams cast per RayCaster call: long enough for full packets, short enough to stay in cache.
 constexpr int kBatch = 256;
 constexpr int kMinBeamsPerThread = 8192;
-
-std::uint64_t SplitMix(std::uint64_t z) {
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
 
 // Uniform in (0, 1), from the top 53 bits; never 0, so log() below is finite.
 double Uniform(std::uint64_t bits) { return (static_cast<double>(bits >> 11) + 0.5) * 0x1p-53; }
@@ -42,7 +37,8 @@ BeamRandom DrawBeam(std::uint64_t seed, std::uint64_t beam, const LaserNoise& no
   BeamRandom random;
   const std::uint64_t base = seed + kGolden * (kDrawsPerBeam * beam);
   const auto u = [base](int i) {
-    return Uniform(SplitMix(base + kGolden * static_cast<std::uint64_t>(i + 1)));
+    // Output i of the SplitMix64 sequence starting at `base` (its state after i increments).
+    return Uniform(SplitMix64(base + kGolden * static_cast<std::uint64_t>(i)));
   };
   // Box-Muller from raw bits, so values do not depend on the standard library's distributions.
   if (noise.angular_jitter_sigma > 0.0) {

@@ -7,6 +7,7 @@
 
 #include "core/angles.h"
 #include "core/error.h"
+#include "core/random.h"
 #include "sim/internal/physics_scene.h"
 
 namespace semloc::sim {
@@ -17,14 +18,6 @@ namespace {
 constexpr double kTouchDistance = 0.002;
 // A contact supports a body if its normal (pointing into the body) is within ~60 degrees of up.
 constexpr double kSupportNormalZ = 0.5;
-
-// SplitMix64 finaliser, to derive each copy's appearance seed from its item's.
-std::uint64_t MixSeed(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
 
 // One dropped copy during the simulation.
 struct Body {
@@ -293,7 +286,7 @@ SettlingResult SettleClutter(const scenes::SceneDescription& scene, const Settli
       }
     }
     scenes::Variation variation = item.variation;
-    variation.seed = MixSeed(item.variation.seed ^ MixSeed(static_cast<std::uint64_t>(body->copy)));
+    variation.seed = DeriveSeed(item.variation.seed, 0, static_cast<std::uint64_t>(body->copy));
     if (item.mesh) {
       settled.is_object = false;
       settled.index = static_cast<int>(result.scene.distractors.size());

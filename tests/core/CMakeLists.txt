@@ -8,4 +8,5 @@ semloc_add_test(core_test
     object_map_test.cpp
     panorama_camera_test.cpp
     pose2_test.cpp
+    random_test.cpp
   LIBS semloc::core)

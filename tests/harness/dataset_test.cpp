@@ -24,6 +24,7 @@
 #include "core/angles.h"
 #include "core/annotations.h"
 #include "core/error.h"
+#include "core/random.h"
 #include "harness/dataset_job.h"
 #include "scenes/scene.h"
 #include "sim/degradation.h"
@@ -176,7 +177,7 @@ TEST_F(DatasetTest, ReaderReturnsExactlyWhatTheLiveSimulationProduces) {
     EXPECT_TRUE(frame.panorama.instance_id == live.panorama.instance_id);
     EXPECT_EQ(AnnotationsToJson(frame.annotations), AnnotationsToJson(live.annotations));
 
-    std::mt19937_64 rng(FrameSeed(kSeed, i));
+    std::mt19937_64 rng(DeriveSeed(kSeed, streams::kFrame, i));
     ASSERT_EQ(frame.scans.size(), 3u);
     for (size_t k = 0; k < frame.scans.size(); ++k) {
       SCOPED_TRACE(reader.meta().lasers[k].folder);
@@ -429,12 +430,6 @@ TEST(DatasetFormat, TumLinesHaveFixedDecimalsAndAUnitQuaternionAboutZ) {
   const std::string text = GroundTruthToTum({{1.5, Pose2{10.0, -2.25, 1.5707963267948966}}}, 1.6);
   EXPECT_THAT(text, HasSubstr("\n1.500000 10.000000000 -2.250000000 1.600000000 0.000000000 "
                               "0.000000000 0.707106781 0.707106781\n"));
-}
-
-TEST(DatasetFormat, FrameSeedsDifferPerFrameAndRepeatPerSeed) {
-  EXPECT_EQ(FrameSeed(5, 3), FrameSeed(5, 3));
-  EXPECT_NE(FrameSeed(5, 3), FrameSeed(5, 4));
-  EXPECT_NE(FrameSeed(5, 3), FrameSeed(6, 3));
 }
 
 }  // namespace
