@@ -277,7 +277,15 @@ std::string ObjectMapToJson(const ObjectMap& map) {
                              {"z", l.xyz_world.z()},
                              {"yaw_deg", Deg6(l.yaw)}});
   }
-  return Json{{"classes", map.class_names}, {"landmarks", std::move(landmarks)}}.dump(1) + "\n";
+  Json out{{"classes", map.class_names}, {"landmarks", std::move(landmarks)}};
+  if (!map.class_extents.empty()) {
+    Json extents = Json::array();
+    for (const VerticalExtent& e : map.class_extents) {
+      extents.push_back(Json{{"bottom_m", e.bottom_m}, {"top_m", e.top_m}});
+    }
+    out["class_extents"] = std::move(extents);
+  }
+  return out.dump(1) + "\n";
 }
 
 std::string DatasetMetaToJson(const DatasetMeta& meta) {
@@ -429,6 +437,12 @@ DatasetReader::DatasetReader(const fs::path& dir) : dir_(dir) {
           .class_id = *class_id,
           .xyz_world = {l.at("x").get<double>(), l.at("y").get<double>(), l.at("z").get<double>()},
           .yaw = WrapAngle(DegToRad(l.at("yaw_deg").get<double>()))});
+    }
+    if (j.contains("class_extents")) {
+      for (const nlohmann::json& e : j.at("class_extents")) {
+        map_.class_extents.push_back(
+            {.bottom_m = e.at("bottom_m").get<double>(), .top_m = e.at("top_m").get<double>()});
+      }
     }
   } catch (const nlohmann::json::exception& e) {
     throw InputError(Problem{.file = map_file.string(),

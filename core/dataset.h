@@ -23,7 +23,8 @@ namespace semloc {
 //
 //   DIR/meta.json                 format, scene name, seed, sensor models, frame count, version
 //   DIR/scene.yaml                the resolved scene (scenes::SceneToYaml)
-//   DIR/map.json                  object map: classes, landmarks (id, class, x, y, z, yaw_deg)
+//   DIR/map.json                  object map: classes, landmarks (id, class, x, y, z, yaw_deg),
+//                                 class extents (bottom_m, top_m)
 //   DIR/groundtruth.txt           TUM: timestamp tx ty tz qx qy qz qw, camera pose in W
 //   DIR/odometry.txt              timestamp v w (measured, noisy), every reading of the path
 //   DIR/rgb/000000.png            8-bit RGB panorama
@@ -112,7 +113,8 @@ std::string GroundTruthToTum(const std::vector<StampedPose>& poses, double camer
 // odometry.txt text: `timestamp v w` per reading, 6 decimals for the time, 9 for v and w.
 std::string OdometryToText(const std::vector<OdometrySample>& odometry);
 // map.json text (deterministic): {"classes": [...], "landmarks": [{"id", "class", "x", "y",
-// "z", "yaw_deg"}]}.
+// "z", "yaw_deg"}]}, plus "class_extents": [{"bottom_m", "top_m"}] (one per class) when the map
+// has them.
 std::string ObjectMapToJson(const ObjectMap& map);
 std::string DatasetMetaToJson(const DatasetMeta& meta);
 

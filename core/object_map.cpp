@@ -1,9 +1,12 @@
 #include "core/object_map.h"
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <set>
 #include <sstream>
+
+#include "core/error.h"
 
 namespace semloc {
 
@@ -33,7 +36,43 @@ std::string ObjectMap::Validate() const {
       out << "ObjectMap.landmarks[" << i << "]: position and yaw must be finite\n";
     }
   }
+  if (!class_extents.empty() && class_extents.size() != class_names.size()) {
+    out << "ObjectMap.class_extents: " << class_extents.size()
+        << " entries: must be empty or one per class (" << class_names.size() << ")\n";
+  }
+  for (size_t k = 0; k < class_extents.size(); ++k) {
+    const VerticalExtent& e = class_extents[k];
+    if (!std::isfinite(e.bottom_m) || !std::isfinite(e.top_m) || e.top_m < e.bottom_m) {
+      out << "ObjectMap.class_extents[" << k << "] = [" << e.bottom_m << ", " << e.top_m
+          << "]: must be finite with top_m >= bottom_m (metres)\n";
+    }
+  }
   return out.str();
+}
+
+std::map<std::string, ClassHeightRange> ObjectMap::ClassHeights() const {
+  if (class_extents.size() != class_names.size()) {
+    throw InputError(Problem{.key = "ObjectMap.class_extents",
+                             .value = std::to_string(class_extents.size()) + " entries",
+                             .expected = "expected one per class of the map (" +
+                                         std::to_string(class_names.size()) +
+                                         "): class heights need the classes' shapes"});
+  }
+  std::map<std::string, ClassHeightRange> heights;
+  for (size_t c = 0; c < class_names.size(); ++c) {
+    const double middle = 0.5 * (class_extents[c].bottom_m + class_extents[c].top_m);
+    bool any = false;
+    ClassHeightRange range;
+    for (const Landmark& l : landmarks) {
+      if (l.class_id != static_cast<int>(c) + 1) continue;
+      const double z = l.xyz_world.z() + middle;
+      range.min_centre_m = any ? std::min(range.min_centre_m, z) : z;
+      range.max_centre_m = any ? std::max(range.max_centre_m, z) : z;
+      any = true;
+    }
+    if (any) heights[class_names[c]] = range;
+  }
+  return heights;
 }
 
 std::optional<int> ObjectMap::ClassId(const std::string& name) const {

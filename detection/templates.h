@@ -6,6 +6,7 @@
 
 #include "core/bearing_heatmap.h"
 #include "core/image.h"
+#include "core/object_map.h"
 #include "core/panorama_camera.h"
 #include "detection/soft_detector.h"
 
@@ -31,16 +32,9 @@ void WriteTemplateImage(const std::filesystem::path& path, const SoftTemplate& t
 std::vector<SoftTemplate> ReadTemplates(const std::filesystem::path& dir,
                                         const std::vector<std::string>& class_names);
 
-// What the detector may know about a class besides its exemplar: how high above the floor the
-// centre of its objects is (metres; e.g. "clocks hang 5-6 m up, trashcans stand on the floor").
-// Not a map: no positions, only the class's physical height range.
-struct ClassHeightRange {
-  double min_centre_m = 0.0;
-  double max_centre_m = 0.0;
-};
-
-// The elevations at which the centre of an object of `heights` is seen by a camera
-// `camera_height_m` above the floor from horizontal distances near_m .. far_m (0 < near_m <=
+// The elevations at which the centre of an object of `heights` (what a detector may know of a
+// class besides its exemplar: how high its objects' centres are, core/object_map.h) is seen by a
+// camera `camera_height_m` above the floor from horizontal distances near_m .. far_m (0 < near_m <=
 // far_m), widened by `margin` (radians, >= 0) on both sides. Seed 000 takes the whole column
 // (Sec. IV); this is an option beside its equations (SoftTemplate::band, set by detect-eval and
 // semloc run): the columns' maxima are taken only where the class can appear, so clutter at other

@@ -38,7 +38,8 @@ double MsSince(Clock::time_point start) {
 }
 
 std::uint64_t Stream(std::uint64_t seed, std::uint64_t stream, int index) {
-  return FrameSeed(FrameSeed(seed, static_cast<int>(stream & 0x7fffffff)) ^ stream, index);
+  return DeriveSeed(DeriveSeed(seed, streams::kFrame, stream & 0x7fffffff) ^ stream,
+                    streams::kFrame, index);
 }
 
 // What the loop gets at one step, whatever the source.
@@ -122,12 +123,11 @@ void StretchContrast(BearingHeatmap& heatmap, std::optional<double> threshold = 
 }
 
 // The detect-localize loop shared by live simulation and datasets.
-ClosedLoopResult RunLoop(
-    const std::string& scene_name, const ObjectMap& map, localization::FloorPlan floor_plan,
-    const Eigen::Vector2d& floor_min, const Eigen::Vector2d& floor_max, double camera_height,
-    const PanoramaCamera& camera, const ClosedLoopOptions& options,
-    const std::vector<localization::ParticleFilterOptions::VerticalExtent>& class_extents,
-    const FrameSourceFn& source) {
+ClosedLoopResult RunLoop(const std::string& scene_name, const ObjectMap& map,
+                         localization::FloorPlan floor_plan, const Eigen::Vector2d& floor_min,
+                         const Eigen::Vector2d& floor_max, double camera_height,
+                         const PanoramaCamera& camera, const ClosedLoopOptions& options,
+                         const FrameSourceFn& source) {
   ClosedLoopResult result;
   result.scene_name = scene_name;
   result.map = map;
@@ -146,8 +146,8 @@ ClosedLoopResult RunLoop(
   std::unique_ptr<detection::SoftDetector> soft;
   if (NeedsImages(options)) {
     std::vector<detection::SoftTemplate> templates = options.templates;
-    SetClassBands(templates, options.class_bands, ClassHeightsOf(map, class_extents), camera,
-                  camera_height, options.soft, options.template_distance_m,
+    SetClassBands(templates, options.class_bands, map.ClassHeights(), camera, camera_height,
+                  options.soft, options.template_distance_m,
                   options.particle_filter.visibility_range_m);
     soft = std::make_unique<detection::SoftDetector>(options.soft, std::move(templates), camera);
   }
@@ -159,9 +159,6 @@ ClosedLoopResult RunLoop(
   // options say.
   localization::ParticleFilterOptions filter_options = options.particle_filter;
   filter_options.camera_height_m = camera_height;
-  if (filter_options.class_vertical_extents.empty()) {
-    filter_options.class_vertical_extents = class_extents;
-  }
   std::vector<std::unique_ptr<localization::ParticleFilter>> filters;
   std::unique_ptr<localization::GridLocalizer> grid;
   if (options.localizer == LocalizerKind::kParticleFilter) {
@@ -567,8 +564,7 @@ ClosedLoopResult RunClosedLoop(const scenes::SceneDescription& scene,
     return frame;
   };
   return RunLoop(scene.name, map, BuildFloorPlan(scene, options.floor_plan), scene.floor_min,
-                 scene.floor_max, scene.robot.camera_height, camera, options,
-                 ClassVerticalExtents(scene), source);
+                 scene.floor_max, scene.robot.camera_height, camera, options, source);
 }
 
 ClosedLoopResult RunClosedLoopOnDataset(const DatasetReader& dataset,
@@ -580,7 +576,11 @@ ClosedLoopResult RunClosedLoopOnDataset(const DatasetReader& dataset,
                              .value = std::to_string(*options.kidnap_step),
                              .expected = "kidnapping needs live simulation, not --dataset"});
   }
-  const ObjectMap& map = dataset.object_map();
+  ObjectMap map = dataset.object_map();
+  if (map.class_extents.empty() && scene.MakeObjectMap().class_names == map.class_names) {
+    // Datasets written before map.json carried class extents: take them from scene.yaml.
+    map.class_extents = scene.MakeObjectMap().class_extents;
+  }
   if (map.landmarks.empty()) {
     throw InputError(Problem{.file = (dataset.dir() / "map.json").string(),
                              .key = "landmarks",
@@ -620,7 +620,7 @@ ClosedLoopResult RunClosedLoopOnDataset(const DatasetReader& dataset,
   };
   return RunLoop(scene.name, map, BuildFloorPlan(scene, options.floor_plan), scene.floor_min,
                  scene.floor_max, dataset.meta().camera_height, dataset.meta().camera, options,
-                 ClassVerticalExtents(scene), source);
+                 source);
 }
 
 std::string MetricsJson(const ClosedLoopResult& result, int run_index) {

@@ -80,7 +80,7 @@ struct ClosedLoopOptions {
   localization::GridLocalizerOptions grid;
   OracleDetectorOptions oracle;
   // Detector settings: detect-eval's (TunedSoftDetectorOptions, TunedHardDetectorOptions), and
-  // per-class elevation bands from the map's class heights (ClassHeightsOf the map and the
+  // per-class elevation bands from the map's class heights (ObjectMap::ClassHeights, from the
   // classes' vertical extents: the detector learns how high each class hangs, not where its
   // objects are) for templates cut template_distance_m from their instance, up to the particle
   // filter's visibility range. A template that already has a band keeps it.

@@ -118,35 +118,9 @@ std::string ClassBandOptions::Validate() const {
   return out.str();
 }
 
-std::map<std::string, detection::ClassHeightRange> ClassHeightsOf(
-    const ObjectMap& map,
-    const std::vector<localization::ParticleFilterOptions::VerticalExtent>& extents) {
-  if (extents.size() < map.class_names.size()) {
-    throw InputError(Problem{.key = "class vertical extents",
-                             .value = std::to_string(extents.size()),
-                             .expected = "expected one per class of the map (" +
-                                         std::to_string(map.class_names.size()) + ")"});
-  }
-  std::map<std::string, detection::ClassHeightRange> heights;
-  for (size_t c = 0; c < map.class_names.size(); ++c) {
-    const double middle = 0.5 * (extents[c].bottom_m + extents[c].top_m);
-    bool any = false;
-    detection::ClassHeightRange range;
-    for (const Landmark& l : map.landmarks) {
-      if (l.class_id != static_cast<int>(c) + 1) continue;
-      const double z = l.xyz_world.z() + middle;
-      range.min_centre_m = any ? std::min(range.min_centre_m, z) : z;
-      range.max_centre_m = any ? std::max(range.max_centre_m, z) : z;
-      any = true;
-    }
-    if (any) heights[map.class_names[c]] = range;
-  }
-  return heights;
-}
-
 std::vector<detection::ElevationBand> SetClassBands(
     std::vector<detection::SoftTemplate>& templates, const ClassBandOptions& options,
-    std::map<std::string, detection::ClassHeightRange> heights, const PanoramaCamera& camera,
+    std::map<std::string, ClassHeightRange> heights, const PanoramaCamera& camera,
     double camera_height_m, const detection::SoftDetectorOptions& soft, double template_distance_m,
     double max_range_m) {
   ThrowIfInvalid(options.Validate() + soft.Validate());
@@ -240,12 +214,12 @@ DetectEvalReport RunDetectEval(const scenes::SceneDescription& scene,
   for (const auto& c : scene.classes) names.push_back(c.name);
   report.templates = options.templates_dir ? detection::ReadTemplates(*options.templates_dir, names)
                                            : CutTemplates(scene, camera, options.cut_options);
-  report.bands = SetClassBands(report.templates, options.class_bands,
-                               options.class_bands.enabled
-                                   ? ClassHeightsOf(scene)
-                                   : std::map<std::string, detection::ClassHeightRange>{},
-                               camera, scene.robot.camera_height, options.soft_options,
-                               options.cut_options.distance_m, options.max_range_m);
+  report.bands =
+      SetClassBands(report.templates, options.class_bands,
+                    options.class_bands.enabled ? scene.MakeObjectMap().ClassHeights()
+                                                : std::map<std::string, ClassHeightRange>{},
+                    camera, scene.robot.camera_height, options.soft_options,
+                    options.cut_options.distance_m, options.max_range_m);
   const detection::SoftDetector detector(options.soft_options, report.templates, camera);
   const sim::DegradationOptions degradation = sim::DegradationOptionsOf(scene);
   report.degraded = options.degrade && !degradation.IsIdentity();
@@ -325,11 +299,6 @@ DetectEvalReport RunDetectEval(const scenes::SceneDescription& scene,
     if (!csv) throw std::runtime_error("cannot write " + (*out / "detect_eval.csv").string());
   }
   return report;
-}
-
-std::map<std::string, detection::ClassHeightRange> ClassHeightsOf(
-    const scenes::SceneDescription& scene) {
-  return ClassHeightsOf(scene.MakeObjectMap(), ClassVerticalExtents(scene));
 }
 
 std::map<std::string, detection::ThresholdChoice> SelectHardThresholds(

@@ -51,21 +51,12 @@ detection::HardDetectorOptions TunedHardDetectorOptions();
 // heights. Margins of 1 and 2 deg instead of half a block (0.35 deg) lost 0.01-0.03.
 struct ClassBandOptions {
   bool enabled = true;  // off: every class uses SoftDetectorOptions' band.
-  // Height ranges replacing those derived from the map (ClassHeightsOf), per class name.
-  std::map<std::string, detection::ClassHeightRange> heights;
+  // Height ranges replacing those derived from the map (ObjectMap::ClassHeights), per class name.
+  std::map<std::string, ClassHeightRange> heights;
   double margin_blocks = 0.5;
 
   std::string Validate() const;  // "ClassBandOptions.field = value; must be ..." lines.
 };
-
-// Per class of `map`, the range of heights above the floor of its objects' centres: each
-// instance's z plus the middle of its class's vertical extent (`extents`, index class_id - 1,
-// e.g. ClassVerticalExtents). This is what a user would write down for a real station ("clocks
-// hang 5.5 m up"); the detector gets no positions. Classes without an instance are left out.
-// Throws InputError if `extents` has fewer entries than the map has classes.
-std::map<std::string, detection::ClassHeightRange> ClassHeightsOf(
-    const ObjectMap& map,
-    const std::vector<localization::ParticleFilterOptions::VerticalExtent>& extents);
 
 // Sets SoftTemplate::band of every template without one (matched by class name) from `heights`
 // (with options.heights replacing entries) for a camera `camera_height_m` above the floor,
@@ -73,18 +64,20 @@ std::map<std::string, detection::ClassHeightRange> ClassHeightsOf(
 // landmarks up to max_range_m; returns each template's band. With !options.enabled the templates
 // are left as they are and the soft options' band is returned for those without one. Throws
 // InputError for a class with no height range, or invalid arguments.
-std::vector<detection::ElevationBand> SetClassBands(
-    std::vector<detection::SoftTemplate>& templates, const ClassBandOptions& options,
-    std::map<std::string, detection::ClassHeightRange> heights, const PanoramaCamera& camera,
-    double camera_height_m, const detection::SoftDetectorOptions& soft, double template_distance_m,
-    double max_range_m);
+std::vector<detection::ElevationBand> SetClassBands(std::vector<detection::SoftTemplate>& templates,
+                                                    const ClassBandOptions& options,
+                                                    std::map<std::string, ClassHeightRange> heights,
+                                                    const PanoramaCamera& camera,
+                                                    double camera_height_m,
+                                                    const detection::SoftDetectorOptions& soft,
+                                                    double template_distance_m, double max_range_m);
 
 // Options of RunDetectEval (`semloc detect-eval`).
 struct DetectEvalOptions {
   bool soft = true;  // evaluate the soft heatmaps,
   bool hard = true;  // and the hard detector's binary heatmaps made from them.
   detection::SoftDetectorOptions soft_options = TunedSoftDetectorOptions();
-  // Class bands from the scene's class heights (ClassHeightsOf(scene)), up to max_range_m.
+  // Class bands from the scene's class heights (ObjectMap::ClassHeights), up to max_range_m.
   ClassBandOptions class_bands;
   // --hard-thresholds FILE replaces the thresholds.
   detection::HardDetectorOptions hard_options = TunedHardDetectorOptions();
@@ -131,11 +124,6 @@ struct DetectEvalReport {
   std::vector<std::vector<BearingHeatmap>> soft_heatmaps;
   std::vector<std::vector<std::vector<detection::LandmarkTruth>>> truths;
 };
-
-// ClassHeightsOf(scene.MakeObjectMap(), ClassVerticalExtents(scene)). Throws std::runtime_error
-// if a mesh cannot be loaded.
-std::map<std::string, detection::ClassHeightRange> ClassHeightsOf(
-    const scenes::SceneDescription& scene);
 
 // Per class of the report (which must have keep_heatmaps), ChooseHardThreshold with the options'
 // NMS and scoring. Throws InputError if the report kept no heatmaps.

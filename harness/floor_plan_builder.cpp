@@ -203,23 +203,4 @@ localization::FloorPlan BuildFloorPlan(const scenes::SceneDescription& scene,
                                  occluders);
 }
 
-std::vector<localization::ParticleFilterOptions::VerticalExtent> ClassVerticalExtents(
-    const scenes::SceneDescription& scene) {
-  scenes::MeshCache meshes;
-  std::vector<localization::ParticleFilterOptions::VerticalExtent> extents;
-  for (const scenes::LandmarkClass& c : scene.classes) {
-    double lo = 0.0, hi = 0.0;
-    bool any = false;
-    for (const scenes::MeshPart& part : meshes.Get(c.mesh)->parts) {
-      for (const Eigen::Vector3f& v : part.positions) {
-        lo = any ? std::min(lo, static_cast<double>(v.z())) : v.z();
-        hi = any ? std::max(hi, static_cast<double>(v.z())) : v.z();
-        any = true;
-      }
-    }
-    extents.push_back({lo, hi});
-  }
-  return extents;
-}
-
 }  // namespace semloc::harness

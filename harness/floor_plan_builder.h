@@ -42,11 +42,4 @@ struct FloorPlanBuildOptions {
 localization::FloorPlan BuildFloorPlan(const scenes::SceneDescription& scene,
                                        const FloorPlanBuildOptions& options = {});
 
-// Per class of the scene (index class_id - 1), the height of its mesh's lowest and highest
-// vertex above the mesh origin (the landmark's map position), in metres after the class's
-// scale: what ParticleFilterOptions::class_vertical_extents wants. Throws std::runtime_error
-// if a mesh cannot be loaded.
-std::vector<localization::ParticleFilterOptions::VerticalExtent> ClassVerticalExtents(
-    const scenes::SceneDescription& scene);
-
 }  // namespace semloc::harness

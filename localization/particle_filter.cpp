@@ -64,13 +64,6 @@ std::string ParticleFilterOptions::Validate() const {
   positive("visibility_cell_m", visibility_cell_m, " (metres)");
   non_negative("occlusion_end_clearance_m", occlusion_end_clearance_m, " (metres)");
   positive("camera_height_m", camera_height_m, " (metres)");
-  for (std::size_t k = 0; k < class_vertical_extents.size(); ++k) {
-    const VerticalExtent& e = class_vertical_extents[k];
-    if (!std::isfinite(e.bottom_m) || !std::isfinite(e.top_m) || e.top_m < e.bottom_m) {
-      out << p << "class_vertical_extents[" << k << "] = [" << Num(e.bottom_m) << ", "
-          << Num(e.top_m) << "]: must be finite with top_m >= bottom_m (metres)\n";
-    }
-  }
   if (!std::isfinite(landmark_sight_height_m)) {
     out << p << "landmark_sight_height_m = " << Num(landmark_sight_height_m)
         << ": must be finite (metres)\n";
@@ -166,12 +159,6 @@ ParticleFilter::ParticleFilter(const ParticleFilterOptions& options, const Objec
     violations += "ObjectMap: " + std::to_string(map.landmarks.size()) +
                   " landmarks: the particle filter takes at most 65535\n";
   }
-  if (options.class_vertical_extents.size() > map.class_names.size()) {
-    violations += "ParticleFilterOptions.class_vertical_extents: " +
-                  std::to_string(options.class_vertical_extents.size()) +
-                  " entries: at most one per class of the map (" +
-                  std::to_string(map.class_names.size()) + ")\n";
-  }
   ThrowIfInvalid(violations);
 
   landmarks_of_class_.assign(map_.class_names.size(), {});
@@ -258,8 +245,8 @@ void ParticleFilter::BuildVisibility() {
   std::vector<std::vector<double>> sight_heights(map_.class_names.size(),
                                                  {options_.landmark_sight_height_m});
   if (floor_plan_->has_occluder_layers()) {
-    for (std::size_t k = 0; k < options_.class_vertical_extents.size(); ++k) {
-      const auto& e = options_.class_vertical_extents[k];
+    for (std::size_t k = 0; k < map_.class_extents.size(); ++k) {
+      const VerticalExtent& e = map_.class_extents[k];
       const double h = e.top_m - e.bottom_m;
       sight_heights[k] = {e.bottom_m + 0.25 * h, e.bottom_m + 0.5 * h, e.bottom_m + 0.9 * h};
     }

@@ -66,19 +66,12 @@ struct ParticleFilterOptions {
   // point landmark_sight_height_m above the landmark's map position (finite): a clock high on
   // a pilaster shows over the pilaster's base and a booth's walls, a trashcan behind them does
   // not. 0.45 m is mid-height of the station's floor-standing landmarks (0.9 m trashcans) and
-  // within the 0.5 m radius of a clock's dial, whose map position is its centre.
+  // within the 0.5 m radius of a clock's dial, whose map position is its centre. When the map
+  // has its classes' vertical extents (ObjectMap::class_extents), a landmark instead counts as
+  // visible if any of three points at a quarter, half and nine tenths of its height is: a 2.4 m
+  // payphone shows over a pilaster's 1.5 m base that hides a trashcan.
   double camera_height_m = 1.6;
   double landmark_sight_height_m = 0.45;
-  // Optional, per class (index class_id - 1; empty: the single sight point above): the heights
-  // of the landmark's bottom and top above its map position (metres, finite, top >= bottom),
-  // e.g. from the class's mesh. A landmark then counts as visible if any of three points at a
-  // quarter, half and nine tenths of its height is: a 2.4 m payphone shows over a pilaster's
-  // 1.5 m base that hides a trashcan.
-  struct VerticalExtent {
-    double bottom_m = 0.0;
-    double top_m = 0.0;
-  };
-  std::vector<VerticalExtent> class_vertical_extents;
   // With a FloorPlan, a particle standing in an occupied cell or off the floor loses this much
   // log-likelihood per update (>= 0): the robot cannot be inside structure.
   double occupied_log_penalty = 20.0;

@@ -72,6 +72,9 @@ struct LandmarkClass {
   std::string name;  // [a-z][a-z0-9_]*.
   int class_id = 0;  // 1-based, in order of first appearance (included files first).
   MeshRef mesh;
+  // The mesh's lowest and highest z (after the class's scale and up axis); set by LoadScene when
+  // it checks meshes, unset otherwise.
+  std::optional<VerticalExtent> extent;
   SourceLocation source;
 };
 
@@ -188,7 +191,8 @@ struct SceneDescription {
   // to the entries; kept so SceneToYaml writes the scene back as it was given).
   Variation variation;
 
-  // The object map (classes and landmarks) that localization uses.
+  // The object map (classes and landmarks) that localization uses; with the classes' extents
+  // when every class has one.
   ObjectMap MakeObjectMap() const;
   // The pose the robot starts at: the first waypoint heading to the second, else robot.start.
   Pose2 StartPose() const;

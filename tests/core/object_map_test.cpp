@@ -37,5 +37,14 @@ TEST(ObjectMap, ValidateReportsBadIdsAndDuplicates) {
   EXPECT_THAT(errors, HasSubstr("landmarks[2].class_id = 5: must be in [1, 2]"));
 }
 
+TEST(ObjectMap, ValidateReportsClassExtentsOfTheWrongCountOrOrder) {
+  ObjectMap map = TwoClassMap();
+  map.class_extents = {{0.0, 1.0}};
+  EXPECT_THAT(map.Validate(),
+              HasSubstr("class_extents: 1 entries: must be empty or one per class"));
+  map.class_extents = {{0.0, 1.0}, {0.5, 0.2}};
+  EXPECT_THAT(map.Validate(), HasSubstr("class_extents[1] = [0.5, 0.2]: must be finite"));
+}
+
 }  // namespace
 }  // namespace semloc

@@ -25,17 +25,19 @@ TEST(DetectorDefaults, RunUsesDetectEvalsSoftOptionsAndHardThresholds) {
   EXPECT_EQ(run.template_distance_m, eval.cut_options.distance_m);
 }
 
-TEST(ClassHeightsOf, CentreOfEachClassesExtentAboveItsInstances) {
+TEST(ClassHeights, CentreOfEachClassesExtentAboveItsInstances) {
   ObjectMap map;
   map.class_names = {"clock", "bin", "unused"};
   map.landmarks = {{1, 1, {0, 0, 5.0}, 0}, {2, 1, {3, 0, 5.5}, 0}, {3, 2, {1, 1, 0.0}, 0}};
-  const auto heights = ClassHeightsOf(map, {{-0.3, 0.3}, {0.0, 0.8}, {0.0, 1.0}});
+  map.class_extents = {{-0.3, 0.3}, {0.0, 0.8}, {0.0, 1.0}};
+  const auto heights = map.ClassHeights();
   ASSERT_EQ(heights.size(), 2u);  // "unused" has no instance.
   EXPECT_DOUBLE_EQ(heights.at("clock").min_centre_m, 5.0);
   EXPECT_DOUBLE_EQ(heights.at("clock").max_centre_m, 5.5);
   EXPECT_DOUBLE_EQ(heights.at("bin").min_centre_m, 0.4);
   EXPECT_DOUBLE_EQ(heights.at("bin").max_centre_m, 0.4);
-  EXPECT_THROW(ClassHeightsOf(map, {{0.0, 1.0}}), InputError);
+  map.class_extents.clear();
+  EXPECT_THROW(map.ClassHeights(), InputError);
 }
 
 TEST(SetClassBands, BandsFromHeightsFromTheNearestMatchToTheRange) {
@@ -45,8 +47,8 @@ TEST(SetClassBands, BandsFromHeightsFromTheNearestMatchToTheRange) {
   templates[1].class_name = "bin";
   templates[2].class_name = "own";
   templates[2].band = detection::ElevationBand{-0.1, 0.1};
-  const std::map<std::string, detection::ClassHeightRange> heights = {{"clock", {5.0, 5.5}},
-                                                                      {"bin", {0.4, 0.4}}};
+  const std::map<std::string, ClassHeightRange> heights = {{"clock", {5.0, 5.5}},
+                                                           {"bin", {0.4, 0.4}}};
   const detection::SoftDetectorOptions soft = TunedSoftDetectorOptions();
   ClassBandOptions options;
   options.heights["bin"] = {0.3, 0.5};  // replaces the given range.

@@ -39,15 +39,5 @@ TEST(FloorPlanBuilder, StationClocksShowOverPilasterBasesAndTheBoothHidesItsTras
   EXPECT_TRUE(plan.LineOfSight3d({49.3, 18.7, 1.6}, {42, 21.6, 0.45}, 0.75));
 }
 
-TEST(FloorPlanBuilder, ClassVerticalExtentsComeFromTheClassMeshes) {
-  const auto extents = ClassVerticalExtents(scenes::LoadScene(kStation));
-  ASSERT_EQ(extents.size(), 4u);                 // clock, trashcan, payphone, ticket_machine.
-  EXPECT_NEAR(extents[0].bottom_m, -0.5, 0.01);  // clock: bracket below the dial centre.
-  EXPECT_NEAR(extents[0].top_m, 0.9, 0.01);
-  EXPECT_NEAR(extents[1].bottom_m, 0.0, 0.01);
-  EXPECT_NEAR(extents[1].top_m, 0.9, 0.01);   // trashcan.
-  EXPECT_NEAR(extents[2].top_m, 2.42, 0.01);  // payphone.
-}
-
 }  // namespace
 }  // namespace semloc::harness

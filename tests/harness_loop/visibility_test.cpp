@@ -30,7 +30,6 @@ double Agreement(const FloorPlanBuildOptions& plan_options) {
   localization::ParticleFilterOptions options;
   options.num_particles = 1;
   options.camera_height_m = scene.robot.camera_height;
-  options.class_vertical_extents = ClassVerticalExtents(scene);
   const localization::ParticleFilter model(options, map, std::mt19937_64(0),
                                            BuildFloorPlan(scene, plan_options));
   PanoramaCamera camera = scene.sensors.panorama;

@@ -96,6 +96,23 @@ TEST(SceneParser, ObjectMapListsClassesAndLandmarks) {
   EXPECT_NEAR(map.landmarks[1].xyz_world.x(), 5.0, kMetre);
 }
 
+TEST(SceneParser, ClassExtentsComeFromTheClassMeshes) {
+  const ObjectMap map =
+      LoadScene(fs::path(SEMLOC_SOURCE_DIR) / "scenes" / "station.yaml").MakeObjectMap();
+  ASSERT_EQ(map.class_extents.size(), 4u);  // clock, trashcan, payphone, ticket_machine.
+  EXPECT_NEAR(map.class_extents[0].bottom_m, -0.5, 0.01);  // clock: bracket below the dial.
+  EXPECT_NEAR(map.class_extents[0].top_m, 0.9, 0.01);
+  EXPECT_NEAR(map.class_extents[1].bottom_m, 0.0, 0.01);
+  EXPECT_NEAR(map.class_extents[1].top_m, 0.9, 0.01);   // trashcan.
+  EXPECT_NEAR(map.class_extents[2].top_m, 2.42, 0.01);  // payphone.
+}
+
+TEST(SceneParser, ClassExtentsAreUnknownWithoutTheMeshCheck) {
+  const SceneDescription scene = LoadScene(Data("minimal.yaml"), {.check_meshes = false});
+  EXPECT_FALSE(scene.classes.at(0).extent.has_value());
+  EXPECT_TRUE(scene.MakeObjectMap().class_extents.empty());
+}
+
 TEST(SceneParser, AppliesDocumentedDefaults) {
   const SceneDescription scene = LoadScene(Data("minimal.yaml"));
   EXPECT_FALSE(scene.trajectory.has_value());
