@@ -2,10 +2,13 @@ add_library(semloc_core
   angles.h
   annotations.cpp annotations.h
   bearing_heatmap.cpp bearing_heatmap.h
-  dataset.cpp dataset.h
+  bearings.cpp bearings.h
+  dataset.cpp dataset.h dataset_reader.cpp
   error.cpp error.h
+  frame.h
   image.h
   image_io.cpp image_io.h
+  internal/dataset_json.cpp internal/dataset_json.h
   internal/opencv.h
   labelled_bearing.h
   laser_model.cpp laser_model.h

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/annotations.h"
+#include "core/frame.h"
 #include "core/laser_model.h"
 #include "core/laser_scan.h"
 #include "core/object_map.h"
@@ -90,16 +91,6 @@ struct StampedPose {
   Pose2 T_world_robot;
 };
 
-// Everything recorded at one frame: the same core types a live simulation produces.
-struct DatasetFrame {
-  int index = 0;
-  double timestamp = 0.0;  // seconds since the start of the path.
-  Pose2 T_world_robot;     // ground truth, robot in W.
-  Panorama panorama;
-  FrameAnnotations annotations;
-  std::vector<LaserScan> scans;  // one per DatasetMeta::lasers, in that order.
-};
-
 // "000000": the six-digit stem of frame `index`'s files.
 std::string DatasetFrameStem(int index);
 
@@ -131,7 +122,7 @@ void WriteDatasetCommonFiles(const std::filesystem::path& dir, const DatasetMeta
                              const std::vector<OdometrySample>& odometry);
 // The files of one frame (DatasetFrameFiles).
 void WriteDatasetFrame(const std::filesystem::path& dir, const DatasetMeta& meta,
-                       const DatasetFrame& frame);
+                       const Frame& frame);
 // meta.json, written last.
 void WriteDatasetMeta(const std::filesystem::path& dir, const DatasetMeta& meta);
 
@@ -156,11 +147,15 @@ class DatasetReader {
   // The readings after frame index - 1 up to and including frame `index` (timestamps in
   // (t[index-1], t[index]]); for frame 0 the readings up to its timestamp.
   std::vector<OdometrySample> OdometryOfFrame(int index) const;
+  // Frame::odometry's readings from frame `from` to frame `to` (from < to): the last reading at
+  // or before `from`, which marks the start, then every reading up to and including `to`.
+  std::vector<OdometrySample> OdometrySinceFrame(int from, int to) const;
   std::filesystem::path scene_file() const { return dir_ / "scene.yaml"; }
 
-  // Frame `index` in [0, num_frames()). Throws InputError naming the file that is missing or
-  // malformed, or std::out_of_range for a bad index.
-  DatasetFrame ReadFrame(int index) const;
+  // Frame `index` in [0, num_frames()), its odometry since frame index - 1 (none for frame 0).
+  // Throws InputError naming the file that is missing or malformed, or std::out_of_range for a
+  // bad index.
+  Frame ReadFrame(int index) const;
 
  private:
   std::filesystem::path dir_;
@@ -168,6 +163,26 @@ class DatasetReader {
   ObjectMap map_;
   std::vector<StampedPose> ground_truth_;
   std::vector<OdometrySample> odometry_;
+};
+
+// Frames first_frame .. first_frame + num_frames - 1 of a dataset as a FrameSource: what a
+// replay feeds the closed loop. The first frame carries no odometry (it starts the sequence).
+// Keeps a reference to `dataset`, which must outlive it.
+class DatasetFrameSource : public FrameSource {
+ public:
+  // Throws InputError naming the frame range if it does not lie within the dataset.
+  DatasetFrameSource(const DatasetReader& dataset, int first_frame, int num_frames);
+
+  std::optional<Frame> Next() override;
+  int num_frames() const override { return num_frames_; }
+  const PanoramaCamera& camera() const override { return dataset_.meta().camera; }
+  double camera_height_m() const override { return dataset_.meta().camera_height; }
+
+ private:
+  const DatasetReader& dataset_;
+  int first_frame_ = 0;
+  int num_frames_ = 0;
+  int next_ = 0;
 };
 
 }  // namespace semloc

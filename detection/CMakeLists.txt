@@ -1,10 +1,16 @@
-# Soft (seed 000) and hard detectors on core types only: nothing from sim/ (DESIGN.md).
+# Detectors behind one interface (soft and hard of seed 000, the oracle) on core types only:
+# nothing from sim/ or localization/, so they run on recorded data and real robots.
 add_library(semloc_detection
+  bearing_detectors.cpp bearing_detectors.h
+  class_bands.cpp class_bands.h
+  detector.h
   evaluation.cpp evaluation.h
   features.cpp features.h
   hard_detector.cpp hard_detector.h
+  heatmap_conditioning.cpp heatmap_conditioning.h
   internal/filters.cpp internal/filters.h
   internal/geometry.cpp internal/geometry.h
+  oracle_detector.cpp oracle_detector.h
   soft_detector.cpp soft_detector.h
   templates.cpp templates.h
 )

@@ -2,7 +2,6 @@
 # sweeps come with later issues).
 add_library(semloc_harness
   dataset_job.cpp dataset_job.h
-  oracle_detector.cpp oracle_detector.h
   closed_loop.cpp closed_loop.h
   floor_plan_builder.cpp floor_plan_builder.h
   report.cpp report.h

@@ -15,7 +15,7 @@
 #include "core/random.h"
 #include "harness/dataset_job.h"
 #include "harness/report.h"
-#include "localization/bearings.h"
+#include "core/bearings.h"
 #include "sim/degradation.h"
 #include "sim/odometry.h"
 #include "sim/robot.h"
@@ -146,14 +146,14 @@ ClosedLoopResult RunLoop(const std::string& scene_name, const ObjectMap& map,
   std::unique_ptr<detection::SoftDetector> soft;
   if (NeedsImages(options)) {
     std::vector<detection::SoftTemplate> templates = options.templates;
-    SetClassBands(templates, options.class_bands, map.ClassHeights(), camera, camera_height,
+    detection::SetClassBands(templates, options.class_bands, map.ClassHeights(), camera, camera_height,
                   options.soft, options.template_distance_m,
                   options.particle_filter.visibility_range_m);
     soft = std::make_unique<detection::SoftDetector>(options.soft, std::move(templates), camera);
   }
-  std::unique_ptr<OracleDetector> oracle;
+  std::unique_ptr<detection::OracleDetector> oracle;
   if (NeedsOracle(options)) {
-    oracle = std::make_unique<OracleDetector>(options.oracle, map.class_names);
+    oracle = std::make_unique<detection::OracleDetector>(options.oracle, map.class_names);
   }
   // Lines of sight start at the camera this run renders from (scene or dataset), whatever the
   // options say.
@@ -221,7 +221,7 @@ ClosedLoopResult RunLoop(const std::string& scene_name, const ObjectMap& map,
       if (kind == DetectorKind::kOracle) {
         std::mt19937_64 rng(Stream(options.seed, kOracleStream, step));
         bearings = oracle->DetectBearings(frame.annotations, rng);
-        heatmaps = localization::HeatmapsFromBearings(bearings, num_classes, num_bins,
+        heatmaps = HeatmapsFromBearings(bearings, num_classes, num_bins,
                                                       options.oracle.heatmap_sigma);
       } else {
         std::vector<BearingHeatmap> soft_maps;
@@ -599,7 +599,7 @@ ClosedLoopResult RunClosedLoopOnDataset(const DatasetReader& dataset,
     SourceFrame frame;
     const int index = options.first_frame + step - 1;
     const auto t0 = Clock::now();
-    DatasetFrame recorded = dataset.ReadFrame(index);
+    Frame recorded = dataset.ReadFrame(index);
     frame.render_ms = MsSince(t0);  // reading the frame stands in for rendering it.
     frame.frame = index;
     frame.timestamp = recorded.timestamp;

@@ -14,7 +14,7 @@
 #include "detection/soft_detector.h"
 #include "harness/detect_eval.h"
 #include "harness/floor_plan_builder.h"
-#include "harness/oracle_detector.h"
+#include "detection/oracle_detector.h"
 #include "localization/floor_plan.h"
 #include "localization/grid_localizer.h"
 #include "localization/metrics.h"
@@ -78,7 +78,7 @@ struct ClosedLoopOptions {
   // from 1/20 to 20/20. injection_fraction = alpha_slow = alpha_fast = 0 is seed 000's filter.
   localization::ParticleFilterOptions particle_filter = DefaultLoopFilterOptions();
   localization::GridLocalizerOptions grid;
-  OracleDetectorOptions oracle;
+  detection::OracleDetectorOptions oracle;
   // Detector settings: detect-eval's (TunedSoftDetectorOptions, TunedHardDetectorOptions), and
   // per-class elevation bands from the map's class heights (ObjectMap::ClassHeights, from the
   // classes' vertical extents: the detector learns how high each class hangs, not where its
@@ -86,7 +86,7 @@ struct ClosedLoopOptions {
   // filter's visibility range. A template that already has a band keeps it.
   detection::SoftDetectorOptions soft = TunedSoftDetectorOptions();
   detection::HardDetectorOptions hard = TunedHardDetectorOptions();
-  ClassBandOptions class_bands;
+  detection::ClassBandOptions class_bands;
   double template_distance_m = TemplateCutOptions{}.distance_m;
   // Grid localizer with soft heatmaps: peaks at least this high, this far apart (radians).
   double grid_peak_threshold = 0.5;

@@ -4,21 +4,13 @@
 
 #include <algorithm>
 #include <chrono>
-#include <memory>
-#include <random>
 #include <sstream>
 #include <system_error>
-#include <variant>
 
 #include "core/dataset.h"
 #include "core/error.h"
-#include "core/random.h"
 #include "sim/degradation.h"
-#include "sim/laser.h"
-#include "sim/odometry.h"
-#include "sim/robot.h"
-#include "sim/settling.h"
-#include "sim/simulator.h"
+#include "sim/episode.h"
 
 namespace semloc::harness {
 namespace {
@@ -51,30 +43,6 @@ void CheckOutputFolder(const fs::path& out, const std::string& shown, bool force
                                          " entries): expected a new or empty folder; pass "
                                          "--force to replace it"});
   }
-}
-
-// The true pose at `t` seconds along the path: each odometry interval is a pure drive or a
-// pure turn, which PredictMotion integrates exactly. Past the end the robot stands still.
-Pose2 PoseAtTime(const sim::RobotPath& path, double t) {
-  const auto& odo = path.odometry;
-  if (t <= odo.front().timestamp) return path.odometry_poses.front();
-  if (t >= odo.back().timestamp) return path.odometry_poses.back();
-  const auto it = std::lower_bound(
-      odo.begin(), odo.end(), t, [](const OdometrySample& s, double v) { return s.timestamp < v; });
-  const size_t k = static_cast<size_t>(it - odo.begin());  // odo[k-1].t < t <= odo[k].t
-  return PredictMotion(path.odometry_poses[k - 1], odo[k].v, odo[k].w, t - odo[k - 1].timestamp);
-}
-
-// What the camera does during the frame's exposure (sim/degradation.h).
-sim::CameraMotion CameraMotionAtFrame(const sim::RobotPath& path, const sim::RobotFrame& frame) {
-  const size_t next = std::min(frame.odometry_index + 1, path.odometry.size() - 1);
-  return sim::CameraMotion{.linear_speed = path.odometry[next].v,
-                           .motion_bearing = 0.0,
-                           .angular_speed = path.odometry[next].w};
-}
-
-double ScanDuration(const LaserModel& model) {
-  return std::visit([](const auto& m) { return m.ScanDuration(); }, model);
 }
 
 std::uintmax_t FolderBytes(const fs::path& dir) {
@@ -160,113 +128,61 @@ std::pair<int, int> ParseShard(const std::string& text, const std::string& flag)
   return {index, count};
 }
 
-DatasetJobSummary RunDatasetJob(const scenes::SceneDescription& input_scene, const fs::path& out,
+DatasetJobSummary RunDatasetJob(const scenes::SceneDescription& scene, const fs::path& out,
                                 const DatasetJobOptions& options) {
   const auto start_time = std::chrono::steady_clock::now();
   ThrowIfInvalid(options.Validate());
   const fs::path dir = NormalizedOut(out);
   CheckOutputFolder(dir, out.string(), options.force);
-
-  // Settled clutter becomes part of the scene (and of scene.yaml and map.json).
-  scenes::SceneDescription scene = input_scene;
-  DatasetJobSummary summary;
-  if (!scene.clutter.empty()) {
-    std::mt19937_64 rng(DeriveSeed(options.seed, streams::kSettling));
-    scene = sim::SettleClutter(scene, sim::SettlingOptions{}, rng).scene;
-    summary.settled_clutter = true;
-  }
-
-  const sim::RobotPath path = sim::DriveTrajectory(scene, sim::RobotOptionsOf(scene));
-  const int available = static_cast<int>(path.frames.size());
-  if (options.num_frames > available) {
+  // One pass along the trajectory at most (an episode would wrap around a closed one).
+  const int available = static_cast<int>(scene.TrajectoryFramePoses().size());
+  if (scene.trajectory && options.num_frames > available) {
     throw InputError(Problem{.key = "--frames",
                              .value = std::to_string(options.num_frames),
                              .expected = "expected at most " + std::to_string(available) +
                                          ": the trajectory of " + scene.name + " has " +
                                          std::to_string(available) + " frames"});
   }
-  const int num_frames = options.num_frames > 0 ? options.num_frames : available;
 
-  PanoramaCamera camera = scene.sensors.panorama;
-  if (options.width) camera.width = *options.width;
-  if (options.height) camera.height = *options.height;
-  ThrowIfInvalid(camera.Validate(), "panorama");
+  sim::Episode episode(scene, sim::EpisodeOptions{.num_steps = options.num_frames,
+                                                  .seed = options.seed,
+                                                  .width = options.width,
+                                                  .height = options.height,
+                                                  .degrade = options.degrade});
+  const int num_frames = episode.num_frames();
+  DatasetJobSummary summary;
+  summary.settled_clutter = episode.settled_clutter();
 
   DatasetMeta meta;
-  meta.scene_name = scene.name;
+  meta.scene_name = episode.scene().name;
   meta.seed = options.seed;
   meta.num_frames = num_frames;
   meta.semloc_version = options.semloc_version;
-  meta.camera = camera;
-  meta.camera_height = scene.robot.camera_height;
-  const auto& sensors = scene.sensors;
-  meta.lasers = DatasetLasersOf(sensors.laser_2d ? &*sensors.laser_2d : nullptr,
-                                sensors.laser_3d ? &*sensors.laser_3d : nullptr,
-                                sensors.tilting_laser ? &*sensors.tilting_laser : nullptr);
-  meta.odometry = DatasetOdometry{.rate_hz = scene.robot.odometry.rate_hz,
-                                  .sigma_v = scene.robot.odometry.sigma_v,
-                                  .sigma_w = scene.robot.odometry.sigma_w};
+  meta.camera = episode.camera();
+  meta.camera_height = episode.camera_height_m();
+  meta.lasers = episode.lasers();
+  const scenes::SceneDescription& settled = episode.scene();
+  meta.odometry = DatasetOdometry{.rate_hz = settled.robot.odometry.rate_hz,
+                                  .sigma_v = settled.robot.odometry.sigma_v,
+                                  .sigma_w = settled.robot.odometry.sigma_w};
   const sim::DegradationOptions degradation =
-      options.degrade ? sim::DegradationOptionsOf(scene) : sim::DegradationOptions{};
-  ThrowIfInvalid(degradation.Validate(), "degradations");
+      options.degrade ? sim::DegradationOptionsOf(settled) : sim::DegradationOptions{};
   meta.degradation = DegradationEntries(degradation);
   summary.degraded = !degradation.IsIdentity();
   ThrowIfInvalid(meta.Validate());
-
-  // Odometry up to the last frame, noise drawn in reading order from its own stream: the
-  // readings of a shorter run are a prefix of a longer one's.
-  const size_t last_reading = path.frames[num_frames - 1].odometry_index;
-  const std::vector<OdometrySample> truth(path.odometry.begin(),
-                                          path.odometry.begin() + last_reading + 1);
-  std::mt19937_64 odometry_rng(DeriveSeed(options.seed, streams::kOdometry));
-  const std::vector<OdometrySample> measured =
-      sim::MeasureOdometry(truth, sim::OdometryNoiseOptionsOf(scene), odometry_rng);
-
-  std::vector<StampedPose> ground_truth;
-  for (int i = 0; i < num_frames; ++i) {
-    ground_truth.push_back({path.frames[i].timestamp, path.frames[i].T_world_robot});
-  }
 
   // The pid keeps concurrent shards writing into one parent folder apart.
   PartialFolder partial(dir.parent_path() /
                         (dir.filename().string() + ".partial-" + std::to_string(::getpid())));
   fs::remove_all(partial.path());
   fs::create_directories(partial.path());
-
-  sim::Simulator simulator(scene);
-  WriteDatasetCommonFiles(partial.path(), meta, scenes::SceneToYaml(scene), simulator.object_map(),
-                          ground_truth, measured);
-  std::unique_ptr<sim::LaserScanner> scanner;
-  if (!meta.lasers.empty()) scanner = std::make_unique<sim::LaserScanner>(simulator.world());
+  WriteDatasetCommonFiles(partial.path(), meta, scenes::SceneToYaml(settled), episode.object_map(),
+                          episode.GroundTruth(), episode.OdometryLog());
 
   int to_write = 0;
   for (int i = options.shard_index; i < num_frames; i += options.shard_count) ++to_write;
   for (int i = options.shard_index; i < num_frames; i += options.shard_count) {
-    const sim::RobotFrame& robot_frame = path.frames[i];
-    std::mt19937_64 rng(DeriveSeed(options.seed, streams::kFrame, i));
-
-    sim::RenderedFrame rendered = simulator.Render(robot_frame.T_world_robot, camera);
-    DatasetFrame frame;
-    frame.index = i;
-    frame.timestamp = robot_frame.timestamp;
-    frame.T_world_robot = robot_frame.T_world_robot;
-    // Lasers first, then degradations, always in this order: the frame's stream is then the
-    // same whatever else the run does.
-    for (const DatasetLaser& laser : meta.lasers) {
-      const Pose2 end = PoseAtTime(path, robot_frame.timestamp + ScanDuration(laser.model));
-      frame.scans.push_back(std::visit(
-          [&](const auto& model) {
-            return scanner->Scan(model, robot_frame.T_world_robot, end, rng);
-          },
-          laser.model));
-    }
-    // Motion blur follows the true speeds the robot holds right after the frame (the exposure
-    // starts at the frame); identity options draw nothing.
-    sim::ApplyDegradations(degradation, CameraMotionAtFrame(path, robot_frame), rng,
-                           rendered.panorama);
-    frame.panorama = std::move(rendered.panorama);
-    frame.annotations = std::move(rendered.annotations);
-    WriteDatasetFrame(partial.path(), meta, frame);
+    WriteDatasetFrame(partial.path(), meta, episode.FrameAt(i + 1));
     ++summary.frames_written;
     if (options.progress) options.progress(summary.frames_written, to_write);
   }

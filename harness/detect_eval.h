@@ -10,6 +10,7 @@
 
 #include "core/object_map.h"
 #include "core/panorama_camera.h"
+#include "detection/class_bands.h"
 #include "detection/evaluation.h"
 #include "detection/hard_detector.h"
 #include "detection/soft_detector.h"
@@ -40,45 +41,13 @@ detection::SoftDetectorOptions TunedSoftDetectorOptions();
 // the even frames. Other classes (other scenes) use default_threshold.
 detection::HardDetectorOptions TunedHardDetectorOptions();
 
-// Per-class elevation bands (SoftTemplate::band, an option beside seed 000, which takes the whole
-// column): each class's 1D heatmap takes its column maxima only where the centre of one of its
-// objects can appear (detection::ElevationBandOfHeights) for its height range, from the nearest
-// distance the pyramid matches at template size (the templates' cut distance times the smallest
-// scale) to the visibility range, widened by margin_blocks block rows (half a block: the
-// heatmap's rows are whole blocks). On the station's even frames (45, 16 m templates) this
-// raised AUC from 0.84 / 0.77 / 0.92 / 0.83 (one band, -8..20 deg) to 0.90 / 0.84 / 0.96 / 0.91
-// (clock / trashcan / payphone / ticket machine): the soft floor is set by clutter at other
-// heights. Margins of 1 and 2 deg instead of half a block (0.35 deg) lost 0.01-0.03.
-struct ClassBandOptions {
-  bool enabled = true;  // off: every class uses SoftDetectorOptions' band.
-  // Height ranges replacing those derived from the map (ObjectMap::ClassHeights), per class name.
-  std::map<std::string, ClassHeightRange> heights;
-  double margin_blocks = 0.5;
-
-  std::string Validate() const;  // "ClassBandOptions.field = value; must be ..." lines.
-};
-
-// Sets SoftTemplate::band of every template without one (matched by class name) from `heights`
-// (with options.heights replacing entries) for a camera `camera_height_m` above the floor,
-// templates cut template_distance_m (> 0) from their instance, the pyramid of `soft` and
-// landmarks up to max_range_m; returns each template's band. With !options.enabled the templates
-// are left as they are and the soft options' band is returned for those without one. Throws
-// InputError for a class with no height range, or invalid arguments.
-std::vector<detection::ElevationBand> SetClassBands(std::vector<detection::SoftTemplate>& templates,
-                                                    const ClassBandOptions& options,
-                                                    std::map<std::string, ClassHeightRange> heights,
-                                                    const PanoramaCamera& camera,
-                                                    double camera_height_m,
-                                                    const detection::SoftDetectorOptions& soft,
-                                                    double template_distance_m, double max_range_m);
-
 // Options of RunDetectEval (`semloc detect-eval`).
 struct DetectEvalOptions {
   bool soft = true;  // evaluate the soft heatmaps,
   bool hard = true;  // and the hard detector's binary heatmaps made from them.
   detection::SoftDetectorOptions soft_options = TunedSoftDetectorOptions();
   // Class bands from the scene's class heights (ObjectMap::ClassHeights), up to max_range_m.
-  ClassBandOptions class_bands;
+  detection::ClassBandOptions class_bands;
   // --hard-thresholds FILE replaces the thresholds.
   detection::HardDetectorOptions hard_options = TunedHardDetectorOptions();
   detection::HeatmapEvalOptions eval_options;

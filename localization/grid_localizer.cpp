@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "core/error.h"
-#include "localization/bearings.h"
+#include "core/bearings.h"
 #include "localization/internal/fast_math.h"
 
 namespace semloc::localization {

@@ -10,7 +10,7 @@
 #include <unordered_set>
 
 #include "core/error.h"
-#include "localization/bearings.h"
+#include "core/bearings.h"
 #include "localization/internal/fast_math.h"
 
 namespace semloc::localization {

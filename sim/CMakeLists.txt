@@ -1,6 +1,7 @@
 add_library(semloc_sim
   collision_world.cpp collision_world.h
   degradation.cpp degradation.h
+  episode.cpp episode.h
   ground_truth.cpp ground_truth.h
   internal/gl.h
   internal/gl_context.cpp internal/gl_context.h

@@ -6,8 +6,3 @@ semloc_add_test(harness_test
 # The "killed part-way" test runs the real binary in a child process.
 target_compile_definitions(harness_test PRIVATE SEMLOC_BINARY="$<TARGET_FILE:semloc>")
 add_dependencies(harness_test semloc)
-
-# Oracle detector (issue 5 Build 3): no rendering.
-semloc_add_test(harness_oracle_test
-  SOURCES oracle_detector_test.cpp
-  LIBS semloc::harness semloc::localization)

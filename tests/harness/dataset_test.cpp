@@ -129,7 +129,7 @@ TEST_F(DatasetTest, ShippedStationWithTenFramesIsReadBackFrameByFrame) {
   ASSERT_EQ(reader.meta().lasers.size(), 1u);
   EXPECT_TRUE(fs::exists(dir / "scan" / "000009.pcd"));
   for (int i = 0; i < reader.num_frames(); ++i) {
-    const DatasetFrame frame = reader.ReadFrame(i);
+    const Frame frame = reader.ReadFrame(i);
     ASSERT_EQ(frame.scans.size(), 1u);
     EXPECT_EQ(frame.scans[0].points.size(), 1081u);
     EXPECT_EQ(frame.panorama.rgb.width, kWidth);
@@ -164,7 +164,7 @@ TEST_F(DatasetTest, ReaderReturnsExactlyWhatTheLiveSimulationProduces) {
 
   for (int i = 0; i < kFrames; ++i) {
     SCOPED_TRACE("frame " + std::to_string(i));
-    const DatasetFrame frame = reader.ReadFrame(i);
+    const Frame frame = reader.ReadFrame(i);
     const Pose2 truth = path.frames[i].T_world_robot;
     EXPECT_NEAR(frame.T_world_robot.x, truth.x, 1e-9);
     EXPECT_NEAR(frame.T_world_robot.y, truth.y, 1e-9);

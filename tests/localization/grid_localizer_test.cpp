@@ -6,7 +6,7 @@
 #include <random>
 
 #include "core/error.h"
-#include "localization/bearings.h"
+#include "core/bearings.h"
 #include "localization/metrics.h"
 #include "scenes/scene.h"
 

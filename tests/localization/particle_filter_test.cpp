@@ -8,7 +8,7 @@
 #include <map>
 
 #include "core/error.h"
-#include "localization/bearings.h"
+#include "core/bearings.h"
 #include "localization/metrics.h"
 
 namespace semloc::localization {

@@ -1,4 +1,4 @@
-#include "harness/oracle_detector.h"
+#include "detection/oracle_detector.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -7,7 +7,7 @@
 
 #include "core/error.h"
 
-namespace semloc::harness {
+namespace semloc::detection {
 namespace {
 
 FrameAnnotations OneClockAt(double bearing, double range_m, double visible_fraction) {
@@ -115,4 +115,4 @@ TEST(OracleDetector, RejectsBadOptionsAndUnknownClasses) {
 }
 
 }  // namespace
-}  // namespace semloc::harness
+}  // namespace semloc::detection

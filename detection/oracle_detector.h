@@ -8,11 +8,12 @@
 #include "core/annotations.h"
 #include "core/bearing_heatmap.h"
 #include "core/labelled_bearing.h"
+#include "detection/detector.h"
 
-namespace semloc::harness {
+namespace semloc::detection {
 
-// The error model of the oracle detector (issue 5 Build 3): ground truth degraded on purpose so
-// localization can be tested apart from vision and stress-tested. All defaults are choices of
+// The error model of the oracle detector: ground truth degraded on purpose so localization can be
+// tested apart from vision and stress-tested. All defaults are choices of
 // semloc (no paper gives them); zeros give exact detections of every visible landmark.
 struct OracleDetectorOptions {
   double bearing_sigma = DegToRad(1.0);  // Gaussian bearing error, radians, >= 0.
@@ -35,24 +36,35 @@ struct OracleDetectorOptions {
   std::string Validate() const;
 };
 
-// Labelled bearings or heatmaps from FrameAnnotations (ground truth of one panorama).
-// Stateless; every random draw comes from the generator passed in.
-class OracleDetector {
+// Labelled bearings or heatmaps from FrameAnnotations (ground truth of one panorama) through the
+// error model. As a Detector it draws from the generator it owns, so a sequence of frames gives
+// the same detections whenever it is replayed with the same seed.
+class OracleDetector : public Detector {
  public:
   // `class_names`: the map's classes (class id k is class_names[k - 1]). Throws
   // semloc::InputError listing every violation of options.Validate(), or if class_names is
   // empty.
-  OracleDetector(const OracleDetectorOptions& options, std::vector<std::string> class_names);
+  OracleDetector(const OracleDetectorOptions& options, std::vector<std::string> class_names,
+                 std::mt19937_64 rng = std::mt19937_64());
 
-  // Throws semloc::InputError if an annotation names a class not in class_names.
+  // Stateless forms, drawing from `rng`. Throw semloc::InputError if an annotation names a
+  // class not in class_names.
   LabelledBearings DetectBearings(const FrameAnnotations& frame, std::mt19937_64& rng) const;
   // One heatmap per class, from DetectBearings.
   std::vector<BearingHeatmap> DetectHeatmaps(const FrameAnnotations& frame,
                                              std::mt19937_64& rng) const;
 
+  std::string name() const override { return "oracle"; }
+  DetectorNeeds needs() const override { return {.annotations = true, .visible_fraction = true}; }
+  // Bearings of frame.annotations (drawn from the owned generator) and one heatmap per class.
+  Observation Detect(const Frame& frame) override;
+
+  const OracleDetectorOptions& options() const { return options_; }
+
  private:
   OracleDetectorOptions options_;
   std::vector<std::string> class_names_;
+  std::mt19937_64 rng_;
 };
 
-}  // namespace semloc::harness
+}  // namespace semloc::detection

@@ -1,13 +1,13 @@
-#include "harness/oracle_detector.h"
+#include "detection/oracle_detector.h"
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 
+#include "core/bearings.h"
 #include "core/error.h"
-#include "localization/bearings.h"
 
-namespace semloc::harness {
+namespace semloc::detection {
 
 std::string OracleDetectorOptions::Validate() const {
   std::ostringstream out;
@@ -38,8 +38,8 @@ std::string OracleDetectorOptions::Validate() const {
 }
 
 OracleDetector::OracleDetector(const OracleDetectorOptions& options,
-                               std::vector<std::string> class_names)
-    : options_(options), class_names_(std::move(class_names)) {
+                               std::vector<std::string> class_names, std::mt19937_64 rng)
+    : options_(options), class_names_(std::move(class_names)), rng_(std::move(rng)) {
   std::string violations = options.Validate();
   if (class_names_.empty())
     violations += "OracleDetector: no classes: expected the map's classes\n";
@@ -94,9 +94,17 @@ LabelledBearings OracleDetector::DetectBearings(const FrameAnnotations& frame,
 
 std::vector<BearingHeatmap> OracleDetector::DetectHeatmaps(const FrameAnnotations& frame,
                                                            std::mt19937_64& rng) const {
-  return localization::HeatmapsFromBearings(DetectBearings(frame, rng),
-                                            static_cast<int>(class_names_.size()),
-                                            options_.num_bins, options_.heatmap_sigma);
+  return HeatmapsFromBearings(DetectBearings(frame, rng), static_cast<int>(class_names_.size()),
+                              options_.num_bins, options_.heatmap_sigma);
 }
 
-}  // namespace semloc::harness
+Observation OracleDetector::Detect(const Frame& frame) {
+  Observation observation;
+  observation.bearings = DetectBearings(frame.annotations, rng_);
+  observation.heatmaps =
+      HeatmapsFromBearings(observation.bearings, static_cast<int>(class_names_.size()),
+                           options_.num_bins, options_.heatmap_sigma);
+  return observation;
+}
+
+}  // namespace semloc::detection

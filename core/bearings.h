@@ -5,7 +5,7 @@
 #include "core/bearing_heatmap.h"
 #include "core/labelled_bearing.h"
 
-namespace semloc::localization {
+namespace semloc {
 
 // One BearingHeatmap per class 1..num_classes with `num_bins` bins: each bearing of a class
 // adds a Gaussian bump of standard deviation `sigma` (radians) and height `confidence`;
@@ -22,4 +22,4 @@ std::vector<BearingHeatmap> HeatmapsFromBearings(const LabelledBearings& bearing
 LabelledBearings PeaksOfHeatmap(const BearingHeatmap& heatmap, double threshold,
                                 double min_separation);
 
-}  // namespace semloc::localization
+}  // namespace semloc

@@ -1,4 +1,4 @@
-#include "localization/bearings.h"
+#include "core/bearings.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include "core/angles.h"
 #include "core/error.h"
 
-namespace semloc::localization {
+namespace semloc {
 
 std::vector<BearingHeatmap> HeatmapsFromBearings(const LabelledBearings& bearings, int num_classes,
                                                  int num_bins, double sigma) {
@@ -82,4 +82,4 @@ LabelledBearings PeaksOfHeatmap(const BearingHeatmap& heatmap, double threshold,
   return peaks;
 }
 
-}  // namespace semloc::localization
+}  // namespace semloc
