@@ -2,9 +2,14 @@ add_library(semloc_sim
   collision_world.cpp collision_world.h
   degradation.cpp degradation.h
   ground_truth.cpp ground_truth.h
+  internal/atlas_resampling.cpp internal/atlas_resampling.h
+  internal/frustum.cpp internal/frustum.h
   internal/gl.h
   internal/gl_context.cpp internal/gl_context.h
+  internal/gl_programs.cpp internal/gl_programs.h
+  internal/gpu_world.cpp internal/gpu_world.h
   internal/physics_scene.cpp internal/physics_scene.h
+  internal/view_atlas.cpp internal/view_atlas.h
   internal/view_layout.cpp internal/view_layout.h
   laser.cpp laser.h
   odometry.cpp odometry.h

@@ -38,13 +38,31 @@ PerspectiveView SizedView(const Eigen::Matrix3d& R_eye_camera, double focal_x_px
   return view;
 }
 
-}  // namespace
+// Which view covers which directions: `side_views` sectors of bearing, each 2 half_sector wide
+// and centred at bearing 2 pi k / side_views, up to elevation +-cap; the up (down) view, if
+// there is one, beyond.
+struct Coverage {
+  int side_views = 0;
+  double half_sector = 0.0;  // radians.
+  double cap = 0.0;          // radians.
+  bool up_view = false;
+  bool down_view = false;
+};
 
-ViewLayout MakeViewLayout(const PanoramaCamera& camera, const ViewLayoutOptions& options) {
-  const int n = options.side_views;
-  if (n != 4 && n != 6 && n != 8) throw std::invalid_argument("side_views must be 4, 6 or 8");
-  ViewLayout layout;
+Coverage CoverageOf(const PanoramaCamera& camera, const ViewLayoutOptions& options) {
+  Coverage coverage;
+  coverage.side_views = options.side_views;
+  coverage.half_sector = kPi / options.side_views;
+  coverage.cap = options.max_side_elevation;
+  coverage.up_view = camera.max_elevation > coverage.cap;
+  coverage.down_view = camera.min_elevation < -coverage.cap;
+  return coverage;
+}
 
+// The side views in sector order, then the up and the down view where there are any.
+std::vector<PerspectiveView> MakeViews(const PanoramaCamera& camera,
+                                       const ViewLayoutOptions& options, const Coverage& coverage) {
+  const int n = coverage.side_views;
   // Match the panorama's sampling density at the view centre in both directions.
   const double horizontal_density = camera.width / kTwoPi;  // px per radian at the horizon.
   const double vertical_density =
@@ -60,36 +78,43 @@ ViewLayout MakeViewLayout(const PanoramaCamera& camera, const ViewLayoutOptions&
 
   // Above `cap` (below -cap) the up (down) view takes over; its square frustum of half-size
   // cot(cap) holds every direction at or beyond cap at any bearing.
-  const double cap = options.max_side_elevation;
-  const bool up_view = camera.max_elevation > cap;
-  const bool down_view = camera.min_elevation < -cap;
+  const double cap = coverage.cap;
+  const bool up_view = coverage.up_view;
+  const bool down_view = coverage.down_view;
   const double cap_half_size = 1.0 / std::tan(cap);
-  const double half_sector = kPi / n;
+  const double half_sector = coverage.half_sector;
   const double edge = 1.0 / std::cos(half_sector);  // tan grows by this at the sector edges.
   const double top = std::tan(up_view ? cap : camera.max_elevation) * edge;
   const double bottom = std::tan(down_view ? -cap : camera.min_elevation) * edge;
   const double half_width = std::tan(half_sector);
 
+  std::vector<PerspectiveView> views;
   const Eigen::Vector3d z_up = Eigen::Vector3d::UnitZ();
   for (int k = 0; k < n; ++k) {
     const double bearing = kTwoPi * k / n;
     const Eigen::Vector3d forward(std::cos(bearing), std::sin(bearing), 0.0);
     const Eigen::Vector3d right(std::sin(bearing), -std::cos(bearing), 0.0);
-    layout.views.push_back(SizedView(EyeRotation(right, z_up, forward), focal_x_px, focal_y_px,
-                                     -half_width, half_width, bottom, top, options.margin_px));
+    views.push_back(SizedView(EyeRotation(right, z_up, forward), focal_x_px, focal_y_px,
+                              -half_width, half_width, bottom, top, options.margin_px));
   }
   const Eigen::Vector3d x_forward = Eigen::Vector3d::UnitX();
   const Eigen::Vector3d y_left = Eigen::Vector3d::UnitY();
   if (up_view) {  // looking up, forward at the top of the view.
-    layout.views.push_back(SizedView(EyeRotation(y_left, x_forward, z_up), focal_cap_px,
-                                     focal_cap_px, -cap_half_size, cap_half_size, -cap_half_size,
-                                     cap_half_size, options.margin_px));
+    views.push_back(SizedView(EyeRotation(y_left, x_forward, z_up), focal_cap_px, focal_cap_px,
+                              -cap_half_size, cap_half_size, -cap_half_size, cap_half_size,
+                              options.margin_px));
   }
   if (down_view) {  // looking down, forward at the top of the view.
-    layout.views.push_back(SizedView(EyeRotation(-y_left, x_forward, -z_up), focal_cap_px,
-                                     focal_cap_px, -cap_half_size, cap_half_size, -cap_half_size,
-                                     cap_half_size, options.margin_px));
+    views.push_back(SizedView(EyeRotation(-y_left, x_forward, -z_up), focal_cap_px, focal_cap_px,
+                              -cap_half_size, cap_half_size, -cap_half_size, cap_half_size,
+                              options.margin_px));
   }
+  return views;
+}
+
+// Places the views side by side from atlas column 0 and sizes the atlas. Throws
+// std::invalid_argument if it exceeds 16384 px.
+void PlaceInAtlas(const PanoramaCamera& camera, ViewLayout& layout) {
   for (PerspectiveView& view : layout.views) {
     view.atlas_x = layout.atlas_width;
     layout.atlas_width += view.width;
@@ -102,8 +127,23 @@ ViewLayout MakeViewLayout(const PanoramaCamera& camera, const ViewLayoutOptions&
                                 std::to_string(layout.atlas_height) +
                                 " px, more than 16384 (reduce the size or resolution_scale)");
   }
+}
 
-  // Resampling tables: the panorama pixel centre's ray, into the view that owns it.
+// Index into the views of the one that owns the direction.
+int ViewOfDirection(const Coverage& coverage, double bearing, double elevation) {
+  const int n = coverage.side_views;
+  if (coverage.up_view && elevation > coverage.cap) return n;
+  if (coverage.down_view && elevation < -coverage.cap) return n + (coverage.up_view ? 1 : 0);
+  // Sector k is centred at bearing 2 pi k / n.
+  const double turns = std::floor(bearing / (2.0 * coverage.half_sector) + 0.5);
+  int index = static_cast<int>(turns) % n;
+  if (index < 0) index += n;
+  return index;
+}
+
+// Resampling tables: the panorama pixel centre's ray, into the view that owns it.
+void FillResamplingTables(const PanoramaCamera& camera, const Coverage& coverage,
+                          ViewLayout& layout) {
   cv::Mat bilinear(camera.height, camera.width, CV_32FC2);
   layout.nearest_xy.create(camera.height, camera.width, CV_16SC2);
   layout.nearest_offset.create(camera.height, camera.width, CV_32FC2);
@@ -113,18 +153,7 @@ ViewLayout MakeViewLayout(const PanoramaCamera& camera, const ViewLayoutOptions&
     for (int u = 0; u < camera.width; ++u) {
       const double bearing = camera.BearingOfColumn(u);
       const Eigen::Vector3d ray = camera.RayOfPixel(u + 0.5, v + 0.5);
-      int index;
-      if (up_view && elevation > cap) {
-        index = n;
-      } else if (down_view && elevation < -cap) {
-        index = n + (up_view ? 1 : 0);
-      } else {
-        // Sector k is centred at bearing 2 pi k / n.
-        const double turns = std::floor(bearing / (2.0 * half_sector) + 0.5);
-        index = static_cast<int>(turns) % n;
-        if (index < 0) index += n;
-      }
-      const PerspectiveView& view = layout.views[index];
+      const PerspectiveView& view = layout.views[ViewOfDirection(coverage, bearing, elevation)];
       const Eigen::Vector3d eye = view.R_eye_camera * ray;
       const double x = view.cx + view.focal_x_px * eye.x() / -eye.z();
       const double y = view.cy + view.focal_y_px * eye.y() / -eye.z();
@@ -140,6 +169,18 @@ ViewLayout MakeViewLayout(const PanoramaCamera& camera, const ViewLayoutOptions&
     }
   }
   cv::convertMaps(bilinear, cv::Mat(), layout.bilinear_xy, layout.bilinear_fraction, CV_16SC2);
+}
+
+}  // namespace
+
+ViewLayout MakeViewLayout(const PanoramaCamera& camera, const ViewLayoutOptions& options) {
+  const int n = options.side_views;
+  if (n != 4 && n != 6 && n != 8) throw std::invalid_argument("side_views must be 4, 6 or 8");
+  const Coverage coverage = CoverageOf(camera, options);
+  ViewLayout layout;
+  layout.views = MakeViews(camera, options, coverage);
+  PlaceInAtlas(camera, layout);
+  FillResamplingTables(camera, coverage, layout);
   return layout;
 }
 
