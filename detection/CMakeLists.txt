@@ -5,6 +5,8 @@ add_library(semloc_detection
   hard_detector.cpp hard_detector.h
   internal/filters.cpp internal/filters.h
   internal/geometry.cpp internal/geometry.h
+  internal/soft_level_pass.cpp internal/soft_level_pass.h
+  internal/soft_templates.cpp internal/soft_templates.h
   soft_detector.cpp soft_detector.h
   templates.cpp templates.h
 )
