@@ -1,7 +1,7 @@
-// Soft and hard detector speed (issue 4; not run in CI).
+// Soft and hard detector speed (not run in CI).
 //
 // Heatmaps for 4 classes, 3 scales (1, 0.75, 0.5) and both flips on a 2048 x 512 panorama on one
-// core, and the loop-by-loop reference of tests/detection (seed 000 eq. 1-4 as written) on the
+// core, and the loop-by-loop reference of detection/reference (seed 000 eq. 1-4 as written) on the
 // same input in the same run, for the speed-up; the same on two threads (pyramid levels side by
 // side); the hard detector (threshold and NMS on the four 1D heatmaps) after it. The panorama is
 // synthetic (random colour patches with noise), the templates are crops of it of the station
@@ -25,9 +25,9 @@
 #include <vector>
 
 #include "detection/hard_detector.h"
+#include "detection/reference/random_images.h"
+#include "detection/reference/reference_detector.h"
 #include "detection/soft_detector.h"
-#include "tests/detection/reference_detector.h"
-#include "tests/detection/test_images.h"
 
 namespace semloc::detection {
 namespace {
@@ -35,7 +35,7 @@ namespace {
 PanoramaCamera Camera() { return PanoramaCamera{}; }  // 2048 x 512.
 
 const ImageRgb8& Panorama() {
-  static const ImageRgb8 image = testing::RandomImage(2048, 512, 6, 7);
+  static const ImageRgb8 image = reference::RandomImage(2048, 512, 6, 7);
   return image;
 }
 

@@ -21,3 +21,8 @@ target_link_libraries(semloc_detection
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(semloc_detection PRIVATE -ffp-contract=off)
 endif()
+
+# The loop-by-loop reference soft detector, for tests/detection and bench/ only.
+if(SEMLOC_BUILD_TESTS OR SEMLOC_BUILD_BENCH)
+  add_subdirectory(reference)
+endif()

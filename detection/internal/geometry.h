@@ -1,7 +1,7 @@
 #pragma once
 
 // Bookkeeping shared by the fast detector and the reference implementation in
-// tests/detection: the image pyramid (I^s of seed 000 eq. 3) and where each pyramid level's
+// detection/reference: the image pyramid (I^s of seed 000 eq. 3) and where each pyramid level's
 // template placements land on the base block grid. Not part of eq. 1-4 themselves; both
 // implementations use these so that they see bit-identical pyramid images (HQC quantisation is
 // discontinuous, so a 1e-6 difference in a resampled pixel could move it to another colour).

@@ -3,9 +3,8 @@ semloc_add_test(detection_test
     evaluation_test.cpp
     features_test.cpp
     hard_detector_test.cpp
-    reference_detector.cpp reference_detector.h
     soft_detector_test.cpp
-  LIBS semloc::detection opencv_core opencv_imgproc opencv_imgcodecs)
+  LIBS semloc::detection semloc::detection_reference opencv_core opencv_imgproc opencv_imgcodecs)
 
 # Renders the station (OSMesa): labelled gl, a binary of its own so the fast suite above runs
 # without a GL context.

@@ -9,8 +9,8 @@
 #include "core/error.h"
 #include "detection/internal/filters.h"
 #include "detection/internal/geometry.h"
-#include "tests/detection/reference_detector.h"
-#include "tests/detection/test_images.h"
+#include "detection/reference/random_images.h"
+#include "detection/reference/reference_detector.h"
 
 namespace semloc::detection {
 namespace {
@@ -32,7 +32,7 @@ float MaxAbsDifference(const BlockHistograms& x, const BlockHistograms& y) {
 }
 
 TEST(Hoge, BlockHistogramsChangeByAtMost1e3UnderAffineIntensityChange) {
-  const ImageF32 grey = GreyOf(ToFloatRgb(testing::RandomImage(96, 48, 6, 11), "test"));
+  const ImageF32 grey = GreyOf(ToFloatRgb(reference::RandomImage(96, 48, 6, 11), "test"));
   const HogeOptions options;
   for (bool wrap : {false, true}) {
     const BlockHistograms h = ComputeHoge(grey, options, wrap);
@@ -44,7 +44,7 @@ TEST(Hoge, BlockHistogramsChangeByAtMost1e3UnderAffineIntensityChange) {
 }
 
 TEST(Hoge, EveryBlockHistogramSumsToOne) {
-  const ImageF32 grey = GreyOf(ToFloatRgb(testing::RandomImage(64, 40, 5, 3), "test"));
+  const ImageF32 grey = GreyOf(ToFloatRgb(reference::RandomImage(64, 40, 5, 3), "test"));
   const BlockHistograms h = ComputeHoge(grey, HogeOptions{}, true);
   ASSERT_EQ(h.num_bins, 9);
   ASSERT_EQ(h.width_blocks, 16);
@@ -75,7 +75,7 @@ TEST(Hoge, VerticalEdgeHasMostEnergyAtOrientationZero) {
 }
 
 TEST(Hoge, MatchesTheReferenceLoops) {
-  const ImageF32 grey = GreyOf(ToFloatRgb(testing::RandomImage(60, 36, 4, 5), "test"));
+  const ImageF32 grey = GreyOf(ToFloatRgb(reference::RandomImage(60, 36, 4, 5), "test"));
   for (bool wrap : {false, true}) {
     const BlockHistograms fast = ComputeHoge(grey, HogeOptions{}, wrap);
     const reference::Histograms slow = reference::Hoge(grey, HogeOptions{}, wrap);
@@ -89,7 +89,7 @@ TEST(Hoge, MatchesTheReferenceLoops) {
 TEST(Hoge, MatchesTheReferenceLoopsForEverySigmaKernel) {
   // sigma 0.5 .. 2 px have kernels unrolled per radius (2 .. 6), 2.5 px the general loops; 3 px
   // mirrors more than once at the borders of this 28 x 10 image.
-  const ImageF32 grey = GreyOf(ToFloatRgb(testing::RandomImage(28, 10, 3, 6), "test"));
+  const ImageF32 grey = GreyOf(ToFloatRgb(reference::RandomImage(28, 10, 3, 6), "test"));
   for (double sigma : {0.5, 1.0, 1.5, 2.0, 2.5, 3.0}) {
     HogeOptions options;
     options.sigma_px = sigma;
@@ -106,7 +106,7 @@ TEST(Hoge, MatchesTheReferenceLoopsForEverySigmaKernel) {
 }
 
 TEST(Hqc, EveryBlockHistogramSumsToOneOver64Colours) {
-  const BlockHistograms h = ComputeHqc(ToFloatRgb(testing::RandomImage(40, 24, 3, 8), "t"), {});
+  const BlockHistograms h = ComputeHqc(ToFloatRgb(reference::RandomImage(40, 24, 3, 8), "t"), {});
   ASSERT_EQ(h.num_bins, 64);
   for (int by = 0; by < h.height_blocks; ++by) {
     for (int bx = 0; bx < h.width_blocks; ++bx) {
@@ -151,7 +151,7 @@ TEST(Features, RejectAGreyImageForHqcAndAnImageSmallerThanABlock) {
 }
 
 TEST(PyramidResize, AveragesOverPixelFootprints) {
-  const ImageF32 image = ToFloatRgb(testing::RandomImage(40, 20, 1, 9), "t");
+  const ImageF32 image = ToFloatRgb(reference::RandomImage(40, 20, 1, 9), "t");
   const ImageF32 small = internal::ResizeArea(image, 30, 15);
   // Plain area average: output pixel (x, y) covers [x, x + 1) * 4/3 in both axes.
   for (int y = 0; y < 15; ++y) {
@@ -177,7 +177,7 @@ TEST(PyramidResize, AveragesOverPixelFootprints) {
 TEST(PyramidResize, AveragesOverUnevenFootprintsUpToTheLastPixel) {
   // 41 -> 13 and 23 -> 7: footprints of 3.15 and 3.29 px cover 4 or 5 pixels, the last ones
   // ending exactly at the image's edge.
-  const ImageF32 image = ToFloatRgb(testing::RandomImage(41, 23, 1, 10), "t");
+  const ImageF32 image = ToFloatRgb(reference::RandomImage(41, 23, 1, 10), "t");
   const ImageF32 small = internal::ResizeArea(image, 13, 7);
   const double sx = 41.0 / 13, sy = 23.0 / 7;
   for (int y = 0; y < 7; ++y) {
@@ -201,7 +201,7 @@ TEST(PyramidResize, AveragesOverUnevenFootprintsUpToTheLastPixel) {
 }
 
 TEST(PyramidResize, EightBitInputGivesTheFloatInputsBits) {
-  const ImageRgb8 image = testing::RandomImage(64, 24, 3, 12);
+  const ImageRgb8 image = reference::RandomImage(64, 24, 3, 12);
   for (auto [w, h] : {std::pair{48, 18}, std::pair{32, 12}, std::pair{40, 24}, std::pair{83, 31}}) {
     EXPECT_EQ(internal::ResizeArea(image, w, h), internal::ResizeArea(ToFloatRgb(image, "t"), w, h))
         << w << " x " << h;

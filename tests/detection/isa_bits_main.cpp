@@ -8,8 +8,8 @@
 #include <cstring>
 #include <vector>
 
+#include "detection/reference/random_images.h"
 #include "detection/soft_detector.h"
-#include "tests/detection/test_images.h"
 
 #ifndef SEMLOC_ISA_BITS_LEVEL
 #define SEMLOC_ISA_BITS_LEVEL ""
@@ -49,9 +49,9 @@ int Main() {
   PanoramaCamera camera;
   camera.width = 512;
   camera.height = 128;
-  const ImageRgb8 panorama = testing::RandomImage(camera.width, camera.height, 5, 7);
-  std::vector<SoftTemplate> templates = {{"a", 1, testing::RandomImage(24, 32, 4, 8)},
-                                         {"b", 2, testing::RandomImage(16, 16, 3, 9)}};
+  const ImageRgb8 panorama = reference::RandomImage(camera.width, camera.height, 5, 7);
+  std::vector<SoftTemplate> templates = {{"a", 1, reference::RandomImage(24, 32, 4, 8)},
+                                         {"b", 2, reference::RandomImage(16, 16, 3, 9)}};
   // A masked template (an ellipse) with a band of its own.
   templates[1].mask = ImageRgb8(16, 16, 1);
   for (int v = 0; v < 16; ++v)

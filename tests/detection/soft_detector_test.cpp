@@ -9,9 +9,9 @@
 
 #include "core/angles.h"
 #include "core/error.h"
+#include "detection/reference/random_images.h"
+#include "detection/reference/reference_detector.h"
 #include "detection/templates.h"
-#include "tests/detection/reference_detector.h"
-#include "tests/detection/test_images.h"
 
 namespace semloc::detection {
 namespace {
@@ -60,11 +60,11 @@ void ExpectAgreement(const SoftDetection& fast, const std::vector<reference::Cla
 
 TEST(SoftDetector, AgreesWithTheReferenceOnRandomImagesAtEveryScaleWithFlips) {
   const PanoramaCamera camera = SmallCamera();
-  const ImageRgb8 panorama = testing::RandomImage(camera.width, camera.height, 5, 21);
+  const ImageRgb8 panorama = reference::RandomImage(camera.width, camera.height, 5, 21);
   std::vector<SoftTemplate> templates = {
-      {"a", 1, testing::RandomImage(24, 16, 4, 22)},
-      {"b", 2, testing::RandomImage(22, 13, 3, 23)},  // cropped to 20 x 12 (whole blocks).
-      {"c", 3, Crop(panorama, 100, 20, 28, 20)},      // a true match in the panorama.
+      {"a", 1, reference::RandomImage(24, 16, 4, 22)},
+      {"b", 2, reference::RandomImage(22, 13, 3, 23)},  // cropped to 20 x 12 (whole blocks).
+      {"c", 3, Crop(panorama, 100, 20, 28, 20)},        // a true match in the panorama.
   };
   for (const std::vector<double>& scales :
        {std::vector<double>{1.0}, std::vector<double>{0.75}, std::vector<double>{0.5},
@@ -96,11 +96,11 @@ ImageRgb8 EllipseMask(int width, int height) {
 // object take part, b_T counts them) and a per-template elevation band.
 TEST(SoftDetector, AgreesWithTheReferenceForMaskedTemplatesAndTemplateBands) {
   const PanoramaCamera camera = SmallCamera();
-  const ImageRgb8 panorama = testing::RandomImage(camera.width, camera.height, 5, 41);
+  const ImageRgb8 panorama = reference::RandomImage(camera.width, camera.height, 5, 41);
   std::vector<SoftTemplate> templates = {
-      {"a", 1, testing::RandomImage(24, 20, 4, 42), EllipseMask(24, 20)},
+      {"a", 1, reference::RandomImage(24, 20, 4, 42), EllipseMask(24, 20)},
       {"b", 2, Crop(panorama, 60, 12, 22, 17), EllipseMask(22, 17)},  // cropped to 20 x 16.
-      {"c", 3, testing::RandomImage(16, 28, 3, 43)},                  // no mask: every block.
+      {"c", 3, reference::RandomImage(16, 28, 3, 43)},                // no mask: every block.
   };
   templates[1].band = ElevationBand{.min_elevation = -0.3, .max_elevation = 0.2};
   for (double coverage : {0.5, 0.75, 1.0}) {
@@ -117,8 +117,8 @@ TEST(SoftDetector, AgreesWithTheReferenceForMaskedTemplatesAndTemplateBands) {
 TEST(SoftDetector, AgreesWithTheReferenceForOtherBlocksSigmasAndColourLevels) {
   // Block 4 has its own HQC kernel, other sizes the general one; sigma 1.5 px is the station's.
   const PanoramaCamera camera = SmallCamera();
-  const ImageRgb8 panorama = testing::RandomImage(camera.width, camera.height, 5, 51);
-  const std::vector<SoftTemplate> templates = {{"a", 1, testing::RandomImage(21, 15, 4, 52)},
+  const ImageRgb8 panorama = reference::RandomImage(camera.width, camera.height, 5, 51);
+  const std::vector<SoftTemplate> templates = {{"a", 1, reference::RandomImage(21, 15, 4, 52)},
                                                {"b", 2, Crop(panorama, 240, 30, 30, 18)}};
   struct Case {
     int block;
@@ -150,10 +150,10 @@ void ExpectSameBits(const SoftDetection& a, const SoftDetection& b) {
 
 TEST(SoftDetector, ReusedWorkspaceOrMoreThreadsGiveTheSameBitsAsAFreshWorkspace) {
   const PanoramaCamera camera = SmallCamera();
-  const ImageRgb8 first = testing::RandomImage(camera.width, camera.height, 5, 61);
-  const ImageRgb8 second = testing::RandomImage(camera.width, camera.height, 3, 62);
+  const ImageRgb8 first = reference::RandomImage(camera.width, camera.height, 5, 61);
+  const ImageRgb8 second = reference::RandomImage(camera.width, camera.height, 3, 62);
   const std::vector<SoftTemplate> templates = {{"a", 1, Crop(first, 30, 10, 24, 20)},
-                                               {"b", 2, testing::RandomImage(12, 30, 4, 63)}};
+                                               {"b", 2, reference::RandomImage(12, 30, 4, 63)}};
   const SoftDetector detector({}, templates, camera);
   SoftDetector::Workspace workspace;
   const SoftDetection fresh = detector.Detect(first, workspace);
@@ -166,14 +166,14 @@ TEST(SoftDetector, ReusedWorkspaceOrMoreThreadsGiveTheSameBitsAsAFreshWorkspace)
   PanoramaCamera wide = camera;
   wide.width = 512;
   SoftDetector::Workspace other;
-  SoftDetector({}, templates, wide).Detect(testing::RandomImage(512, 64, 4, 64), other);
+  SoftDetector({}, templates, wide).Detect(reference::RandomImage(512, 64, 4, 64), other);
   ExpectSameBits(detector.Detect(first, other), fresh);
 }
 
 TEST(SoftDetector, AgreesWithTheReferenceWithoutFlipsAndInAnElevationBand) {
   const PanoramaCamera camera = SmallCamera();
-  const ImageRgb8 panorama = testing::RandomImage(camera.width, camera.height, 7, 31);
-  const std::vector<SoftTemplate> templates = {{"a", 1, testing::RandomImage(16, 24, 5, 32)}};
+  const ImageRgb8 panorama = reference::RandomImage(camera.width, camera.height, 7, 31);
+  const std::vector<SoftTemplate> templates = {{"a", 1, reference::RandomImage(16, 24, 5, 32)}};
   SoftDetectorOptions options;
   options.match_mirrored = false;
   options.band_min_elevation = -0.2;
@@ -186,8 +186,8 @@ TEST(SoftDetector, AgreesWithTheReferenceWithoutFlipsAndInAnElevationBand) {
 
 TEST(SoftDetector, TemplateBandReplacesTheOptionsBandForItsClassOnly) {
   const PanoramaCamera camera = SmallCamera();
-  const ImageRgb8 panorama = testing::RandomImage(camera.width, camera.height, 7, 33);
-  const ImageRgb8 image = testing::RandomImage(16, 16, 5, 34);
+  const ImageRgb8 panorama = reference::RandomImage(camera.width, camera.height, 7, 33);
+  const ImageRgb8 image = reference::RandomImage(16, 16, 5, 34);
   const ElevationBand band{0.1, 0.4};
   std::vector<SoftTemplate> templates = {{"banded", 1, image}, {"whole", 2, image}};
   templates[0].band = band;
@@ -216,8 +216,8 @@ TEST(SoftDetector, TemplateBandReplacesTheOptionsBandForItsClassOnly) {
 
 TEST(SoftDetector, TemplateAcrossTheSeamPeaksAtTheSeamAndAgreesWithTheReference) {
   const PanoramaCamera camera = SmallCamera();
-  ImageRgb8 panorama = testing::RandomImage(camera.width, camera.height, 6, 41);
-  const ImageRgb8 object = testing::RandomImage(32, 24, 4, 42);
+  ImageRgb8 panorama = reference::RandomImage(camera.width, camera.height, 6, 41);
+  const ImageRgb8 object = reference::RandomImage(32, 24, 4, 42);
   // Left edge 16 px before the seam: the object's centre is exactly on the seam (bearing pi).
   Paste(object, camera.width - 16, 20, panorama);
   const std::vector<SoftTemplate> templates = {{"object", 1, object}};
@@ -237,8 +237,8 @@ TEST(SoftDetector, TemplateAcrossTheSeamPeaksAtTheSeamAndAgreesWithTheReference)
 
 TEST(SoftDetector, MirroredObjectIsFoundOnlyWithFlippedTemplates) {
   const PanoramaCamera camera = SmallCamera();
-  ImageRgb8 panorama = testing::RandomImage(camera.width, camera.height, 6, 51);
-  const ImageRgb8 object = testing::RandomImage(32, 24, 4, 52);
+  ImageRgb8 panorama = reference::RandomImage(camera.width, camera.height, 6, 51);
+  const ImageRgb8 object = reference::RandomImage(32, 24, 4, 52);
   // Centre at pixel (112, 36), the corner of blocks 27..28 x 8..9; an even-sized template centred
   // on a block corner is reported in the cell above and to the left of it.
   Paste(MirrorImage(object), 96, 24, panorama);
@@ -256,8 +256,8 @@ TEST(SoftDetector, MirroredObjectIsFoundOnlyWithFlippedTemplates) {
 
 TEST(SoftDetector, HeatmapValuesLieInZeroOne) {
   const PanoramaCamera camera = SmallCamera();
-  const ImageRgb8 panorama = testing::RandomImage(camera.width, camera.height, 3, 61);
-  const SoftDetector detector({}, {{"a", 1, testing::RandomImage(20, 20, 2, 62)}}, camera);
+  const ImageRgb8 panorama = reference::RandomImage(camera.width, camera.height, 3, 61);
+  const SoftDetector detector({}, {{"a", 1, reference::RandomImage(20, 20, 2, 62)}}, camera);
   const SoftDetection d = detector.Detect(panorama);
   for (float v : d.classes[0].heatmap.data) {
     EXPECT_GE(v, 0.0f);

@@ -1,12 +1,14 @@
 #pragma once
 
+// Random images for the detector's tests and benches: deterministic, no GL context needed.
+
 #include <algorithm>
 #include <cstddef>
 #include <random>
 
 #include "core/image.h"
 
-namespace semloc::detection::testing {
+namespace semloc::detection::reference {
 
 // Piecewise-constant random colour patches of `patch` px with per-pixel noise: structure at
 // block scale for HOGE and a spread of colours for HQC. Same seed, same image.
@@ -36,4 +38,4 @@ inline ImageF32 RandomGrey(int width, int height, std::uint64_t seed) {
   return image;
 }
 
-}  // namespace semloc::detection::testing
+}  // namespace semloc::detection::reference

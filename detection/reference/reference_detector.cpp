@@ -1,4 +1,4 @@
-#include "tests/detection/reference_detector.h"
+#include "detection/reference/reference_detector.h"
 
 #include <algorithm>
 #include <cmath>
