@@ -10,6 +10,8 @@ add_library(semloc_detection
   heatmap_conditioning.cpp heatmap_conditioning.h
   internal/filters.cpp internal/filters.h
   internal/geometry.cpp internal/geometry.h
+  internal/soft_level_pass.cpp internal/soft_level_pass.h
+  internal/soft_templates.cpp internal/soft_templates.h
   oracle_detector.cpp oracle_detector.h
   soft_detector.cpp soft_detector.h
   templates.cpp templates.h
@@ -24,4 +26,9 @@ target_link_libraries(semloc_detection
 # differed in the last bits (up to 2e-6 in HOGE) between an AVX2 and a pre-AVX2 machine.
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(semloc_detection PRIVATE -ffp-contract=off)
+endif()
+
+# The loop-by-loop reference soft detector, for tests/detection and bench/ only.
+if(SEMLOC_BUILD_TESTS OR SEMLOC_BUILD_BENCH)
+  add_subdirectory(reference)
 endif()
