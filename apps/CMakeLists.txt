@@ -1,12 +1,21 @@
 # The command line as a library (so tests can run it in-process and check exit codes and
-# messages) and the thin `semloc` binary.
+# messages) and the thin `semloc` binary. One file per subcommand: its flags and their
+# conversion to a harness job's options; apps/ includes harness and core only.
 add_library(semloc_cli
   cli.cpp cli.h
+  command.h
+  dataset_command.cpp
+  detect_eval_command.cpp
+  flags.cpp flags.h
+  render_command.cpp
+  run_command.cpp
+  templates_command.cpp
+  validate_command.cpp
 )
 add_library(semloc::cli ALIAS semloc_cli)
 target_link_libraries(semloc_cli
   PUBLIC semloc::core
-  PRIVATE semloc::scenes semloc::sim semloc::harness CLI11::CLI11)
+  PRIVATE semloc::harness CLI11::CLI11)
 # `semloc run` without a scene runs the shipped station, found in the source tree it was built
 # from.
 target_compile_definitions(semloc_cli PRIVATE SEMLOC_VERSION="${PROJECT_VERSION}"

@@ -1,14 +1,21 @@
-# The harness: jobs that drive the simulator and write results (datasets; closed-loop runs and
-# sweeps come with later issues).
+# The harness: the jobs that drive the simulator and write results (datasets, detector
+# evaluation, closed-loop runs) and the reports and settings files they use.
 add_library(semloc_harness
-  dataset_job.cpp dataset_job.h
   closed_loop.cpp closed_loop.h
-  floor_plan_builder.cpp floor_plan_builder.h
-  report.cpp report.h
+  dataset_job.cpp dataset_job.h
   detect_eval.cpp detect_eval.h
+  detector_settings.cpp detector_settings.h
+  floor_plan_builder.cpp floor_plan_builder.h
+  internal/detect_eval_picture.cpp internal/detect_eval_picture.h
+  internal/loop_localizer.cpp internal/loop_localizer.h
+  loop_outputs.cpp loop_outputs.h
+  render_job.cpp render_job.h
+  report.cpp report.h
+  scene_file.cpp scene_file.h
   templates.cpp templates.h
+  validate_job.cpp validate_job.h
 )
 add_library(semloc::harness ALIAS semloc_harness)
 target_link_libraries(semloc_harness
   PUBLIC semloc::core semloc::scenes semloc::localization semloc::detection
-  PRIVATE semloc::sim opencv_core opencv_imgproc opencv_imgcodecs)
+  PRIVATE semloc::sim opencv_core opencv_imgproc opencv_imgcodecs yaml-cpp)

@@ -5,18 +5,15 @@
 #include <cmath>
 #include <fstream>
 #include <iomanip>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
 #include <random>
 #include <sstream>
 
 #include "core/angles.h"
 #include "core/error.h"
-#include "core/internal/opencv.h"
 #include "detection/templates.h"
-#include "harness/floor_plan_builder.h"
+#include "harness/internal/detect_eval_picture.h"
 #include "sim/degradation.h"
-#include "sim/simulator.h"
+#include "sim/episode.h"
 
 namespace semloc::harness {
 namespace {
@@ -28,85 +25,11 @@ double MsSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
-// Seed 000 Fig. 3-4 style picture of one frame: per class, the panorama with its 2D heatmap
-// overlaid (half size), and below it the 1D heatmap with the true bearings marked (green:
-// counted landmarks, grey: visible but too far or too occluded to count).
-void WritePicture(const fs::path& path, const Panorama& panorama,
-                  const detection::SoftDetection& detection,
-                  const std::vector<std::vector<detection::LandmarkTruth>>& truths,
-                  const std::vector<BearingHeatmap>& soft,
-                  const std::vector<detection::ElevationBand>& bands,
-                  const std::vector<BearingHeatmap>* hard) {
-  const int w = panorama.camera.width / 2, h = panorama.camera.height / 2, plot_h = 90;
-  cv::Mat rgb = semloc::internal::AsMat(panorama.rgb), bgr, small;
-  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
-  cv::resize(bgr, small, cv::Size(w, h), 0, 0, cv::INTER_AREA);
-  cv::Mat canvas(static_cast<int>(detection.classes.size()) * (h + plot_h), w, CV_8UC3,
-                 cv::Scalar(255, 255, 255));
-  for (size_t k = 0; k < detection.classes.size(); ++k) {
-    const auto& maps = detection.classes[k];
-    const int top = static_cast<int>(k) * (h + plot_h);
-    cv::Mat heat8, heat_big, coloured, blended;
-    semloc::internal::AsMat(maps.heatmap).convertTo(heat8, CV_8U, 255.0);
-    cv::resize(heat8, heat_big, cv::Size(w, h), 0, 0, cv::INTER_NEAREST);
-    cv::applyColorMap(heat_big, coloured, cv::COLORMAP_JET);
-    cv::addWeighted(small, 0.5, coloured, 0.5, 0.0, blended);
-    // The rows the 1D heatmap takes its maxima from, between the two white lines.
-    for (double elevation : {bands[k].min_elevation, bands[k].max_elevation}) {
-      const double y = panorama.camera.YOfElevation(
-          std::clamp(elevation, panorama.camera.min_elevation, panorama.camera.max_elevation));
-      const int row = std::clamp(static_cast<int>(y / 2.0), 0, h - 1);
-      cv::line(blended, cv::Point(0, row), cv::Point(w - 1, row), cv::Scalar(255, 255, 255), 1);
-    }
-    blended.copyTo(canvas(cv::Rect(0, top, w, h)));
-    cv::putText(canvas, maps.class_name, cv::Point(6, top + 18), cv::FONT_HERSHEY_SIMPLEX, 0.55,
-                cv::Scalar(255, 255, 255), 2);
-    const int base = top + h + plot_h - 6, span = plot_h - 14;
-    auto x_of = [&](double bearing) {
-      return static_cast<int>(panorama.camera.XOfBearing(bearing) / 2.0);
-    };
-    for (const auto& t : truths[k]) {
-      cv::line(canvas, cv::Point(x_of(t.bearing), base), cv::Point(x_of(t.bearing), base - span),
-               t.eligible ? cv::Scalar(0, 170, 0) : cv::Scalar(170, 170, 170), 2);
-    }
-    auto draw = [&](const BearingHeatmap& map, cv::Scalar colour) {
-      std::vector<std::pair<int, int>> points;
-      for (int bin = 0; bin < map.num_bins(); ++bin) {
-        points.push_back({x_of(map.BearingOfBin(bin)),
-                          base - static_cast<int>(std::lround(map.values[bin] * span))});
-      }
-      std::sort(points.begin(), points.end());
-      for (size_t i = 1; i < points.size(); ++i) {
-        cv::line(canvas, cv::Point(points[i - 1].first, points[i - 1].second),
-                 cv::Point(points[i].first, points[i].second), colour, 1);
-      }
-    };
-    if (hard) draw((*hard)[k], cv::Scalar(0, 0, 220));
-    draw(soft[k], cv::Scalar(0, 0, 0));
-    cv::line(canvas, cv::Point(0, base), cv::Point(w - 1, base), cv::Scalar(120, 120, 120), 1);
-  }
-  if (!cv::imwrite(path.string(), canvas))
-    throw std::runtime_error("cannot write " + path.string());
-}
-
 }  // namespace
-
-detection::SoftDetectorOptions TunedSoftDetectorOptions() {
-  return {.sigma_px = 1.5,
-          .min_mask_coverage = 0.75,
-          .band_min_elevation = DegToRad(-8.0),
-          .band_max_elevation = DegToRad(20.0)};
-}
-
-detection::HardDetectorOptions TunedHardDetectorOptions() {
-  return {.thresholds = {
-              {"clock", 0.64}, {"trashcan", 0.76}, {"payphone", 0.51}, {"ticket_machine", 0.55}}};
-}
 
 std::string DetectEvalOptions::Validate() const {
   std::ostringstream out;
-  out << soft_options.Validate() << hard_options.Validate() << eval_options.Validate()
-      << cut_options.Validate() << class_bands.Validate();
+  out << settings.Validate() << eval_options.Validate();
   if (!soft && !hard) out << "DetectEvalOptions: neither soft nor hard: evaluate at least one\n";
   if (!(max_range_m > 0.0))
     out << "DetectEvalOptions.max_range_m = " << max_range_m << ": must be > 0\n";
@@ -126,18 +49,12 @@ std::string DetectEvalOptions::Validate() const {
   return out.str();
 }
 
-DetectEvalReport RunDetectEval(const scenes::SceneDescription& scene,
-                               const DetectEvalOptions& options,
-                               const std::optional<fs::path>& out) {
-  ThrowIfInvalid(options.Validate());
-  const std::vector<Pose2> poses = scene.TrajectoryFramePoses();
-  if (poses.empty()) {
-    throw InputError(Problem{.file = scene.source_file.string(),
-                             .key = "trajectory",
-                             .expected = "detect-eval renders the scene's trajectory: give one"});
-  }
+namespace {
+
+// The evaluated frames: first_frame, first_frame + stride, ... below `available`.
+std::vector<int> EvaluatedFrames(const DetectEvalOptions& options, int available) {
   std::vector<int> frames;
-  for (int f = options.first_frame; f < static_cast<int>(poses.size()); f += options.frame_stride) {
+  for (int f = options.first_frame; f < available; f += options.frame_stride) {
     if (options.max_frames > 0 && static_cast<int>(frames.size()) == options.max_frames) break;
     frames.push_back(f);
   }
@@ -145,46 +62,80 @@ DetectEvalReport RunDetectEval(const scenes::SceneDescription& scene,
     throw InputError(Problem{
         .key = "first_frame",
         .value = std::to_string(options.first_frame),
-        .expected = "expected a frame below the trajectory's " + std::to_string(poses.size())});
+        .expected = "expected a frame below the trajectory's " + std::to_string(available)});
   }
+  return frames;
+}
 
-  const PanoramaCamera camera = scene.sensors.panorama;
-  DetectEvalReport report;
+// Per template class, the frame's landmarks of that class with any visible pixel, eligible when
+// within range and visible enough.
+std::vector<std::vector<detection::LandmarkTruth>> Truths(const FrameAnnotations& annotations,
+                                                          const DetectEvalReport& report,
+                                                          const DetectEvalOptions& options) {
+  std::vector<std::vector<detection::LandmarkTruth>> truths(report.templates.size());
+  for (const LandmarkAnnotation& l : annotations.landmarks) {
+    if (l.visible_fraction <= 0.0) continue;
+    for (size_t k = 0; k < report.templates.size(); ++k) {
+      if (report.templates[k].class_name != l.class_name) continue;
+      truths[k].push_back({l.bearing, l.range_m <= options.max_range_m &&
+                                          l.visible_fraction >= options.min_visible_fraction});
+    }
+  }
+  return truths;
+}
+
+// Templates (read or cut) with their class bands.
+void PrepareTemplates(const scenes::SceneDescription& scene, const DetectEvalOptions& options,
+                      DetectEvalReport& report) {
+  const DetectorSettings& settings = options.settings;
+  const PanoramaCamera& camera = scene.sensors.panorama;
   std::vector<std::string> names;
   for (const auto& c : scene.classes) names.push_back(c.name);
   report.templates = options.templates_dir ? detection::ReadTemplates(*options.templates_dir, names)
-                                           : CutTemplates(scene, camera, options.cut_options);
-  report.bands =
-      detection::SetClassBands(report.templates, options.class_bands,
-                    options.class_bands.enabled ? scene.MakeObjectMap().ClassHeights()
-                                                : std::map<std::string, ClassHeightRange>{},
-                    camera, scene.robot.camera_height, options.soft_options,
-                    options.cut_options.distance_m, options.max_range_m);
-  const detection::SoftDetector detector(options.soft_options, report.templates, camera);
-  const sim::DegradationOptions degradation = sim::DegradationOptionsOf(scene);
-  report.degraded = options.degrade && !degradation.IsIdentity();
-  const double speed = scene.trajectory ? scene.trajectory->speed : 0.0;
+                                           : CutTemplates(scene, camera, settings.cut);
+  report.bands = detection::SetClassBands(report.templates, settings.class_bands,
+                                          settings.class_bands.enabled
+                                              ? scene.MakeObjectMap().ClassHeights()
+                                              : std::map<std::string, ClassHeightRange>{},
+                                          camera, scene.robot.camera_height, settings.soft,
+                                          settings.cut.distance_m, options.max_range_m);
+}
 
+}  // namespace
+
+DetectEvalReport RunDetectEval(const scenes::SceneDescription& scene,
+                               const DetectEvalOptions& options,
+                               const std::optional<fs::path>& out) {
+  ThrowIfInvalid(options.Validate());
+  if (!scene.trajectory) {
+    throw InputError(Problem{.file = scene.source_file.string(),
+                             .key = "trajectory",
+                             .expected = "detect-eval renders the scene's trajectory: give one"});
+  }
+  sim::Episode episode(
+      scene,
+      sim::EpisodeOptions{.seed = options.seed, .degrade = options.degrade, .cast_lasers = false});
+  const std::vector<int> frames = EvaluatedFrames(options, episode.trajectory_frames());
+  DetectEvalReport report;
+  PrepareTemplates(scene, options, report);
+  const detection::SoftDetector detector(options.settings.soft, report.templates, episode.camera());
+  report.degraded = options.degrade && !sim::DegradationOptionsOf(scene).IsIdentity();
   if (out) {
     fs::create_directories(*out / "pictures");
     WriteTemplates(report.templates, *out / "templates");
   }
 
   const size_t num_classes = report.templates.size();
+  std::vector<std::string> names;
+  for (const detection::SoftTemplate& t : report.templates) names.push_back(t.class_name);
   std::vector<detection::ClassEvaluator> soft_eval(num_classes,
                                                    detection::ClassEvaluator(options.eval_options));
   std::vector<detection::ClassEvaluator> hard_eval = soft_eval;
-  sim::Simulator simulator(scene);
   double render_ms = 0.0, detect_ms = 0.0;
   for (size_t i = 0; i < frames.size(); ++i) {
     const int f = frames[i];
     auto start = Clock::now();
-    sim::RenderedFrame frame = simulator.Render(poses[f], camera);
-    if (report.degraded) {
-      std::mt19937_64 rng(options.seed * 1000003ULL + static_cast<std::uint64_t>(f));
-      sim::ApplyDegradations(degradation, sim::CameraMotion{.linear_speed = speed}, rng,
-                             frame.panorama);
-    }
+    const Frame frame = episode.FrameAt(f + 1);
     render_ms += MsSince(start);
     start = Clock::now();
     const detection::SoftDetection detection = detector.Detect(frame.panorama);
@@ -193,16 +144,8 @@ DetectEvalReport RunDetectEval(const scenes::SceneDescription& scene,
     std::vector<BearingHeatmap> soft_maps;
     for (const detection::ClassHeatmaps& c : detection.classes) soft_maps.push_back(c.bearing);
     const detection::HardResult hard =
-        detection::DetectHard(soft_maps, names, options.hard_options);
-    std::vector<std::vector<detection::LandmarkTruth>> truths(num_classes);
-    for (const LandmarkAnnotation& l : frame.annotations.landmarks) {
-      if (l.visible_fraction <= 0.0) continue;
-      for (size_t k = 0; k < num_classes; ++k) {
-        if (report.templates[k].class_name != l.class_name) continue;
-        truths[k].push_back({l.bearing, l.range_m <= options.max_range_m &&
-                                            l.visible_fraction >= options.min_visible_fraction});
-      }
-    }
+        detection::DetectHard(soft_maps, names, options.settings.hard);
+    const auto truths = Truths(frame.annotations, report, options);
     for (size_t k = 0; k < num_classes; ++k) {
       soft_eval[k].AddPanorama(soft_maps[k], truths[k]);
       hard_eval[k].AddPanorama(hard.heatmaps[k], truths[k]);
@@ -218,8 +161,9 @@ DetectEvalReport RunDetectEval(const scenes::SceneDescription& scene,
     if (out && options.picture_stride > 0 && i % options.picture_stride == 0) {
       std::ostringstream name;
       name << "frame_" << std::setw(4) << std::setfill('0') << f << ".png";
-      WritePicture(*out / "pictures" / name.str(), frame.panorama, detection, truths, soft_maps,
-                   report.bands, options.hard ? &hard.heatmaps : nullptr);
+      internal::WriteDetectEvalPicture(*out / "pictures" / name.str(), frame.panorama, detection,
+                                       truths, soft_maps, report.bands,
+                                       options.hard ? &hard.heatmaps : nullptr);
     }
     if (options.progress)
       options.progress(static_cast<int>(i) + 1, static_cast<int>(frames.size()));
@@ -250,7 +194,7 @@ std::map<std::string, detection::ThresholdChoice> SelectHardThresholds(
   std::map<std::string, detection::ThresholdChoice> choices;
   for (size_t k = 0; k < report.templates.size(); ++k) {
     choices[report.templates[k].class_name] = detection::ChooseHardThreshold(
-        report.soft_heatmaps[k], report.truths[k], options.hard_options, options.eval_options);
+        report.soft_heatmaps[k], report.truths[k], options.settings.hard, options.eval_options);
   }
   return choices;
 }

@@ -179,7 +179,7 @@ void WriteErrors(const ClosedLoopResult& result, const DetectorRun& run, const f
   const double h_max = std::max(20.0, *std::max_element(heading.begin(), heading.end()));
   cv::Mat image(480, 800, CV_8UC3, cv::Scalar(255, 255, 255));
   Text(image,
-       result.scene_name + ", " + ToString(run.detector) + " + " + ToString(result.localizer) +
+       result.scene_name + ", " + run.detector + " + " + ToString(result.localizer) +
            ", seed " + std::to_string(result.seed) + ": converged at step " +
            (run.converged_step ? std::to_string(*run.converged_step) : "never"),
        {50, 20});
@@ -200,7 +200,7 @@ void WriteHeatmaps(const ClosedLoopResult& result, const DetectorRun& run, const
   const int row_h = 110, width = 900, left = 130;
   cv::Mat image(40 + classes * row_h, width, CV_8UC3, cv::Scalar(255, 255, 255));
   Text(image,
-       "step " + std::to_string(run.heatmap_step) + ": observed (" + ToString(run.detector) +
+       "step " + std::to_string(run.heatmap_step) + ": observed (" + run.detector +
            ", blue) vs expected at the true pose (eq. 7, red); bearing -180..180 deg",
        {10, 22});
   auto curve = [&](const BearingHeatmap& h, const cv::Rect& box, const cv::Scalar& colour) {

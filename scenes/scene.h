@@ -187,6 +187,8 @@ struct SceneDescription {
   SensorsSpec sensors;
   LightingSpec lighting;
   DegradationSpec degradations;
+  // `detector_settings:`, absolute: tuned detector settings the harness reads; unset if not given.
+  std::optional<std::filesystem::path> detector_settings;
   // Scene-wide `variation:`: the defaults every entry's variation starts from (already applied
   // to the entries; kept so SceneToYaml writes the scene back as it was given).
   Variation variation;

@@ -3,6 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "core/error.h"
+
 namespace semloc {
 namespace {
 
@@ -44,6 +46,21 @@ TEST(ObjectMap, ValidateReportsClassExtentsOfTheWrongCountOrOrder) {
               HasSubstr("class_extents: 1 entries: must be empty or one per class"));
   map.class_extents = {{0.0, 1.0}, {0.5, 0.2}};
   EXPECT_THAT(map.Validate(), HasSubstr("class_extents[1] = [0.5, 0.2]: must be finite"));
+}
+
+TEST(ClassHeights, CentreOfEachClassesExtentAboveItsInstances) {
+  ObjectMap map;
+  map.class_names = {"clock", "bin", "unused"};
+  map.landmarks = {{1, 1, {0, 0, 5.0}, 0}, {2, 1, {3, 0, 5.5}, 0}, {3, 2, {1, 1, 0.0}, 0}};
+  map.class_extents = {{-0.3, 0.3}, {0.0, 0.8}, {0.0, 1.0}};
+  const auto heights = map.ClassHeights();
+  ASSERT_EQ(heights.size(), 2u);  // "unused" has no instance.
+  EXPECT_DOUBLE_EQ(heights.at("clock").min_centre_m, 5.0);
+  EXPECT_DOUBLE_EQ(heights.at("clock").max_centre_m, 5.5);
+  EXPECT_DOUBLE_EQ(heights.at("bin").min_centre_m, 0.4);
+  EXPECT_DOUBLE_EQ(heights.at("bin").max_centre_m, 0.4);
+  map.class_extents.clear();
+  EXPECT_THROW(map.ClassHeights(), InputError);
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 semloc_add_test(detection_test
   SOURCES
+    class_bands_test.cpp
     evaluation_test.cpp
     features_test.cpp
     hard_detector_test.cpp
@@ -48,8 +49,3 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_
            COMMAND ${CMAKE_COMMAND} "-DBINARIES=${isa_binaries}"
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/isa_bits_compare.cmake)
 endif()
-
-# The detector defaults shared by detect-eval and semloc run (harness/detect_eval.h).
-semloc_add_test(detection_defaults_test
-  SOURCES detector_defaults_test.cpp
-  LIBS semloc::harness)

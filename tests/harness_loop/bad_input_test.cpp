@@ -25,7 +25,7 @@ using test_support::RunSemloc;
 TEST(SemlocRunBadInput, ZeroParticlesExitsTwoNamingTheFlag) {
   const Result r = RunSemloc({"run", "--detector", "oracle", "--particles", "0"});
   EXPECT_EQ(r.status, kExitBadInput);
-  EXPECT_THAT(r.err, HasSubstr("--particles = 0: expected a whole number of particles > 0"));
+  EXPECT_THAT(r.err, HasSubstr("--particles = 0: must be > 0"));
 }
 
 TEST(SemlocRunBadInput, NegativeParticlesExitsTwo) {
@@ -49,7 +49,7 @@ TEST(SemlocRunBadInput, InjectionOutsideZeroOneExitsTwoNamingTheFlag) {
         RunSemloc({"run", "--detector", "oracle", std::string("--injection=") + injection});
     EXPECT_EQ(r.status, kExitBadInput) << injection;
     EXPECT_THAT(r.err, HasSubstr("--injection")) << injection;
-    EXPECT_THAT(r.err, HasSubstr("expected a fraction of particles in [0, 1)")) << injection;
+    EXPECT_THAT(r.err, HasSubstr("must be in [0, 1)")) << injection;
   }
 }
 
@@ -60,11 +60,11 @@ TEST(SemlocRunBadInput, SensorResetShareOutsideZeroOneExitsTwoNamingTheFlag) {
   EXPECT_THAT(r.err, HasSubstr("in [0, 1]"));
 }
 
-TEST(SemlocRunBadInput, FeatureDetectorExitsTwoSayingItComesLater) {
+TEST(SemlocRunBadInput, FeatureDetectorExitsTwoSayingItIsNotAvailable) {
   const Result r = RunSemloc({"run", "--detector", "features"});
   EXPECT_EQ(r.status, kExitBadInput);
   EXPECT_THAT(r.err, HasSubstr("--detector = features: the feature-based recognizer"));
-  EXPECT_THAT(r.err, HasSubstr("later issue"));
+  EXPECT_THAT(r.err, HasSubstr("not available yet"));
 }
 
 TEST(SemlocRunBadInput, UnknownLocalizerExitsTwo) {
@@ -114,7 +114,7 @@ TEST(SemlocRunBadInput, KidnapStepBeyondTheRunExitsTwo) {
   const Result r =
       RunSemloc({"run", "--detector", "oracle", "--steps", "10", "--kidnap-step", "30"});
   EXPECT_EQ(r.status, kExitBadInput);
-  EXPECT_THAT(r.err, HasSubstr("kidnap_step = 30: must be in [2, 10]"));
+  EXPECT_THAT(r.err, HasSubstr("--kidnap-step = 30: must be in [2, 10]"));
 }
 
 }  // namespace

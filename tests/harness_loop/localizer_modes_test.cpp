@@ -9,6 +9,7 @@
 #include "core/angles.h"
 #include "core/dataset.h"
 #include "harness/closed_loop.h"
+#include "harness/loop_outputs.h"
 #include "scenes/scene.h"
 
 namespace semloc::harness {

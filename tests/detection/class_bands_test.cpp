@@ -1,55 +1,24 @@
+#include "detection/class_bands.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "core/error.h"
-#include "harness/closed_loop.h"
-#include "harness/detect_eval.h"
 
-namespace semloc::harness {
+namespace semloc::detection {
 namespace {
-
-TEST(DetectorDefaults, RunUsesDetectEvalsSoftOptionsAndHardThresholds) {
-  const ClosedLoopOptions run;
-  const DetectEvalOptions eval;
-  EXPECT_EQ(run.soft.sigma_px, 1.5);
-  EXPECT_EQ(run.soft.sigma_px, eval.soft_options.sigma_px);
-  EXPECT_EQ(run.soft.min_mask_coverage, 0.75);
-  EXPECT_EQ(run.soft.min_mask_coverage, eval.soft_options.min_mask_coverage);
-  EXPECT_EQ(run.soft.band_min_elevation, eval.soft_options.band_min_elevation);
-  EXPECT_EQ(run.soft.band_max_elevation, eval.soft_options.band_max_elevation);
-  EXPECT_EQ(run.hard.thresholds, eval.hard_options.thresholds);
-  EXPECT_EQ(run.hard.thresholds.at("trashcan"), 0.76);
-  EXPECT_TRUE(run.class_bands.enabled);
-  EXPECT_EQ(run.class_bands.margin_blocks, eval.class_bands.margin_blocks);
-  EXPECT_EQ(run.template_distance_m, eval.cut_options.distance_m);
-}
-
-TEST(ClassHeights, CentreOfEachClassesExtentAboveItsInstances) {
-  ObjectMap map;
-  map.class_names = {"clock", "bin", "unused"};
-  map.landmarks = {{1, 1, {0, 0, 5.0}, 0}, {2, 1, {3, 0, 5.5}, 0}, {3, 2, {1, 1, 0.0}, 0}};
-  map.class_extents = {{-0.3, 0.3}, {0.0, 0.8}, {0.0, 1.0}};
-  const auto heights = map.ClassHeights();
-  ASSERT_EQ(heights.size(), 2u);  // "unused" has no instance.
-  EXPECT_DOUBLE_EQ(heights.at("clock").min_centre_m, 5.0);
-  EXPECT_DOUBLE_EQ(heights.at("clock").max_centre_m, 5.5);
-  EXPECT_DOUBLE_EQ(heights.at("bin").min_centre_m, 0.4);
-  EXPECT_DOUBLE_EQ(heights.at("bin").max_centre_m, 0.4);
-  map.class_extents.clear();
-  EXPECT_THROW(map.ClassHeights(), InputError);
-}
 
 TEST(SetClassBands, BandsFromHeightsFromTheNearestMatchToTheRange) {
   const PanoramaCamera camera;  // 2048 x 512, -45..45 deg.
-  std::vector<detection::SoftTemplate> templates(3);
+  std::vector<SoftTemplate> templates(3);
   templates[0].class_name = "clock";
   templates[1].class_name = "bin";
   templates[2].class_name = "own";
-  templates[2].band = detection::ElevationBand{-0.1, 0.1};
+  templates[2].band = ElevationBand{-0.1, 0.1};
   const std::map<std::string, ClassHeightRange> heights = {{"clock", {5.0, 5.5}},
                                                            {"bin", {0.4, 0.4}}};
-  const detection::SoftDetectorOptions soft = TunedSoftDetectorOptions();
+  const SoftDetectorOptions soft;  // blocks of 4 px.
   ClassBandOptions options;
   options.heights["bin"] = {0.3, 0.5};  // replaces the given range.
   const auto bands = SetClassBands(templates, options, heights, camera, 1.6, soft, 14.0, 20.0);
@@ -58,8 +27,7 @@ TEST(SetClassBands, BandsFromHeightsFromTheNearestMatchToTheRange) {
   const double y0 = camera.YOfElevation(0.0);
   const double margin = camera.ElevationOfY(y0) - camera.ElevationOfY(y0 + 2.0);
   ASSERT_GT(margin, 0.0);
-  const detection::ElevationBand clock =
-      detection::ElevationBandOfHeights({5.0, 5.5}, 1.6, 7.0, 20.0, margin);
+  const ElevationBand clock = ElevationBandOfHeights({5.0, 5.5}, 1.6, 7.0, 20.0, margin);
   ASSERT_TRUE(templates[0].band.has_value());
   EXPECT_NEAR(templates[0].band->min_elevation, clock.min_elevation, 1e-9);
   EXPECT_NEAR(templates[0].band->max_elevation, clock.max_elevation, 1e-9);
@@ -70,7 +38,7 @@ TEST(SetClassBands, BandsFromHeightsFromTheNearestMatchToTheRange) {
   EXPECT_EQ(bands[2].max_elevation, 0.1);
 
   // Off: templates untouched, the options' band for those without one.
-  std::vector<detection::SoftTemplate> plain(1);
+  std::vector<SoftTemplate> plain(1);
   plain[0].class_name = "clock";
   const auto off = SetClassBands(plain, {.enabled = false}, heights, camera, 1.6, soft, 14.0, 20.0);
   EXPECT_FALSE(plain[0].band.has_value());
@@ -81,4 +49,4 @@ TEST(SetClassBands, BandsFromHeightsFromTheNearestMatchToTheRange) {
 }
 
 }  // namespace
-}  // namespace semloc::harness
+}  // namespace semloc::detection
