@@ -113,7 +113,7 @@ int Validate(const std::string& scene_path, std::ostream& out) {
 
   out << scene_path << ": valid semloc-scene/1 scene '" << scene.name << "'\n"
       << "  floor " << scene.floor_max.x() - scene.floor_min.x() << " m x "
-      << scene.floor_max.y() - scene.floor_min.y() << " m, ceiling " << scene.ceiling_height
+      << scene.floor_max.y() - scene.floor_min.y() << " m, ceiling " << scene.ceiling_height_m
       << " m\n"
       << "  " << scene.classes.size() << " classes, " << scene.objects.size() << " landmarks, "
       << scene.structure.size() << " structure elements, " << scene.distractors.size()

@@ -39,7 +39,7 @@ scenes::SceneDescription SyntheticHall() {
   scenes::SceneDescription scene;
   scene.name = "synthetic-hall";
   scene.floor_max = Eigen::Vector2d(88, 41);
-  scene.ceiling_height = 12;
+  scene.ceiling_height_m = 12;
   auto box = [&](Eigen::Vector3d size, Eigen::Vector3d centre, const char* material) {
     scenes::StructureElement element;
     element.box_size = size;
@@ -58,7 +58,7 @@ scenes::SceneDescription SyntheticHall() {
     const double s = 0.3 + std::fmod(i * 0.137, 1.2);
     box({s, s, 2 * s}, {x, y, s}, i % 2 ? "wood" : "metal");
   }
-  scene.robot.camera_height = 1.6;
+  scene.robot.camera_height_m = 1.6;
   scene.trajectory = scenes::TrajectorySpec{.waypoints = {{10, 20}, {78, 20}, {78, 30}}};
   return scene;
 }
@@ -121,7 +121,7 @@ void Register(const std::shared_ptr<Setup>& setup, const RendererOptions& option
   auto renderer = std::make_shared<PanoramaRenderer>(*world, options);
   // The first frame builds the view layout and resampling tables for the camera; time the
   // steady state.
-  renderer->Render(setup->poses[0], setup->scene.robot.camera_height, setup->camera);
+  renderer->Render(setup->poses[0], setup->scene.robot.camera_height_m, setup->camera);
   const long scene_triangles = SceneTriangles(*world);
   auto run = [setup, world, renderer, scene_triangles, reuse](benchmark::State& state) {
     StatsSum sum;
@@ -130,11 +130,11 @@ void Register(const std::shared_ptr<Setup>& setup, const RendererOptions& option
     for (auto _ : state) {
       const Pose2& pose = setup->poses[k++ % setup->poses.size()];
       if (reuse) {
-        renderer->RenderInto(pose, setup->scene.robot.camera_height, setup->camera, panorama);
+        renderer->RenderInto(pose, setup->scene.robot.camera_height_m, setup->camera, panorama);
         benchmark::DoNotOptimize(panorama.rgb.data.data());
       } else {
         benchmark::DoNotOptimize(
-            renderer->Render(pose, setup->scene.robot.camera_height, setup->camera));
+            renderer->Render(pose, setup->scene.robot.camera_height_m, setup->camera));
       }
       sum.Add(renderer->last_stats());
     }
@@ -196,14 +196,14 @@ void PrintSummary(const Setup& setup, int rounds) {
   up_view.max_side_elevation = DegToRad(45.0);
   add("up/down views beyond 45 deg", up_view);
 
-  const double height = setup.scene.robot.camera_height;
+  const double height = setup.scene.robot.camera_height_m;
   for (Config& config : configs) {
     config.world = std::make_unique<World>(setup.scene);
     config.renderer = std::make_unique<PanoramaRenderer>(*config.world, config.options);
     config.renderer->Render(setup.poses[0], height, setup.camera);
   }
   scenes::SceneDescription empty_scene;
-  empty_scene.robot.camera_height = height;
+  empty_scene.robot.camera_height_m = height;
   World empty_world(empty_scene);
   PanoramaRenderer empty(empty_world);
   empty.Render(setup.poses[0], height, setup.camera);
@@ -296,7 +296,7 @@ std::shared_ptr<Setup> RegisterAll(const fs::path& scene_path) {
   auto empty = std::make_shared<Setup>(*setup);
   empty->scene = scenes::SceneDescription{};
   empty->scene.name = "empty";
-  empty->scene.robot.camera_height = setup->scene.robot.camera_height;
+  empty->scene.robot.camera_height_m = setup->scene.robot.camera_height_m;
   Register(empty, RendererOptions{}, "");
   return setup;
 }

@@ -3,6 +3,7 @@ add_library(semloc_core
   annotations.cpp annotations.h
   bearing_heatmap.cpp bearing_heatmap.h
   dataset.cpp dataset.h
+  degradation_model.cpp degradation_model.h
   error.cpp error.h
   image.h
   image_io.cpp image_io.h
@@ -17,6 +18,7 @@ add_library(semloc_core
   pcd_io.cpp pcd_io.h
   pose2.cpp pose2.h
   random.h
+  robot_model.cpp robot_model.h
 )
 add_library(semloc::core ALIAS semloc_core)
 target_include_directories(semloc_core PUBLIC ${SEMLOC_SOURCE_DIR})

@@ -313,8 +313,8 @@ std::string DatasetMetaToJson(const DatasetMeta& meta) {
                {"lasers", std::move(lasers)},
                {"odometry",
                 {{"rate_hz", meta.odometry.rate_hz},
-                 {"sigma_v", meta.odometry.sigma_v},
-                 {"sigma_w_deg", Deg6(meta.odometry.sigma_w)}}},
+                 {"sigma_v", meta.odometry.sigma_v_mps},
+                 {"sigma_w_deg", Deg6(meta.odometry.sigma_w_radps)}}},
                {"degradation", degradation}};
   return j.dump(1) + "\n";
 }
@@ -403,9 +403,9 @@ DatasetReader::DatasetReader(const fs::path& dir) : dir_(dir) {
                        .model = ModelFromJson(l.at("kind").get<std::string>(), l.at("model"))});
     }
     const nlohmann::json& o = j.at("odometry");
-    meta_.odometry = DatasetOdometry{.rate_hz = o.at("rate_hz").get<double>(),
-                                     .sigma_v = o.at("sigma_v").get<double>(),
-                                     .sigma_w = DegToRad(o.at("sigma_w_deg").get<double>())};
+    meta_.odometry = OdometryModel{.rate_hz = o.at("rate_hz").get<double>(),
+                                   .sigma_v_mps = o.at("sigma_v").get<double>(),
+                                   .sigma_w_radps = DegToRad(o.at("sigma_w_deg").get<double>())};
     for (const auto& [name, value] : j.at("degradation").items()) {
       meta_.degradation.emplace_back(name, value.get<double>());
     }

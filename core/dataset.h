@@ -58,13 +58,6 @@ std::vector<DatasetLaser> DatasetLasersOf(const PlanarLaserModel* laser_2d,
                                           const SpinningLaserModel* laser_3d,
                                           const TiltingLaserModel* tilting_laser);
 
-// Odometry settings recorded in meta.json (scene keys robot.odometry.*).
-struct DatasetOdometry {
-  double rate_hz = 0.0;  // readings per second.
-  double sigma_v = 0.0;  // m/s.
-  double sigma_w = 0.0;  // rad/s.
-};
-
 // The contents of meta.json. Identical for every shard of one run, so it carries nothing
 // about the shard, the host or the time.
 struct DatasetMeta {
@@ -75,9 +68,9 @@ struct DatasetMeta {
   PanoramaCamera camera;
   double camera_height = 0.0;  // metres above the floor.
   std::vector<DatasetLaser> lasers;
-  DatasetOdometry odometry;
-  // The image degradations applied to rgb/ (sim/degradation.h), as (option name, value) in
-  // the order the writer gives them; empty when rgb/ holds the undegraded render.
+  OdometryModel odometry;  // the odometer that measured odometry.txt.
+  // The image degradations applied to rgb/ (core/degradation_model.h), as (field name, value)
+  // in the order the writer gives them; empty when rgb/ holds the undegraded render.
   std::vector<std::pair<std::string, double>> degradation;
 
   // Every violated constraint, one per line, or "" if valid.

@@ -1,12 +1,36 @@
 #include "core/odometry.h"
 
 #include <cmath>
+#include <sstream>
 #include <string>
 
 #include "core/angles.h"
 #include "core/error.h"
 
 namespace semloc {
+namespace {
+
+std::string FormatValue(double value) {
+  std::ostringstream text;
+  text << value;
+  return text.str();
+}
+
+}  // namespace
+
+std::string OdometryModel::Validate() const {
+  std::string violations;
+  const auto check = [&](bool ok, const char* name, double value, const char* wanted) {
+    if (!ok || !std::isfinite(value)) {
+      violations += std::string("OdometryModel.") + name + " = " + FormatValue(value) +
+                    ": must be a finite number " + wanted + "\n";
+    }
+  };
+  check(rate_hz > 0.0, "rate_hz", rate_hz, "> 0 (Hz)");
+  check(sigma_v_mps >= 0.0, "sigma_v_mps", sigma_v_mps, ">= 0 (m/s)");
+  check(sigma_w_radps >= 0.0, "sigma_w_radps", sigma_w_radps, ">= 0 (rad/s)");
+  return violations;
+}
 
 Pose2 PredictMotion(const Pose2& T_world_robot, double v, double w, double dt) {
   const double turn = w * dt;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "core/pose2.h"
@@ -14,6 +15,25 @@ struct OdometrySample {
   double timestamp = 0.0;  // seconds.
   double v = 0.0;          // m/s.
   double w = 0.0;          // rad/s.
+};
+
+// How a robot's odometer reports (scene keys robot.odometry.*, a dataset's meta.json
+// "odometry"): readings at rate_hz, each with the noise of seed 000 eq. 5, independent
+// zero-mean Gaussian errors dV ~ N(0, sigma_v_mps^2) and dOmega ~ N(0, sigma_w_radps^2) on its v
+// and w (sim::MeasureOdometry draws them). Seed 000 gives no values; the defaults are mild (a few
+// per cent of walking speed). The errors are per reading, so at fixed sigmas a faster rate
+// averages them down: the heading error after time T has standard deviation
+// sigma_w_radps * sqrt(T / rate_hz).
+struct OdometryModel {
+  // Readings per second, > 0. The simulated robot also reads at every frame and at every start
+  // and end of a turn (sim/robot.h).
+  double rate_hz = 10.0;
+  double sigma_v_mps = 0.02;                // >= 0: error of each reading's forward speed.
+  double sigma_w_radps = 0.01745329251994;  // 1 deg/s, >= 0: error of each turn rate.
+
+  // Every violated constraint, one per line ("OdometryModel.rate_hz = 0: must be a finite number
+  // > 0 (Hz)"), or "" if valid.
+  std::string Validate() const;
 };
 
 // The differential-drive motion model of seed 000 eq. 5 without its noise terms: drives

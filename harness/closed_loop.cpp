@@ -469,8 +469,7 @@ ClosedLoopResult RunClosedLoop(const scenes::SceneDescription& scene,
   if (options.height) camera.height = *options.height;
   ThrowIfInvalid(camera.Validate(), "panorama");
 
-  const sim::RobotOptions robot_options = sim::RobotOptionsOf(scene);
-  const sim::RobotPath path = sim::DriveTrajectory(scene, robot_options);
+  const sim::RobotPath path = sim::DriveTrajectory(scene);
   const int n = static_cast<int>(path.frames.size());
   const auto& waypoints = scene.trajectory->waypoints;
   const bool closed = (waypoints.front() - waypoints.back()).norm() < 0.01;
@@ -494,7 +493,7 @@ ClosedLoopResult RunClosedLoop(const scenes::SceneDescription& scene,
   }
 
   // True readings of one frame-to-frame transition, starting with the reading at the frame.
-  const double turn_rate = 2.0 * scene.trajectory->speed / robot_options.wheel_base;
+  const double turn_rate = 2.0 * scene.trajectory->speed_mps / scene.robot.wheel_base_m;
   auto transition = [&](int unwrapped) {
     const int i = unwrapped % n;
     std::vector<OdometrySample> readings;
@@ -528,12 +527,12 @@ ClosedLoopResult RunClosedLoop(const scenes::SceneDescription& scene,
   }
   std::mt19937_64 odometry_rng(Stream(options.seed, kOdometryStream, 0));
   const std::vector<OdometrySample> measured =
-      sim::MeasureOdometry(truth, sim::OdometryNoiseOptionsOf(scene), odometry_rng);
+      sim::MeasureOdometry(truth, scene.robot.odometry, odometry_rng);
 
   sim::SimulatorOptions sim_options;
   sim_options.compute_visible_fraction = NeedsOracle(options);
   sim::Simulator simulator(scene, sim_options);
-  const sim::DegradationOptions degradation = sim::DegradationOptionsOf(scene);
+  const DegradationModel degradation = scene.degradations;
   const bool degrade = options.degrade && NeedsImages(options) && !degradation.IsIdentity();
 
   const FrameSourceFn source = [&](int step) {
@@ -564,7 +563,7 @@ ClosedLoopResult RunClosedLoop(const scenes::SceneDescription& scene,
     return frame;
   };
   return RunLoop(scene.name, map, BuildFloorPlan(scene, options.floor_plan), scene.floor_min,
-                 scene.floor_max, scene.robot.camera_height, camera, options, source);
+                 scene.floor_max, scene.robot.camera_height_m, camera, options, source);
 }
 
 ClosedLoopResult RunClosedLoopOnDataset(const DatasetReader& dataset,

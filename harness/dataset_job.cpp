@@ -86,7 +86,7 @@ std::uintmax_t FolderBytes(const fs::path& dir) {
 }
 
 // The options as meta.json records them (every field, so a reader sees what "off" meant).
-std::vector<std::pair<std::string, double>> DegradationEntries(const sim::DegradationOptions& o) {
+std::vector<std::pair<std::string, double>> DegradationEntries(const DegradationModel& o) {
   if (o.IsIdentity()) return {};
   return {{"exposure_time_s", o.exposure_time_s},
           {"max_motion_blur_px", o.max_motion_blur_px},
@@ -176,7 +176,7 @@ DatasetJobSummary RunDatasetJob(const scenes::SceneDescription& input_scene, con
     summary.settled_clutter = true;
   }
 
-  const sim::RobotPath path = sim::DriveTrajectory(scene, sim::RobotOptionsOf(scene));
+  const sim::RobotPath path = sim::DriveTrajectory(scene);
   const int available = static_cast<int>(path.frames.size());
   if (options.num_frames > available) {
     throw InputError(Problem{.key = "--frames",
@@ -198,16 +198,13 @@ DatasetJobSummary RunDatasetJob(const scenes::SceneDescription& input_scene, con
   meta.num_frames = num_frames;
   meta.semloc_version = options.semloc_version;
   meta.camera = camera;
-  meta.camera_height = scene.robot.camera_height;
+  meta.camera_height = scene.robot.camera_height_m;
   const auto& sensors = scene.sensors;
   meta.lasers = DatasetLasersOf(sensors.laser_2d ? &*sensors.laser_2d : nullptr,
                                 sensors.laser_3d ? &*sensors.laser_3d : nullptr,
                                 sensors.tilting_laser ? &*sensors.tilting_laser : nullptr);
-  meta.odometry = DatasetOdometry{.rate_hz = scene.robot.odometry.rate_hz,
-                                  .sigma_v = scene.robot.odometry.sigma_v,
-                                  .sigma_w = scene.robot.odometry.sigma_w};
-  const sim::DegradationOptions degradation =
-      options.degrade ? sim::DegradationOptionsOf(scene) : sim::DegradationOptions{};
+  meta.odometry = scene.robot.odometry;
+  const DegradationModel degradation = options.degrade ? scene.degradations : DegradationModel{};
   ThrowIfInvalid(degradation.Validate(), "degradations");
   meta.degradation = DegradationEntries(degradation);
   summary.degraded = !degradation.IsIdentity();
@@ -220,7 +217,7 @@ DatasetJobSummary RunDatasetJob(const scenes::SceneDescription& input_scene, con
                                           path.odometry.begin() + last_reading + 1);
   std::mt19937_64 odometry_rng(DeriveSeed(options.seed, streams::kOdometry));
   const std::vector<OdometrySample> measured =
-      sim::MeasureOdometry(truth, sim::OdometryNoiseOptionsOf(scene), odometry_rng);
+      sim::MeasureOdometry(truth, scene.robot.odometry, odometry_rng);
 
   std::vector<StampedPose> ground_truth;
   for (int i = 0; i < num_frames; ++i) {

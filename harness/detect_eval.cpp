@@ -218,12 +218,12 @@ DetectEvalReport RunDetectEval(const scenes::SceneDescription& scene,
       SetClassBands(report.templates, options.class_bands,
                     options.class_bands.enabled ? scene.MakeObjectMap().ClassHeights()
                                                 : std::map<std::string, ClassHeightRange>{},
-                    camera, scene.robot.camera_height, options.soft_options,
+                    camera, scene.robot.camera_height_m, options.soft_options,
                     options.cut_options.distance_m, options.max_range_m);
   const detection::SoftDetector detector(options.soft_options, report.templates, camera);
-  const sim::DegradationOptions degradation = sim::DegradationOptionsOf(scene);
+  const DegradationModel degradation = scene.degradations;
   report.degraded = options.degrade && !degradation.IsIdentity();
-  const double speed = scene.trajectory ? scene.trajectory->speed : 0.0;
+  const double speed = scene.trajectory ? scene.trajectory->speed_mps : 0.0;
 
   if (out) {
     fs::create_directories(*out / "pictures");

@@ -148,7 +148,7 @@ localization::FloorPlan BuildFloorPlan(const scenes::SceneDescription& scene,
     throw InputError(message.str());
   }
   const double height =
-      options.slice_height_m > 0.0 ? options.slice_height_m : scene.robot.camera_height;
+      options.slice_height_m > 0.0 ? options.slice_height_m : scene.robot.camera_height_m;
   Raster raster;
   raster.origin = scene.floor_min;
   raster.cell = options.resolution_m;

@@ -3,6 +3,11 @@ add_library(semloc_scenes
   scene.cpp scene.h
   internal/field_reader.cpp internal/field_reader.h
   internal/scene_emitter.cpp
+  internal/scene_parser.cpp internal/scene_parser.h
+  internal/scene_parser_appearance.cpp
+  internal/scene_parser_geometry.cpp
+  internal/scene_parser_robot.cpp
+  internal/scene_parser_sensors.cpp
   internal/yaml_tree.cpp internal/yaml_tree.h
 )
 add_library(semloc::scenes ALIAS semloc_scenes)

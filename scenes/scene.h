@@ -8,10 +8,12 @@
 #include <string>
 #include <vector>
 
+#include "core/degradation_model.h"
 #include "core/laser_model.h"
 #include "core/object_map.h"
 #include "core/panorama_camera.h"
 #include "core/pose2.h"
+#include "core/robot_model.h"
 
 namespace semloc::scenes {
 
@@ -96,30 +98,14 @@ struct Distractor {
   SourceLocation source;
 };
 
-// Odometry readings and their noise (seed 000 eq. 5; see sim/odometry.h).
-struct OdometrySpec {
-  double rate_hz = 10.0;              // readings per second; > 0.
-  double sigma_v = 0.02;              // m/s, >= 0: Gaussian error of each reading's forward speed.
-  double sigma_w = 0.01745329251994;  // rad/s (1 deg/s), >= 0: error of each turn rate.
-};
-
-struct RobotSpec {
-  double camera_height = 1.6;  // metres above the floor; > 0.
-  // Used when there is no trajectory and by `semloc render`; the middle of the floor facing +x
-  // when the scene does not give robot.start.
-  Pose2 start;
-  double footprint_radius = 0.3;  // metres, > 0: the disc checked against the geometry.
-  double wheel_base = 0.5;        // metres, > 0: sets the turn rate on the spot.
-  OdometrySpec odometry;
-};
-
+// The path the robot drives (`trajectory:`, sim::DriveTrajectory).
 struct TrajectorySpec {
   std::vector<Eigen::Vector2d> waypoints;  // world frame, metres; >= 2 when present.
-  double speed = 1.0;                      // m/s; > 0.
-  double frame_spacing = 2.0;              // metres between frames along the path; > 0.
+  double speed_mps = 1.0;                  // > 0.
+  double frame_spacing_m = 2.0;            // path length between frames; > 0.
 };
 
-// Sensor settings of a scene (`sensors:`); more sensors come with later issues.
+// Sensor settings of a scene (`sensors:`).
 struct SensorsSpec {
   PanoramaCamera panorama;
   // Laser scanners the robot carries; absent if the scene does not configure one.
@@ -135,22 +121,6 @@ struct LightingSpec {
   double ambient = 0.45;
 };
 
-// Image degradations of the panorama's colours (scene extension, `degradations:`); fields,
-// units and defaults mirror sim::DegradationOptions (sim/degradation.h), which applies them.
-// Every default is off.
-struct DegradationSpec {
-  double exposure_time_s = 0.0;      // seconds, >= 0; 0 = no motion blur.
-  double max_motion_blur_px = 64.0;  // pixels, >= 1.
-  double gaussian_sigma = 0.0;       // 8-bit levels, >= 0.
-  double shot_noise_scale = 0.0;     // levels of variance per level of signal, >= 0.
-  double exposure_gain = 1.0;        // > 0.
-  double exposure_ev = 0.0;          // stops.
-  double gamma = 1.0;                // > 0.
-  double downsample_factor = 1.0;    // >= 1.
-  double lighting_variation = 0.0;   // [0, 1).
-  int lighting_cycles = 2;           // >= 1.
-};
-
 // Clutter to drop and settle with rigid-body physics (`clutter:`, sim/settling.h): `count`
 // copies of a landmark class (they become objects) or of a mesh (they become distractors).
 struct ClutterItem {
@@ -160,10 +130,10 @@ struct ClutterItem {
   double scale = 1.0;           // > 0; multiplies the class's or mesh's scale.
   int count = 1;                // >= 1.
   // Drop region: each copy's bounding-box centre starts uniformly within min..max (world xy,
-  // metres, on the floor) at height drop_z (metres, > 0).
+  // metres, on the floor) at height drop_z_m (> 0).
   Eigen::Vector2d region_min = Eigen::Vector2d::Zero();
   Eigen::Vector2d region_max = Eigen::Vector2d::Zero();
-  double drop_z = 0.5;
+  double drop_z_m = 0.5;
   bool upright = false;  // true: random yaw only; false: uniformly random 3D orientation.
   Variation variation;   // copies get seeds derived from this one.
   SourceLocation source;
@@ -176,17 +146,20 @@ struct SceneDescription {
   std::filesystem::path source_file;                    // the top-level scene file.
   Eigen::Vector2d floor_min = Eigen::Vector2d::Zero();  // metres; floor_min < floor_max.
   Eigen::Vector2d floor_max = Eigen::Vector2d::Zero();
-  double ceiling_height = 0.0;  // metres; > 0.
+  double ceiling_height_m = 0.0;  // > 0.
   std::vector<StructureElement> structure;
   std::vector<LandmarkClass> classes;   // class_id == index + 1.
   std::vector<ObjectInstance> objects;  // instance_id == index + 1.
   std::vector<Distractor> distractors;
-  RobotSpec robot;
+  RobotModel robot;  // robot.camera_height_m < ceiling_height_m.
+  // `robot.start`: used when there is no trajectory and by `semloc render`; the middle of the
+  // floor facing +x when the scene does not give one.
+  Pose2 robot_start;
   std::optional<TrajectorySpec> trajectory;
   std::vector<ClutterItem> clutter;  // not yet settled; sim::SettleClutter empties it.
   SensorsSpec sensors;
   LightingSpec lighting;
-  DegradationSpec degradations;
+  DegradationModel degradations;  // all off when the scene has no `degradations:`.
   // Scene-wide `variation:`: the defaults every entry's variation starts from (already applied
   // to the entries; kept so SceneToYaml writes the scene back as it was given).
   Variation variation;
@@ -194,9 +167,9 @@ struct SceneDescription {
   // The object map (classes and landmarks) that localization uses; with the classes' extents
   // when every class has one.
   ObjectMap MakeObjectMap() const;
-  // The pose the robot starts at: the first waypoint heading to the second, else robot.start.
+  // The pose the robot starts at: the first waypoint heading to the second, else robot_start.
   Pose2 StartPose() const;
-  // Poses along the trajectory every frame_spacing metres from the first waypoint (heading
+  // Poses along the trajectory every frame_spacing_m from the first waypoint (heading
   // along the current segment), including the first; empty without a trajectory.
   std::vector<Pose2> TrajectoryFramePoses() const;
 };

@@ -7,7 +7,6 @@
 #include <limits>
 #include <numbers>
 #include <opencv2/imgproc.hpp>
-#include <sstream>
 #include <vector>
 
 #include "core/error.h"
@@ -20,14 +19,6 @@ constexpr int kChannels = 3;
 // Harmonics summed into the lighting gain field: enough for an irregular pattern, few enough
 // that it stays smooth and cheap.
 constexpr int kLightingHarmonics = 8;
-// Bounds the lighting field's cost and keeps "low frequency" meaningful.
-constexpr int kMaxLightingCycles = 64;
-
-std::string FormatValue(double value) {
-  std::ostringstream text;
-  text << value;
-  return text.str();
-}
 
 // Draws are made from the generator's raw 64-bit output (fully specified by the standard)
 // rather than through std:: distributions (whose algorithms are left to the library), so the
@@ -96,10 +87,6 @@ class ToneCurve {
   std::vector<float> table_;
 };
 
-double ExposureFactor(const DegradationOptions& options) {
-  return options.exposure_gain * std::exp2(options.exposure_ev);
-}
-
 // Floating-point planar copy of an interleaved 8-bit RGB image: channel[c] holds colour c.
 // Planes make the per-row prefix sums of the blur contiguous.
 struct Planes {
@@ -127,9 +114,9 @@ Planes ToPlanes(const ImageRgb8& rgb) {
 // exactly with per-row prefix sums, so the cost does not grow with the blur length and a
 // one-pixel line spreads over exactly the columns its window touches.
 void MotionBlur(const PanoramaCamera& camera, const CameraMotion& motion,
-                const DegradationOptions& options, const ImageF32& range, Planes& planes) {
+                const DegradationModel& model, const ImageF32& range, Planes& planes) {
   const int width = planes.width;
-  const double px_per_rad_s = width / (2.0 * std::numbers::pi) * options.exposure_time_s;
+  const double px_per_rad_s = width / (2.0 * std::numbers::pi) * model.exposure_time_s;
   std::vector<double> sin_relative(width);
   for (int u = 0; u < width; ++u) {
     sin_relative[u] = std::sin(camera.BearingOfColumn(u) - motion.motion_bearing);
@@ -142,7 +129,7 @@ void MotionBlur(const PanoramaCamera& camera, const CameraMotion& motion,
     for (int u = 0; u < width; ++u) {
       const float range_m = range.empty() ? std::numeric_limits<float>::infinity() : range.at(u, v);
       const double s = Shift(px_per_rad_s, motion, sin_relative[u], cos_elevation, range_m);
-      shift[u] = std::clamp(s, -options.max_motion_blur_px, options.max_motion_blur_px);
+      shift[u] = std::clamp(s, -model.max_motion_blur_px, model.max_motion_blur_px);
     }
     for (int c = 0; c < kChannels; ++c) {
       float* row = planes.plane(c) + static_cast<std::size_t>(v) * width;
@@ -214,8 +201,8 @@ void LowerResolution(double factor, Planes& planes) {
   }
 }
 
-void CheckInputs(const DegradationOptions& options, const Panorama& panorama) {
-  ThrowIfInvalid(options.Validate());
+void CheckInputs(const DegradationModel& model, const Panorama& panorama) {
+  ThrowIfInvalid(model.Validate());
   const PanoramaCamera& camera = panorama.camera;
   const ImageRgb8& rgb = panorama.rgb;
   if (rgb.channels != kChannels || rgb.width != camera.width || rgb.height != camera.height ||
@@ -237,41 +224,6 @@ void CheckInputs(const DegradationOptions& options, const Panorama& panorama) {
 
 }  // namespace
 
-std::string DegradationOptions::Validate() const {
-  std::string violations;
-  const auto check = [&](bool ok, const char* name, double value, const char* wanted) {
-    if (!ok) {
-      violations += std::string("DegradationOptions.") + name + " = " + FormatValue(value) +
-                    ": must be " + wanted + "\n";
-    }
-  };
-  const auto finite = [](double value) { return std::isfinite(value); };
-  check(finite(exposure_time_s) && exposure_time_s >= 0.0, "exposure_time_s", exposure_time_s,
-        ">= 0 (seconds)");
-  check(finite(max_motion_blur_px) && max_motion_blur_px >= 1.0, "max_motion_blur_px",
-        max_motion_blur_px, ">= 1 (pixels)");
-  check(finite(gaussian_sigma) && gaussian_sigma >= 0.0, "gaussian_sigma", gaussian_sigma,
-        ">= 0 (8-bit levels)");
-  check(finite(shot_noise_scale) && shot_noise_scale >= 0.0, "shot_noise_scale", shot_noise_scale,
-        ">= 0 (8-bit levels)");
-  check(finite(exposure_gain) && exposure_gain > 0.0, "exposure_gain", exposure_gain, "> 0");
-  check(finite(exposure_ev), "exposure_ev", exposure_ev, "finite (stops)");
-  check(finite(gamma) && gamma > 0.0, "gamma", gamma, "> 0");
-  check(finite(downsample_factor) && downsample_factor >= 1.0, "downsample_factor",
-        downsample_factor, ">= 1");
-  check(finite(lighting_variation) && lighting_variation >= 0.0 && lighting_variation < 1.0,
-        "lighting_variation", lighting_variation, "in [0, 1)");
-  check(lighting_cycles >= 1 && lighting_cycles <= kMaxLightingCycles, "lighting_cycles",
-        lighting_cycles, "in [1, 64]");
-  return violations;
-}
-
-bool DegradationOptions::IsIdentity() const {
-  return exposure_time_s == 0.0 && gaussian_sigma == 0.0 && shot_noise_scale == 0.0 &&
-         ExposureFactor(*this) == 1.0 && gamma == 1.0 && downsample_factor == 1.0 &&
-         lighting_variation == 0.0;
-}
-
 double MotionBlurShiftPx(const PanoramaCamera& camera, const CameraMotion& motion,
                          double exposure_time_s, double x, double y, float range_m) {
   return Shift(camera.width / (2.0 * std::numbers::pi) * exposure_time_s, motion,
@@ -279,18 +231,18 @@ double MotionBlurShiftPx(const PanoramaCamera& camera, const CameraMotion& motio
                std::cos(camera.ElevationOfY(y)), range_m);
 }
 
-ImageF32 LightingGainField(int width, int height, const DegradationOptions& options,
+ImageF32 LightingGainField(int width, int height, const DegradationModel& model,
                            std::mt19937_64& rng) {
-  ThrowIfInvalid(options.Validate());
+  ThrowIfInvalid(model.Validate());
   ImageF32 field(width, height, 1, 1.0f);
-  if (options.lighting_variation == 0.0 || width <= 0 || height <= 0) return field;
+  if (model.lighting_variation == 0.0 || width <= 0 || height <= 0) return field;
   // f(u, v) = sum_k a_k cos(2 pi ku_k x / W + phi_k) cos(2 pi kv_k y / H + psi_k) / sum_k a_k,
   // in [-1, 1]. Integer horizontal frequencies keep the field periodic across the seam.
   std::vector<std::vector<double>> across(kLightingHarmonics, std::vector<double>(width));
   std::vector<std::vector<double>> down(kLightingHarmonics, std::vector<double>(height));
   std::vector<double> amplitude(kLightingHarmonics);
   double amplitude_sum = 0.0;
-  const int cycles = options.lighting_cycles;
+  const int cycles = model.lighting_cycles;
   for (int k = 0; k < kLightingHarmonics; ++k) {
     const int cycles_u = std::min(cycles, static_cast<int>(Uniform01(rng) * (cycles + 1)));
     const double cycles_v = Uniform01(rng) * cycles;
@@ -305,7 +257,7 @@ ImageF32 LightingGainField(int width, int height, const DegradationOptions& opti
       down[k][v] = std::cos(2.0 * std::numbers::pi * cycles_v * (v + 0.5) / height + phase_v);
     }
   }
-  const double scale = options.lighting_variation / amplitude_sum;
+  const double scale = model.lighting_variation / amplitude_sum;
   for (int v = 0; v < height; ++v) {
     for (int u = 0; u < width; ++u) {
       double f = 0.0;
@@ -316,48 +268,48 @@ ImageF32 LightingGainField(int width, int height, const DegradationOptions& opti
   return field;
 }
 
-void ApplyDegradations(const DegradationOptions& options, const CameraMotion& motion,
+void ApplyDegradations(const DegradationModel& model, const CameraMotion& motion,
                        std::mt19937_64& rng, Panorama& panorama) {
-  CheckInputs(options, panorama);
-  if (options.IsIdentity()) return;
+  CheckInputs(model, panorama);
+  if (model.IsIdentity()) return;
   ImageRgb8& rgb = panorama.rgb;
   const int width = rgb.width;
   const int height = rgb.height;
   Planes planes = ToPlanes(rgb);
 
-  if (options.lighting_variation > 0.0) {
-    const ImageF32 gain = LightingGainField(width, height, options, rng);
+  if (model.lighting_variation > 0.0) {
+    const ImageF32 gain = LightingGainField(width, height, model, rng);
     for (int c = 0; c < kChannels; ++c) {
       float* plane = planes.plane(c);
       for (std::size_t i = 0; i < gain.data.size(); ++i) plane[i] *= gain.data[i];
     }
   }
-  if (options.exposure_time_s > 0.0) {
-    MotionBlur(panorama.camera, motion, options, panorama.range, planes);
+  if (model.exposure_time_s > 0.0) {
+    MotionBlur(panorama.camera, motion, model, panorama.range, planes);
   }
-  if (const double factor = ExposureFactor(options); factor != 1.0) {
+  if (const double factor = model.ExposureFactor(); factor != 1.0) {
     for (ImageF32& plane : planes.channel) {
       for (float& value : plane.data) value = static_cast<float>(std::min(value * factor, 255.0));
     }
   }
-  if (options.downsample_factor > 1.0) LowerResolution(options.downsample_factor, planes);
-  if (options.gamma != 1.0) {
-    const ToneCurve tone(options.gamma);
+  if (model.downsample_factor > 1.0) LowerResolution(model.downsample_factor, planes);
+  if (model.gamma != 1.0) {
+    const ToneCurve tone(model.gamma);
     for (ImageF32& plane : planes.channel) {
       for (float& value : plane.data) value = tone(value);
     }
   }
 
   // Noise and rounding, interleaved in pixel order so the draws follow the image's layout.
-  const bool noisy = options.gaussian_sigma > 0.0 || options.shot_noise_scale > 0.0;
-  const double read_variance = options.gaussian_sigma * options.gaussian_sigma;
+  const bool noisy = model.gaussian_sigma > 0.0 || model.shot_noise_scale > 0.0;
+  const double read_variance = model.gaussian_sigma * model.gaussian_sigma;
   StandardNormal normal;
   for (int v = 0; v < height; ++v) {
     for (int u = 0; u < width; ++u) {
       for (int c = 0; c < kChannels; ++c) {
         double value = planes.at(c, u, v);
         if (noisy) {
-          const double variance = read_variance + options.shot_noise_scale * std::max(value, 0.0);
+          const double variance = read_variance + model.shot_noise_scale * std::max(value, 0.0);
           value += std::sqrt(variance) * normal(rng);
         }
         rgb.at(u, v, c) =
@@ -367,25 +319,11 @@ void ApplyDegradations(const DegradationOptions& options, const CameraMotion& mo
   }
 }
 
-Panorama Degraded(const Panorama& panorama, const DegradationOptions& options,
+Panorama Degraded(const Panorama& panorama, const DegradationModel& model,
                   const CameraMotion& motion, std::mt19937_64& rng) {
   Panorama copy = panorama;
-  ApplyDegradations(options, motion, rng, copy);
+  ApplyDegradations(model, motion, rng, copy);
   return copy;
-}
-
-DegradationOptions DegradationOptionsOf(const scenes::SceneDescription& scene) {
-  const scenes::DegradationSpec& spec = scene.degradations;
-  return DegradationOptions{.exposure_time_s = spec.exposure_time_s,
-                            .max_motion_blur_px = spec.max_motion_blur_px,
-                            .gaussian_sigma = spec.gaussian_sigma,
-                            .shot_noise_scale = spec.shot_noise_scale,
-                            .exposure_gain = spec.exposure_gain,
-                            .exposure_ev = spec.exposure_ev,
-                            .gamma = spec.gamma,
-                            .downsample_factor = spec.downsample_factor,
-                            .lighting_variation = spec.lighting_variation,
-                            .lighting_cycles = spec.lighting_cycles};
 }
 
 }  // namespace semloc::sim

@@ -61,6 +61,143 @@ Eigen::Vector3d Direction(double azimuth, double elevation) {
   return Eigen::Vector3d(c * std::cos(azimuth), c * std::sin(azimuth), std::sin(elevation));
 }
 
+// An angle with its cosine and sine, for the per-row and per-column direction tables.
+struct Angle {
+  double radians = 0.0;
+  double cos = 1.0;
+  double sin = 0.0;
+};
+
+// The robot's motion over one scan, and where the laser sits on it.
+struct ScanMotion {
+  ScanMotion(const Pose2& start_pose, const Pose2& end_pose, double duration_s, double height_m)
+      : start(start_pose),
+        end(end_pose),
+        start_inverse(start_pose.Inverse()),
+        duration(duration_s),
+        h(height_m),
+        moving((start_pose.x != end_pose.x || start_pose.y != end_pose.y ||
+                start_pose.yaw != end_pose.yaw) &&
+               duration_s > 0.0),
+        start_cos(std::cos(start_pose.yaw)),
+        start_sin(std::sin(start_pose.yaw)) {}
+
+  Pose2 start;
+  Pose2 end;
+  Pose2 start_inverse;
+  double duration = 0.0;  // seconds.
+  double h = 0.0;         // mount height, metres.
+  bool moving = false;
+  double start_cos = 1.0;
+  double start_sin = 0.0;
+};
+
+// What a beam without a usable return, and the range limits, report.
+struct ReturnRanges {
+  ReturnRanges(const LaserRangeLimits& range, const LaserNoise& noise)
+      : min(static_cast<float>(range.min_range_m)),
+        max(static_cast<float>(range.max_range_m)),
+        no_return(noise.no_return_as_max_range ? max : std::numeric_limits<float>::infinity()) {}
+
+  float min;
+  float max;
+  float no_return;
+};
+
+// Sets up the ray of a beam fired `time` seconds into the scan towards `azimuth`, `elevation`
+// (robot frame at its firing time; `nominal` is their unit vector): the world ray, jittered by
+// `random`, and the point's origin, nominal direction and time in the scan frame (the robot at
+// the start), where a still robot needs no transform.
+void AimBeam(const ScanMotion& motion, double azimuth, double elevation, double time,
+             const Eigen::Vector3d& nominal, const LaserNoise& noise, const BeamRandom& random,
+             float max_range, LaserPoint& point, Ray& ray) {
+  const Eigen::Vector3d cast_robot =
+      noise.angular_jitter_sigma > 0.0
+          ? Direction(azimuth + noise.angular_jitter_sigma * random.jitter_azimuth,
+                      elevation + noise.angular_jitter_sigma * random.jitter_elevation)
+          : nominal;
+  const double h = motion.h;
+  Pose2 pose = motion.start;
+  double c = motion.start_cos;
+  double s = motion.start_sin;
+  if (motion.moving) {
+    pose = InterpolatePose(motion.start, motion.end, std::clamp(time / motion.duration, 0.0, 1.0));
+    c = std::cos(pose.yaw);
+    s = std::sin(pose.yaw);
+    const Eigen::Vector2d origin_xy = motion.start_inverse.TransformPoint({pose.x, pose.y});
+    point.origin = Eigen::Vector3f(static_cast<float>(origin_xy.x()),
+                                   static_cast<float>(origin_xy.y()), static_cast<float>(h));
+    const double turn = AngleDifference(pose.yaw, motion.start.yaw);
+    const double ct = std::cos(turn);
+    const double st = std::sin(turn);
+    point.direction = Eigen::Vector3d(ct * nominal.x() - st * nominal.y(),
+                                      st * nominal.x() + ct * nominal.y(), nominal.z())
+                          .cast<float>();
+  } else {
+    point.origin = Eigen::Vector3f(0.0f, 0.0f, static_cast<float>(h));
+    point.direction = nominal.cast<float>();
+  }
+  ray.origin = Eigen::Vector3f(static_cast<float>(pose.x), static_cast<float>(pose.y),
+                               static_cast<float>(h));
+  ray.direction = Eigen::Vector3d(c * cast_robot.x() - s * cast_robot.y(),
+                                  s * cast_robot.x() + c * cast_robot.y(), cast_robot.z())
+                      .cast<float>();
+  ray.max_distance = max_range;
+  point.time = static_cast<float>(time);
+}
+
+// The point a beam reports for `hit`: labels, then the return with `noise` applied (`random`
+// its draws), and the position in the scan frame. `ids` maps world instances to (instance id,
+// class id).
+void RecordReturn(const RayHit& hit, const BeamRandom& random, const LaserNoise& noise,
+                  const ReturnRanges& ranges,
+                  const std::vector<std::pair<std::uint32_t, std::uint32_t>>& ids,
+                  LaserPoint& point) {
+  point.true_range = hit.distance;
+  point.instance_id = 0;
+  point.class_id = 0;
+  if (hit.IsHit()) {
+    point.instance_id = ids[static_cast<std::size_t>(hit.instance_index)].first;
+    point.class_id = ids[static_cast<std::size_t>(hit.instance_index)].second;
+  }
+  if (!hit.IsHit() || hit.distance < ranges.min) {
+    point.status = LaserReturn::kNoHit;
+    point.range = ranges.no_return;
+  } else if (random.failure < noise.dropout_probability) {
+    point.status = LaserReturn::kDropout;
+    point.range = ranges.no_return;
+  } else if (random.failure < noise.dropout_probability + noise.max_range_probability) {
+    point.status = LaserReturn::kMaxRange;
+    point.range = ranges.max;
+  } else {
+    point.status = LaserReturn::kHit;
+    point.range =
+        std::max(0.0f, hit.distance + static_cast<float>(noise.range_sigma_m * random.range));
+  }
+  point.xyz = std::isfinite(point.range)
+                  ? Eigen::Vector3f(point.origin + point.range * point.direction)
+                  : Eigen::Vector3f::Constant(std::numeric_limits<float>::quiet_NaN());
+}
+
+// Runs cast_range(begin, end) over [0, total) split into `threads` contiguous chunks, the first
+// on the calling thread.
+template <typename CastRange>
+void CastSplit(int total, int threads, const CastRange& cast_range) {
+  if (threads == 1) {
+    cast_range(0, total);
+    return;
+  }
+  std::vector<std::jthread> workers;
+  const int chunk = (total + threads - 1) / threads;
+  for (int t = 1; t < threads; ++t) {
+    const int begin = std::min(total, t * chunk);
+    const int end_index = std::min(total, begin + chunk);
+    workers.emplace_back([&, begin, end_index] { cast_range(begin, end_index); });
+  }
+  cast_range(0, std::min(total, chunk));
+  workers.clear();  // joins.
+}
+
 }  // namespace
 
 // How one model fires: beam (row, column) looks at `azimuth` (robot frame at its firing time)
@@ -174,22 +311,9 @@ LaserScan LaserScanner::CastPattern(const Pattern& pattern, const Pose2& start, 
   scan.points.resize(static_cast<std::size_t>(total));
 
   const LaserNoise& noise = pattern.noise;
-  const float min_range = static_cast<float>(pattern.range.min_range_m);
-  const float max_range = static_cast<float>(pattern.range.max_range_m);
-  const float no_return_range =
-      noise.no_return_as_max_range ? max_range : std::numeric_limits<float>::infinity();
-  const double h = pattern.mount_height_m;
-  const Pose2 start_inverse = start.Inverse();
-  const bool moving =
-      (start.x != end.x || start.y != end.y || start.yaw != end.yaw) && pattern.duration > 0.0;
-  const double start_cos = std::cos(start.yaw);
-  const double start_sin = std::sin(start.yaw);
+  const ReturnRanges ranges(pattern.range, noise);
+  const ScanMotion motion(start, end, pattern.duration, pattern.mount_height_m);
 
-  struct Angle {
-    double radians = 0.0;
-    double cos = 1.0;
-    double sin = 0.0;
-  };
   std::vector<Angle> column_azimuth;
   std::vector<double> column_time;
   std::vector<Angle> row_elevation;
@@ -231,95 +355,21 @@ LaserScan LaserScanner::CastPattern(const Pattern& pattern, const Pose2& start, 
           beam = pattern.beam(row, column);
           nominal = Direction(beam.azimuth, beam.elevation);
         }
-        const BeamRandom& random = randoms[i] =
-            DrawBeam(seed, static_cast<std::uint64_t>(k), noise);
-        const Eigen::Vector3d cast_robot =
-            noise.angular_jitter_sigma > 0.0
-                ? Direction(beam.azimuth + noise.angular_jitter_sigma * random.jitter_azimuth,
-                            beam.elevation + noise.angular_jitter_sigma * random.jitter_elevation)
-                : nominal;
-        LaserPoint& point = scan.points[static_cast<std::size_t>(k)];
-        // The robot's pose when this beam fires; origin and nominal direction go into the scan
-        // frame (the robot at the start), where a still robot needs no transform.
-        Pose2 pose = start;
-        double c = start_cos;
-        double s = start_sin;
-        if (moving) {
-          pose = InterpolatePose(start, end, std::clamp(beam.time / pattern.duration, 0.0, 1.0));
-          c = std::cos(pose.yaw);
-          s = std::sin(pose.yaw);
-          const Eigen::Vector2d origin_xy = start_inverse.TransformPoint({pose.x, pose.y});
-          point.origin = Eigen::Vector3f(static_cast<float>(origin_xy.x()),
-                                         static_cast<float>(origin_xy.y()), static_cast<float>(h));
-          const double turn = AngleDifference(pose.yaw, start.yaw);
-          const double ct = std::cos(turn);
-          const double st = std::sin(turn);
-          point.direction = Eigen::Vector3d(ct * nominal.x() - st * nominal.y(),
-                                            st * nominal.x() + ct * nominal.y(), nominal.z())
-                                .cast<float>();
-        } else {
-          point.origin = Eigen::Vector3f(0.0f, 0.0f, static_cast<float>(h));
-          point.direction = nominal.cast<float>();
-        }
-        rays[i].origin = Eigen::Vector3f(static_cast<float>(pose.x), static_cast<float>(pose.y),
-                                         static_cast<float>(h));
-        rays[i].direction = Eigen::Vector3d(c * cast_robot.x() - s * cast_robot.y(),
-                                            s * cast_robot.x() + c * cast_robot.y(), cast_robot.z())
-                                .cast<float>();
-        rays[i].max_distance = max_range;
-        point.time = static_cast<float>(beam.time);
+        randoms[i] = DrawBeam(seed, static_cast<std::uint64_t>(k), noise);
+        AimBeam(motion, beam.azimuth, beam.elevation, beam.time, nominal, noise, randoms[i],
+                ranges.max, scan.points[static_cast<std::size_t>(k)], rays[i]);
       }
       caster_->Cast(std::span<const Ray>(rays, count), std::span<RayHit>(hits, count));
       for (int i = 0; i < count; ++i) {
-        const int k = batch + i;
-        LaserPoint& point = scan.points[static_cast<std::size_t>(k)];
-        const RayHit& hit = hits[i];
-        point.true_range = hit.distance;
-        point.instance_id = 0;
-        point.class_id = 0;
-        if (hit.IsHit()) {
-          point.instance_id = ids_[static_cast<std::size_t>(hit.instance_index)].first;
-          point.class_id = ids_[static_cast<std::size_t>(hit.instance_index)].second;
-        }
-        if (!hit.IsHit() || hit.distance < min_range) {
-          point.status = LaserReturn::kNoHit;
-          point.range = no_return_range;
-        } else {
-          const BeamRandom& random = randoms[i];
-          if (random.failure < noise.dropout_probability) {
-            point.status = LaserReturn::kDropout;
-            point.range = no_return_range;
-          } else if (random.failure < noise.dropout_probability + noise.max_range_probability) {
-            point.status = LaserReturn::kMaxRange;
-            point.range = max_range;
-          } else {
-            point.status = LaserReturn::kHit;
-            point.range = std::max(
-                0.0f, hit.distance + static_cast<float>(noise.range_sigma_m * random.range));
-          }
-        }
-        point.xyz = std::isfinite(point.range)
-                        ? Eigen::Vector3f(point.origin + point.range * point.direction)
-                        : Eigen::Vector3f::Constant(std::numeric_limits<float>::quiet_NaN());
+        RecordReturn(hits[i], randoms[i], noise, ranges, ids_,
+                     scan.points[static_cast<std::size_t>(batch + i)]);
       }
     }
   };
 
   // Starting a thread costs tens of microseconds: a 1080-beam scan is faster on one.
   const int threads = std::max(1, std::min(options_.num_threads, total / kMinBeamsPerThread));
-  if (threads == 1) {
-    cast_range(0, total);
-    return scan;
-  }
-  std::vector<std::jthread> workers;
-  const int chunk = (total + threads - 1) / threads;
-  for (int t = 1; t < threads; ++t) {
-    const int begin = std::min(total, t * chunk);
-    const int end_index = std::min(total, begin + chunk);
-    workers.emplace_back([&, begin, end_index] { cast_range(begin, end_index); });
-  }
-  cast_range(0, std::min(total, chunk));
-  workers.clear();  // joins.
+  CastSplit(total, threads, cast_range);
   return scan;
 }
 

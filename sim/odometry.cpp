@@ -6,51 +6,32 @@
 
 namespace semloc::sim {
 
-std::string OdometryNoiseOptions::Validate() const {
-  std::string violations;
-  const auto check = [&](double value, const char* name, const char* unit) {
-    if (!(value >= 0.0) || !std::isfinite(value)) {
-      violations += std::string("OdometryNoiseOptions.") + name + " = " + std::to_string(value) +
-                    ": must be a finite number >= 0 (" + unit + ")\n";
-    }
-  };
-  check(sigma_v, "sigma_v", "m/s");
-  check(sigma_w, "sigma_w", "rad/s");
-  return violations;
-}
-
-OdometryNoiseOptions OdometryNoiseOptionsOf(const scenes::SceneDescription& scene) {
-  return OdometryNoiseOptions{.sigma_v = scene.robot.odometry.sigma_v,
-                              .sigma_w = scene.robot.odometry.sigma_w};
-}
-
 std::vector<OdometrySample> MeasureOdometry(const std::vector<OdometrySample>& truth,
-                                            const OdometryNoiseOptions& options,
-                                            std::mt19937_64& rng) {
-  ThrowIfInvalid(options.Validate());
+                                            const OdometryModel& model, std::mt19937_64& rng) {
+  ThrowIfInvalid(model.Validate());
   std::vector<OdometrySample> measured = truth;
   // A standard normal scaled by sigma (rather than a distribution built with sigma) keeps the
   // generator's stream the same for every sigma, so runs that differ only in noise level
   // draw the same underlying errors, and sigma = 0 gives exactly the truth.
   std::normal_distribution<double> standard(0.0, 1.0);
   for (std::size_t i = 1; i < measured.size(); ++i) {
-    measured[i].v += options.sigma_v * standard(rng);
-    measured[i].w += options.sigma_w * standard(rng);
+    measured[i].v += model.sigma_v_mps * standard(rng);
+    measured[i].w += model.sigma_w_radps * standard(rng);
   }
   return measured;
 }
 
 std::vector<Eigen::Matrix3d> PredictDeadReckoningCovariance(
-    const Pose2& start, const std::vector<OdometrySample>& truth,
-    const OdometryNoiseOptions& options) {
-  ThrowIfInvalid(options.Validate());
+    const Pose2& start, const std::vector<OdometrySample>& truth, const OdometryModel& model) {
+  ThrowIfInvalid(model.Validate());
   std::vector<Eigen::Matrix3d> covariances;
   if (truth.empty()) return covariances;
   const std::vector<Pose2> poses = DeadReckon(start, truth);
   covariances.reserve(truth.size());
   Eigen::Matrix3d P = Eigen::Matrix3d::Zero();
   covariances.push_back(P);
-  const Eigen::Vector2d q(options.sigma_v * options.sigma_v, options.sigma_w * options.sigma_w);
+  const Eigen::Vector2d q(model.sigma_v_mps * model.sigma_v_mps,
+                          model.sigma_w_radps * model.sigma_w_radps);
   for (std::size_t i = 1; i < truth.size(); ++i) {
     const double dt = truth[i].timestamp - truth[i - 1].timestamp;
     const double v = truth[i].v;

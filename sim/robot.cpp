@@ -47,12 +47,14 @@ std::string Format(double value, int decimals) {
 // Checks the disc footprint, extruded to a cylinder, along each segment.
 class FootprintChecker {
  public:
-  FootprintChecker(const scenes::SceneDescription& scene, const RobotOptions& options)
-      : scene_(scene, cache_), options_(options) {
-    const double height = std::max(scene.robot.camera_height - options.ground_clearance, 0.01);
-    centre_z_ = options.ground_clearance + 0.5 * height;
+  // Checks the footprint of scene.robot every `step` metres.
+  FootprintChecker(const scenes::SceneDescription& scene, double step)
+      : scene_(scene, cache_), step_(step) {
+    const RobotModel& robot = scene.robot;
+    const double height = std::max(robot.camera_height_m - robot.ground_clearance_m, 0.01);
+    centre_z_ = robot.ground_clearance_m + 0.5 * height;
     cylinder_ = std::make_unique<btCylinderShapeZ>(
-        btVector3(options.footprint_radius, options.footprint_radius, 0.5 * height));
+        btVector3(robot.footprint_radius_m, robot.footprint_radius_m, 0.5 * height));
     body_.setCollisionShape(cylinder_.get());
   }
 
@@ -60,7 +62,7 @@ class FootprintChecker {
   std::optional<std::pair<std::string, Eigen::Vector2d>> FirstHit(const Eigen::Vector2d& a,
                                                                   const Eigen::Vector2d& b) {
     const double length = (b - a).norm();
-    const int steps = std::max(1, static_cast<int>(std::ceil(length / options_.collision_step)));
+    const int steps = std::max(1, static_cast<int>(std::ceil(length / step_)));
     for (int i = 0; i <= steps; ++i) {
       const Eigen::Vector2d xy = a + (static_cast<double>(i) / steps) * (b - a);
       if (auto hit = HitAt(xy)) return hit;
@@ -101,80 +103,23 @@ class FootprintChecker {
 
   scenes::MeshCache cache_;
   internal::PhysicsScene scene_;
-  RobotOptions options_;
+  double step_ = 0.0;
   double centre_z_ = 0.0;
   std::unique_ptr<btCylinderShapeZ> cylinder_;
   btCollisionObject body_;
 };
 
-}  // namespace
-
-std::string RobotOptions::Validate() const {
-  std::string violations;
-  const auto positive = [&](double value, const char* name, const char* unit) {
-    if (!(value > 0.0) || !std::isfinite(value)) {
-      violations += std::string("RobotOptions.") + name + " = " + std::to_string(value) +
-                    ": must be a finite number > 0 (" + unit + ")\n";
-    }
-  };
-  positive(footprint_radius, "footprint_radius", "metres");
-  positive(wheel_base, "wheel_base", "metres");
-  positive(odometry_rate_hz, "odometry_rate_hz", "Hz");
-  positive(collision_step, "collision_step", "metres");
-  if (!(ground_clearance >= 0.0) || !std::isfinite(ground_clearance)) {
-    violations += "RobotOptions.ground_clearance = " + std::to_string(ground_clearance) +
-                  ": must be a finite number >= 0 (metres)\n";
-  }
-  if (collision_step > footprint_radius) {
-    violations += "RobotOptions.collision_step = " + std::to_string(collision_step) +
-                  ": must be <= footprint_radius (" + std::to_string(footprint_radius) + ")\n";
-  }
-  return violations;
-}
-
-RobotOptions RobotOptionsOf(const scenes::SceneDescription& scene) {
-  RobotOptions options;
-  options.footprint_radius = scene.robot.footprint_radius;
-  options.wheel_base = scene.robot.wheel_base;
-  options.odometry_rate_hz = scene.robot.odometry.rate_hz;
-  // A scene may ask for a footprint smaller than the default check spacing.
-  options.collision_step = std::min(options.collision_step, options.footprint_radius);
-  return options;
-}
-
-RobotPath DriveTrajectory(const scenes::SceneDescription& scene, const RobotOptions& options) {
-  ThrowIfInvalid(options.Validate());
-  if (!scene.trajectory || scene.trajectory->waypoints.size() < 2) {
-    throw InputError(Problem{.file = scene.source_file.string(),
-                             .key = "trajectory",
-                             .expected = "a trajectory with at least two waypoints to drive"});
-  }
-  const scenes::TrajectorySpec& trajectory = *scene.trajectory;
-  const std::vector<Eigen::Vector2d>& points = trajectory.waypoints;
-  const double speed = trajectory.speed;
-  const double turn_rate = 2.0 * speed / options.wheel_base;
-
-  if (options.check_collisions) {
-    FootprintChecker checker(scene, options);
-    std::vector<Problem> problems;
-    for (std::size_t i = 0; i + 1 < points.size(); ++i) {
-      if (auto hit = checker.FirstHit(points[i], points[i + 1])) {
-        problems.push_back(Problem{
-            .file = scene.source_file.string(),
-            .key =
-                "trajectory.waypoints[" + std::to_string(i) + "]..[" + std::to_string(i + 1) + "]",
-            .expected = "the robot (radius " + Format(options.footprint_radius, 2) + " m) hits " +
-                        hit->first + " at (" + Format(hit->second.x(), 2) + ", " +
-                        Format(hit->second.y(), 2) + ")"});
-      }
-    }
-    if (!problems.empty()) throw InputError(std::move(problems));
-  }
-
-  // Phases: drive segment 0, then for each later segment a turn (if the heading changes) and
-  // a drive.
+// The motion of a trajectory driven turn-then-drive: drive segment 0, then for each later
+// segment a turn (if the heading changes) and a drive.
+struct Motion {
   std::vector<Phase> phases;
   std::vector<double> segment_start_s;  // arc length at the start of each segment.
+  double duration = 0.0;                // seconds.
+  double length = 0.0;                  // metres.
+};
+
+Motion PlanMotion(const std::vector<Eigen::Vector2d>& points, double speed, double turn_rate) {
+  Motion motion;
   double t = 0.0;
   double s = 0.0;
   double heading = 0.0;
@@ -194,7 +139,7 @@ RobotPath DriveTrajectory(const scenes::SceneDescription& scene, const RobotOpti
                    .b = points[i],
                    .yaw0 = heading,
                    .yaw1 = heading + delta};
-        phases.push_back(turn);
+        motion.phases.push_back(turn);
         t = turn.t1;
       }
     }
@@ -209,41 +154,69 @@ RobotPath DriveTrajectory(const scenes::SceneDescription& scene, const RobotOpti
                 .b = points[i + 1],
                 .yaw0 = yaw,
                 .yaw1 = yaw};
-    phases.push_back(drive);
-    segment_start_s.push_back(s);
+    motion.phases.push_back(drive);
+    motion.segment_start_s.push_back(s);
     t = drive.t1;
     s += length;
     heading = yaw;
   }
-  RobotPath path;
-  path.duration = t;
-  path.length = s;
+  motion.duration = t;
+  motion.length = s;
+  return motion;
+}
 
-  // Frames at the poses of TrajectoryFramePoses, timed within their segment's drive.
-  const std::vector<Pose2> frame_poses = scene.TrajectoryFramePoses();
-  std::vector<std::pair<double, int>> frame_times;  // (time, drive phase index).
-  {
-    std::size_t segment = 0;
-    for (std::size_t k = 0; k < frame_poses.size(); ++k) {
-      const double frame_s = static_cast<double>(k) * trajectory.frame_spacing;
-      while (segment + 1 < segment_start_s.size() && frame_s >= segment_start_s[segment + 1]) {
-        ++segment;
-      }
-      const auto drive = std::find_if(phases.begin(), phases.end(), [&](const Phase& p) {
-        return !p.turn && p.segment == static_cast<int>(segment);
-      });
-      const double along =
-          std::clamp(frame_s - segment_start_s[segment], 0.0, (drive->b - drive->a).norm());
-      frame_times.emplace_back(drive->t0 + along / speed, static_cast<int>(drive - phases.begin()));
-      path.frames.push_back(RobotFrame{.timestamp = frame_times.back().first,
-                                       .T_world_robot = frame_poses[k],
-                                       .segment = static_cast<int>(segment)});
+// Throws InputError naming every segment along which the footprint hits geometry.
+void CheckFootprint(const scenes::SceneDescription& scene, double step) {
+  const std::vector<Eigen::Vector2d>& points = scene.trajectory->waypoints;
+  FootprintChecker checker(scene, step);
+  std::vector<Problem> problems;
+  for (std::size_t i = 0; i + 1 < points.size(); ++i) {
+    if (auto hit = checker.FirstHit(points[i], points[i + 1])) {
+      problems.push_back(Problem{
+          .file = scene.source_file.string(),
+          .key = "trajectory.waypoints[" + std::to_string(i) + "]..[" + std::to_string(i + 1) + "]",
+          .expected = "the robot (radius " + Format(scene.robot.footprint_radius_m, 2) +
+                      " m) hits " + hit->first + " at (" + Format(hit->second.x(), 2) + ", " +
+                      Format(hit->second.y(), 2) + ")"});
     }
   }
+  if (!problems.empty()) throw InputError(std::move(problems));
+}
 
-  // Reading times: phase boundaries and frames exactly, plus regular ticks away from them.
+// The frames at the poses of TrajectoryFramePoses, timed within their segment's drive, into
+// path.frames; returns each frame's (time, drive phase index).
+std::vector<std::pair<double, int>> PlaceFrames(const scenes::SceneDescription& scene,
+                                                const Motion& motion, RobotPath& path) {
+  const double speed = scene.trajectory->speed_mps;
+  const std::vector<Pose2> frame_poses = scene.TrajectoryFramePoses();
+  const std::vector<Phase>& phases = motion.phases;
+  const std::vector<double>& segment_start_s = motion.segment_start_s;
+  std::vector<std::pair<double, int>> frame_times;
+  std::size_t segment = 0;
+  for (std::size_t k = 0; k < frame_poses.size(); ++k) {
+    const double frame_s = static_cast<double>(k) * scene.trajectory->frame_spacing_m;
+    while (segment + 1 < segment_start_s.size() && frame_s >= segment_start_s[segment + 1]) {
+      ++segment;
+    }
+    const auto drive = std::find_if(phases.begin(), phases.end(), [&](const Phase& p) {
+      return !p.turn && p.segment == static_cast<int>(segment);
+    });
+    const double along =
+        std::clamp(frame_s - segment_start_s[segment], 0.0, (drive->b - drive->a).norm());
+    frame_times.emplace_back(drive->t0 + along / speed, static_cast<int>(drive - phases.begin()));
+    path.frames.push_back(RobotFrame{.timestamp = frame_times.back().first,
+                                     .T_world_robot = frame_poses[k],
+                                     .segment = static_cast<int>(segment)});
+  }
+  return frame_times;
+}
+
+// Reading times: phase boundaries and frames exactly, plus ticks at `rate_hz` away from them.
+std::vector<double> ReadingTimes(const Motion& motion,
+                                 const std::vector<std::pair<double, int>>& frame_times,
+                                 double rate_hz) {
   std::vector<double> times = {0.0};
-  for (const Phase& phase : phases) times.push_back(phase.t1);
+  for (const Phase& phase : motion.phases) times.push_back(phase.t1);
   for (const auto& [time, phase] : frame_times) times.push_back(time);
   std::sort(times.begin(), times.end());
   std::vector<double> exact;
@@ -251,18 +224,53 @@ RobotPath DriveTrajectory(const scenes::SceneDescription& scene, const RobotOpti
     if (exact.empty() || time - exact.back() > kTimeTolerance) exact.push_back(time);
   }
   std::vector<double> all = exact;
-  const double period = 1.0 / options.odometry_rate_hz;
+  const double period = 1.0 / rate_hz;
   for (long k = 1;; ++k) {
     const double tick = static_cast<double>(k) * period;
-    if (tick >= path.duration) break;
+    if (tick >= motion.duration) break;
     const auto next = std::lower_bound(exact.begin(), exact.end(), tick);
     const bool near_next = next != exact.end() && *next - tick <= kTimeTolerance;
     const bool near_previous = next != exact.begin() && tick - *(next - 1) <= kTimeTolerance;
     if (!near_next && !near_previous) all.push_back(tick);
   }
   std::sort(all.begin(), all.end());
+  return all;
+}
+
+}  // namespace
+
+std::string DriveOptions::Validate() const {
+  std::string violations;
+  if (!(collision_step_m > 0.0) || !std::isfinite(collision_step_m)) {
+    violations += "DriveOptions.collision_step_m = " + std::to_string(collision_step_m) +
+                  ": must be a finite number > 0 (metres)\n";
+  }
+  return violations;
+}
+
+RobotPath DriveTrajectory(const scenes::SceneDescription& scene, const DriveOptions& options) {
+  ThrowIfInvalid(scene.robot.Validate() + options.Validate());
+  if (!scene.trajectory || scene.trajectory->waypoints.size() < 2) {
+    throw InputError(Problem{.file = scene.source_file.string(),
+                             .key = "trajectory",
+                             .expected = "a trajectory with at least two waypoints to drive"});
+  }
+  const double speed = scene.trajectory->speed_mps;
+  const double turn_rate = 2.0 * speed / scene.robot.wheel_base_m;
+  if (options.check_collisions) {
+    // A scene may ask for a footprint smaller than the default check spacing.
+    CheckFootprint(scene, std::min(options.collision_step_m, scene.robot.footprint_radius_m));
+  }
+
+  const Motion motion = PlanMotion(scene.trajectory->waypoints, speed, turn_rate);
+  RobotPath path;
+  path.duration = motion.duration;
+  path.length = motion.length;
+  const std::vector<std::pair<double, int>> frame_times = PlaceFrames(scene, motion, path);
+  const std::vector<double> all = ReadingTimes(motion, frame_times, scene.robot.odometry.rate_hz);
 
   // Each reading's interval lies inside one phase: the phase containing its midpoint.
+  const std::vector<Phase>& phases = motion.phases;
   std::size_t phase = 0;
   path.odometry.push_back(OdometrySample{0.0, 0.0, 0.0});
   path.odometry_poses.push_back(scene.StartPose());

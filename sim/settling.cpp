@@ -113,6 +113,223 @@ bool Overlaps(btCollisionWorld& world, btCollisionShape& shape, const btTransfor
   return report.deepest < 0.0;
 }
 
+// The mesh clutter item `key` drops: its own, or its class's. Throws InputError for a class
+// that is not in the scene.
+scenes::MeshRef ClutterMesh(const scenes::SceneDescription& scene, const scenes::ClutterItem& item,
+                            const std::string& key) {
+  if (item.mesh) return *item.mesh;
+  const int class_index = item.class_id - 1;
+  if (class_index < 0 || class_index >= static_cast<int>(scene.classes.size())) {
+    throw InputError(Problem{.file = item.source.file,
+                             .line = item.source.line,
+                             .key = key + ".class",
+                             .value = item.class_name,
+                             .expected = "expected a class of the scene"});
+  }
+  return scene.classes[class_index].mesh;
+}
+
+// One clutter item's mesh, prepared once for all its copies.
+struct ClutterShape {
+  int clutter_index = 0;
+  std::string key;  // "clutter[1]".
+  scenes::MeshRef ref;
+  std::shared_ptr<const scenes::MeshAsset> asset;
+  Eigen::Vector3d centre;  // bounding-box centre of the scaled mesh.
+  Eigen::Vector3d size;    // bounding-box size of the scaled mesh.
+};
+
+// The convex hull of the scaled mesh around its bounding-box centre.
+std::unique_ptr<btConvexHullShape> MakeHull(const ClutterShape& shape, double scale,
+                                            double margin) {
+  auto hull = std::make_unique<btConvexHullShape>();
+  for (const scenes::MeshPart& part : shape.asset->parts) {
+    for (const Eigen::Vector3f& p : part.positions) {
+      const Eigen::Vector3d q = p.cast<double>() * scale - shape.centre;
+      hull->addPoint(btVector3(q.x(), q.y(), q.z()), /*recalculateLocalAabb=*/false);
+    }
+  }
+  hull->optimizeConvexHull();
+  hull->recalcLocalAabb();
+  hull->setMargin(margin);
+  return hull;
+}
+
+// A drop pose of `hull` that overlaps nothing in `world`. Throws InputError naming the item
+// when max_drop_attempts draws find none.
+btTransform DrawDropPose(btCollisionWorld& world, btConvexHullShape& hull,
+                         const scenes::ClutterItem& item, const std::string& key, int copy,
+                         const SettlingOptions& options, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> x(item.region_min.x(), item.region_max.x());
+  std::uniform_real_distribution<double> y(item.region_min.y(), item.region_max.y());
+  std::uniform_real_distribution<double> yaw(-kPi, kPi);
+  btTransform pose;
+  bool free = false;
+  for (int attempt = 0; attempt < options.max_drop_attempts && !free; ++attempt) {
+    const double px = x(rng), py = y(rng);
+    const btQuaternion rotation =
+        item.upright ? btQuaternion(btVector3(0, 0, 1), yaw(rng)) : RandomRotation(rng);
+    pose = btTransform(rotation, btVector3(px, py, item.drop_z_m));
+    free = !Overlaps(world, hull, pose);
+  }
+  if (!free) {
+    throw InputError(
+        Problem{.file = item.source.file,
+                .line = item.source.line,
+                .key = key,
+                .expected = "expected a drop region with room: no free pose for copy " +
+                            std::to_string(copy) + " in " +
+                            std::to_string(options.max_drop_attempts) + " draws"});
+  }
+  return pose;
+}
+
+// Copy `copy` of `shape`'s item at a free drop pose, added to `world` as body number `index`.
+std::unique_ptr<Body> DropCopy(btDiscreteDynamicsWorld& world, const ClutterShape& shape,
+                               const scenes::ClutterItem& item, int copy, int index,
+                               const SettlingOptions& options, std::mt19937_64& rng) {
+  auto body = std::make_unique<Body>();
+  body->clutter_index = shape.clutter_index;
+  body->copy = copy;
+  body->name = shape.key + " #" + std::to_string(copy);
+  body->mesh = shape.ref;
+  body->scale = item.scale;
+  body->centre_in_mesh = btVector3(shape.centre.x(), shape.centre.y(), shape.centre.z());
+  body->hull = MakeHull(shape, item.scale, options.hull_margin_m);
+  const btTransform pose = DrawDropPose(world, *body->hull, item, shape.key, copy, options, rng);
+  const double mass = options.density * shape.size.prod();
+  btVector3 inertia(0, 0, 0);
+  body->hull->calculateLocalInertia(mass, inertia);
+  btRigidBody::btRigidBodyConstructionInfo info(mass, nullptr, body->hull.get(), inertia);
+  info.m_startWorldTransform = pose;
+  info.m_friction = options.friction;
+  info.m_rollingFriction = options.rolling_friction;
+  info.m_spinningFriction = options.rolling_friction;
+  info.m_restitution = options.restitution;
+  body->body = std::make_unique<btRigidBody>(info);
+  // The rest test of Simulate decides when to stop; Bullet's sleeping could freeze a body
+  // mid-tip.
+  body->body->setActivationState(DISABLE_DEACTIVATION);
+  body->body->setUserIndex(index);
+  world.addRigidBody(body->body.get());
+  return body;
+}
+
+// Every copy of every clutter item of `scene`, dropped into `world` in clutter order.
+std::vector<std::unique_ptr<Body>> DropClutter(const scenes::SceneDescription& scene,
+                                               scenes::MeshCache& cache,
+                                               btDiscreteDynamicsWorld& world,
+                                               const SettlingOptions& options,
+                                               std::mt19937_64& rng) {
+  std::vector<std::unique_ptr<Body>> bodies;
+  for (std::size_t i = 0; i < scene.clutter.size(); ++i) {
+    const scenes::ClutterItem& item = scene.clutter[i];
+    ClutterShape shape{.clutter_index = static_cast<int>(i),
+                       .key = "clutter[" + std::to_string(i) + "]"};
+    shape.ref = ClutterMesh(scene, item, shape.key);
+    try {
+      shape.asset = cache.Get(shape.ref);
+    } catch (const InputError& error) {
+      throw InputError(Problem{.file = item.source.file,
+                               .line = item.source.line,
+                               .key = shape.key,
+                               .expected = error.what()});
+    }
+    shape.centre = (shape.asset->bounds.center().cast<double>()) * item.scale;
+    shape.size = shape.asset->bounds.sizes().cast<double>() * item.scale;
+    for (int copy = 0; copy < item.count; ++copy) {
+      bodies.push_back(
+          DropCopy(world, shape, item, copy, static_cast<int>(bodies.size()), options, rng));
+    }
+  }
+  return bodies;
+}
+
+// Steps `world` until every body has been at rest for rest_duration_s or max_time_s has run
+// out; sets result.simulated_time and result.at_rest.
+void Simulate(btDiscreteDynamicsWorld& world, const std::vector<std::unique_ptr<Body>>& bodies,
+              const SettlingOptions& options, SettlingResult& result) {
+  const long max_steps = static_cast<long>(std::ceil(options.max_time_s / options.time_step_s));
+  const long rest_steps =
+      static_cast<long>(std::ceil(options.rest_duration_s / options.time_step_s));
+  long quiet_steps = 0;
+  long step = 0;
+  result.at_rest = false;
+  for (; step < max_steps; ++step) {
+    // maxSubSteps = 0: exactly one step of time_step_s, no interpolation.
+    world.stepSimulation(options.time_step_s, 0);
+    const bool quiet = std::all_of(bodies.begin(), bodies.end(), [&](const auto& body) {
+      return body->body->getLinearVelocity().length() < options.rest_linear_speed_mps &&
+             body->body->getAngularVelocity().length() < options.rest_angular_speed_radps;
+    });
+    quiet_steps = quiet ? quiet_steps + 1 : 0;
+    if (quiet_steps > rest_steps) {
+      result.at_rest = true;
+      ++step;
+      break;
+    }
+  }
+  result.simulated_time = static_cast<double>(step) * options.time_step_s;
+}
+
+// Where `body` ended: pose, speeds, penetration and what it rests on.
+SettledItem Describe(const Body& body, const std::vector<std::unique_ptr<Body>>& bodies,
+                     internal::PhysicsScene& physics) {
+  btDiscreteDynamicsWorld& world = physics.world();
+  SettledItem settled;
+  settled.clutter_index = body.clutter_index;
+  settled.copy = body.copy;
+  settled.placement = PlacementOf(body.body->getWorldTransform(), body.centre_in_mesh, body.scale);
+  settled.linear_speed = body.body->getLinearVelocity().length();
+  settled.angular_speed = body.body->getAngularVelocity().length();
+  // The solver's contact manifolds, then a fresh narrow-phase test for the penetration.
+  ContactReport report;
+  report.self = body.body.get();
+  AddManifoldContacts(world, report);
+  world.contactTest(body.body.get(), report);
+  settled.penetration = std::max(0.0, -report.deepest);
+  if (!report.supports.empty()) {
+    const auto best =
+        std::max_element(report.supports.begin(), report.supports.end(),
+                         [](const auto& a, const auto& b) { return a.second < b.second; });
+    if (const internal::StaticEntry* entry = physics.EntryOf(*best->first)) {
+      settled.support = entry->name;
+    } else {
+      settled.support = bodies[static_cast<std::size_t>(best->first->getUserIndex())]->name;
+    }
+  }
+  return settled;
+}
+
+// Appends the settled copy to `scene`: a class copy as an object (the next instance id), a mesh
+// copy as a distractor; sets settled.is_object and settled.index.
+void AddToScene(const scenes::ClutterItem& item, int copy, SettledItem& settled,
+                scenes::SceneDescription& scene) {
+  scenes::Variation variation = item.variation;
+  variation.seed = DeriveSeed(item.variation.seed, 0, static_cast<std::uint64_t>(copy));
+  if (item.mesh) {
+    settled.is_object = false;
+    settled.index = static_cast<int>(scene.distractors.size());
+    scenes::Distractor distractor;
+    distractor.mesh = *item.mesh;
+    distractor.placement = settled.placement;
+    distractor.variation = variation;
+    distractor.source = item.source;
+    scene.distractors.push_back(std::move(distractor));
+  } else {
+    settled.is_object = true;
+    settled.index = static_cast<int>(scene.objects.size());
+    scenes::ObjectInstance object;
+    object.class_name = item.class_name;
+    object.class_id = item.class_id;
+    object.instance_id = settled.index + 1;
+    object.placement = settled.placement;
+    object.variation = variation;
+    object.source = item.source;
+    scene.objects.push_back(std::move(object));
+  }
+}
+
 }  // namespace
 
 std::string SettlingOptions::Validate() const {
@@ -123,16 +340,17 @@ std::string SettlingOptions::Validate() const {
                     ": must be " + what + "\n";
     }
   };
-  check(time_step > 0.0, "time_step", time_step, "> 0 (seconds)");
-  check(max_time > 0.0, "max_time", max_time, "> 0 (seconds)");
-  check(rest_linear_speed > 0.0, "rest_linear_speed", rest_linear_speed, "> 0 (m/s)");
-  check(rest_angular_speed > 0.0, "rest_angular_speed", rest_angular_speed, "> 0 (rad/s)");
-  check(rest_duration >= 0.0, "rest_duration", rest_duration, ">= 0 (seconds)");
+  check(time_step_s > 0.0, "time_step_s", time_step_s, "> 0 (seconds)");
+  check(max_time_s > 0.0, "max_time_s", max_time_s, "> 0 (seconds)");
+  check(rest_linear_speed_mps > 0.0, "rest_linear_speed_mps", rest_linear_speed_mps, "> 0 (m/s)");
+  check(rest_angular_speed_radps > 0.0, "rest_angular_speed_radps", rest_angular_speed_radps,
+        "> 0 (rad/s)");
+  check(rest_duration_s >= 0.0, "rest_duration_s", rest_duration_s, ">= 0 (seconds)");
   check(friction >= 0.0, "friction", friction, ">= 0");
   check(rolling_friction >= 0.0, "rolling_friction", rolling_friction, ">= 0");
   check(restitution >= 0.0 && restitution <= 1.0, "restitution", restitution, "in [0, 1]");
   check(density > 0.0, "density", density, "> 0 (kg/m^3)");
-  check(hull_margin > 0.0, "hull_margin", hull_margin, "> 0 (metres)");
+  check(hull_margin_m > 0.0, "hull_margin_m", hull_margin_m, "> 0 (metres)");
   check(max_drop_attempts >= 1, "max_drop_attempts", max_drop_attempts, ">= 1");
   return violations;
 }
@@ -149,165 +367,11 @@ SettlingResult SettleClutter(const scenes::SceneDescription& scene, const Settli
   scenes::MeshCache cache;
   internal::PhysicsScene physics(scene, cache);
   btDiscreteDynamicsWorld& world = physics.world();
-  std::vector<std::unique_ptr<Body>> bodies;
-
-  for (std::size_t i = 0; i < scene.clutter.size(); ++i) {
-    const scenes::ClutterItem& item = scene.clutter[i];
-    const std::string key = "clutter[" + std::to_string(i) + "]";
-    scenes::MeshRef ref;
-    if (item.mesh) {
-      ref = *item.mesh;
-    } else {
-      const int class_index = item.class_id - 1;
-      if (class_index < 0 || class_index >= static_cast<int>(scene.classes.size())) {
-        throw InputError(Problem{.file = item.source.file,
-                                 .line = item.source.line,
-                                 .key = key + ".class",
-                                 .value = item.class_name,
-                                 .expected = "expected a class of the scene"});
-      }
-      ref = scene.classes[class_index].mesh;
-    }
-    std::shared_ptr<const scenes::MeshAsset> asset;
-    try {
-      asset = cache.Get(ref);
-    } catch (const InputError& error) {
-      throw InputError(Problem{.file = item.source.file,
-                               .line = item.source.line,
-                               .key = key,
-                               .expected = error.what()});
-    }
-    const Eigen::Vector3d centre = (asset->bounds.center().cast<double>()) * item.scale;
-    const Eigen::Vector3d size = asset->bounds.sizes().cast<double>() * item.scale;
-    for (int copy = 0; copy < item.count; ++copy) {
-      auto body = std::make_unique<Body>();
-      body->clutter_index = static_cast<int>(i);
-      body->copy = copy;
-      body->name = key + " #" + std::to_string(copy);
-      body->mesh = ref;
-      body->scale = item.scale;
-      body->centre_in_mesh = btVector3(centre.x(), centre.y(), centre.z());
-      body->hull = std::make_unique<btConvexHullShape>();
-      for (const scenes::MeshPart& part : asset->parts) {
-        for (const Eigen::Vector3f& p : part.positions) {
-          const Eigen::Vector3d q = p.cast<double>() * item.scale - centre;
-          body->hull->addPoint(btVector3(q.x(), q.y(), q.z()), /*recalculateLocalAabb=*/false);
-        }
-      }
-      body->hull->optimizeConvexHull();
-      body->hull->recalcLocalAabb();
-      body->hull->setMargin(options.hull_margin);
-
-      // Draw a free drop pose.
-      std::uniform_real_distribution<double> x(item.region_min.x(), item.region_max.x());
-      std::uniform_real_distribution<double> y(item.region_min.y(), item.region_max.y());
-      std::uniform_real_distribution<double> yaw(-kPi, kPi);
-      btTransform pose;
-      bool free = false;
-      for (int attempt = 0; attempt < options.max_drop_attempts && !free; ++attempt) {
-        const double px = x(rng), py = y(rng);
-        const btQuaternion rotation =
-            item.upright ? btQuaternion(btVector3(0, 0, 1), yaw(rng)) : RandomRotation(rng);
-        pose = btTransform(rotation, btVector3(px, py, item.drop_z));
-        free = !Overlaps(world, *body->hull, pose);
-      }
-      if (!free) {
-        throw InputError(
-            Problem{.file = item.source.file,
-                    .line = item.source.line,
-                    .key = key,
-                    .expected = "expected a drop region with room: no free pose for copy " +
-                                std::to_string(copy) + " in " +
-                                std::to_string(options.max_drop_attempts) + " draws"});
-      }
-      const double mass = options.density * size.prod();
-      btVector3 inertia(0, 0, 0);
-      body->hull->calculateLocalInertia(mass, inertia);
-      btRigidBody::btRigidBodyConstructionInfo info(mass, nullptr, body->hull.get(), inertia);
-      info.m_startWorldTransform = pose;
-      info.m_friction = options.friction;
-      info.m_rollingFriction = options.rolling_friction;
-      info.m_spinningFriction = options.rolling_friction;
-      info.m_restitution = options.restitution;
-      body->body = std::make_unique<btRigidBody>(info);
-      // The rest test below decides when to stop; Bullet's sleeping could freeze a body
-      // mid-tip.
-      body->body->setActivationState(DISABLE_DEACTIVATION);
-      body->body->setUserIndex(static_cast<int>(bodies.size()));
-      world.addRigidBody(body->body.get());
-      bodies.push_back(std::move(body));
-    }
-  }
-
-  const long max_steps = static_cast<long>(std::ceil(options.max_time / options.time_step));
-  const long rest_steps = static_cast<long>(std::ceil(options.rest_duration / options.time_step));
-  long quiet_steps = 0;
-  long step = 0;
-  result.at_rest = false;
-  for (; step < max_steps; ++step) {
-    // maxSubSteps = 0: exactly one step of time_step, no interpolation.
-    world.stepSimulation(options.time_step, 0);
-    const bool quiet = std::all_of(bodies.begin(), bodies.end(), [&](const auto& body) {
-      return body->body->getLinearVelocity().length() < options.rest_linear_speed &&
-             body->body->getAngularVelocity().length() < options.rest_angular_speed;
-    });
-    quiet_steps = quiet ? quiet_steps + 1 : 0;
-    if (quiet_steps > rest_steps) {
-      result.at_rest = true;
-      ++step;
-      break;
-    }
-  }
-  result.simulated_time = static_cast<double>(step) * options.time_step;
-
+  const std::vector<std::unique_ptr<Body>> bodies = DropClutter(scene, cache, world, options, rng);
+  Simulate(world, bodies, options, result);
   for (const auto& body : bodies) {
-    const scenes::ClutterItem& item = scene.clutter[body->clutter_index];
-    SettledItem settled;
-    settled.clutter_index = body->clutter_index;
-    settled.copy = body->copy;
-    settled.placement =
-        PlacementOf(body->body->getWorldTransform(), body->centre_in_mesh, body->scale);
-    settled.linear_speed = body->body->getLinearVelocity().length();
-    settled.angular_speed = body->body->getAngularVelocity().length();
-    // The solver's contact manifolds, then a fresh narrow-phase test for the penetration.
-    ContactReport report;
-    report.self = body->body.get();
-    AddManifoldContacts(world, report);
-    world.contactTest(body->body.get(), report);
-    settled.penetration = std::max(0.0, -report.deepest);
-    if (!report.supports.empty()) {
-      const auto best =
-          std::max_element(report.supports.begin(), report.supports.end(),
-                           [](const auto& a, const auto& b) { return a.second < b.second; });
-      if (const internal::StaticEntry* entry = physics.EntryOf(*best->first)) {
-        settled.support = entry->name;
-      } else {
-        settled.support = bodies[static_cast<std::size_t>(best->first->getUserIndex())]->name;
-      }
-    }
-    scenes::Variation variation = item.variation;
-    variation.seed = DeriveSeed(item.variation.seed, 0, static_cast<std::uint64_t>(body->copy));
-    if (item.mesh) {
-      settled.is_object = false;
-      settled.index = static_cast<int>(result.scene.distractors.size());
-      scenes::Distractor distractor;
-      distractor.mesh = *item.mesh;
-      distractor.placement = settled.placement;
-      distractor.variation = variation;
-      distractor.source = item.source;
-      result.scene.distractors.push_back(std::move(distractor));
-    } else {
-      settled.is_object = true;
-      settled.index = static_cast<int>(result.scene.objects.size());
-      scenes::ObjectInstance object;
-      object.class_name = item.class_name;
-      object.class_id = item.class_id;
-      object.instance_id = settled.index + 1;
-      object.placement = settled.placement;
-      object.variation = variation;
-      object.source = item.source;
-      result.scene.objects.push_back(std::move(object));
-    }
+    SettledItem settled = Describe(*body, bodies, physics);
+    AddToScene(scene.clutter[body->clutter_index], body->copy, settled, result.scene);
     result.items.push_back(std::move(settled));
   }
   for (const auto& body : bodies) world.removeRigidBody(body->body.get());

@@ -11,19 +11,19 @@ namespace semloc::sim {
 // How SettleClutter simulates. Bullet rigid-body dynamics at a fixed step; the defaults settle
 // mugs, cups and boots dropped from a few decimetres in 1-3 simulated seconds.
 struct SettlingOptions {
-  double time_step = 1.0 / 240.0;  // seconds, > 0; fixed (no interpolation), so runs repeat.
-  double max_time = 15.0;          // seconds of simulated time, > 0, before giving up.
-  // At rest: every body below both speeds for rest_duration seconds in a row.
-  double rest_linear_speed = 0.005;  // m/s, > 0.
-  double rest_angular_speed = 0.05;  // rad/s, > 0.
-  double rest_duration = 0.5;        // seconds, >= 0.
-  double friction = 0.6;             // Coulomb coefficient of every surface, >= 0.
-  double rolling_friction = 0.002;   // >= 0; stops cups on their side rolling forever.
-  double restitution = 0.1;          // [0, 1].
-  double density = 500.0;            // kg/m^3 of the convex hulls, > 0 (only ratios matter).
-  // Bullet's contact margin of the dynamic hulls, metres, > 0. Resting bodies float at most the
-  // sum of this and the static 1 mm margin above their support.
-  double hull_margin = 0.001;
+  double time_step_s = 1.0 / 240.0;  // > 0; fixed (no interpolation), so runs repeat.
+  double max_time_s = 15.0;          // simulated time, > 0, before giving up.
+  // At rest: every body below both speeds for rest_duration_s in a row.
+  double rest_linear_speed_mps = 0.005;    // > 0.
+  double rest_angular_speed_radps = 0.05;  // > 0.
+  double rest_duration_s = 0.5;            // >= 0.
+  double friction = 0.6;                   // Coulomb coefficient of every surface, >= 0.
+  double rolling_friction = 0.002;         // >= 0; stops cups on their side rolling forever.
+  double restitution = 0.1;                // [0, 1].
+  double density = 500.0;                  // kg/m^3 of the convex hulls, > 0 (only ratios matter).
+  // Bullet's contact margin of the dynamic hulls, > 0. Resting bodies float at most the sum of
+  // this and the static 1 mm margin above their support.
+  double hull_margin_m = 0.001;
   // A drop pose that already overlaps something is drawn again, at most this often (>= 1).
   int max_drop_attempts = 100;
 
@@ -55,11 +55,11 @@ struct SettlingResult {
   scenes::SceneDescription scene;
   std::vector<SettledItem> items;  // in clutter order, copies in order.
   double simulated_time = 0.0;     // seconds.
-  bool at_rest = false;            // false if max_time ran out first.
+  bool at_rest = false;            // false if max_time_s ran out first.
 };
 
 // Drops every clutter copy of `scene` at a random pose drawn from `rng` (position uniform in
-// its region at drop_z; yaw uniform, or a uniformly random rotation unless upright), redrawing
+// its region at drop_z_m; yaw uniform, or a uniformly random rotation unless upright), redrawing
 // poses that overlap the geometry or earlier copies, and simulates them together with Bullet
 // (convex hulls of the meshes, centred on their bounding boxes as the centre of mass, against
 // static BVH triangle meshes of the structure, objects, distractors and a floor plane at

@@ -14,7 +14,7 @@ struct Simulator::Impl {
   bool compute_visible_fraction;
 
   Impl(const scenes::SceneDescription& scene, const SimulatorOptions& options)
-      : camera_height(scene.robot.camera_height),
+      : camera_height(scene.robot.camera_height_m),
         world(scene),
         renderer(world, options.renderer),
         compute_visible_fraction(options.compute_visible_fraction) {}

@@ -41,7 +41,7 @@ class Simulator {
   Simulator(const Simulator&) = delete;
   Simulator& operator=(const Simulator&) = delete;
 
-  // Renders the panorama at T_world_robot (camera at scene.robot.camera_height) with `camera`,
+  // Renders the panorama at T_world_robot (camera at scene.robot.camera_height_m) with `camera`,
   // plus its ground truth (ComputeAnnotations). Throws InputError if `camera` is invalid.
   RenderedFrame Render(const Pose2& T_world_robot, const PanoramaCamera& camera);
   // The same into `frame`, reusing its image storage when sizes match (for frame loops).

@@ -186,20 +186,13 @@ void EmitClutter(YAML::Emitter& out, const ClutterItem& item) {
   Numbers(out, item.region_max);
   out << YAML::EndMap;
   out << YAML::Key << "drop_z" << YAML::Value;
-  Number(out, item.drop_z);
+  Number(out, item.drop_z_m);
   out << YAML::Key << "orientation" << YAML::Value << (item.upright ? "upright" : "random");
   EmitVariation(out, item.variation);
   out << YAML::EndMap;
 }
 
-}  // namespace
-
-std::string SceneToYaml(const SceneDescription& scene) {
-  YAML::Emitter out;
-  out << YAML::BeginMap;
-  out << YAML::Key << "format" << YAML::Value << internal::kSceneFormat;
-  out << YAML::Key << "name" << YAML::Value << scene.name;
-
+void EmitGeometry(YAML::Emitter& out, const SceneDescription& scene) {
   out << YAML::Key << "floor" << YAML::Value << YAML::Flow << YAML::BeginMap;
   out << YAML::Key << "min" << YAML::Value;
   Numbers(out, scene.floor_min);
@@ -207,7 +200,7 @@ std::string SceneToYaml(const SceneDescription& scene) {
   Numbers(out, scene.floor_max);
   out << YAML::EndMap;
   out << YAML::Key << "ceiling_height" << YAML::Value;
-  Number(out, scene.ceiling_height);
+  Number(out, scene.ceiling_height_m);
   EmitVariation(out, scene.variation);
 
   out << YAML::Key << "structure" << YAML::Value << YAML::BeginSeq;
@@ -245,59 +238,56 @@ std::string SceneToYaml(const SceneDescription& scene) {
     out << YAML::EndMap;
   }
   out << YAML::EndSeq;
+}
 
+void EmitRobot(YAML::Emitter& out, const RobotModel& robot, const Pose2& start) {
   out << YAML::Key << "robot" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "camera_height" << YAML::Value;
-  Number(out, scene.robot.camera_height);
+  Number(out, robot.camera_height_m);
   out << YAML::Key << "start" << YAML::Value << YAML::Flow << YAML::BeginMap;
   out << YAML::Key << "xy" << YAML::Value;
-  Numbers(out, Eigen::Vector2d(scene.robot.start.x, scene.robot.start.y));
+  Numbers(out, Eigen::Vector2d(start.x, start.y));
   out << YAML::Key << "yaw_deg" << YAML::Value;
-  Degrees(out, scene.robot.start.yaw);
+  Degrees(out, start.yaw);
   out << YAML::EndMap;
   out << YAML::Key << "footprint_radius" << YAML::Value;
-  Number(out, scene.robot.footprint_radius);
+  Number(out, robot.footprint_radius_m);
   out << YAML::Key << "wheel_base" << YAML::Value;
-  Number(out, scene.robot.wheel_base);
+  Number(out, robot.wheel_base_m);
   out << YAML::Key << "odometry" << YAML::Value << YAML::Flow << YAML::BeginMap;
   out << YAML::Key << "rate_hz" << YAML::Value;
-  Number(out, scene.robot.odometry.rate_hz);
+  Number(out, robot.odometry.rate_hz);
   out << YAML::Key << "sigma_v" << YAML::Value;
-  Number(out, scene.robot.odometry.sigma_v);
+  Number(out, robot.odometry.sigma_v_mps);
   out << YAML::Key << "sigma_w_deg" << YAML::Value;
-  Degrees(out, scene.robot.odometry.sigma_w);
+  Degrees(out, robot.odometry.sigma_w_radps);
   out << YAML::EndMap << YAML::EndMap;
+}
 
-  if (scene.trajectory) {
-    out << YAML::Key << "trajectory" << YAML::Value << YAML::BeginMap;
-    out << YAML::Key << "waypoints" << YAML::Value << YAML::Flow << YAML::BeginSeq;
-    for (const Eigen::Vector2d& waypoint : scene.trajectory->waypoints) Numbers(out, waypoint);
-    out << YAML::EndSeq;
-    out << YAML::Key << "speed" << YAML::Value;
-    Number(out, scene.trajectory->speed);
-    out << YAML::Key << "frame_spacing" << YAML::Value;
-    Number(out, scene.trajectory->frame_spacing);
-    out << YAML::EndMap;
-  }
+void EmitTrajectory(YAML::Emitter& out, const TrajectorySpec& trajectory) {
+  out << YAML::Key << "trajectory" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "waypoints" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+  for (const Eigen::Vector2d& waypoint : trajectory.waypoints) Numbers(out, waypoint);
+  out << YAML::EndSeq;
+  out << YAML::Key << "speed" << YAML::Value;
+  Number(out, trajectory.speed_mps);
+  out << YAML::Key << "frame_spacing" << YAML::Value;
+  Number(out, trajectory.frame_spacing_m);
+  out << YAML::EndMap;
+}
 
-  if (!scene.clutter.empty()) {
-    out << YAML::Key << "clutter" << YAML::Value << YAML::BeginSeq;
-    for (const ClutterItem& item : scene.clutter) EmitClutter(out, item);
-    out << YAML::EndSeq;
-  }
-
-  EmitSensors(out, scene.sensors);
-
+void EmitLighting(YAML::Emitter& out, const LightingSpec& lighting) {
   out << YAML::Key << "lighting" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "sun_direction" << YAML::Value;
-  Numbers(out, scene.lighting.sun_direction);
+  Numbers(out, lighting.sun_direction);
   out << YAML::Key << "sun_intensity" << YAML::Value;
-  Number(out, scene.lighting.sun_intensity);
+  Number(out, lighting.sun_intensity);
   out << YAML::Key << "ambient" << YAML::Value;
-  Number(out, scene.lighting.ambient);
+  Number(out, lighting.ambient);
   out << YAML::EndMap;
+}
 
-  const DegradationSpec& degradations = scene.degradations;
+void EmitDegradations(YAML::Emitter& out, const DegradationModel& degradations) {
   out << YAML::Key << "degradations" << YAML::Value << YAML::BeginMap;
   const auto degradation = [&](const char* key, double value) {
     out << YAML::Key << key << YAML::Value;
@@ -314,7 +304,26 @@ std::string SceneToYaml(const SceneDescription& scene) {
   degradation("lighting_variation", degradations.lighting_variation);
   out << YAML::Key << "lighting_cycles" << YAML::Value << degradations.lighting_cycles;
   out << YAML::EndMap;
+}
 
+}  // namespace
+
+std::string SceneToYaml(const SceneDescription& scene) {
+  YAML::Emitter out;
+  out << YAML::BeginMap;
+  out << YAML::Key << "format" << YAML::Value << internal::kSceneFormat;
+  out << YAML::Key << "name" << YAML::Value << scene.name;
+  EmitGeometry(out, scene);
+  EmitRobot(out, scene.robot, scene.robot_start);
+  if (scene.trajectory) EmitTrajectory(out, *scene.trajectory);
+  if (!scene.clutter.empty()) {
+    out << YAML::Key << "clutter" << YAML::Value << YAML::BeginSeq;
+    for (const ClutterItem& item : scene.clutter) EmitClutter(out, item);
+    out << YAML::EndSeq;
+  }
+  EmitSensors(out, scene.sensors);
+  EmitLighting(out, scene.lighting);
+  EmitDegradations(out, scene.degradations);
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }

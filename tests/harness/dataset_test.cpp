@@ -151,7 +151,7 @@ TEST_F(DatasetTest, ReaderReturnsExactlyWhatTheLiveSimulationProduces) {
   EXPECT_FALSE(reader.meta().degradation.empty());
 
   const scenes::SceneDescription scene = scenes::LoadScene(kStationLasers);
-  const sim::RobotPath path = sim::DriveTrajectory(scene, sim::RobotOptionsOf(scene));
+  const sim::RobotPath path = sim::DriveTrajectory(scene);
   sim::Simulator simulator(scene);
   const sim::LaserScanner scanner(simulator.world());
   const std::vector<DatasetLaser> lasers = DatasetLasersOf(
@@ -219,7 +219,7 @@ TEST_F(DatasetTest, ReaderReturnsExactlyWhatTheLiveSimulationProduces) {
     // the frame.
     const size_t next = std::min(path.frames[i].odometry_index + 1, path.odometry.size() - 1);
     Panorama degraded = live.panorama;
-    sim::ApplyDegradations(sim::DegradationOptionsOf(scene),
+    sim::ApplyDegradations(scene.degradations,
                            sim::CameraMotion{.linear_speed = path.odometry[next].v,
                                              .angular_speed = path.odometry[next].w},
                            rng, degraded);

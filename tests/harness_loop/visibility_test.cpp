@@ -29,14 +29,14 @@ double Agreement(const FloorPlanBuildOptions& plan_options) {
   const ObjectMap map = scene.MakeObjectMap();
   localization::ParticleFilterOptions options;
   options.num_particles = 1;
-  options.camera_height_m = scene.robot.camera_height;
+  options.camera_height_m = scene.robot.camera_height_m;
   const localization::ParticleFilter model(options, map, std::mt19937_64(0),
                                            BuildFloorPlan(scene, plan_options));
   PanoramaCamera camera = scene.sensors.panorama;
   camera.width = 1024;
   camera.height = 256;
   sim::Simulator simulator(scene);
-  const sim::RobotPath path = sim::DriveTrajectory(scene, sim::RobotOptionsOf(scene));
+  const sim::RobotPath path = sim::DriveTrajectory(scene);
   constexpr double kMinFraction = 0.2;
   std::map<std::string, std::array<int, 3>>
       by_class;  // agree, expected-not-seen, seen-not-expected
@@ -46,8 +46,8 @@ double Agreement(const FloorPlanBuildOptions& plan_options) {
     for (size_t l = 0; l < map.landmarks.size(); ++l) {
       const Landmark& landmark = map.landmarks[l];
       const double range =
-          (landmark.xyz_world -
-           Eigen::Vector3d(frame.T_world_robot.x, frame.T_world_robot.y, scene.robot.camera_height))
+          (landmark.xyz_world - Eigen::Vector3d(frame.T_world_robot.x, frame.T_world_robot.y,
+                                                scene.robot.camera_height_m))
               .norm();
       if (range > options.visibility_range_m) continue;
       double fraction = 0.0;

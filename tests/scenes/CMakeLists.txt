@@ -1,3 +1,4 @@
 semloc_add_test(scenes_test
-  SOURCES scene_test.cpp
+  SOURCES scene_test.cpp scene_errors_test.cpp scene_to_yaml_test.cpp
+          scene_test_util.h
   LIBS semloc::scenes)

@@ -370,7 +370,7 @@ TEST(ShippedScenes, StationHasTheLandmarksAndPathOfTheBrief) {
   EXPECT_GE(count["ticket_machine"], 4);
   ASSERT_TRUE(scene.trajectory.has_value());
   EXPECT_GE(scene.TrajectoryFramePoses().size(), 40u);
-  EXPECT_DOUBLE_EQ(scene.trajectory->frame_spacing, 2.0);
+  EXPECT_DOUBLE_EQ(scene.trajectory->frame_spacing_m, 2.0);
 }
 
 // The station is near-symmetric but has no exact global twin (station.yaml header): turned 180

@@ -29,7 +29,7 @@ TEST_P(AssimpModelTest, LoadsAndRendersAsALandmarkInFrontOfTheCamera) {
   ref.scale = 1.0 / unit.bounds.sizes().maxCoeff();
   const scenes::MeshAsset scaled = scenes::LoadMeshAsset(ref);
   scenes::SceneDescription scene = testing::EmptyScene();
-  const Eigen::Vector3d target(3.0, 0.0, scene.robot.camera_height);
+  const Eigen::Vector3d target(3.0, 0.0, scene.robot.camera_height_m);
   const int id =
       testing::AddLandmark(scene, "model", ref, target - scaled.bounds.center().cast<double>());
 

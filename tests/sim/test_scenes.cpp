@@ -46,8 +46,8 @@ scenes::SceneDescription EmptyScene() {
   scene.name = "sim-test";
   scene.floor_min = Eigen::Vector2d(-20, -20);
   scene.floor_max = Eigen::Vector2d(20, 20);
-  scene.ceiling_height = 5.0;
-  scene.robot.camera_height = 1.6;
+  scene.ceiling_height_m = 5.0;
+  scene.robot.camera_height_m = 1.6;
   return scene;
 }
 

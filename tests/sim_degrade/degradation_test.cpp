@@ -64,17 +64,17 @@ Moments MomentsOf(const ImageRgb8& image, int row_begin = 0, int row_end = -1) {
   return {mean, sum_sq / n - mean * mean};
 }
 
-Moments Degrade(Panorama panorama, const DegradationOptions& options, std::uint64_t seed = 7) {
+Moments Degrade(Panorama panorama, const DegradationModel& options, std::uint64_t seed = 7) {
   std::mt19937_64 rng(seed);
   ApplyDegradations(options, {}, rng, panorama);
   return MomentsOf(panorama.rgb);
 }
 
-TEST(Degradations, DefaultOptionsLeaveTheImageByteIdenticalAndDrawNothing) {
+TEST(Degradations, TheDefaultModelLeavesTheImageByteIdenticalAndDrawsNothing) {
   const Panorama input = NoisePanorama(256, 64, 0, 255, 1);
   Panorama output = input;
   std::mt19937_64 rng(5), untouched(5);
-  const DegradationOptions options;
+  const DegradationModel options;
   EXPECT_TRUE(options.IsIdentity());
   ApplyDegradations(options, {.linear_speed = 1.5, .angular_speed = 0.8}, rng, output);
   EXPECT_EQ(output.rgb, input.rgb);
@@ -96,13 +96,13 @@ TEST(Degradations, GroundTruthChannelsStayExact) {
     input.class_id.data[i] = static_cast<std::uint16_t>(i % 5);
     input.instance_id.data[i] = static_cast<std::uint16_t>(i % 11);
   }
-  const DegradationOptions options{.exposure_time_s = 0.03,
-                                   .gaussian_sigma = 2.0,
-                                   .shot_noise_scale = 0.2,
-                                   .exposure_gain = 1.1,
-                                   .gamma = 1.1,
-                                   .downsample_factor = 1.5,
-                                   .lighting_variation = 0.1};
+  const DegradationModel options{.exposure_time_s = 0.03,
+                                 .gaussian_sigma = 2.0,
+                                 .shot_noise_scale = 0.2,
+                                 .exposure_gain = 1.1,
+                                 .gamma = 1.1,
+                                 .downsample_factor = 1.5,
+                                 .lighting_variation = 0.1};
   std::mt19937_64 rng(9);
   const Panorama output =
       Degraded(input, options, {.linear_speed = 1.0, .angular_speed = 0.5}, rng);
@@ -269,7 +269,7 @@ TEST(MotionBlur, TranslationBlursLinesBesideTheRobotAndNotAhead) {
   const double length_px = width / (2.0 * kPi) * (1.0 / 2.0) * t;  // 1 m/s at 2 m: 8.15 px.
   Panorama side = Line(width, height, 256, 2.0f);
   Panorama ahead = Line(width, height, 512, 2.0f);
-  const DegradationOptions options{.exposure_time_s = t};
+  const DegradationModel options{.exposure_time_s = t};
   std::mt19937_64 rng(1);
   ApplyDegradations(options, {.linear_speed = 1.0}, rng, side);
   ApplyDegradations(options, {.linear_speed = 1.0}, rng, ahead);
@@ -337,7 +337,7 @@ TEST(LowerResolution, AColumnPatternAtTheNewNyquistVanishes) {
 
 TEST(LightingVariation, GainFieldIsBoundedSmoothAndPeriodicAcrossTheSeam) {
   const int width = 1024, height = 256;
-  const DegradationOptions options{.lighting_variation = 0.2, .lighting_cycles = 3};
+  const DegradationModel options{.lighting_variation = 0.2, .lighting_cycles = 3};
   std::mt19937_64 rng(4);
   const ImageF32 gain = LightingGainField(width, height, options, rng);
   // Each harmonic's slope is at most 2 pi cycles per width (or height), and they are averaged.
@@ -363,7 +363,7 @@ TEST(LightingVariation, GainFieldIsBoundedSmoothAndPeriodicAcrossTheSeam) {
 }
 
 TEST(LightingVariation, MultipliesFlatGreyByTheGainField) {
-  const DegradationOptions options{.lighting_variation = 0.3};
+  const DegradationModel options{.lighting_variation = 0.3};
   std::mt19937_64 field_rng(6), image_rng(6);
   const ImageF32 gain = LightingGainField(128, 32, options, field_rng);
   Panorama panorama = FlatPanorama(128, 32, 100);
@@ -373,7 +373,7 @@ TEST(LightingVariation, MultipliesFlatGreyByTheGainField) {
   }
 }
 
-DegradationOptions EveryStage() {
+DegradationModel EveryStage() {
   return {.exposure_time_s = 0.02,
           .gaussian_sigma = 1.5,
           .shot_noise_scale = 0.1,
@@ -400,34 +400,34 @@ TEST(Degradations, SameSeedGivesIdenticalBytesAndAnotherSeedDiffers) {
   EXPECT_GT(differing, first.rgb.data.size() / 4);
 }
 
-TEST(DegradationOptions, ValidateReportsEveryViolation) {
-  const DegradationOptions options{.exposure_time_s = -0.1,
-                                   .max_motion_blur_px = 0.5,
-                                   .gaussian_sigma = -1.0,
-                                   .shot_noise_scale = std::nan(""),
-                                   .exposure_gain = 0.0,
-                                   .exposure_ev = std::numeric_limits<double>::infinity(),
-                                   .gamma = -2.0,
-                                   .downsample_factor = 0.5,
-                                   .lighting_variation = 1.0,
-                                   .lighting_cycles = 0};
+TEST(DegradationModel, ValidateReportsEveryViolation) {
+  const DegradationModel options{.exposure_time_s = -0.1,
+                                 .max_motion_blur_px = 0.5,
+                                 .gaussian_sigma = -1.0,
+                                 .shot_noise_scale = std::nan(""),
+                                 .exposure_gain = 0.0,
+                                 .exposure_ev = std::numeric_limits<double>::infinity(),
+                                 .gamma = -2.0,
+                                 .downsample_factor = 0.5,
+                                 .lighting_variation = 1.0,
+                                 .lighting_cycles = 0};
   const std::string message = options.Validate();
-  EXPECT_THAT(message, HasSubstr("DegradationOptions.exposure_time_s = -0.1: must be >= 0"));
-  EXPECT_THAT(message, HasSubstr("DegradationOptions.max_motion_blur_px = 0.5: must be >= 1"));
-  EXPECT_THAT(message, HasSubstr("DegradationOptions.gaussian_sigma = -1: must be >= 0"));
-  EXPECT_THAT(message, HasSubstr("DegradationOptions.shot_noise_scale = nan: must be >= 0"));
-  EXPECT_THAT(message, HasSubstr("DegradationOptions.exposure_gain = 0: must be > 0"));
-  EXPECT_THAT(message, HasSubstr("DegradationOptions.exposure_ev = inf: must be finite"));
-  EXPECT_THAT(message, HasSubstr("DegradationOptions.gamma = -2: must be > 0"));
-  EXPECT_THAT(message, HasSubstr("DegradationOptions.downsample_factor = 0.5: must be >= 1"));
-  EXPECT_THAT(message, HasSubstr("DegradationOptions.lighting_variation = 1: must be in [0, 1)"));
-  EXPECT_THAT(message, HasSubstr("DegradationOptions.lighting_cycles = 0: must be in [1, 64]"));
+  EXPECT_THAT(message, HasSubstr("DegradationModel.exposure_time_s = -0.1: must be >= 0"));
+  EXPECT_THAT(message, HasSubstr("DegradationModel.max_motion_blur_px = 0.5: must be >= 1"));
+  EXPECT_THAT(message, HasSubstr("DegradationModel.gaussian_sigma = -1: must be >= 0"));
+  EXPECT_THAT(message, HasSubstr("DegradationModel.shot_noise_scale = nan: must be >= 0"));
+  EXPECT_THAT(message, HasSubstr("DegradationModel.exposure_gain = 0: must be > 0"));
+  EXPECT_THAT(message, HasSubstr("DegradationModel.exposure_ev = inf: must be finite"));
+  EXPECT_THAT(message, HasSubstr("DegradationModel.gamma = -2: must be > 0"));
+  EXPECT_THAT(message, HasSubstr("DegradationModel.downsample_factor = 0.5: must be >= 1"));
+  EXPECT_THAT(message, HasSubstr("DegradationModel.lighting_variation = 1: must be in [0, 1)"));
+  EXPECT_THAT(message, HasSubstr("DegradationModel.lighting_cycles = 0: must be in [1, 64]"));
   EXPECT_EQ(std::count(message.begin(), message.end(), '\n'), 10);
-  EXPECT_EQ(DegradationOptions{}.Validate(), "");
+  EXPECT_EQ(DegradationModel{}.Validate(), "");
   EXPECT_EQ(EveryStage().Validate(), "");
 }
 
-TEST(DegradationOptions, ApplyThrowsOnInvalidOptionsAndMismatchedImages) {
+TEST(Degradations, ApplyThrowsOnAnInvalidModelAndMismatchedImages) {
   Panorama panorama = FlatPanorama(64, 16, 100);
   std::mt19937_64 rng(1);
   EXPECT_THROW(ApplyDegradations({.gamma = 0.0}, {}, rng, panorama), InputError);

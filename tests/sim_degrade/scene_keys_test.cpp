@@ -1,4 +1,4 @@
-// The `degradations:` scene keys (scenes/README.md) reach DegradationOptions, bad values are
+// The `degradations:` scene keys (scenes/README.md) reach DegradationModel, bad values are
 // reported with file:line, and the shipped scenes degrade mildly.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -51,7 +51,7 @@ const std::string kEveryKey =
     "  lighting_variation: 0.08\n"
     "  lighting_cycles: 3\n";
 
-void ExpectEveryKey(const DegradationOptions& options) {
+void ExpectEveryKey(const DegradationModel& options) {
   EXPECT_EQ(options.exposure_time_s, 0.02);
   EXPECT_EQ(options.max_motion_blur_px, 32.0);
   EXPECT_EQ(options.gaussian_sigma, 1.5);
@@ -67,14 +67,14 @@ void ExpectEveryKey(const DegradationOptions& options) {
 TEST(DegradationKeys, EveryKeyReachesTheOptions) {
   const scenes::SceneDescription scene =
       scenes::LoadScene(WriteScene("every_key.yaml", kHeader + kEveryKey));
-  const DegradationOptions options = DegradationOptionsOf(scene);
+  const DegradationModel options = scene.degradations;
   ExpectEveryKey(options);
   EXPECT_EQ(options.Validate(), "");
 }
 
 TEST(DegradationKeys, AbsentSectionMeansNoDegradation) {
   const scenes::SceneDescription scene = scenes::LoadScene(WriteScene("none.yaml", kHeader));
-  EXPECT_TRUE(DegradationOptionsOf(scene).IsIdentity());
+  EXPECT_TRUE(scene.degradations.IsIdentity());
 }
 
 TEST(DegradationKeys, SceneToYamlWritesThemBack) {
@@ -82,7 +82,7 @@ TEST(DegradationKeys, SceneToYamlWritesThemBack) {
       scenes::LoadScene(WriteScene("every_key.yaml", kHeader + kEveryKey));
   const scenes::SceneDescription again =
       scenes::LoadScene(WriteScene("resolved.yaml", scenes::SceneToYaml(scene)));
-  ExpectEveryKey(DegradationOptionsOf(again));
+  ExpectEveryKey(again.degradations);
 }
 
 TEST(DegradationKeys, ReportsBadKeysAndValuesWithFileAndLine) {
@@ -116,7 +116,7 @@ TEST(DegradationKeys, RejectsASectionThatIsNotAMap) {
 }
 
 // Mild: visible noise and blur, but nothing a detector should not cope with.
-void ExpectMild(const DegradationOptions& options) {
+void ExpectMild(const DegradationModel& options) {
   EXPECT_EQ(options.Validate(), "");
   EXPECT_FALSE(options.IsIdentity());
   EXPECT_GT(options.gaussian_sigma, 0.0);
@@ -134,7 +134,7 @@ TEST(DegradationKeys, ShippedScenesDegradeMildly) {
     SCOPED_TRACE(name);
     const scenes::SceneDescription scene =
         scenes::LoadScene(fs::path(SEMLOC_SOURCE_DIR) / "scenes" / name, {.check_meshes = false});
-    ExpectMild(DegradationOptionsOf(scene));
+    ExpectMild(scene.degradations);
   }
 }
 

@@ -46,7 +46,7 @@ scenes::SceneDescription BoxRoomScene() {
   scene.name = "box-room";
   scene.floor_min = Eigen::Vector2d(0, 0);
   scene.floor_max = Eigen::Vector2d(kRoomX, kRoomY);
-  scene.ceiling_height = kRoomZ;
+  scene.ceiling_height_m = kRoomZ;
   const double t = 0.2;
   const Eigen::Vector3d centre(kRoomX / 2, kRoomY / 2, kRoomZ / 2);
   AddBox(scene, {kRoomX + 2 * t, kRoomY + 2 * t, t}, {centre.x(), centre.y(), -t / 2});
@@ -56,8 +56,8 @@ scenes::SceneDescription BoxRoomScene() {
   AddBox(scene, {kRoomX, t, kRoomZ}, {centre.x(), -t / 2, centre.z()});
   AddBox(scene, {kRoomX, t, kRoomZ}, {centre.x(), kRoomY + t / 2, centre.z()});
   AddBox(scene, kPillarMax - kPillarMin, 0.5 * (kPillarMin + kPillarMax));
-  scene.robot.camera_height = 1.6;
-  scene.robot.start = Pose2{.x = 2.0, .y = 1.5, .yaw = 0.0};
+  scene.robot.camera_height_m = 1.6;
+  scene.robot_start = Pose2{.x = 2.0, .y = 1.5, .yaw = 0.0};
   return scene;
 }
 

@@ -20,8 +20,8 @@ const char* const kStation = SEMLOC_SOURCE_DIR "/scenes/station.yaml";
 
 // End-pose errors of `runs` noisy dead reckonings of `truth` (x, y, yaw; world frame).
 std::vector<Eigen::Vector3d> EndErrors(const Pose2& start, const std::vector<OdometrySample>& truth,
-                                       const Pose2& end, const OdometryNoiseOptions& noise,
-                                       int runs, std::uint64_t seed) {
+                                       const Pose2& end, const OdometryModel& noise, int runs,
+                                       std::uint64_t seed) {
   std::vector<Eigen::Vector3d> errors;
   for (int run = 0; run < runs; ++run) {
     std::mt19937_64 rng(seed + static_cast<std::uint64_t>(run));
@@ -70,21 +70,22 @@ TEST(DeadReckon, RejectsTimestampsThatDoNotIncrease) {
               testing::ThrowsMessage<InputError>(testing::HasSubstr("odometry[2]")));
 }
 
-TEST(OdometryNoiseOptions, ValidateNamesEveryNegativeSigma) {
-  const OdometryNoiseOptions options{.sigma_v = -1.0, .sigma_w = -2.0};
-  EXPECT_THAT(options.Validate(), testing::HasSubstr("OdometryNoiseOptions.sigma_v = -1"));
-  EXPECT_THAT(options.Validate(), testing::HasSubstr("OdometryNoiseOptions.sigma_w = -2"));
+TEST(OdometryModel, ValidateNamesEveryBadValue) {
+  const OdometryModel model{.rate_hz = 0.0, .sigma_v_mps = -1.0, .sigma_w_radps = -2.0};
+  EXPECT_THAT(model.Validate(), testing::HasSubstr("OdometryModel.rate_hz = 0"));
+  EXPECT_THAT(model.Validate(), testing::HasSubstr("OdometryModel.sigma_v_mps = -1"));
+  EXPECT_THAT(model.Validate(), testing::HasSubstr("OdometryModel.sigma_w_radps = -2"));
+  EXPECT_EQ(OdometryModel{}.Validate(), "");
 }
 
 // Must show: odometry with zero noise reproduces the ground truth exactly.
 TEST(Odometry, WithZeroNoiseDeadReckoningReproducesTheStationGroundTruth) {
   const scenes::SceneDescription scene = scenes::LoadScene(kStation);
-  RobotOptions options = RobotOptionsOf(scene);
-  options.check_collisions = false;  // robot_test.cpp checks the footprint.
-  const RobotPath path = DriveTrajectory(scene, options);
+  // robot_test.cpp checks the footprint.
+  const RobotPath path = DriveTrajectory(scene, DriveOptions{.check_collisions = false});
   std::mt19937_64 rng(7);
   const std::vector<OdometrySample> measured =
-      MeasureOdometry(path.odometry, OdometryNoiseOptions{.sigma_v = 0.0, .sigma_w = 0.0}, rng);
+      MeasureOdometry(path.odometry, OdometryModel{.sigma_v_mps = 0.0, .sigma_w_radps = 0.0}, rng);
   const std::vector<Pose2> poses = DeadReckon(scene.StartPose(), measured);
   ASSERT_EQ(poses.size(), path.odometry_poses.size());
   double worst_position = 0.0, worst_yaw = 0.0;
@@ -112,10 +113,11 @@ TEST(Odometry, WithZeroNoiseDeadReckoningReproducesTheStationGroundTruth) {
 TEST(PredictDeadReckoningCovariance, MatchesTheClosedFormOfAStraightDrive) {
   const int n = 200;
   const double dt = 0.1, v = 1.0;
-  const OdometryNoiseOptions noise{.sigma_v = 0.05, .sigma_w = 0.02};
+  const OdometryModel noise{.sigma_v_mps = 0.05, .sigma_w_radps = 0.02};
   const Eigen::Matrix3d P =
       PredictDeadReckoningCovariance(Pose2{}, StraightDrive(n, dt, v), noise).back();
-  const double sv2 = noise.sigma_v * noise.sigma_v, sw2 = noise.sigma_w * noise.sigma_w;
+  const double sv2 = noise.sigma_v_mps * noise.sigma_v_mps,
+               sw2 = noise.sigma_w_radps * noise.sigma_w_radps;
   EXPECT_NEAR(P(0, 0), n * dt * dt * sv2, 1e-12);
   EXPECT_NEAR(P(1, 1), v * v * std::pow(dt, 4) * sw2 * n * (4.0 * n * n - 1.0) / 12.0, 1e-12);
   EXPECT_NEAR(P(2, 2), n * dt * dt * sw2, 1e-12);
@@ -131,7 +133,7 @@ TEST(PredictDeadReckoningCovariance, MatchesTheClosedFormOfAStraightDrive) {
 TEST(Odometry, StraightDriveDriftMatchesTheModelInMeanAndSpread) {
   const int n = 200, runs = 4000;
   const double dt = 0.1, v = 1.0;
-  const OdometryNoiseOptions noise{.sigma_v = 0.05, .sigma_w = 0.02};
+  const OdometryModel noise{.sigma_v_mps = 0.05, .sigma_w_radps = 0.02};
   const std::vector<OdometrySample> truth = StraightDrive(n, dt, v);
   const Pose2 end{n * dt * v, 0.0, 0.0};
   const std::vector<Eigen::Vector3d> errors = EndErrors(Pose2{}, truth, end, noise, runs, 1000);
@@ -141,7 +143,8 @@ TEST(Odometry, StraightDriveDriftMatchesTheModelInMeanAndSpread) {
 
   double expected_along = 0.0;
   for (int k = 1; k <= n; ++k) {
-    const double heading_variance = (k - 0.75) * dt * dt * noise.sigma_w * noise.sigma_w;
+    const double heading_variance =
+        (k - 0.75) * dt * dt * noise.sigma_w_radps * noise.sigma_w_radps;
     expected_along += v * dt * (std::exp(-0.5 * heading_variance) - 1.0);
   }
   const Eigen::Vector3d expected_mean(expected_along, 0.0, 0.0);
@@ -162,13 +165,11 @@ TEST(Odometry, StraightDriveDriftMatchesTheModelInMeanAndSpread) {
 // standard errors), and the RMS end position error grows in proportion to the noise.
 TEST(Odometry, StationDriftGrowsWithTheNoiseAsTheModelPredicts) {
   const scenes::SceneDescription scene = scenes::LoadScene(kStation);
-  RobotOptions options = RobotOptionsOf(scene);
-  options.check_collisions = false;
-  const RobotPath path = DriveTrajectory(scene, options);
+  const RobotPath path = DriveTrajectory(scene, DriveOptions{.check_collisions = false});
   const int runs = 2000;
   std::vector<double> rms;
   for (double scale : {1.0, 2.0, 3.0}) {
-    const OdometryNoiseOptions noise{.sigma_v = 0.02 * scale, .sigma_w = 0.004 * scale};
+    const OdometryModel noise{.sigma_v_mps = 0.02 * scale, .sigma_w_radps = 0.004 * scale};
     const Eigen::Matrix3d model =
         PredictDeadReckoningCovariance(scene.StartPose(), path.odometry, noise).back();
     const std::vector<Eigen::Vector3d> errors =

@@ -19,7 +19,7 @@ const char* const kOffice = SEMLOC_SOURCE_DIR "/scenes/office.yaml";
 
 std::string DriveError(const scenes::SceneDescription& scene) {
   try {
-    DriveTrajectory(scene, RobotOptionsOf(scene));
+    DriveTrajectory(scene);
   } catch (const InputError& error) {
     return error.what();
   }
@@ -30,7 +30,7 @@ std::string DriveError(const scenes::SceneDescription& scene) {
 // where the scene puts them.
 TEST(DriveTrajectory, FollowsTheStationTrajectoryWithoutCollision) {
   const scenes::SceneDescription scene = scenes::LoadScene(kStation);
-  const RobotPath path = DriveTrajectory(scene, RobotOptionsOf(scene));
+  const RobotPath path = DriveTrajectory(scene);
   const std::vector<Pose2> expected = scene.TrajectoryFramePoses();
   ASSERT_EQ(path.frames.size(), expected.size());
   for (std::size_t k = 0; k < expected.size(); ++k) {
@@ -53,9 +53,7 @@ TEST(DriveTrajectory, FollowsTheOfficeTrajectoryWithoutCollision) {
 
 TEST(DriveTrajectory, OdometryReadingsAreAtTheConfiguredRateAndCoverOneMotionEach) {
   const scenes::SceneDescription scene = scenes::LoadScene(kStation);
-  RobotOptions options = RobotOptionsOf(scene);
-  options.check_collisions = false;
-  const RobotPath path = DriveTrajectory(scene, options);
+  const RobotPath path = DriveTrajectory(scene, DriveOptions{.check_collisions = false});
   double longest = 0.0;
   for (std::size_t i = 1; i < path.odometry.size(); ++i) {
     const OdometrySample& sample = path.odometry[i];
@@ -64,7 +62,7 @@ TEST(DriveTrajectory, OdometryReadingsAreAtTheConfiguredRateAndCoverOneMotionEac
     EXPECT_TRUE((sample.v == 1.0 && sample.w == 0.0) || (sample.v == 0.0 && sample.w != 0.0))
         << "reading " << i;
   }
-  EXPECT_LE(longest, 1.0 / options.odometry_rate_hz + 1e-9);
+  EXPECT_LE(longest, 1.0 / scene.robot.odometry.rate_hz + 1e-9);
   EXPECT_NEAR(path.odometry.back().timestamp, path.duration, 1e-12);
   for (const RobotFrame& frame : path.frames) {
     EXPECT_NEAR(path.odometry[frame.odometry_index].timestamp, frame.timestamp, 1e-12);
@@ -94,13 +92,21 @@ TEST(DriveTrajectory, RejectsAPathThatGrazesAPillarWithTheFootprint) {
               HasSubstr("trajectory.waypoints[0]..[1]: the robot (radius 0.30 m) hits"));
 }
 
-TEST(RobotOptions, ValidateNamesBadValues) {
-  RobotOptions options;
-  options.footprint_radius = 0.0;
-  options.odometry_rate_hz = -1.0;
-  EXPECT_THAT(options.Validate(), HasSubstr("RobotOptions.footprint_radius = 0"));
-  EXPECT_THAT(options.Validate(), HasSubstr("RobotOptions.odometry_rate_hz = -1"));
-  EXPECT_THROW(DriveTrajectory(scenes::LoadScene(kStation), options), InputError);
+TEST(DriveTrajectory, RejectsAnInvalidRobotNamingEveryBadValue) {
+  scenes::SceneDescription scene = scenes::LoadScene(kStation);
+  scene.robot.footprint_radius_m = 0.0;
+  scene.robot.odometry.rate_hz = -1.0;
+  const std::string error = DriveError(scene);
+  EXPECT_THAT(error, HasSubstr("RobotModel.footprint_radius_m = 0"));
+  EXPECT_THAT(error, HasSubstr("RobotModel.odometry.rate_hz = -1"));
+}
+
+TEST(DriveOptions, ValidateNamesBadValues) {
+  EXPECT_THAT(DriveOptions{.collision_step_m = 0.0}.Validate(),
+              HasSubstr("DriveOptions.collision_step_m = 0"));
+  EXPECT_EQ(DriveOptions{}.Validate(), "");
+  EXPECT_THROW(DriveTrajectory(scenes::LoadScene(kStation), DriveOptions{.collision_step_m = -1}),
+               InputError);
 }
 
 }  // namespace

@@ -45,17 +45,17 @@ std::string LoadError(const std::string& name, const std::string& text) {
   return "";
 }
 
-TEST(SceneKeys, RobotFootprintWheelBaseAndOdometryReachTheOptions) {
+TEST(SceneKeys, RobotFootprintWheelBaseAndOdometryReachTheRobotModel) {
   const scenes::SceneDescription scene = scenes::LoadScene(WriteScene(
       "robot.yaml", Header() + "robot: {camera_height: 1.2, footprint_radius: 0.25, wheel_base: "
                                "0.4, odometry: {rate_hz: 20, sigma_v: 0.03, sigma_w_deg: 2}}\n"));
-  const RobotOptions robot = RobotOptionsOf(scene);
-  EXPECT_EQ(robot.footprint_radius, 0.25);
-  EXPECT_EQ(robot.wheel_base, 0.4);
-  EXPECT_EQ(robot.odometry_rate_hz, 20.0);
-  const OdometryNoiseOptions noise = OdometryNoiseOptionsOf(scene);
-  EXPECT_EQ(noise.sigma_v, 0.03);
-  EXPECT_NEAR(noise.sigma_w, DegToRad(2.0), 1e-15);
+  const RobotModel& robot = scene.robot;
+  EXPECT_EQ(robot.camera_height_m, 1.2);
+  EXPECT_EQ(robot.footprint_radius_m, 0.25);
+  EXPECT_EQ(robot.wheel_base_m, 0.4);
+  EXPECT_EQ(robot.odometry.rate_hz, 20.0);
+  EXPECT_EQ(robot.odometry.sigma_v_mps, 0.03);
+  EXPECT_NEAR(robot.odometry.sigma_w_radps, DegToRad(2.0), 1e-15);
 }
 
 TEST(SceneKeys, ReportsBadRobotAndClutterValuesWithFileAndLine) {

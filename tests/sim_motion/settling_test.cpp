@@ -32,7 +32,7 @@ scenes::ClutterItem Item(const scenes::SceneDescription& scene, const std::strin
   item.count = count;
   item.region_min = min;
   item.region_max = max;
-  item.drop_z = drop_z;
+  item.drop_z_m = drop_z;
   item.upright = upright;
   return item;
 }
@@ -175,9 +175,9 @@ TEST(SettleClutter, RejectsARegionWithNoRoomNamingTheItem) {
 
 TEST(SettlingOptions, ValidateNamesBadValues) {
   SettlingOptions options;
-  options.time_step = 0.0;
+  options.time_step_s = 0.0;
   options.restitution = 2.0;
-  EXPECT_THAT(options.Validate(), HasSubstr("SettlingOptions.time_step = 0"));
+  EXPECT_THAT(options.Validate(), HasSubstr("SettlingOptions.time_step_s = 0"));
   EXPECT_THAT(options.Validate(), HasSubstr("SettlingOptions.restitution = 2"));
 }
 
