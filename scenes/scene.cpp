@@ -47,6 +47,16 @@ void CheckMeshes(const std::vector<MeshUse>& uses, std::vector<Problem>& problem
   }
 }
 
+// The detector settings file must exist (the harness reads it; scenes/ does not).
+void CheckDetectorSettings(const FileUse& use, std::vector<Problem>& problems) {
+  std::error_code error;
+  if (!fs::exists(use.path, error)) {
+    problems.push_back(FileProblem(use, "detector settings file not found"));
+  } else if (!fs::is_regular_file(use.path, error)) {
+    problems.push_back(FileProblem(use, "detector settings path is not a regular file"));
+  }
+}
+
 // Each class's vertical extent from its mesh (imported again: CheckMeshes keeps no assets).
 void SetClassExtents(SceneDescription& scene) {
   MeshCache meshes;
@@ -71,6 +81,9 @@ SceneDescription LoadScene(const fs::path& path, const LoadSceneOptions& options
     internal::SceneParser parser(problems);
     scene = parser.Parse(*tree);
     if (options.check_meshes) CheckMeshes(parser.mesh_uses(), problems);
+    if (options.check_meshes && parser.detector_settings_use()) {
+      CheckDetectorSettings(*parser.detector_settings_use(), problems);
+    }
     if (options.check_meshes && problems.empty()) SetClassExtents(scene);
   }
   if (!problems.empty()) {

@@ -163,6 +163,9 @@ struct SceneDescription {
   // Scene-wide `variation:`: the defaults every entry's variation starts from (already applied
   // to the entries; kept so SceneToYaml writes the scene back as it was given).
   Variation variation;
+  // `detector_settings:`, absolute: a file of tuned detector settings that the harness reads
+  // (scenes/ does not open it); LoadScene checks it exists when it checks meshes.
+  std::optional<std::filesystem::path> detector_settings;
 
   // The object map (classes and landmarks) that localization uses; with the classes' extents
   // when every class has one.
@@ -176,7 +179,8 @@ struct SceneDescription {
 
 // Options for LoadScene.
 struct LoadSceneOptions {
-  // Open every referenced mesh with assimp and report files it cannot import.
+  // Open every referenced mesh with assimp and report files it cannot import; report a
+  // detector_settings file that does not exist; set the classes' extents.
   bool check_meshes = true;
   // Per-run overrides, each "dotted.key=VALUE" with VALUE in YAML (`sensors.laser_2d.noise.
   // range_sigma=0.02`, `degradations={}`), merged over the scene as an including file would

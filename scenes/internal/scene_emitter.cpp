@@ -324,6 +324,10 @@ std::string SceneToYaml(const SceneDescription& scene) {
   EmitSensors(out, scene.sensors);
   EmitLighting(out, scene.lighting);
   EmitDegradations(out, scene.degradations);
+  // Optional: a scene without it stays without it.
+  if (scene.detector_settings) {
+    out << YAML::Key << "detector_settings" << YAML::Value << scene.detector_settings->string();
+  }
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }

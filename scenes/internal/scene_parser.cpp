@@ -12,9 +12,9 @@ namespace {
 namespace fs = std::filesystem;
 
 const std::vector<std::string> kSceneKeys = {
-    "format",   "name",      "include",     "floor",       "ceiling_height", "structure",
-    "classes",  "objects",   "distractors", "robot",       "trajectory",     "sensors",
-    "lighting", "variation", "clutter",     "degradations"};
+    "format",   "name",      "include",     "floor",        "ceiling_height",   "structure",
+    "classes",  "objects",   "distractors", "robot",        "trajectory",       "sensors",
+    "lighting", "variation", "clutter",     "degradations", "detector_settings"};
 const std::vector<std::string> kVariationKeys = {"color_jitter", "texture_variant", "seed"};
 
 bool OnFloor(const SceneDescription& scene, const Eigen::Vector2d& xy) {
@@ -78,6 +78,7 @@ SceneDescription SceneParser::Parse(const TreeNode& root) {
   if (const TreeNode* degradations = root.Find("degradations")) {
     ParseDegradations(*degradations);
   }
+  if (const TreeNode* settings = root.Find("detector_settings")) ParseDetectorSettings(*settings);
   return scene_;
 }
 
@@ -178,6 +179,14 @@ const LandmarkClass* SceneParser::FindClass(const TreeNode& node, const std::str
   for (const LandmarkClass& c : scene_.classes) known += (known.empty() ? "" : ", ") + c.name;
   read_.Report(node, "one of the classes: " + (known.empty() ? std::string("(none)") : known));
   return nullptr;
+}
+
+void SceneParser::ParseDetectorSettings(const TreeNode& node) {
+  const std::string what = "a detector settings file name";
+  if (auto path = read_.Path(node, what)) {
+    scene_.detector_settings = *path;
+    detector_settings_use_ = FileUse{*path, node.source, node.key_path, node.FlowText()};
+  }
 }
 
 }  // namespace semloc::scenes::internal

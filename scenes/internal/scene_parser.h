@@ -13,7 +13,7 @@
 
 namespace semloc::scenes::internal {
 
-// A file named by a scene entry, remembered so that LoadScene can
+// A file named by a scene entry (a mesh, detector_settings), remembered so that LoadScene can
 // report a file that is missing or cannot be imported at the entry that names it.
 struct FileUse {
   std::filesystem::path path;  // absolute.
@@ -47,6 +47,8 @@ class SceneParser {
 
   // Every mesh the scene names, in the order parsed.
   const std::vector<MeshUse>& mesh_uses() const { return mesh_uses_; }
+  // The detector_settings file, if the scene names one.
+  const std::optional<FileUse>& detector_settings_use() const { return detector_settings_use_; }
 
  private:
   // --- shared readers (scene_parser.cpp) ---
@@ -80,6 +82,7 @@ class SceneParser {
   // The scene's class named `name` (written at `node`), or nullptr after reporting the known
   // classes.
   const LandmarkClass* FindClass(const TreeNode& node, const std::string& name);
+  void ParseDetectorSettings(const TreeNode& node);
 
   // --- geometry (scene_parser_geometry.cpp) ---
   void ParseFloor(const TreeNode& floor);
@@ -122,6 +125,7 @@ class SceneParser {
   SceneDescription scene_;
   bool floor_valid_ = false;
   std::vector<MeshUse> mesh_uses_;
+  std::optional<FileUse> detector_settings_use_;
 };
 
 }  // namespace semloc::scenes::internal

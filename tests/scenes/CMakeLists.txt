@@ -1,4 +1,4 @@
 semloc_add_test(scenes_test
-  SOURCES scene_test.cpp scene_errors_test.cpp scene_to_yaml_test.cpp
+  SOURCES scene_test.cpp scene_errors_test.cpp scene_to_yaml_test.cpp detector_settings_test.cpp
           scene_test_util.h
   LIBS semloc::scenes)

@@ -109,6 +109,7 @@ void ExpectSameScene(const SceneDescription& a, const SceneDescription& b) {
   EXPECT_EQ(a.degradations.gaussian_sigma, b.degradations.gaussian_sigma);
   EXPECT_EQ(a.degradations.lighting_variation, b.degradations.lighting_variation);
   EXPECT_EQ(a.degradations.lighting_cycles, b.degradations.lighting_cycles);
+  EXPECT_EQ(a.detector_settings, b.detector_settings);
 }
 
 SceneDescription RoundTrip(const SceneDescription& scene, const TempDir& dir) {
