@@ -101,8 +101,12 @@ std::string ObjText(const AssetMesh& mesh) {
       faces += "f";
       for (int corner : t) {
         const auto& r = refs[corner];
-        faces +=
-            " " + std::to_string(r[0]) + "/" + std::to_string(r[1]) + "/" + std::to_string(r[2]);
+        // Appended piece by piece: GCC 12 misreads chained `+` on temporaries here as
+        // overlapping copies (-Wrestrict) once inlined.
+        for (int k = 0; k < 3; ++k) {
+          faces += k == 0 ? ' ' : '/';
+          faces += std::to_string(r[k]);
+        }
       }
       faces += "\n";
     }

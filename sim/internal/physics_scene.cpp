@@ -13,10 +13,21 @@ constexpr btScalar kStaticMargin = 0.001;
 
 std::string EntryName(const std::string& list, std::size_t index, const std::string& what,
                       const scenes::SourceLocation& source) {
-  std::string name = list + "[" + std::to_string(index) + "] " + what;
+  // Appended piece by piece: GCC 12 misreads chained `+` on temporaries here as overlapping
+  // copies (-Wrestrict) once inlined.
+  std::string name = list;
+  name += "[";
+  name += std::to_string(index);
+  name += "] ";
+  name += what;
   if (!source.file.empty()) {
-    name += " (" + std::filesystem::path(source.file).filename().string() +
-            (source.line > 0 ? ":" + std::to_string(source.line) : "") + ")";
+    name += " (";
+    name += std::filesystem::path(source.file).filename().string();
+    if (source.line > 0) {
+      name += ":";
+      name += std::to_string(source.line);
+    }
+    name += ")";
   }
   return name;
 }
