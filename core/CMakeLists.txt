@@ -4,6 +4,7 @@ add_library(semloc_core
   bearing_heatmap.cpp bearing_heatmap.h
   bearings.cpp bearings.h
   dataset.cpp dataset.h dataset_reader.cpp
+  degradation_model.cpp degradation_model.h
   error.cpp error.h
   frame.h
   image.h
@@ -20,6 +21,7 @@ add_library(semloc_core
   pcd_io.cpp pcd_io.h
   pose2.cpp pose2.h
   random.h
+  robot_model.cpp robot_model.h
 )
 add_library(semloc::core ALIAS semloc_core)
 target_include_directories(semloc_core PUBLIC ${SEMLOC_SOURCE_DIR})

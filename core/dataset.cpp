@@ -160,8 +160,8 @@ std::string DatasetMetaToJson(const DatasetMeta& meta) {
                {"lasers", std::move(lasers)},
                {"odometry",
                 {{"rate_hz", meta.odometry.rate_hz},
-                 {"sigma_v", meta.odometry.sigma_v},
-                 {"sigma_w_deg", Deg6(meta.odometry.sigma_w)}}},
+                 {"sigma_v", meta.odometry.sigma_v_mps},
+                 {"sigma_w_deg", Deg6(meta.odometry.sigma_w_radps)}}},
                {"degradation", degradation}};
   return j.dump(1) + "\n";
 }

@@ -102,9 +102,9 @@ DatasetMeta ReadMetaJson(const fs::path& dir) {
                        .model = ModelFromJson(l.at("kind").get<std::string>(), l.at("model"))});
     }
     const nlohmann::json& o = j.at("odometry");
-    meta.odometry = DatasetOdometry{.rate_hz = o.at("rate_hz").get<double>(),
-                                    .sigma_v = o.at("sigma_v").get<double>(),
-                                    .sigma_w = DegToRad(o.at("sigma_w_deg").get<double>())};
+    meta.odometry = OdometryModel{.rate_hz = o.at("rate_hz").get<double>(),
+                                  .sigma_v_mps = o.at("sigma_v").get<double>(),
+                                  .sigma_w_radps = DegToRad(o.at("sigma_w_deg").get<double>())};
     for (const auto& [name, value] : j.at("degradation").items()) {
       meta.degradation.emplace_back(name, value.get<double>());
     }

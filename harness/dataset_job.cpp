@@ -54,7 +54,7 @@ std::uintmax_t FolderBytes(const fs::path& dir) {
 }
 
 // The options as meta.json records them (every field, so a reader sees what "off" meant).
-std::vector<std::pair<std::string, double>> DegradationEntries(const sim::DegradationOptions& o) {
+std::vector<std::pair<std::string, double>> DegradationEntries(const DegradationModel& o) {
   if (o.IsIdentity()) return {};
   return {{"exposure_time_s", o.exposure_time_s},
           {"max_motion_blur_px", o.max_motion_blur_px},
@@ -162,11 +162,8 @@ DatasetJobSummary RunDatasetJob(const scenes::SceneDescription& scene, const fs:
   meta.camera_height = episode.camera_height_m();
   meta.lasers = episode.lasers();
   const scenes::SceneDescription& settled = episode.scene();
-  meta.odometry = DatasetOdometry{.rate_hz = settled.robot.odometry.rate_hz,
-                                  .sigma_v = settled.robot.odometry.sigma_v,
-                                  .sigma_w = settled.robot.odometry.sigma_w};
-  const sim::DegradationOptions degradation =
-      options.degrade ? sim::DegradationOptionsOf(settled) : sim::DegradationOptions{};
+  meta.odometry = settled.robot.odometry;
+  const DegradationModel degradation = options.degrade ? settled.degradations : DegradationModel{};
   meta.degradation = DegradationEntries(degradation);
   summary.degraded = !degradation.IsIdentity();
   ThrowIfInvalid(meta.Validate());

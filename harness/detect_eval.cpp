@@ -97,7 +97,7 @@ void PrepareTemplates(const scenes::SceneDescription& scene, const DetectEvalOpt
                                           settings.class_bands.enabled
                                               ? scene.MakeObjectMap().ClassHeights()
                                               : std::map<std::string, ClassHeightRange>{},
-                                          camera, scene.robot.camera_height, settings.soft,
+                                          camera, scene.robot.camera_height_m, settings.soft,
                                           settings.cut.distance_m, options.max_range_m);
 }
 
@@ -119,7 +119,7 @@ DetectEvalReport RunDetectEval(const scenes::SceneDescription& scene,
   DetectEvalReport report;
   PrepareTemplates(scene, options, report);
   const detection::SoftDetector detector(options.settings.soft, report.templates, episode.camera());
-  report.degraded = options.degrade && !sim::DegradationOptionsOf(scene).IsIdentity();
+  report.degraded = options.degrade && !scene.degradations.IsIdentity();
   if (out) {
     fs::create_directories(*out / "pictures");
     WriteTemplates(report.templates, *out / "templates");

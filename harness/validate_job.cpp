@@ -14,7 +14,7 @@ SceneSummary ValidateSceneFile(const std::filesystem::path& path) {
   summary.name = scene.name;
   summary.floor_width_m = scene.floor_max.x() - scene.floor_min.x();
   summary.floor_depth_m = scene.floor_max.y() - scene.floor_min.y();
-  summary.ceiling_height_m = scene.ceiling_height;
+  summary.ceiling_height_m = scene.ceiling_height_m;
   summary.landmarks = static_cast<int>(scene.objects.size());
   summary.structure_elements = static_cast<int>(scene.structure.size());
   summary.distractors = static_cast<int>(scene.distractors.size());

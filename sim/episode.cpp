@@ -76,7 +76,7 @@ struct Episode::Impl {
   RobotPath path;
   int n = 0;  // frames per lap.
   PanoramaCamera camera;
-  DegradationOptions degradation;
+  DegradationModel degradation;
   std::vector<DatasetLaser> lasers;
   // Unwrapped trajectory frame of each step, and the clock shift a kidnapping introduced up to
   // it (the episode clock is the trajectory's continued over laps, minus the time skipped).
@@ -140,7 +140,7 @@ void Episode::Impl::BuildLap() {
   lap_truth = path.odometry;
   if (IsClosed(*scene.trajectory)) {
     // Turn on the spot from the path's final heading to frame 0's.
-    const double turn_rate = 2.0 * scene.trajectory->speed / RobotOptionsOf(scene).wheel_base;
+    const double turn_rate = 2.0 * scene.trajectory->speed_mps / scene.robot.wheel_base_m;
     const double turn =
         WrapAngle(path.frames[0].T_world_robot.yaw - path.odometry_poses.back().yaw);
     if (std::abs(turn) > 1e-9) {
@@ -153,7 +153,7 @@ void Episode::Impl::BuildLap() {
 
 void Episode::Impl::MeasureLaps() {
   const int laps = *std::max_element(frames.begin(), frames.end()) / n + 1;
-  const OdometryNoiseOptions noise = OdometryNoiseOptionsOf(scene);
+  const OdometryModel& noise = scene.robot.odometry;
   for (int lap = 0; lap < laps; ++lap) {
     std::mt19937_64 rng(DeriveSeed(options.seed, streams::kOdometry, lap));
     measured.push_back(MeasureOdometry(lap_truth, noise, rng));
@@ -230,7 +230,7 @@ Episode::Episode(const scenes::SceneDescription& input_scene, const EpisodeOptio
     m.scene = SettleClutter(m.scene, SettlingOptions{}, rng).scene;
     m.settled = true;
   }
-  m.path = DriveTrajectory(m.scene, RobotOptionsOf(m.scene));
+  m.path = DriveTrajectory(m.scene);
   m.n = static_cast<int>(m.path.frames.size());
   m.BuildLap();
   m.Schedule(m.scene);
@@ -240,7 +240,7 @@ Episode::Episode(const scenes::SceneDescription& input_scene, const EpisodeOptio
   if (options.width) m.camera.width = *options.width;
   if (options.height) m.camera.height = *options.height;
   ThrowIfInvalid(m.camera.Validate(), "panorama");
-  m.degradation = options.degrade ? DegradationOptionsOf(m.scene) : DegradationOptions{};
+  m.degradation = options.degrade ? m.scene.degradations : DegradationModel{};
   ThrowIfInvalid(m.degradation.Validate(), "degradations");
   const auto& sensors = m.scene.sensors;
   m.lasers = DatasetLasersOf(sensors.laser_2d ? &*sensors.laser_2d : nullptr,
@@ -263,7 +263,7 @@ std::optional<Frame> Episode::Next() {
 
 int Episode::num_frames() const { return static_cast<int>(impl_->frames.size()); }
 const PanoramaCamera& Episode::camera() const { return impl_->camera; }
-double Episode::camera_height_m() const { return impl_->scene.robot.camera_height; }
+double Episode::camera_height_m() const { return impl_->scene.robot.camera_height_m; }
 Frame Episode::FrameAt(int step) { return impl_->Make(step); }
 const scenes::SceneDescription& Episode::scene() const { return impl_->scene; }
 bool Episode::settled_clutter() const { return impl_->settled; }
