@@ -416,26 +416,26 @@ int RunLoop(const RunFlags& flags, std::ostream& out, std::ostream& err) {
                                          "dataset carries its scene.yaml)"});
   }
   options.particle_filter.num_particles = flags.particles;
-  if (flags.sigma_deg) options.particle_filter.sigma = DegToRad(*flags.sigma_deg);
+  if (flags.sigma_deg) options.particle_filter.likelihood.sigma = DegToRad(*flags.sigma_deg);
   if (flags.injection) {
     // 0 switches injection off entirely (seed 000's filter); otherwise the loop's augmented MCL
     // (harness::DefaultLoopFilterOptions) with this floor.
     const bool off = *flags.injection == 0.0;
-    options.particle_filter.injection_fraction = *flags.injection;
-    options.particle_filter.injection_alpha_slow = off ? 0.0 : 0.05;
-    options.particle_filter.injection_alpha_fast = off ? 0.0 : 0.5;
+    options.particle_filter.injection.fraction = *flags.injection;
+    options.particle_filter.injection.alpha_slow = off ? 0.0 : 0.05;
+    options.particle_filter.injection.alpha_fast = off ? 0.0 : 0.5;
   }
-  if (flags.sensor_reset) options.particle_filter.sensor_reset_share = *flags.sensor_reset;
+  if (flags.sensor_reset) options.particle_filter.sensor_reset.share = *flags.sensor_reset;
   if (flags.gain) {
     if (!(*flags.gain > 0.0 && std::isfinite(*flags.gain))) {
       throw InputError(Problem{.key = "--gain",
                                .value = std::to_string(*flags.gain),
                                .expected = "expected a likelihood gain > 0"});
     }
-    options.particle_filter.likelihood_gain = *flags.gain;
+    options.particle_filter.likelihood.gain = *flags.gain;
     options.image_likelihood_gain = *flags.gain;  // --gain sets the image detectors' too.
   }
-  if (flags.tempering) options.particle_filter.tempering_exponent = *flags.tempering;
+  if (flags.tempering) options.particle_filter.likelihood.tempering_exponent = *flags.tempering;
   if (flags.soft_tophat_deg) {
     if (!(*flags.soft_tophat_deg >= 0.0 && *flags.soft_tophat_deg < 180.0)) {
       throw InputError(Problem{.key = "--soft-tophat",

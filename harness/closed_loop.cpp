@@ -148,7 +148,7 @@ ClosedLoopResult RunLoop(const std::string& scene_name, const ObjectMap& map,
     std::vector<detection::SoftTemplate> templates = options.templates;
     SetClassBands(templates, options.class_bands, map.ClassHeights(), camera, camera_height,
                   options.soft, options.template_distance_m,
-                  options.particle_filter.visibility_range_m);
+                  options.particle_filter.visibility.range_m);
     soft = std::make_unique<detection::SoftDetector>(options.soft, std::move(templates), camera);
   }
   std::unique_ptr<OracleDetector> oracle;
@@ -158,14 +158,14 @@ ClosedLoopResult RunLoop(const std::string& scene_name, const ObjectMap& map,
   // Lines of sight start at the camera this run renders from (scene or dataset), whatever the
   // options say.
   localization::ParticleFilterOptions filter_options = options.particle_filter;
-  filter_options.camera_height_m = camera_height;
+  filter_options.visibility.camera_height_m = camera_height;
   std::vector<std::unique_ptr<localization::ParticleFilter>> filters;
   std::unique_ptr<localization::GridLocalizer> grid;
   if (options.localizer == LocalizerKind::kParticleFilter) {
     for (size_t d = 0; d < options.detectors.size(); ++d) {
       localization::ParticleFilterOptions detector_options = filter_options;
       if (options.detectors[d] != DetectorKind::kOracle && options.image_likelihood_gain) {
-        detector_options.likelihood_gain = *options.image_likelihood_gain;
+        detector_options.likelihood.gain = *options.image_likelihood_gain;
       }
       filters.push_back(std::make_unique<localization::ParticleFilter>(
           detector_options, map,
@@ -378,9 +378,9 @@ LocalizerKind ParseLocalizerKind(const std::string& text, const std::string& fla
 
 localization::ParticleFilterOptions DefaultLoopFilterOptions() {
   localization::ParticleFilterOptions options;
-  options.injection_fraction = 0.02;
-  options.injection_alpha_slow = 0.05;
-  options.injection_alpha_fast = 0.5;
+  options.injection.fraction = 0.02;
+  options.injection.alpha_slow = 0.05;
+  options.injection.alpha_fast = 0.5;
   return options;
 }
 

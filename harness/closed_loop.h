@@ -112,7 +112,7 @@ struct ClosedLoopOptions {
   // alone it is neutral (14/20 either way); with image_likelihood_gain 0.5 it helps.
   double soft_tophat_width = 0.2617993877991494;  // 15 deg.
   // The soft and hard detectors' particle filters take this likelihood gain instead of
-  // particle_filter.likelihood_gain (nullopt: that one; the oracle always takes that one). The
+  // particle_filter.likelihood.gain (nullopt: that one; the oracle always takes that one). The
   // soft heatmaps carry 6-27 false peaks per class and panorama at the station (detect-eval),
   // the hard ones miss 20-70 % of the landmarks, so the same inner product is weaker evidence
   // than the oracle's; with gain 1 the filter collapsed within 20-30 steps onto a wrong mode it

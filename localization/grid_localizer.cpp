@@ -4,77 +4,21 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <sstream>
 
 #include "core/error.h"
 #include "localization/bearings.h"
+#include "localization/internal/assignment.h"
 #include "localization/internal/fast_math.h"
+#include "localization/internal/format.h"
+#include "localization/internal/landmarks_by_class.h"
 
 namespace semloc::localization {
 namespace {
 
+using internal::AssignRows;
 using internal::FastAtan2;
-
-std::string Num(double value) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof(buffer), "%g", value);
-  return buffer;
-}
-
-// Minimum-cost assignment of every row to a distinct column (rows <= cols), O(rows^2 cols)
-// (Hungarian method with potentials). Returns the column of each row.
-std::vector<int> AssignRows(const std::vector<std::vector<double>>& cost) {
-  const int n = static_cast<int>(cost.size());
-  if (n == 0) return {};
-  const int m = static_cast<int>(cost[0].size());
-  const double inf = std::numeric_limits<double>::infinity();
-  std::vector<double> u(n + 1, 0.0), v(m + 1, 0.0);
-  std::vector<int> p(m + 1, 0), way(m + 1, 0);
-  for (int i = 1; i <= n; ++i) {
-    p[0] = i;
-    int j0 = 0;
-    std::vector<double> minv(m + 1, inf);
-    std::vector<char> used(m + 1, 0);
-    do {
-      used[j0] = 1;
-      const int i0 = p[j0];
-      double delta = inf;
-      int j1 = 0;
-      for (int j = 1; j <= m; ++j) {
-        if (used[j]) continue;
-        const double cur = cost[i0 - 1][j - 1] - u[i0] - v[j];
-        if (cur < minv[j]) {
-          minv[j] = cur;
-          way[j] = j0;
-        }
-        if (minv[j] < delta) {
-          delta = minv[j];
-          j1 = j;
-        }
-      }
-      for (int j = 0; j <= m; ++j) {
-        if (used[j]) {
-          u[p[j]] += delta;
-          v[j] -= delta;
-        } else {
-          minv[j] -= delta;
-        }
-      }
-      j0 = j1;
-    } while (p[j0] != 0);
-    do {
-      const int j1 = way[j0];
-      p[j0] = p[j1];
-      j0 = j1;
-    } while (j0 != 0);
-  }
-  std::vector<int> column(n, -1);
-  for (int j = 1; j <= m; ++j) {
-    if (p[j] != 0) column[p[j] - 1] = j - 1;
-  }
-  return column;
-}
+using internal::Num;
 
 }  // namespace
 
@@ -127,10 +71,7 @@ GridLocalizer::GridLocalizer(const GridLocalizerOptions& options, const ObjectMa
   rows_ = std::max(
       1, static_cast<int>(std::ceil((floor_max.y() - floor_min.y()) / options.cell_m - 1e-9)));
   headings_ = static_cast<int>(std::lround(kTwoPi / options.heading_step));
-  landmarks_of_class_.assign(map_.class_names.size(), {});
-  for (std::size_t i = 0; i < map_.landmarks.size(); ++i) {
-    landmarks_of_class_[map_.landmarks[i].class_id - 1].push_back(static_cast<int>(i));
-  }
+  landmarks_of_class_ = internal::LandmarksByClass(map_);
 }
 
 double GridLocalizer::Loss(double residual) const {
@@ -251,168 +192,128 @@ GridLocalizerResult GridLocalizer::Locate(const std::vector<BearingHeatmap>& hea
   return Locate(bearings);
 }
 
-GridLocalizerResult GridLocalizer::Locate(const LabelledBearings& bearings) const {
-  const auto start_time = std::chrono::steady_clock::now();
+namespace {
+
+double MsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+      .count();
+}
+
+void CheckBearings(const LabelledBearings& bearings, int num_classes) {
   std::vector<Problem> problems;
   for (std::size_t k = 0; k < bearings.size(); ++k) {
     const LabelledBearing& b = bearings[k];
-    if (b.class_id < 1 || b.class_id > static_cast<int>(map_.class_names.size()) ||
-        !std::isfinite(b.bearing)) {
+    if (b.class_id < 1 || b.class_id > num_classes || !std::isfinite(b.bearing)) {
       problems.push_back({"", 0, "bearings[" + std::to_string(k) + "]",
                           "class " + std::to_string(b.class_id) + ", bearing " + Num(b.bearing),
-                          "a class of the map in [1, " + std::to_string(map_.class_names.size()) +
+                          "a class of the map in [1, " + std::to_string(num_classes) +
                               "] and a finite bearing (radians)"});
     }
   }
   if (!problems.empty()) throw InputError(std::move(problems));
+}
 
-  GridLocalizerResult result;
-  for (const LabelledBearing& b : bearings) {
-    if (b.confidence >= options_.min_confidence) result.used.push_back(b);
-  }
-  result.num_measurements = static_cast<int>(result.used.size());
-  result.cols = cols_;
-  result.rows = rows_;
-  result.origin = floor_min_;
-  result.cell_m = options_.cell_m;
-  const LabelledBearings& used = result.used;
-  if (used.empty()) {
-    result.best.pose = Pose2{0.5 * (floor_min_.x() + floor_max_.x()),
-                             0.5 * (floor_min_.y() + floor_max_.y()), 0.0};
-    result.cost_map.assign(static_cast<std::size_t>(cols_) * rows_, 0.0f);
-    result.ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_time)
-            .count();
-    return result;
-  }
-
-  // Landmarks of the measured classes, and per measurement the candidates' offsets into it.
-  const int H = headings_;
-  const double step = kTwoPi / H;
-  const bool truncated = options_.loss == BearingLoss::kTruncated;
-  const double cap = truncated ? options_.truncation : kPi;
-  const double cap2 = MissCost();
-  const int window = truncated ? static_cast<int>(std::ceil(cap / step)) : H / 2;
-  std::vector<int> relevant;  // landmark indices.
-  std::vector<std::vector<int>> candidates(used.size());
-  for (std::size_t c = 0; c < landmarks_of_class_.size(); ++c) {
-    bool measured = false;
-    for (const LabelledBearing& b : used)
-      measured = measured || b.class_id == static_cast<int>(c) + 1;
-    if (!measured) continue;
-    for (int l : landmarks_of_class_[c]) {
-      for (std::size_t k = 0; k < used.size(); ++k) {
-        if (used[k].class_id == static_cast<int>(c) + 1)
-          candidates[k].push_back(static_cast<int>(relevant.size()));
-      }
-      relevant.push_back(l);
-    }
-  }
-  const double range2 = options_.max_range_m * options_.max_range_m;
-  std::vector<double> lx, ly;
-  for (int l : relevant) {
-    lx.push_back(map_.landmarks[l].xyz_world.x());
-    ly.push_back(map_.landmarks[l].xyz_world.y());
-  }
-  std::vector<double> world_bearing(relevant.size());
-  std::vector<char> in_range(relevant.size());
-  // Per cell, total[h] = base + the sum over measurements of their best (negative) offset
-  // below the miss cost at heading h; scratch holds one measurement's, over the windows of
-  // its candidates (`windows`: first headings), min over candidates, 0 where none reaches.
-  std::vector<double> total(H), scratch(H, 0.0);
+// One cell's grid cost per heading: total[h] = base + the sum over measurements of their best
+// (negative) offset below the miss cost at heading h; scratch holds one measurement's, over the
+// windows of its candidates (`windows`: first headings), min over candidates, 0 where none
+// reaches.
+struct HeadingSweep {
+  int num_headings = 0;  // H: grid heading h is -pi + h * step.
+  double step = 0.0, inv_step = 0.0;
+  double cap2 = 0.0;  // the miss cost.
+  double base = 0.0;  // every measurement missed.
+  int window = 0, window_length = 0;
+  std::vector<double> total, scratch;
   std::vector<int> windows;
-  const int window_length = 2 * window + 1;
-  std::vector<int> best_heading(static_cast<std::size_t>(cols_) * rows_, 0);
-  result.cost_map.assign(static_cast<std::size_t>(cols_) * rows_,
-                         std::numeric_limits<float>::infinity());
-  const double base = cap2 * static_cast<double>(used.size());
-  const double inv_step = 1.0 / step;
-  for (int r = 0; r < rows_; ++r) {
-    const double y = floor_min_.y() + (r + 0.5) * options_.cell_m;
-    for (int c = 0; c < cols_; ++c) {
-      const double x = floor_min_.x() + (c + 0.5) * options_.cell_m;
-      if (floor_plan_ && !floor_plan_->IsFree({x, y})) continue;
-      for (std::size_t i = 0; i < relevant.size(); ++i) {
-        const double dx = lx[i] - x, dy = ly[i] - y;
-        in_range[i] = dx * dx + dy * dy <= range2;
-        world_bearing[i] = FastAtan2(dy, dx);
-      }
-      std::fill(total.begin(), total.end(), base);
-      for (std::size_t k = 0; k < used.size(); ++k) {
-        // Heading theta makes instance l appear at beta_l - theta; the residual of measurement
-        // k is phi_k - (beta_l - theta) = theta - (beta_l - phi_k).
-        windows.clear();
-        for (int i : candidates[k]) {
-          if (!in_range[i]) continue;
-          const double theta = internal::WrapNear(world_bearing[i] - used[k].bearing);
-          // Grid heading h is -pi + h * step.
-          const double u = (theta + kPi) * inv_step;
-          const int centre = static_cast<int>(u + 0.5);
-          int h0 = centre - window;
-          if (h0 < 0) h0 += H;
-          const double r0 = (centre - window - u) * step;
-          // Branch-free over the window (vectorises), in at most two runs at the wrap.
-          auto apply = [&](double* out, int o_begin, int o_end) {
-            for (int o = o_begin; o < o_end; ++o) {
-              const double residual = r0 + o * step;
-              double value = residual * residual - cap2;
-              value = value < 0.0 ? value : 0.0;
-              double& slot = out[o - o_begin];
-              slot = value < slot ? value : slot;
-            }
-          };
-          const int first_run = std::min(window_length, H - h0);
-          apply(&scratch[h0], 0, first_run);
-          if (first_run < window_length) apply(&scratch[0], first_run, window_length);
-          windows.push_back(h0);
+};
+
+// Fills sweep.total for a cell from which landmark i of `relevant` has world bearing
+// world_bearing[i] and is associable if in_range[i]; candidates[k] lists measurement k's.
+void SweepHeadings(const LabelledBearings& used, const std::vector<std::vector<int>>& candidates,
+                   const std::vector<double>& world_bearing, const std::vector<char>& in_range,
+                   HeadingSweep& sweep) {
+  const int H = sweep.num_headings;
+  const int window = sweep.window, window_length = sweep.window_length;
+  const double step = sweep.step, cap2 = sweep.cap2;
+  std::vector<double>&total = sweep.total, &scratch = sweep.scratch;
+  std::vector<int>& windows = sweep.windows;
+  std::fill(total.begin(), total.end(), sweep.base);
+  for (std::size_t k = 0; k < used.size(); ++k) {
+    // Heading theta makes instance l appear at beta_l - theta; the residual of measurement
+    // k is phi_k - (beta_l - theta) = theta - (beta_l - phi_k).
+    windows.clear();
+    for (int i : candidates[k]) {
+      if (!in_range[i]) continue;
+      const double theta = internal::WrapNear(world_bearing[i] - used[k].bearing);
+      // Grid heading h is -pi + h * step.
+      const double u = (theta + kPi) * sweep.inv_step;
+      const int centre = static_cast<int>(u + 0.5);
+      int h0 = centre - window;
+      if (h0 < 0) h0 += H;
+      const double r0 = (centre - window - u) * step;
+      // Branch-free over the window (vectorises), in at most two runs at the wrap.
+      auto apply = [&](double* out, int o_begin, int o_end) {
+        for (int o = o_begin; o < o_end; ++o) {
+          const double residual = r0 + o * step;
+          double value = residual * residual - cap2;
+          value = value < 0.0 ? value : 0.0;
+          double& slot = out[o - o_begin];
+          slot = value < slot ? value : slot;
         }
-        // Adding the zeros outside the reach changes nothing, and zeroing after the first
-        // window makes an overlapping window add nothing twice.
-        for (int h0 : windows) {
-          const int first_run = std::min(window_length, H - h0);
-          for (int o = 0; o < first_run; ++o) {
-            total[h0 + o] += scratch[h0 + o];
-            scratch[h0 + o] = 0.0;
-          }
-          for (int o = 0; o < window_length - first_run; ++o) {
-            total[o] += scratch[o];
-            scratch[o] = 0.0;
-          }
-        }
+      };
+      const int first_run = std::min(window_length, H - h0);
+      apply(&scratch[h0], 0, first_run);
+      if (first_run < window_length) apply(&scratch[0], first_run, window_length);
+      windows.push_back(h0);
+    }
+    // Adding the zeros outside the reach changes nothing, and zeroing after the first
+    // window makes an overlapping window add nothing twice.
+    for (int h0 : windows) {
+      const int first_run = std::min(window_length, H - h0);
+      for (int o = 0; o < first_run; ++o) {
+        total[h0 + o] += scratch[h0 + o];
+        scratch[h0 + o] = 0.0;
       }
-      // The first heading of least total.
-      // Four partial minima: one chain of dependent mins would take H latencies.
-      double partial[4] = {total[0], total[0], total[0], total[0]};
-      int h = 0;
-      for (; h + 4 <= H; h += 4) {
-        for (int j = 0; j < 4; ++j)
-          partial[j] = total[h + j] < partial[j] ? total[h + j] : partial[j];
+      for (int o = 0; o < window_length - first_run; ++o) {
+        total[o] += scratch[o];
+        scratch[o] = 0.0;
       }
-      for (; h < H; ++h) partial[0] = total[h] < partial[0] ? total[h] : partial[0];
-      const double best_total =
-          std::min(std::min(partial[0], partial[1]), std::min(partial[2], partial[3]));
-      int best = 0;
-      while (total[best] != best_total) ++best;
-      const std::size_t index = static_cast<std::size_t>(r) * cols_ + c;
-      result.cost_map[index] = static_cast<float>(best_total);
-      best_heading[index] = best;
     }
   }
+}
 
-  // Local minima of the cost map, lowest first, re-scored exactly.
+// The first heading of least total, and that total.
+int FirstMinimum(const std::vector<double>& total, double& best_total) {
+  const int H = static_cast<int>(total.size());
+  // Four partial minima: one chain of dependent mins would take H latencies.
+  double partial[4] = {total[0], total[0], total[0], total[0]};
+  int h = 0;
+  for (; h + 4 <= H; h += 4) {
+    for (int j = 0; j < 4; ++j) partial[j] = total[h + j] < partial[j] ? total[h + j] : partial[j];
+  }
+  for (; h < H; ++h) partial[0] = total[h] < partial[0] ? total[h] : partial[0];
+  best_total = std::min(std::min(partial[0], partial[1]), std::min(partial[2], partial[3]));
+  int best = 0;
+  while (total[best] != best_total) ++best;
+  return best;
+}
+
+// Local minima of a cols x rows cost map (finite cells only; ties go to the lower index),
+// lowest first.
+std::vector<int> LocalMinima(const std::vector<float>& cost_map, int cols, int rows) {
   std::vector<int> minima;
-  for (int r = 0; r < rows_; ++r) {
-    for (int c = 0; c < cols_; ++c) {
-      const int index = r * cols_ + c;
-      const float value = result.cost_map[index];
+  for (int r = 0; r < rows; ++r) {
+    for (int c = 0; c < cols; ++c) {
+      const int index = r * cols + c;
+      const float value = cost_map[index];
       if (!std::isfinite(value)) continue;
       bool is_min = true;
       for (int dr = -1; dr <= 1 && is_min; ++dr) {
         for (int dc = -1; dc <= 1; ++dc) {
           const int rr = r + dr, cc = c + dc;
-          if ((dr == 0 && dc == 0) || rr < 0 || cc < 0 || rr >= rows_ || cc >= cols_) continue;
-          const int other = rr * cols_ + cc;
-          const float v = result.cost_map[other];
+          if ((dr == 0 && dc == 0) || rr < 0 || cc < 0 || rr >= rows || cc >= cols) continue;
+          const int other = rr * cols + cc;
+          const float v = cost_map[other];
           if (v < value || (v == value && other < index)) {
             is_min = false;
             break;
@@ -423,9 +324,81 @@ GridLocalizerResult GridLocalizer::Locate(const LabelledBearings& bearings) cons
     }
   }
   std::sort(minima.begin(), minima.end(), [&](int a, int b) {
-    return result.cost_map[a] < result.cost_map[b] ||
-           (result.cost_map[a] == result.cost_map[b] && a < b);
+    return cost_map[a] < cost_map[b] || (cost_map[a] == cost_map[b] && a < b);
   });
+  return minima;
+}
+
+}  // namespace
+
+GridLocalizer::RelevantLandmarks GridLocalizer::Relevant(const LabelledBearings& used) const {
+  RelevantLandmarks relevant;
+  relevant.candidates.resize(used.size());
+  for (std::size_t c = 0; c < landmarks_of_class_.size(); ++c) {
+    bool measured = false;
+    for (const LabelledBearing& b : used)
+      measured = measured || b.class_id == static_cast<int>(c) + 1;
+    if (!measured) continue;
+    for (int l : landmarks_of_class_[c]) {
+      for (std::size_t k = 0; k < used.size(); ++k) {
+        if (used[k].class_id == static_cast<int>(c) + 1)
+          relevant.candidates[k].push_back(static_cast<int>(relevant.x.size()));
+      }
+      relevant.x.push_back(map_.landmarks[l].xyz_world.x());
+      relevant.y.push_back(map_.landmarks[l].xyz_world.y());
+    }
+  }
+  return relevant;
+}
+
+std::vector<int> GridLocalizer::SweepCostMap(const LabelledBearings& used,
+                                             GridLocalizerResult& result) const {
+  const RelevantLandmarks relevant = Relevant(used);
+  HeadingSweep sweep;
+  sweep.num_headings = headings_;
+  sweep.step = kTwoPi / headings_;
+  sweep.inv_step = 1.0 / sweep.step;
+  const bool truncated = options_.loss == BearingLoss::kTruncated;
+  const double cap = truncated ? options_.truncation : kPi;
+  sweep.cap2 = MissCost();
+  sweep.window = truncated ? static_cast<int>(std::ceil(cap / sweep.step)) : sweep.num_headings / 2;
+  sweep.window_length = 2 * sweep.window + 1;
+  sweep.total.resize(headings_);
+  sweep.scratch.assign(headings_, 0.0);
+  sweep.base = sweep.cap2 * static_cast<double>(used.size());
+  const double range2 = options_.max_range_m * options_.max_range_m;
+  const std::size_t num_relevant = relevant.x.size();
+  std::vector<double> world_bearing(num_relevant);
+  std::vector<char> in_range(num_relevant);
+  std::vector<int> best_heading(static_cast<std::size_t>(cols_) * rows_, 0);
+  result.cost_map.assign(static_cast<std::size_t>(cols_) * rows_,
+                         std::numeric_limits<float>::infinity());
+  for (int r = 0; r < rows_; ++r) {
+    const double y = floor_min_.y() + (r + 0.5) * options_.cell_m;
+    for (int c = 0; c < cols_; ++c) {
+      const double x = floor_min_.x() + (c + 0.5) * options_.cell_m;
+      if (floor_plan_ && !floor_plan_->IsFree({x, y})) continue;
+      for (std::size_t i = 0; i < num_relevant; ++i) {
+        const double dx = relevant.x[i] - x, dy = relevant.y[i] - y;
+        in_range[i] = dx * dx + dy * dy <= range2;
+        world_bearing[i] = FastAtan2(dy, dx);
+      }
+      SweepHeadings(used, relevant.candidates, world_bearing, in_range, sweep);
+      double best_total = 0.0;
+      const int best = FirstMinimum(sweep.total, best_total);
+      const std::size_t index = static_cast<std::size_t>(r) * cols_ + c;
+      result.cost_map[index] = static_cast<float>(best_total);
+      best_heading[index] = best;
+    }
+  }
+  return best_heading;
+}
+
+void GridLocalizer::SelectModes(const LabelledBearings& used, const std::vector<int>& best_heading,
+                                GridLocalizerResult& result) const {
+  // Local minima of the cost map, lowest first, re-scored exactly.
+  const std::vector<int> minima = LocalMinima(result.cost_map, cols_, rows_);
+  const double step = kTwoPi / headings_;
   const std::size_t keep =
       std::min<std::size_t>(minima.size(), options_.num_candidates + options_.num_runner_ups);
   std::vector<GridPose> scored;
@@ -454,9 +427,31 @@ GridLocalizerResult GridLocalizer::Locate(const LabelledBearings& bearings) cons
     }
     if (far) result.runner_ups.push_back(scored[i]);
   }
-  result.ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_time)
-          .count();
+}
+
+GridLocalizerResult GridLocalizer::Locate(const LabelledBearings& bearings) const {
+  const auto start_time = std::chrono::steady_clock::now();
+  CheckBearings(bearings, static_cast<int>(map_.class_names.size()));
+  GridLocalizerResult result;
+  for (const LabelledBearing& b : bearings) {
+    if (b.confidence >= options_.min_confidence) result.used.push_back(b);
+  }
+  result.num_measurements = static_cast<int>(result.used.size());
+  result.cols = cols_;
+  result.rows = rows_;
+  result.origin = floor_min_;
+  result.cell_m = options_.cell_m;
+  const LabelledBearings& used = result.used;
+  if (used.empty()) {
+    result.best.pose = Pose2{0.5 * (floor_min_.x() + floor_max_.x()),
+                             0.5 * (floor_min_.y() + floor_max_.y()), 0.0};
+    result.cost_map.assign(static_cast<std::size_t>(cols_) * rows_, 0.0f);
+    result.ms = MsSince(start_time);
+    return result;
+  }
+  const std::vector<int> best_heading = SweepCostMap(used, result);
+  SelectModes(used, best_heading, result);
+  result.ms = MsSince(start_time);
   return result;
 }
 

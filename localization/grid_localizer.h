@@ -102,6 +102,19 @@ class GridLocalizer {
   GridPose Evaluate(const Pose2& T_world_robot, const LabelledBearings& bearings) const;
 
  private:
+  // The landmarks of the measured classes (positions) and, per measurement, the indices of its
+  // class's among them.
+  struct RelevantLandmarks {
+    std::vector<double> x, y;
+    std::vector<std::vector<int>> candidates;
+  };
+  RelevantLandmarks Relevant(const LabelledBearings& used) const;
+  // Fills result.cost_map (min over headings of the grid cost per free cell); returns the first
+  // heading of that minimum per cell.
+  std::vector<int> SweepCostMap(const LabelledBearings& used, GridLocalizerResult& result) const;
+  // Re-scores the cost map's lowest local minima exactly into result.best and runner_ups.
+  void SelectModes(const LabelledBearings& used, const std::vector<int>& best_heading,
+                   GridLocalizerResult& result) const;
   GridPose Refine(const GridPose& start, const LabelledBearings& bearings) const;
   double Loss(double residual) const;
   double MissCost() const;

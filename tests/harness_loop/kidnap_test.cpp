@@ -24,9 +24,9 @@ TEST(ClosedLoopKidnapping, OracleParticleFilterReconvergesWithinTwentySteps) {
   ClosedLoopOptions options;
   options.detectors = {DetectorKind::kOracle};
   options.particle_filter.num_particles = 2000;
-  options.particle_filter.injection_fraction = 0.02;
-  options.particle_filter.injection_alpha_slow = 0.05;
-  options.particle_filter.injection_alpha_fast = 0.5;
+  options.particle_filter.injection.fraction = 0.02;
+  options.particle_filter.injection.alpha_slow = 0.05;
+  options.particle_filter.injection.alpha_fast = 0.5;
   options.num_steps = 40;
   options.seed = 4;
   options.first_frame = 55;

@@ -29,7 +29,7 @@ double Agreement(const FloorPlanBuildOptions& plan_options) {
   const ObjectMap map = scene.MakeObjectMap();
   localization::ParticleFilterOptions options;
   options.num_particles = 1;
-  options.camera_height_m = scene.robot.camera_height;
+  options.visibility.camera_height_m = scene.robot.camera_height;
   const localization::ParticleFilter model(options, map, std::mt19937_64(0),
                                            BuildFloorPlan(scene, plan_options));
   PanoramaCamera camera = scene.sensors.panorama;
@@ -49,7 +49,7 @@ double Agreement(const FloorPlanBuildOptions& plan_options) {
           (landmark.xyz_world -
            Eigen::Vector3d(frame.T_world_robot.x, frame.T_world_robot.y, scene.robot.camera_height))
               .norm();
-      if (range > options.visibility_range_m) continue;
+      if (range > options.visibility.range_m) continue;
       double fraction = 0.0;
       for (const LandmarkAnnotation& a : rendered.annotations.landmarks) {
         if (a.instance_id == landmark.instance_id) fraction = a.visible_fraction;

@@ -32,16 +32,17 @@ ObjectMap MapOf(int num_classes, const std::vector<std::pair<int, Eigen::Vector2
 TEST(ParticleFilterMotion, SampleMeanAndCovarianceMatchTheAnalyticMoments) {
   ParticleFilterOptions options;
   options.num_particles = 400000;
-  options.sigma_v = 0.2;
-  options.sigma_w = 0.3;
+  options.motion.sigma_v_mps = 0.2;
+  options.motion.sigma_w_radps = 0.3;
   ParticleFilter filter(options, MapOf(1, {{1, {0, 0}}}), std::mt19937_64{11});
   const Pose2 start{1.0, 2.0, 0.3};
   filter.InitializeGaussian(start, 0.0, 0.0);
   const double v = 1.5, w = 0.4, dt = 1.0;
   filter.Predict(v, w, dt);
 
-  const double a = start.yaw + 0.5 * w * dt, b = 0.5 * options.sigma_w * dt;
-  const double ev = v * dt, ev2 = (v * v + options.sigma_v * options.sigma_v) * dt * dt;
+  const double a = start.yaw + 0.5 * w * dt, b = 0.5 * options.motion.sigma_w_radps * dt;
+  const double ev = v * dt,
+               ev2 = (v * v + options.motion.sigma_v_mps * options.motion.sigma_v_mps) * dt * dt;
   const double damp = std::exp(-0.5 * b * b), damp2 = std::exp(-2.0 * b * b);
   const double ec = std::cos(a) * damp, es = std::sin(a) * damp;
   Eigen::Vector3d mean(start.x + ev * ec, start.y + ev * es, start.yaw + w * dt);
@@ -87,14 +88,14 @@ struct TwinWorld {
 
 ParticleFilterOptions TwinOptions() {
   ParticleFilterOptions options;
-  options.sigma = DegToRad(10.0);
-  options.visibility_range_m = 3.0;
+  options.likelihood.sigma = DegToRad(10.0);
+  options.visibility.range_m = 3.0;
   // Untempered, so poses that explain all three objects beat those that explain one; three
   // observations then put most of the mass on the two twins.
-  options.likelihood_gain = 1.5;
-  options.tempering_exponent = 0.0;
-  options.sigma_v = 0.0;
-  options.sigma_w = 0.0;
+  options.likelihood.gain = 1.5;
+  options.likelihood.tempering_exponent = 0.0;
+  options.motion.sigma_v_mps = 0.0;
+  options.motion.sigma_w_radps = 0.0;
   return options;
 }
 
@@ -233,7 +234,7 @@ TEST(ParticleFilterDeterminism, SameSeedGivesIdenticalParticlesAndAnotherSeedDoe
   TwinWorld world;
   ParticleFilterOptions options;
   options.num_particles = 2000;
-  options.injection_fraction = 0.05;
+  options.injection.fraction = 0.05;
   auto run = [&](std::uint64_t seed) {
     ParticleFilter filter(options, world.map, std::mt19937_64{seed},
                           FloorPlan({0, 0}, {10, 10}, 0.1));
@@ -296,15 +297,15 @@ KidnapOutcome Kidnap(double sensor_reset_share) {
   KidnapWorld world;
   ParticleFilterOptions options;
   options.num_particles = 2000;
-  options.injection_alpha_slow = 0.05;
-  options.injection_alpha_fast = 0.5;
-  options.sensor_reset_share = sensor_reset_share;
-  options.sigma_v = 0.0;
-  options.sigma_w = 0.0;
+  options.injection.alpha_slow = 0.05;
+  options.injection.alpha_fast = 0.5;
+  options.sensor_reset.share = sensor_reset_share;
+  options.motion.sigma_v_mps = 0.0;
+  options.motion.sigma_w_radps = 0.0;
   // Sharp and untempered: a pose explaining all five objects scores 3 * 5 = 15 nats, so the
   // lost cloud's average likelihood is a vanishing fraction of the tracked one's.
-  options.likelihood_gain = 3.0;
-  options.tempering_exponent = 0.0;
+  options.likelihood.gain = 3.0;
+  options.likelihood.tempering_exponent = 0.0;
   ParticleFilter filter(options, world.map, std::mt19937_64{7}, FloorPlan({0, 0}, {10, 10}, 0.1));
   std::vector<BearingHeatmap> heatmaps;
   for (int c = 1; c <= 3; ++c) heatmaps.push_back(filter.ExpectedHeatmap(world.truth, c, 360));
@@ -355,7 +356,7 @@ TEST(ParticleFilterInput, RejectsZeroOrNegativeParticlesWithExactMessages) {
   const ObjectMap map = MapOf(1, {{1, {0, 0}}});
   ParticleFilterOptions options;
   options.num_particles = 0;
-  options.kld_min_particles = 1;
+  options.kld.min_particles = 1;
   EXPECT_EQ(ErrorOf(options, map), "ParticleFilterOptions.num_particles = 0: must be > 0");
   options.num_particles = -5;
   EXPECT_EQ(ErrorOf(options, map), "ParticleFilterOptions.num_particles = -5: must be > 0");
@@ -364,15 +365,40 @@ TEST(ParticleFilterInput, RejectsZeroOrNegativeParticlesWithExactMessages) {
 TEST(ParticleFilterInput, RejectsNonPositiveSigmaAndListsEveryViolation) {
   const ObjectMap map = MapOf(1, {{1, {0, 0}}});
   ParticleFilterOptions options;
-  options.sigma = 0.0;
-  EXPECT_EQ(ErrorOf(options, map), "ParticleFilterOptions.sigma = 0: must be > 0 (radians)");
-  options.sigma = -0.1;
-  options.visibility_range_m = 0.0;
-  options.resample_ess_fraction = 1.5;
+  options.likelihood.sigma = 0.0;
   EXPECT_EQ(ErrorOf(options, map),
-            "ParticleFilterOptions.sigma = -0.1: must be > 0 (radians)\n"
-            "ParticleFilterOptions.visibility_range_m = 0: must be > 0 (metres)\n"
-            "ParticleFilterOptions.resample_ess_fraction = 1.5: must be in (0, 1]");
+            "ParticleFilterOptions.likelihood.sigma = 0: must be > 0 (radians)");
+  options.likelihood.sigma = -0.1;
+  options.visibility.range_m = 0.0;
+  options.resampling.ess_fraction = 1.5;
+  EXPECT_EQ(ErrorOf(options, map),
+            "ParticleFilterOptions.likelihood.sigma = -0.1: must be > 0 (radians)\n"
+            "ParticleFilterOptions.visibility.range_m = 0: must be > 0 (metres)\n"
+            "ParticleFilterOptions.resampling.ess_fraction = 1.5: must be in (0, 1]");
+}
+
+TEST(ParticleFilterInput, NestedOptionsReportEveryViolationWithDottedNames) {
+  ParticleFilterOptions options;
+  options.motion.sigma_w_radps = -1.0;
+  options.injection.fraction = -1.0;
+  options.injection.alpha_slow = 0.5;
+  options.injection.alpha_fast = 0.1;
+  options.sensor_reset.num_modes = 0;
+  options.kld.enabled = true;
+  options.kld.min_particles = 20000;
+  options.modes.min_mass = 0.0;
+  EXPECT_EQ(options.Validate(),
+            "ParticleFilterOptions.motion.sigma_w_radps = -1: must be >= 0 (rad/s)\n"
+            "ParticleFilterOptions.injection.fraction = -1: must be in [0, 1)\n"
+            "ParticleFilterOptions.injection.alpha_fast = 0.1: must be > alpha_slow (0.5)\n"
+            "ParticleFilterOptions.sensor_reset.num_modes = 0: must be >= 1\n"
+            "ParticleFilterOptions.kld.min_particles = 20000: must be <= num_particles (10000)\n"
+            "ParticleFilterOptions.modes.min_mass = 0: must be in (0, 1]\n");
+  // Each part validates on its own too, under the name it is given.
+  EXPECT_EQ(options.injection.Validate(),
+            "InjectionOptions.fraction = -1: must be in [0, 1)\n"
+            "InjectionOptions.alpha_fast = 0.1: must be > alpha_slow (0.5)\n");
+  EXPECT_EQ(ParticleFilterOptions{}.Validate(), "");
 }
 
 TEST(ParticleFilterInput, RejectsAMapWithoutLandmarks) {
