@@ -78,35 +78,39 @@ bool TabulateCandidates(const VisibilityTable& vis, const PoseQuery& q, CellCand
   return true;
 }
 
-// The bearings (relative to yaw) of class `cls`'s instances the pose sees, into `bearings`;
-// returns how many. `cand` is the pose's tabulated cell, or null.
-int GatherBearings(const VisibilityTable& vis, int cls, const PoseQuery& q,
-                   const CellCandidates* cand, double* bearings) {
+// The bearings (relative to yaw) of one class's candidates that are in range, from the pose's
+// tabulated cell; `class_start` points at the class's entry in the candidate offsets. Returns
+// how many it wrote to `bearings`.
+int GatherTabulated(const CellCandidates& cand, const std::uint32_t* class_start,
+                    double* bearings) {
+  int count = 0;
+  const int end = static_cast<int>(class_start[1] - cand.first);
+  // Branch-free: in-range flags are unpredictable.
+  for (int j = static_cast<int>(class_start[0] - cand.first); j < end && count < kMaxBearings;
+       ++j) {
+    bearings[count] = cand.bearing[j];
+    count += cand.in_range[j];
+  }
+  return count;
+}
+
+// The same without a tabulated cell: the cell's candidates one by one inside the grid, every
+// instance of the class (with the nearest cell's occlusion) outside.
+int GatherBearings(const VisibilityTable& vis, int cls, const PoseQuery& q, double* bearings) {
   const double* landmark_x = vis.landmark_x();
   const double* landmark_y = vis.landmark_y();
   const double* landmark_dz2 = vis.landmark_dz2();
-  const std::uint32_t* candidate_start = vis.candidate_start();
-  const int num_classes = vis.num_classes();
   int count = 0;
   auto consider = [&](int l) {
     const double dx = landmark_x[l] - q.x, dy = landmark_y[l] - q.y;
     if (dx * dx + dy * dy + landmark_dz2[l] > q.range2) return;
     bearings[count++] = WrapNear(FastAtan2(dy, dx) - q.yaw);
   };
-  if (cand) {
-    const std::size_t k = q.cell_index * num_classes + cls;
-    const int end = static_cast<int>(candidate_start[k + 1] - cand->first);
-    // Branch-free: in-range flags are unpredictable.
-    for (int j = static_cast<int>(candidate_start[k] - cand->first);
-         j < end && count < kMaxBearings; ++j) {
-      bearings[count] = cand->bearing[j];
-      count += cand->in_range[j];
-    }
-  } else if (q.inside) {
-    const std::size_t k = q.cell_index * num_classes + cls;
-    const std::uint32_t end = candidate_start[k + 1];
+  if (q.inside) {
+    const std::size_t k = q.cell_index * vis.num_classes() + cls;
+    const std::uint32_t end = vis.candidate_start()[k + 1];
     const std::uint16_t* candidates = vis.candidates();
-    for (std::uint32_t j = candidate_start[k]; j < end && count < kMaxBearings; ++j) {
+    for (std::uint32_t j = vis.candidate_start()[k]; j < end && count < kMaxBearings; ++j) {
       consider(candidates[j]);
     }
   } else {
@@ -209,14 +213,17 @@ double LikelihoodModel::Fast(double x, double y, double yaw,
   const int row = std::clamp(static_cast<int>(fy), 0, rows - 1);
   q.cell_index = static_cast<std::size_t>(row) * cols + col;
   q.vis_row = visibility.visible_row(q.cell_index);
-  CellCandidates cell_candidates;
-  const bool vectorised = q.inside && TabulateCandidates(visibility, q, cell_candidates);
-  const CellCandidates* cand = vectorised ? &cell_candidates : nullptr;
+  CellCandidates cand;
+  const bool vectorised = q.inside && TabulateCandidates(visibility, q, cand);
+  const std::uint32_t* cell_start =
+      visibility.candidate_start() + q.cell_index * visibility.num_classes();
   double s = 0.0, e = 0.0;
   int n = 0;
   double bearings[kMaxBearings];
   for (const ObservedClass& oc : observed) {
-    const int count = GatherBearings(visibility, oc.class_id - 1, q, cand, bearings);
+    const int cls = oc.class_id - 1;
+    const int count = vectorised ? GatherTabulated(cand, cell_start + cls, bearings)
+                                 : GatherBearings(visibility, cls, q, bearings);
     if (count == 0) continue;
     n += count;
     AddBumps(oc, bearings, count, s, e);

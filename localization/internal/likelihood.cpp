@@ -128,14 +128,6 @@ std::vector<ObservedClass> LikelihoodModel::Prepare(const std::vector<BearingHea
   return observed;
 }
 
-double LikelihoodModel::Combine(double s, double e, int n) const {
-  if (options_.weight_model == WeightModel::kInnerProduct) {
-    return std::log(options_.inner_product_floor + s);
-  }
-  const std::size_t k = std::min<std::size_t>(std::max(n, 0), tempering_scale_.size() - 1);
-  return tempering_scale_[k] * (2.0 * s - e);
-}
-
 double LikelihoodModel::Naive(double x, double y, double yaw,
                               const std::vector<BearingHeatmap>& heatmaps,
                               const VisibilityTable& visibility,

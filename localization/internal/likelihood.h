@@ -1,5 +1,7 @@
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "core/bearing_heatmap.h"
@@ -46,8 +48,15 @@ class LikelihoodModel {
   // every bad heatmap) and tabulates each for lookups; the result points into `heatmaps`.
   std::vector<ObservedClass> Prepare(const std::vector<BearingHeatmap>& heatmaps,
                                      int num_classes) const;
-  // Log-likelihood from s, e (in units of E) and the number n of expected objects.
-  double Combine(double s, double e, int n) const;
+  // Log-likelihood from s, e (in units of E) and the number n of expected objects. Inline: the
+  // fast path calls it once per particle.
+  double Combine(double s, double e, int n) const {
+    if (options_.weight_model == WeightModel::kInnerProduct) {
+      return std::log(options_.inner_product_floor + s);
+    }
+    const std::size_t k = std::min<std::size_t>(std::max(n, 0), tempering_scale_.size() - 1);
+    return tempering_scale_[k] * (2.0 * s - e);
+  }
 
   // Fills out[i] for every pose: the fast path, or the naive one where the fast one's
   // assumptions fail (bumps wider than a quarter turn).

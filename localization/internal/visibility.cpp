@@ -12,6 +12,7 @@ VisibilityTable::VisibilityTable(const VisibilityOptions& options, const ObjectM
                                  const FloorPlan* floor_plan)
     : range_m_(options.range_m), cell_m_(options.cell_m), origin_(area_min) {
   landmarks_of_class_ = LandmarksByClass(map);
+  num_classes_ = static_cast<int>(landmarks_of_class_.size());
   for (const Landmark& l : map.landmarks) {
     landmark_x_.push_back(l.xyz_world.x());
     landmark_y_.push_back(l.xyz_world.y());
@@ -30,7 +31,7 @@ void VisibilityTable::BuildCandidates() {
   // A landmark farther (horizontally) than range + half a cell diagonal from a cell's centre is
   // out of range from every point of the cell.
   const double reach = range_m_ + cell * std::sqrt(0.5) + 1e-9;
-  const int num_classes = static_cast<int>(landmarks_of_class_.size());
+  const int num_classes = num_classes_;
   const std::size_t num_landmarks = landmark_x_.size();
   candidate_start_.assign(static_cast<std::size_t>(cols_) * rows_ * num_classes + 1, 0);
   candidates_.clear();

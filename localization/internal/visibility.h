@@ -30,7 +30,7 @@ class VisibilityTable {
   const Eigen::Vector2d& origin() const { return origin_; }  // corner of cell 0.
   int cols() const { return cols_; }
   int rows() const { return rows_; }
-  int num_classes() const { return static_cast<int>(landmarks_of_class_.size()); }
+  int num_classes() const { return num_classes_; }
   // Class `cls` (class_id - 1): indices into the map's landmarks.
   const std::vector<int>& landmarks_of_class(int cls) const { return landmarks_of_class_[cls]; }
   // Landmark positions and (landmark z - camera height)^2, by landmark index.
@@ -56,6 +56,7 @@ class VisibilityTable {
   double range_m_ = 0.0, cell_m_ = 1.0;
   Eigen::Vector2d origin_ = Eigen::Vector2d::Zero();
   int cols_ = 0, rows_ = 0;
+  int num_classes_ = 0;
   std::vector<std::vector<int>> landmarks_of_class_;
   std::vector<double> landmark_x_, landmark_y_, landmark_dz2_;
   std::vector<unsigned char> visible_;  // occlusion: one byte per (cell, landmark).
