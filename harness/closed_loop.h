@@ -75,7 +75,7 @@ struct ClosedLoopOptions {
   // library's share 0.8). Beyond the paper; chosen because on the station (10,000 particles,
   // 60 steps, 20 seeds) it raised global-localization success from 16/20 to 20/20 (oracle),
   // 18/20 to 20/20 (soft) and 17/20 to 19/20 (hard), and kidnapping recovery within 20 steps
-  // from 1/20 to 20/20. injection_fraction = alpha_slow = alpha_fast = 0 is seed 000's filter.
+  // from 1/20 to 20/20. injection.fraction = alpha_slow = alpha_fast = 0 is seed 000's filter.
   localization::ParticleFilterOptions particle_filter = DefaultLoopFilterOptions();
   localization::GridLocalizerOptions grid;
   OracleDetectorOptions oracle;
