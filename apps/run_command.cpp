@@ -26,10 +26,10 @@ const std::map<std::string, std::string> kRunFlags = {
     {"ClosedLoopOptions.width", "--width"},
     {"ClosedLoopOptions.height", "--height"},
     {"ClosedLoopOptions.image_likelihood_gain", "--gain"},
-    {"ParticleFilterOptions.likelihood_gain", "--gain"},
-    {"ParticleFilterOptions.tempering_exponent", "--tempering"},
-    {"ParticleFilterOptions.injection_fraction", "--injection"},
-    {"ParticleFilterOptions.sensor_reset_share", "--sensor-reset"},
+    {"ParticleFilterOptions.likelihood.gain", "--gain"},
+    {"ParticleFilterOptions.likelihood.tempering_exponent", "--tempering"},
+    {"ParticleFilterOptions.injection.fraction", "--injection"},
+    {"ParticleFilterOptions.sensor_reset.share", "--sensor-reset"},
     {"frames", "--steps"},
     {"first frame", "--first-frame"},
 };
@@ -161,7 +161,7 @@ class RunCommand : public Command {
                             .expected = "expected the expected-heatmap bump width in degrees, > 0 "
                                         "(default 3)"});
       } else {
-        options_.particle_filter.sigma = DegToRad(*sigma_deg_);
+        options_.particle_filter.likelihood.sigma = DegToRad(*sigma_deg_);
       }
     }
     if (soft_tophat_deg_ && !(*soft_tophat_deg_ >= 0.0 && *soft_tophat_deg_ < 180.0)) {
@@ -170,12 +170,12 @@ class RunCommand : public Command {
                           .expected = "expected a width in degrees in [0, 180) (0: off)"});
     }
     if (injection_) harness::SetInjection(options_.particle_filter, *injection_);
-    if (sensor_reset_) options_.particle_filter.sensor_reset_share = *sensor_reset_;
+    if (sensor_reset_) options_.particle_filter.sensor_reset.share = *sensor_reset_;
     if (gain_) {
-      options_.particle_filter.likelihood_gain = *gain_;
+      options_.particle_filter.likelihood.gain = *gain_;
       options_.image_likelihood_gain = *gain_;  // --gain sets the image detectors' too.
     }
-    if (tempering_) options_.particle_filter.tempering_exponent = *tempering_;
+    if (tempering_) options_.particle_filter.likelihood.tempering_exponent = *tempering_;
     if (templates_) options_.templates_dir = *templates_;
     options_.degrade = !no_degrade_;
     options_.snapshot_steps = {1, 10, 20, 40};

@@ -91,7 +91,7 @@ std::vector<std::unique_ptr<internal::LoopLocalizer>> MakeLocalizers(
     }
     localization::ParticleFilterOptions detector_options = filter_options;
     if (detectors[d].likelihood_gain) {
-      detector_options.likelihood_gain = *detectors[d].likelihood_gain;
+      detector_options.likelihood.gain = *detectors[d].likelihood_gain;
     }
     localizers.push_back(internal::MakeParticleFilterLocalizer(
         detector_options, world.map,
@@ -140,9 +140,9 @@ LocalizerKind ParseLocalizerKind(const std::string& text, const std::string& fla
 
 void SetInjection(localization::ParticleFilterOptions& options, double floor) {
   const bool off = floor == 0.0;
-  options.injection_fraction = floor;
-  options.injection_alpha_slow = off ? 0.0 : 0.05;
-  options.injection_alpha_fast = off ? 0.0 : 0.5;
+  options.injection.fraction = floor;
+  options.injection.alpha_slow = off ? 0.0 : 0.05;
+  options.injection.alpha_fast = off ? 0.0 : 0.5;
 }
 
 localization::ParticleFilterOptions DefaultLoopFilterOptions() {
@@ -208,7 +208,7 @@ std::vector<LoopDetector> MakeLoopDetectors(const ClosedLoopOptions& options, co
                                  ? map.ClassHeights()
                                  : std::map<std::string, ClassHeightRange>{},
                              camera, camera_height_m, settings.soft, settings.cut.distance_m,
-                             options.particle_filter.visibility_range_m);
+                             options.particle_filter.visibility.range_m);
   }
   std::vector<LoopDetector> detectors;
   for (size_t d = 0; d < options.detectors.size(); ++d) {
@@ -267,7 +267,7 @@ ClosedLoopResult RunLoop(FrameSource& frames, const LoopWorld& world,
 
   // Lines of sight start at the camera the frames come from, whatever the options say.
   localization::ParticleFilterOptions filter_options = options.particle_filter;
-  filter_options.camera_height_m = frames.camera_height_m();
+  filter_options.visibility.camera_height_m = frames.camera_height_m();
   std::vector<std::unique_ptr<internal::LoopLocalizer>> localizers =
       MakeLocalizers(detectors, world, options, filter_options);
   // Eq. 7 at the true pose for the report, from a one-particle filter.

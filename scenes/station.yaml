@@ -189,3 +189,6 @@ lighting: {sun_direction: [0.3, 0.2, -1.0], sun_intensity: 0.5, ambient: 0.55}
 # at walking speed 2 m away, a little sensor noise, slow light fall-off across the hall.
 degradations: {exposure_time_s: 0.01, gaussian_sigma: 2, shot_noise_scale: 0.2,
                lighting_variation: 0.06, lighting_cycles: 2}
+
+# Tuned detector settings (per-class hard thresholds), read by detect-eval and semloc run.
+detector_settings: station_detectors.yaml
