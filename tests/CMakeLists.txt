@@ -1,5 +1,7 @@
-# One GoogleTest binary per module. Tests that need an OpenGL (OSMesa) context carry the
-# label "gl" so `ctest -LE gl` runs everything else without one.
+# tests/<module>/ mirrors the library folders: one GoogleTest binary per module, plus a `_gl`
+# binary for the tests that need an OpenGL (OSMesa) context. Those carry the label "gl", so
+# `ctest -LE gl` runs everything else without one. Fixtures shared between modules' tests are in
+# tests/support/.
 function(semloc_add_test name)
   cmake_parse_arguments(ARG "" "LABELS" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
@@ -10,7 +12,7 @@ function(semloc_add_test name)
     PROPERTIES LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(module core scenes scenes_generator sim sim_motion sim_laser sim_degrade harness harness_loop detection localization apps)
+foreach(module core scenes sim detection localization harness apps)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

@@ -1,4 +1,9 @@
+# Flags that are refused before anything renders.
 semloc_add_test(apps_test
+  SOURCES run_bad_input_test.cpp
+  LIBS semloc::cli semloc::core)
+# Every subcommand end to end (renders).
+semloc_add_test(apps_gl_test
   SOURCES cli_test.cpp
   LIBS semloc::cli semloc::core
   LABELS gl)

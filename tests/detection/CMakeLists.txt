@@ -1,19 +1,14 @@
 semloc_add_test(detection_test
   SOURCES
+    bearing_detectors_test.cpp
     class_bands_test.cpp
     evaluation_test.cpp
     features_test.cpp
     hard_detector_test.cpp
+    heatmap_conditioning_test.cpp
     oracle_detector_test.cpp
     soft_detector_test.cpp
   LIBS semloc::detection semloc::detection_reference opencv_core opencv_imgproc opencv_imgcodecs)
-
-# Renders the station (OSMesa): labelled gl, a binary of its own so the fast suite above runs
-# without a GL context.
-semloc_add_test(detection_station_test
-  SOURCES station_eval_test.cpp
-  LIBS semloc::harness semloc::scenes
-  LABELS gl)
 
 # Same input, same bits on every CPU: the detector's hot loops (GCC clones picked at load time,
 # detection/internal/filters.h) compiled for one instruction set per binary, with the library's

@@ -1,12 +1,24 @@
-# Dataset writer, reader and `semloc dataset` (issue 3 item 6). Every test renders, hence "gl".
+# Without a GL context: detector settings files, the floor plan builder and the closed loop on
+# frames made up in the test (a FrameSource of its own).
 semloc_add_test(harness_test
-  SOURCES dataset_test.cpp
-  LIBS semloc::harness semloc::cli semloc::sim semloc::scenes semloc::core
+  SOURCES
+    detector_settings_test.cpp
+    floor_plan_builder_test.cpp
+    loop_on_fake_frames_test.cpp
+  LIBS semloc::harness semloc::scenes semloc::localization semloc::core)
+# Rendering jobs: datasets (and `semloc dataset`), detect-eval on the station, the closed loop
+# live and on a replay, kidnapping, the grid localizer, visibility against the renderer.
+semloc_add_test(harness_gl_test
+  SOURCES
+    closed_loop_test.cpp
+    dataset_test.cpp
+    detect_eval_test.cpp
+    kidnap_test.cpp
+    live_replay_test.cpp
+    localizer_modes_test.cpp
+    visibility_test.cpp
+  LIBS semloc::harness semloc::cli semloc::sim semloc::localization semloc::scenes semloc::core
   LABELS gl)
-# The "killed part-way" test runs the real binary in a child process.
-target_compile_definitions(harness_test PRIVATE SEMLOC_BINARY="$<TARGET_FILE:semloc>")
-add_dependencies(harness_test semloc)
-
-semloc_add_test(harness_settings_test
-  SOURCES detector_settings_test.cpp
-  LIBS semloc::harness semloc::scenes semloc::core)
+# The "killed part-way" dataset test runs the real binary in a child process.
+target_compile_definitions(harness_gl_test PRIVATE SEMLOC_BINARY="$<TARGET_FILE:semloc>")
+add_dependencies(harness_gl_test semloc)

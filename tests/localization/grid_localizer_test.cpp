@@ -5,8 +5,8 @@
 
 #include <random>
 
-#include "core/error.h"
 #include "core/bearings.h"
+#include "core/error.h"
 #include "localization/metrics.h"
 #include "scenes/scene.h"
 

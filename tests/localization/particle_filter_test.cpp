@@ -7,8 +7,8 @@
 #include <cmath>
 #include <map>
 
-#include "core/error.h"
 #include "core/bearings.h"
+#include "core/error.h"
 #include "localization/metrics.h"
 
 namespace semloc::localization {

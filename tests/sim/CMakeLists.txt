@@ -1,10 +1,29 @@
+# Without a GL context: the robot, odometry, settling, degradations, lasers (Embree) and the
+# Bullet collision world.
 semloc_add_test(sim_test
   SOURCES
+    ../support/box_room.cpp ../support/box_room.h
+    collision_world_test.cpp
+    degradation_keys_test.cpp
+    degradation_test.cpp
+    laser_scanner_test.cpp
+    laser_scene_test.cpp
+    odometry_test.cpp
+    pcd_io_test.cpp
+    robot_keys_test.cpp
+    robot_test.cpp
+    settling_test.cpp
+  LIBS semloc::sim PkgConfig::BULLET pcl_common pcl_io)
+# The renderer, ground truth, episodes and the camera against the lasers (OSMesa).
+semloc_add_test(sim_gl_test
+  SOURCES
+    ../support/test_scenes.cpp ../support/test_scenes.h
     assimp_models_test.cpp
+    camera_vs_laser_test.cpp
+    episode_test.cpp
     ground_truth_test.cpp
     renderer_test.cpp
     station_test.cpp
-    test_scenes.cpp test_scenes.h
     view_layout_test.cpp
     world_test.cpp
   LIBS semloc::sim opencv_core

@@ -8,7 +8,7 @@
 #include "core/error.h"
 #include "scenes/mesh.h"
 #include "sim/simulator.h"
-#include "tests/sim/test_scenes.h"
+#include "tests/support/test_scenes.h"
 
 namespace semloc::sim {
 namespace {

@@ -6,7 +6,7 @@
 
 #include "core/angles.h"
 #include "sim/simulator.h"
-#include "tests/sim/test_scenes.h"
+#include "tests/support/test_scenes.h"
 
 namespace semloc::sim {
 namespace {

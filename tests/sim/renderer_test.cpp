@@ -10,7 +10,7 @@
 #include "core/annotations.h"
 #include "core/error.h"
 #include "sim/simulator.h"
-#include "tests/sim/test_scenes.h"
+#include "tests/support/test_scenes.h"
 
 namespace semloc::sim {
 namespace {

@@ -13,7 +13,7 @@
 
 #include "core/error.h"
 #include "sim/laser.h"
-#include "tests/sim_laser/box_room.h"
+#include "tests/support/box_room.h"
 
 namespace semloc {
 namespace {

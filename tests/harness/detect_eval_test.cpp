@@ -7,12 +7,13 @@
 // elevation bands from the class heights). Measured on these 45 frames: recall 1.00 / 0.97 / 1.00 /
 // 0.95, AUC 0.911 / 0.867 / 0.965 / 0.919 (clock / trashcan / payphone / ticket_machine). The
 // trashcan's AUC is the closest to its goal.
+#include "harness/detect_eval.h"
+
 #include <gtest/gtest.h>
 
 #include <cstdio>
 #include <map>
 
-#include "harness/detect_eval.h"
 #include "scenes/scene.h"
 
 namespace semloc::harness {

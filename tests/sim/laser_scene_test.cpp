@@ -7,7 +7,7 @@
 #include "core/angles.h"
 #include "core/error.h"
 #include "scenes/scene.h"
-#include "tests/sim_laser/box_room.h"
+#include "tests/support/box_room.h"
 
 namespace semloc::scenes {
 namespace {

@@ -1,4 +1,4 @@
-#include "tests/sim/test_scenes.h"
+#include "tests/support/test_scenes.h"
 
 #include <gtest/gtest.h>
 

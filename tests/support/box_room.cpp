@@ -1,4 +1,4 @@
-#include "tests/sim_laser/box_room.h"
+#include "tests/support/box_room.h"
 
 #include <gtest/gtest.h>
 
@@ -86,9 +86,9 @@ double DistanceToSurfaces(const Eigen::Vector3d& p) {
 
 std::filesystem::path TempDir(const std::string& name) {
   const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  std::filesystem::path dir = std::filesystem::temp_directory_path() /
-                              ("semloc_sim_laser_" + std::string(info->test_suite_name()) + "_" +
-                               info->name() + "_" + name);
+  std::filesystem::path dir =
+      std::filesystem::temp_directory_path() /
+      ("semloc_sim_" + std::string(info->test_suite_name()) + "_" + info->name() + "_" + name);
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;

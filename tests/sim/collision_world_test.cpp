@@ -12,7 +12,7 @@
 #include "sim/laser.h"
 #include "sim/ray_caster.h"
 #include "sim/world.h"
-#include "tests/sim_laser/box_room.h"
+#include "tests/support/box_room.h"
 
 namespace semloc::sim {
 namespace {
