@@ -149,29 +149,34 @@ void Register(const std::shared_ptr<Setup>& setup, const RendererOptions& option
       ->ComputeStatistics("min", Min);
 }
 
-// The figures the brief asks for, measured robustly on a shared machine: rounds alternate
-// between every configuration and the empty scene, and medians are taken, so load from other
-// processes hits all of them alike.
-void PrintSummary(const Setup& setup, int rounds) {
-  struct Config {
-    std::string name;
-    RendererOptions options;
-    std::unique_ptr<World> world;
-    std::unique_ptr<PanoramaRenderer> renderer;
-    std::vector<double> frame_ms, cpu_ms, draw_ms, read_back_ms, resample_ms;
-    bool reuse = true;  // RenderInto one Panorama rather than Render a new one per frame.
-    Panorama panorama;
-  };
-  // CPU time of all threads of the process (ours, llvmpipe's and OpenCV's): unlike wall time
-  // it barely changes when other processes load the machine.
-  auto process_cpu_ms = [] {
-    timespec t{};
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-    return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
-  };
-  std::vector<Config> configs;
+// One renderer configuration of the summary and its timings per round.
+struct SummaryConfig {
+  std::string name;
+  RendererOptions options;
+  std::unique_ptr<World> world;
+  std::unique_ptr<PanoramaRenderer> renderer;
+  std::vector<double> frame_ms, cpu_ms, draw_ms, read_back_ms, resample_ms;
+  bool reuse = true;  // RenderInto one Panorama rather than Render a new one per frame.
+  Panorama panorama;
+};
+
+// CPU time of all threads of the process (ours, llvmpipe's and OpenCV's): unlike wall time it
+// barely changes when other processes load the machine.
+double ProcessCpuMs() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
+}
+
+double Median(std::vector<double> values) {
+  std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+  return values[values.size() / 2];
+}
+
+std::vector<SummaryConfig> SummaryConfigs() {
+  std::vector<SummaryConfig> configs;
   auto add = [&](std::string name, RendererOptions options) {
-    configs.push_back(Config{std::move(name), options});
+    configs.push_back(SummaryConfig{std::move(name), options});
   };
   add("default (RenderInto: reused images)", RendererOptions{});
   add("default, Render (new images each frame)", RendererOptions{});
@@ -195,9 +200,36 @@ void PrintSummary(const Setup& setup, int rounds) {
   RendererOptions up_view;
   up_view.max_side_elevation = DegToRad(45.0);
   add("up/down views beyond 45 deg", up_view);
+  return configs;
+}
 
+// One frame of `config` at `pose`, its timings appended.
+void TimeFrame(SummaryConfig& config, const Pose2& pose, double height,
+               const PanoramaCamera& camera) {
+  const auto start = std::chrono::steady_clock::now();
+  const double cpu_start = ProcessCpuMs();
+  if (config.reuse) {
+    config.renderer->RenderInto(pose, height, camera, config.panorama);
+    benchmark::DoNotOptimize(config.panorama.rgb.data.data());
+  } else {
+    benchmark::DoNotOptimize(config.renderer->Render(pose, height, camera));
+  }
+  config.cpu_ms.push_back(ProcessCpuMs() - cpu_start);
+  config.frame_ms.push_back(
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+  const RenderStats& stats = config.renderer->last_stats();
+  config.draw_ms.push_back(stats.draw_ms);
+  config.read_back_ms.push_back(stats.read_back_ms);
+  config.resample_ms.push_back(stats.resample_ms);
+}
+
+// The summary figures, measured robustly on a shared machine: rounds alternate between every
+// configuration and the empty scene, and medians are taken, so load from other processes hits
+// all of them alike.
+void PrintSummary(const Setup& setup, int rounds) {
+  std::vector<SummaryConfig> configs = SummaryConfigs();
   const double height = setup.scene.robot.camera_height_m;
-  for (Config& config : configs) {
+  for (SummaryConfig& config : configs) {
     config.world = std::make_unique<World>(setup.scene);
     config.renderer = std::make_unique<PanoramaRenderer>(*config.world, config.options);
     config.renderer->Render(setup.poses[0], height, setup.camera);
@@ -211,51 +243,30 @@ void PrintSummary(const Setup& setup, int rounds) {
 
   for (int round = 0; round < rounds; ++round) {
     const Pose2& pose = setup.poses[round % setup.poses.size()];
-    for (Config& config : configs) {
-      const auto start = std::chrono::steady_clock::now();
-      const double cpu_start = process_cpu_ms();
-      if (config.reuse) {
-        config.renderer->RenderInto(pose, height, setup.camera, config.panorama);
-        benchmark::DoNotOptimize(config.panorama.rgb.data.data());
-      } else {
-        benchmark::DoNotOptimize(config.renderer->Render(pose, height, setup.camera));
-      }
-      config.cpu_ms.push_back(process_cpu_ms() - cpu_start);
-      config.frame_ms.push_back(
-          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-              .count());
-      const RenderStats& stats = config.renderer->last_stats();
-      config.draw_ms.push_back(stats.draw_ms);
-      config.read_back_ms.push_back(stats.read_back_ms);
-      config.resample_ms.push_back(stats.resample_ms);
-    }
+    for (SummaryConfig& config : configs) TimeFrame(config, pose, height, setup.camera);
     benchmark::DoNotOptimize(empty.Render(pose, height, setup.camera));
     empty_read_back_ms.push_back(empty.last_stats().read_back_ms);
   }
-  auto median = [](std::vector<double> values) {
-    std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
-    return values[values.size() / 2];
-  };
   std::printf(
       "\nsummary: %s, %ld scene triangles, %d x %d %s, RGB + range + class + instance, "
       "%d interleaved rounds, medians\n",
       setup.scene.name.c_str(), SceneTriangles(*configs[0].world), setup.camera.width,
       setup.camera.height, ToString(setup.camera.model).c_str(), rounds);
-  for (const Config& config : configs) {
+  for (const SummaryConfig& config : configs) {
     const RenderStats& stats = config.renderer->last_stats();
     std::printf(
         "  %-34s %5.1f panoramas/s  (%5.1f ms: draw %5.1f, read-back %4.2f, resample %4.1f; "
         "cpu %5.1f ms; "
         "atlas %d x %d, %ld triangles drawn, %d draws)\n",
-        config.name.c_str(), 1000.0 / median(config.frame_ms), median(config.frame_ms),
-        median(config.draw_ms), median(config.read_back_ms), median(config.resample_ms),
-        median(config.cpu_ms), stats.atlas_width, stats.atlas_height, stats.triangles,
+        config.name.c_str(), 1000.0 / Median(config.frame_ms), Median(config.frame_ms),
+        Median(config.draw_ms), Median(config.read_back_ms), Median(config.resample_ms),
+        Median(config.cpu_ms), stats.atlas_width, stats.atlas_height, stats.triangles,
         stats.draw_calls);
   }
   std::printf(
       "  read-back alone (the same glReadPixels on an empty scene): %.2f ms = %.1f%% of "
       "a default frame\n",
-      median(empty_read_back_ms), 100.0 * median(empty_read_back_ms) / median(configs[0].frame_ms));
+      Median(empty_read_back_ms), 100.0 * Median(empty_read_back_ms) / Median(configs[0].frame_ms));
 }
 
 std::shared_ptr<Setup> RegisterAll(const fs::path& scene_path) {

@@ -10,12 +10,12 @@ add_library(semloc_core
   image.h
   image_io.cpp image_io.h
   internal/dataset_json.cpp internal/dataset_json.h
-  internal/opencv.h
   labelled_bearing.h
   laser_model.cpp laser_model.h
   laser_scan.cpp laser_scan.h
   object_map.cpp object_map.h
   odometry.cpp odometry.h
+  opencv_bridge.h
   panorama.cpp panorama.h
   panorama_camera.cpp panorama_camera.h
   pcd_io.cpp pcd_io.h

@@ -8,7 +8,7 @@ namespace semloc {
 
 // A dense, row-major, interleaved image owned by value. Invariant:
 // data.size() == width * height * channels. Kept free of OpenCV so public headers stay light;
-// core/internal/opencv.h wraps one as a cv::Mat without copying, inside .cpp files.
+// core/opencv_bridge.h wraps one as a cv::Mat without copying, inside .cpp files.
 template <typename T>
 struct Image {
   int width = 0;

@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #include "core/error.h"
-#include "core/internal/opencv.h"
+#include "core/opencv_bridge.h"
 
 namespace semloc {
 namespace {
@@ -43,33 +43,33 @@ cv::Mat Read(const std::filesystem::path& path, int flags, int expected_type,
 
 void WriteRgbPng(const std::filesystem::path& path, const ImageRgb8& rgb) {
   cv::Mat bgr;
-  cv::cvtColor(internal::AsMat(rgb), bgr, cv::COLOR_RGB2BGR);
+  cv::cvtColor(cv_bridge::AsMat(rgb), bgr, cv::COLOR_RGB2BGR);
   Write(path, bgr, {cv::IMWRITE_PNG_COMPRESSION, 3});
 }
 
 void WriteU16Png(const std::filesystem::path& path, const ImageU16& ids) {
-  Write(path, internal::AsMat(ids), {cv::IMWRITE_PNG_COMPRESSION, 3});
+  Write(path, cv_bridge::AsMat(ids), {cv::IMWRITE_PNG_COMPRESSION, 3});
 }
 
 void WriteRangeTiff(const std::filesystem::path& path, const ImageF32& range) {
   // No compression: float TIFFs must stay readable by any tool and byte-stable.
-  Write(path, internal::AsMat(range), {cv::IMWRITE_TIFF_COMPRESSION, 1});
+  Write(path, cv_bridge::AsMat(range), {cv::IMWRITE_TIFF_COMPRESSION, 1});
 }
 
 ImageRgb8 ReadRgbPng(const std::filesystem::path& path) {
   cv::Mat bgr = Read(path, cv::IMREAD_COLOR, CV_8UC3, "8-bit RGB");
   cv::Mat rgb;
   cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
-  return internal::FromMat<std::uint8_t>(rgb);
+  return cv_bridge::FromMat<std::uint8_t>(rgb);
 }
 
 ImageU16 ReadU16Png(const std::filesystem::path& path) {
-  return internal::FromMat<std::uint16_t>(
+  return cv_bridge::FromMat<std::uint16_t>(
       Read(path, cv::IMREAD_UNCHANGED, CV_16UC1, "16-bit single-channel"));
 }
 
 ImageF32 ReadRangeTiff(const std::filesystem::path& path) {
-  return internal::FromMat<float>(
+  return cv_bridge::FromMat<float>(
       Read(path, cv::IMREAD_UNCHANGED, CV_32FC1, "float32 single-channel"));
 }
 

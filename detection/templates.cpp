@@ -7,7 +7,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/error.h"
-#include "core/internal/opencv.h"
+#include "core/opencv_bridge.h"
 
 namespace semloc::detection {
 
@@ -35,7 +35,7 @@ ImageRgb8 ReadTemplateImage(const std::filesystem::path& path) {
   }
   cv::Mat rgb;
   cv::cvtColor(image, rgb, image.channels() == 4 ? cv::COLOR_BGRA2RGB : cv::COLOR_BGR2RGB);
-  return semloc::internal::FromMat<std::uint8_t>(rgb);
+  return cv_bridge::FromMat<std::uint8_t>(rgb);
 }
 
 ImageRgb8 ReadTemplateMask(const std::filesystem::path& path) {
@@ -44,17 +44,17 @@ ImageRgb8 ReadTemplateMask(const std::filesystem::path& path) {
   if (image.channels() != 4) return {};
   cv::Mat alpha;
   cv::extractChannel(image, alpha, 3);
-  return semloc::internal::FromMat<std::uint8_t>(alpha);
+  return cv_bridge::FromMat<std::uint8_t>(alpha);
 }
 
 void WriteTemplateImage(const std::filesystem::path& path, const SoftTemplate& t) {
   cv::Mat bgr;
-  cv::cvtColor(semloc::internal::AsMat(t.image), bgr, cv::COLOR_RGB2BGR);
+  cv::cvtColor(cv_bridge::AsMat(t.image), bgr, cv::COLOR_RGB2BGR);
   if (!t.mask.empty()) {
     cv::Mat bgra;
     std::vector<cv::Mat> planes;
     cv::split(bgr, planes);
-    planes.push_back(semloc::internal::AsMat(t.mask).clone());
+    planes.push_back(cv_bridge::AsMat(t.mask).clone());
     cv::merge(planes, bgra);
     bgr = bgra;
   }

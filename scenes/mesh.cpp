@@ -17,7 +17,7 @@
 #include <sstream>
 
 #include "core/error.h"
-#include "core/internal/opencv.h"
+#include "core/opencv_bridge.h"
 
 namespace semloc::scenes {
 namespace {
@@ -45,7 +45,7 @@ std::shared_ptr<const ImageRgb8> ToRgb(const cv::Mat& decoded) {
       return nullptr;
   }
   if (rgb.depth() != CV_8U) rgb.convertTo(rgb, CV_8U, rgb.depth() == CV_16U ? 1.0 / 257.0 : 1.0);
-  return std::make_shared<ImageRgb8>(internal::FromMat<std::uint8_t>(rgb));
+  return std::make_shared<ImageRgb8>(cv_bridge::FromMat<std::uint8_t>(rgb));
 }
 
 // Textures shared between the materials of one file, keyed by the name the file uses.

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "core/error.h"
-#include "core/internal/opencv.h"
+#include "core/opencv_bridge.h"
 
 namespace semloc::sim {
 namespace {
@@ -186,7 +186,7 @@ void LowerResolution(double factor, Planes& planes) {
   }
   cv::Mat small;
   for (int c = 0; c < kChannels; ++c) {
-    const cv::Mat full = internal::AsMat(planes.channel[c]);
+    const cv::Mat full = cv_bridge::AsMat(planes.channel[c]);
     cv::resize(full, small, cv::Size(small_width, small_height), 0, 0, cv::INTER_AREA);
     for (int v = 0; v < height; ++v) {
       const float* top = small.ptr<float>(v0[v]);

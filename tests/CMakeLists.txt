@@ -17,3 +17,8 @@ foreach(module core scenes sim detection localization harness apps)
     add_subdirectory(${module})
   endif()
 endforeach()
+
+# The module floors (docs/design.md): every include points down, internals stay inside.
+add_test(NAME layout_includes
+         COMMAND ${CMAKE_COMMAND} -DROOT=${SEMLOC_SOURCE_DIR} -P
+                 ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_includes.cmake)

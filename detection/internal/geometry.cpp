@@ -4,7 +4,7 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
-#include "core/internal/opencv.h"
+#include "core/opencv_bridge.h"
 
 namespace semloc::detection::internal {
 
@@ -173,8 +173,8 @@ ImageF32 ResizeAreaOf(const Image<T>& image, int width_px, int height_px) {
   }
   ImageF32 source(image.width, image.height, image.channels);
   std::copy(image.data.begin(), image.data.end(), source.data.begin());
-  cv::Mat view = semloc::internal::AsMat(out);
-  cv::resize(semloc::internal::AsMat(source), view, cv::Size(width_px, height_px), 0, 0,
+  cv::Mat view = cv_bridge::AsMat(out);
+  cv::resize(cv_bridge::AsMat(source), view, cv::Size(width_px, height_px), 0, 0,
              cv::INTER_AREA);
   return out;
 }

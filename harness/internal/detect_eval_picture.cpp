@@ -6,7 +6,7 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
-#include "core/internal/opencv.h"
+#include "core/opencv_bridge.h"
 
 namespace semloc::harness::internal {
 
@@ -22,7 +22,7 @@ void WriteDetectEvalPicture(const fs::path& path, const Panorama& panorama,
                             const std::vector<detection::ElevationBand>& bands,
                             const std::vector<BearingHeatmap>* hard) {
   const int w = panorama.camera.width / 2, h = panorama.camera.height / 2, plot_h = 90;
-  cv::Mat rgb = semloc::internal::AsMat(panorama.rgb), bgr, small;
+  cv::Mat rgb = cv_bridge::AsMat(panorama.rgb), bgr, small;
   cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
   cv::resize(bgr, small, cv::Size(w, h), 0, 0, cv::INTER_AREA);
   cv::Mat canvas(static_cast<int>(detection.classes.size()) * (h + plot_h), w, CV_8UC3,
@@ -31,7 +31,7 @@ void WriteDetectEvalPicture(const fs::path& path, const Panorama& panorama,
     const auto& maps = detection.classes[k];
     const int top = static_cast<int>(k) * (h + plot_h);
     cv::Mat heat8, heat_big, coloured, blended;
-    semloc::internal::AsMat(maps.heatmap).convertTo(heat8, CV_8U, 255.0);
+    cv_bridge::AsMat(maps.heatmap).convertTo(heat8, CV_8U, 255.0);
     cv::resize(heat8, heat_big, cv::Size(w, h), 0, 0, cv::INTER_NEAREST);
     cv::applyColorMap(heat_big, coloured, cv::COLORMAP_JET);
     cv::addWeighted(small, 0.5, coloured, 0.5, 0.0, blended);

@@ -5,8 +5,12 @@ add_library(semloc_scenes_generator STATIC
   assets.cpp assets.h
   mesh_builder.cpp mesh_builder.h
   office_assets.cpp
+  office_textures.cpp
+  paint.cpp paint.h
   shapes.cpp shapes.h
   station_assets.cpp
+  station_textures.cpp
+  texture_sets.h
   textures.cpp textures.h
 )
 add_library(semloc::scenes_generator ALIAS semloc_scenes_generator)

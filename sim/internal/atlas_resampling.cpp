@@ -5,7 +5,7 @@
 #include <opencv2/imgproc.hpp>
 #include <type_traits>
 
-#include "core/internal/opencv.h"
+#include "core/opencv_bridge.h"
 
 namespace semloc::sim::internal {
 namespace {
@@ -40,9 +40,9 @@ void ResampleAtlas(const ViewLayout& layout, const AtlasImages& atlas, const Pan
   fit(panorama.instance_id, 1);
   cv::remap(atlas.rgba, scratch.rgba, layout.bilinear_xy, layout.bilinear_fraction,
             cv::INTER_LINEAR, cv::BORDER_REPLICATE);
-  cv::Mat rgb = semloc::internal::AsMat(panorama.rgb);
+  cv::Mat rgb = cv_bridge::AsMat(panorama.rgb);
   cv::cvtColor(scratch.rgba, rgb, cv::COLOR_RGBA2RGB);
-  cv::Mat range = semloc::internal::AsMat(panorama.range);
+  cv::Mat range = cv_bridge::AsMat(panorama.range);
   cv::remap(atlas.range, range, layout.nearest_xy, cv::Mat(), cv::INTER_NEAREST);
   cv::remap(atlas.ids, scratch.ids, layout.nearest_xy, cv::Mat(), cv::INTER_NEAREST);
   // Split the ids, and move each range sample from its atlas pixel centre to the panorama

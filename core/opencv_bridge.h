@@ -1,12 +1,13 @@
 #pragma once
 
-// For .cpp files only: views of semloc::Image as cv::Mat without copying.
+// For .cpp files only (any module's): views of semloc::Image as cv::Mat without copying, so
+// OpenCV stays out of public headers.
 
 #include <opencv2/core.hpp>
 
 #include "core/image.h"
 
-namespace semloc::internal {
+namespace semloc::cv_bridge {
 
 template <typename T>
 constexpr int CvDepth() {
@@ -37,4 +38,4 @@ Image<T> FromMat(const cv::Mat& mat) {
   return image;
 }
 
-}  // namespace semloc::internal
+}  // namespace semloc::cv_bridge
