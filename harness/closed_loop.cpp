@@ -344,19 +344,13 @@ ClosedLoopResult RunClosedLoop(const scenes::SceneDescription& scene,
       !scene.objects.empty() || std::any_of(scene.clutter.begin(), scene.clutter.end(),
                                             [](const auto& c) { return !c.class_name.empty(); });
   if (!landmarks) ThrowIfNoLandmarks({}, scene.source_file.string(), "objects");
-  const bool images = NeedsImages(options.detectors);
-  const bool oracle =
-      std::count(options.detectors.begin(), options.detectors.end(), DetectorKind::kOracle) > 0;
   sim::Episode episode(scene, sim::EpisodeOptions{.first_frame = options.first_frame,
                                                   .num_steps = options.num_steps,
                                                   .kidnap_step = options.kidnap_step,
                                                   .kidnap_jump_frames = options.kidnap_jump_frames,
                                                   .seed = options.seed,
                                                   .width = options.width,
-                                                  .height = options.height,
-                                                  .degrade = options.degrade && images,
-                                                  .cast_lasers = false,
-                                                  .visible_fraction = oracle});
+                                                  .height = options.height});
   LoopWorld world{.scene_name = episode.scene().name,
                   .map = episode.object_map(),
                   .floor_plan = BuildFloorPlan(episode.scene(), options.floor_plan),
@@ -366,6 +360,15 @@ ClosedLoopResult RunClosedLoop(const scenes::SceneDescription& scene,
   const ClosedLoopOptions with = WithTemplates(options, scene, episode.camera());
   std::vector<LoopDetector> detectors =
       MakeLoopDetectors(with, world.map, episode.camera(), episode.camera_height_m());
+  // The frames carry what the detectors read: degraded colours, laser scans, visible fractions.
+  detection::DetectorNeeds needs;
+  for (const LoopDetector& d : detectors) {
+    const detection::DetectorNeeds n = d.detector->needs();
+    needs.rgb = needs.rgb || n.rgb;
+    needs.laser_scans = needs.laser_scans || n.laser_scans;
+    needs.visible_fraction = needs.visible_fraction || n.visible_fraction;
+  }
+  episode.SetOutputs(options.degrade && needs.rgb, needs.laser_scans, needs.visible_fraction);
   return RunLoop(episode, world, std::move(detectors), with);
 }
 

@@ -87,6 +87,8 @@ struct Episode::Impl {
   std::vector<OdometrySample> lap_truth;
   double lap_duration = 0.0;
   std::vector<std::vector<OdometrySample>> measured;
+  ObjectMap map;
+  // Made with the first frame, so SetOutputs can still choose what the frames carry.
   std::unique_ptr<Simulator> simulator;
   std::unique_ptr<LaserScanner> scanner;
   int next_step = 1;
@@ -189,6 +191,13 @@ Frame Episode::Impl::Make(int step) {
   frame.teleported = options.kidnap_step && step == *options.kidnap_step;
   if (k > 0) frame.odometry = Transition(frames[k - 1], k - 1);
 
+  if (!simulator) {
+    simulator = std::make_unique<Simulator>(
+        scene, SimulatorOptions{.compute_visible_fraction = options.visible_fraction});
+    if (!lasers.empty() && options.cast_lasers) {
+      scanner = std::make_unique<LaserScanner>(simulator->world());
+    }
+  }
   RenderedFrame rendered = simulator->Render(frame.T_world_robot, camera);
   // Lasers first, then degradations, always in this order from the frame's own stream: the
   // frame's content is then the same whatever else the run does.
@@ -247,11 +256,7 @@ Episode::Episode(const scenes::SceneDescription& input_scene, const EpisodeOptio
                              sensors.laser_3d ? &*sensors.laser_3d : nullptr,
                              sensors.tilting_laser ? &*sensors.tilting_laser : nullptr);
 
-  m.simulator = std::make_unique<Simulator>(
-      m.scene, SimulatorOptions{.compute_visible_fraction = options.visible_fraction});
-  if (!m.lasers.empty() && options.cast_lasers) {
-    m.scanner = std::make_unique<LaserScanner>(m.simulator->world());
-  }
+  m.map = m.scene.MakeObjectMap();
 }
 
 Episode::~Episode() = default;
@@ -267,7 +272,19 @@ double Episode::camera_height_m() const { return impl_->scene.robot.camera_heigh
 Frame Episode::FrameAt(int step) { return impl_->Make(step); }
 const scenes::SceneDescription& Episode::scene() const { return impl_->scene; }
 bool Episode::settled_clutter() const { return impl_->settled; }
-const ObjectMap& Episode::object_map() const { return impl_->simulator->object_map(); }
+const ObjectMap& Episode::object_map() const { return impl_->map; }
+
+void Episode::SetOutputs(bool degrade, bool cast_lasers, bool visible_fraction) {
+  Impl& m = *impl_;
+  if (m.simulator) {
+    throw std::logic_error("Episode::SetOutputs after the first frame: the frames made so far "
+                           "would differ from the rest");
+  }
+  m.options.degrade = degrade;
+  m.options.cast_lasers = cast_lasers;
+  m.options.visible_fraction = visible_fraction;
+  m.degradation = degrade ? m.scene.degradations : DegradationModel{};
+}
 const std::vector<DatasetLaser>& Episode::lasers() const { return impl_->lasers; }
 int Episode::trajectory_frames() const { return impl_->n; }
 

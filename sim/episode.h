@@ -52,8 +52,8 @@ struct EpisodeOptions {
 //
 // At construction: clutter is settled (sim/settling.h), the trajectory driven (sim/robot.h) and
 // the odometry of every lap measured with the scene's noise (sim/odometry.h), in reading order
-// from one stream per lap. Frames are rendered on demand (Next, FrameAt). Owns an OpenGL
-// context (sim::Simulator): one Episode per thread.
+// from one stream per lap. Frames are rendered on demand (Next, FrameAt); the first creates the
+// simulator's OpenGL context (sim::Simulator): one Episode per thread.
 class Episode : public FrameSource {
  public:
   // Throws InputError for invalid options, a scene without a trajectory, or more steps than the
@@ -72,6 +72,10 @@ class Episode : public FrameSource {
   // The frame of step `step` (1-based, in [1, num_frames()]), in any order (for sharded
   // writers). Throws std::out_of_range for a bad step.
   Frame FrameAt(int step);
+
+  // Replaces the options' degrade, cast_lasers and visible_fraction, e.g. once the consumers of
+  // the frames are known. Throws std::logic_error after the first frame was made.
+  void SetOutputs(bool degrade, bool cast_lasers, bool visible_fraction);
 
   // The scene as simulated: clutter settled into objects and distractors.
   const scenes::SceneDescription& scene() const;
