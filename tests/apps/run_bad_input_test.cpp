@@ -28,6 +28,17 @@ TEST(SemlocRunBadInput, ZeroParticlesExitsTwoNamingTheFlag) {
   EXPECT_THAT(r.err, HasSubstr("--particles = 0: must be > 0"));
 }
 
+TEST(SemlocRunBadInput, ReportsEveryBadFlagAtOnce) {
+  const Result r =
+      RunSemloc({"run", "--detector", "hard", "--localizer", "ekf", "--particles", "0", "--steps",
+                 "0", "--injection", "2", "--sigma=-1", "--gain", "0", "--soft-stretch", "median"});
+  EXPECT_EQ(r.status, kExitBadInput);
+  for (const char* flag : {"--localizer = ekf", "--particles = 0", "--steps = 0", "--injection = 2",
+                           "--sigma", "--gain = 0", "--soft-stretch = median"}) {
+    EXPECT_THAT(r.err, HasSubstr(flag));
+  }
+}
+
 TEST(SemlocRunBadInput, NegativeParticlesExitsTwo) {
   const Result r = RunSemloc({"run", "--detector", "oracle", "--particles=-5"});
   EXPECT_EQ(r.status, kExitBadInput);

@@ -418,6 +418,22 @@ TEST_F(DatasetTest, WriterKilledPartWayLeavesNothingThatLooksLikeACompleteDatase
   fs::remove_all(partial);
 }
 
+// The seeding scheme is a contract: a dataset written by an earlier version is reproduced by the
+// same command. These files do not depend on rendering, so they are compared byte for byte with
+// the ones `semloc dataset scenes/station.yaml --frames 6 --seed 3` wrote when they were pinned.
+TEST(DatasetFormat, TheStationsOdometryGroundTruthAndMapArePinned) {
+  const fs::path dir = fs::temp_directory_path() / ("semloc_pinned_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  const CliResult r = RunSemloc({"dataset", kStation, "--out", dir.string(), "--frames", "6",
+                                 "--seed", "3", "--width", "64", "--height", "32"});
+  ASSERT_EQ(r.status, cli::kExitOk) << r.err;
+  const fs::path golden = fs::path(kSource) / "tests/harness/data/golden_station_seed3";
+  for (const char* file : {"groundtruth.txt", "odometry.txt", "map.json"}) {
+    EXPECT_EQ(ReadFile(dir / file), ReadFile(golden / file)) << file;
+  }
+  fs::remove_all(dir);
+}
+
 TEST(DatasetCli, HelpExplainsShardsAndTheirMerge) {
   const CliResult r = RunSemloc({"dataset", "--help"});
   EXPECT_EQ(r.status, cli::kExitOk);
