@@ -103,6 +103,13 @@ struct Episode::Impl {
   // step index k (0-based) that starts it.
   std::vector<OdometrySample> Transition(int u, int k) const;
   Frame Make(int step);
+  void StartSimulator() {
+    simulator = std::make_unique<Simulator>(
+        scene, SimulatorOptions{.compute_visible_fraction = options.visible_fraction});
+    if (!lasers.empty() && options.cast_lasers) {
+      scanner = std::make_unique<LaserScanner>(simulator->world());
+    }
+  }
 };
 
 void Episode::Impl::Schedule(const scenes::SceneDescription& source) {
@@ -191,13 +198,7 @@ Frame Episode::Impl::Make(int step) {
   frame.teleported = options.kidnap_step && step == *options.kidnap_step;
   if (k > 0) frame.odometry = Transition(frames[k - 1], k - 1);
 
-  if (!simulator) {
-    simulator = std::make_unique<Simulator>(
-        scene, SimulatorOptions{.compute_visible_fraction = options.visible_fraction});
-    if (!lasers.empty() && options.cast_lasers) {
-      scanner = std::make_unique<LaserScanner>(simulator->world());
-    }
-  }
+  if (!simulator) StartSimulator();
   RenderedFrame rendered = simulator->Render(frame.T_world_robot, camera);
   // Lasers first, then degradations, always in this order from the frame's own stream: the
   // frame's content is then the same whatever else the run does.
@@ -284,6 +285,7 @@ void Episode::SetOutputs(bool degrade, bool cast_lasers, bool visible_fraction) 
   m.options.cast_lasers = cast_lasers;
   m.options.visible_fraction = visible_fraction;
   m.degradation = degrade ? m.scene.degradations : DegradationModel{};
+  m.StartSimulator();  // now, so that the first frame costs what the others do.
 }
 const std::vector<DatasetLaser>& Episode::lasers() const { return impl_->lasers; }
 int Episode::trajectory_frames() const { return impl_->n; }

@@ -74,7 +74,8 @@ class Episode : public FrameSource {
   Frame FrameAt(int step);
 
   // Replaces the options' degrade, cast_lasers and visible_fraction, e.g. once the consumers of
-  // the frames are known. Throws std::logic_error after the first frame was made.
+  // the frames are known, and starts the simulator. Throws std::logic_error after the first
+  // frame was made.
   void SetOutputs(bool degrade, bool cast_lasers, bool visible_fraction);
 
   // The scene as simulated: clutter settled into objects and distractors.
