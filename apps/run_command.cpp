@@ -97,6 +97,13 @@ class RunCommand : public Command {
                           .expected = "expected either SCENE or --dataset DIR, not both (a "
                                       "dataset carries its scene.yaml)"});
     }
+    if (dataset_ && (options_.width || options_.height)) {
+      problems.push_back(
+          {.key = options_.width ? "--width" : "--height",
+           .value = std::to_string(options_.width ? *options_.width : *options_.height),
+           .expected = "a replay's panoramas have the size the dataset recorded; "
+                       "expected no --width or --height with --dataset"});
+    }
     ThrowIfAny(std::move(problems));
     if (dataset_) dataset.emplace(*dataset_);
     const harness::SceneFile file = harness::LoadSceneFile(

@@ -39,6 +39,12 @@ TEST(SemlocRunBadInput, ReportsEveryBadFlagAtOnce) {
   }
 }
 
+TEST(SemlocRunBadInput, APanoramaSizeWithADatasetExitsTwo) {
+  const Result r = RunSemloc({"run", "--dataset", "/nonexistent", "--width", "512"});
+  EXPECT_EQ(r.status, kExitBadInput);
+  EXPECT_THAT(r.err, HasSubstr("--width = 512: a replay's panoramas have the size"));
+}
+
 TEST(SemlocRunBadInput, NegativeParticlesExitsTwo) {
   const Result r = RunSemloc({"run", "--detector", "oracle", "--particles=-5"});
   EXPECT_EQ(r.status, kExitBadInput);
