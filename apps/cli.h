@@ -4,7 +4,7 @@
 
 namespace semloc::cli {
 
-// Exit statuses of the command line (DESIGN.md).
+// Exit statuses of the command line (docs/cli.md).
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitFailure = 1;   // run-time failure.
 inline constexpr int kExitBadInput = 2;  // bad input or usage; the message names it.

@@ -10,7 +10,7 @@
 namespace semloc {
 
 // Ground truth for one landmark seen (or not) from one panorama; the annotations.json schema
-// of DESIGN.md. Bearing, elevation and range are of the landmark's map position seen from the
+// of docs/formats.md. Bearing, elevation and range are of the landmark's map position seen from the
 // camera centre.
 struct LandmarkAnnotation {
   int instance_id = 0;
@@ -22,7 +22,7 @@ struct LandmarkAnnotation {
   // no pixel of the landmark is visible.
   std::array<int, 4> box = {-1, -1, -1, -1};
   double visible_fraction = 0.0;  // visible pixels / pixels covered unoccluded; 0 if either is 0.
-  int visible_pixels = 0;         // extra key beyond DESIGN.md's schema.
+  int visible_pixels = 0;         // visible pixel count.
 };
 
 struct FrameAnnotations {
@@ -32,7 +32,7 @@ struct FrameAnnotations {
   std::vector<LandmarkAnnotation> landmarks;
 };
 
-// JSON text (DESIGN.md schema, degrees in user-facing keys). Deterministic formatting.
+// JSON text (docs/formats.md schema, degrees in user-facing keys). Deterministic formatting.
 std::string AnnotationsToJson(const FrameAnnotations& annotations);
 // Throws InputError naming `source` (a file name for messages) on malformed input.
 FrameAnnotations AnnotationsFromJson(const std::string& json_text, const std::string& source);

@@ -6,7 +6,7 @@
 namespace semloc {
 
 // How likely one class is at each bearing around the robot. Bin i of N covers
-// [-pi + 2*pi*i/N, -pi + 2*pi*(i+1)/N) and is centred at -pi + 2*pi*(i + 0.5)/N (DESIGN.md).
+// [-pi + 2*pi*i/N, -pi + 2*pi*(i+1)/N) and is centred at -pi + 2*pi*(i + 0.5)/N (docs/design.md).
 // Invariant: values.size() == N >= 1, every value in [0, 1].
 struct BearingHeatmap {
   int class_id = 0;  // 1-based, as in ObjectMap.

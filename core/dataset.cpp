@@ -46,7 +46,7 @@ std::vector<DatasetLaser> DatasetLasersOf(const PlanarLaserModel* laser_2d,
                                           const SpinningLaserModel* laser_3d,
                                           const TiltingLaserModel* tilting_laser) {
   std::vector<DatasetLaser> lasers;
-  // The first laser takes DESIGN.md's scan/; the others get a folder named by their kind.
+  // The first laser takes scan/ (docs/formats.md); the others get a folder named by their kind.
   auto folder = [&](const char* own) { return lasers.empty() ? std::string("scan") : own; };
   if (laser_2d) lasers.push_back({folder("scan_2d"), *laser_2d});
   if (laser_3d) lasers.push_back({folder("scan_3d"), *laser_3d});

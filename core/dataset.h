@@ -19,7 +19,7 @@
 
 namespace semloc {
 
-// The `semloc-dataset/1` format of DESIGN.md: what a robot recorded along a path, with exact
+// The `semloc-dataset/1` format (docs/formats.md): what a robot recorded along a path, with exact
 // ground truth, as files other tools read.
 //
 //   DIR/meta.json                 format, scene name, seed, sensor models, frame count, version

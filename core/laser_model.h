@@ -7,7 +7,7 @@ namespace semloc {
 // Laser sensor models: geometry, timing and noise of the scanners sim::LaserScanner simulates.
 // Like PanoramaCamera they are plain values, read from a scene's `sensors:` section and recorded
 // with datasets. Angles in radians, lengths in metres, times in seconds; bearings as in
-// DESIGN.md (robot frame, counter-clockwise from x_R); elevation positive up.
+// docs/design.md (robot frame, counter-clockwise from x_R); elevation positive up.
 
 // Per-beam noise. All draws come from the caller's generator (sim::LaserScanner::Scan).
 struct LaserNoise {
@@ -54,7 +54,7 @@ struct PlanarLaserModel {
 // A spinning multi-beam scanner (Velodyne / Ouster style): `beams` lasers at elevations spread
 // evenly from max_elevation (row 0) to min_elevation (last row), turning clockwise seen from
 // above. Column c fires at bearing pi - 2 pi (c + 0.5) / columns, the panorama's column
-// convention (DESIGN.md), at time c / (columns * rotation_rate_hz).
+// convention (docs/design.md), at time c / (columns * rotation_rate_hz).
 struct SpinningLaserModel {
   int beams = 64;                              // > 0.
   double min_elevation = -0.4345968657;        // radians; -24.9 deg (HDL-64E).

@@ -7,7 +7,7 @@
 
 namespace semloc {
 
-// One odometry reading (DESIGN.md dataset `odometry.txt: timestamp v w`): the forward speed v
+// One odometry reading (a dataset's `odometry.txt`: timestamp v w): the forward speed v
 // (m/s, robot frame x) and turn rate w (rad/s, counter-clockwise about z) the robot held over
 // the interval that ends at `timestamp` (seconds) and starts at the previous reading's
 // timestamp. The first reading of a log marks where the log starts; its v and w are not used.

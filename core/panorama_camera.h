@@ -18,7 +18,7 @@ PanoramaModel ParsePanoramaModel(const std::string& text, const std::string& key
 
 // A 360-degree panorama camera at the camera centre, in the robot frame R (x forward, y left,
 // z up). Column u (0 = leftmost) looks at bearing pi - 2*pi*(u + 0.5)/width, so the centre
-// column looks forward and the left half shows the robot's left (DESIGN.md). Row v (0 = top)
+// column looks forward and the left half shows the robot's left (docs/design.md). Row v (0 = top)
 // spans [min_elevation, max_elevation] (radians) top to bottom, per `model`.
 //
 // Continuous image coordinates: pixel (u, v) covers [u, u+1) x [v, v+1); its centre is
@@ -27,7 +27,7 @@ struct PanoramaCamera {
   int width = 2048;
   int height = 512;
   PanoramaModel model = PanoramaModel::kCylindrical;
-  double min_elevation = -0.7853981633974483;  // radians; -45 deg (DESIGN.md is silent).
+  double min_elevation = -0.7853981633974483;  // radians; -45 deg (semloc's choice).
   double max_elevation = 0.7853981633974483;   // radians; +45 deg.
 
   // Every violated constraint, one per line, or "" if valid.

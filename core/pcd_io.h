@@ -6,9 +6,9 @@
 
 namespace semloc {
 
-// Laser scans as PCL binary PCD files (DESIGN.md: DIR/scan/000000.pcd). The cloud is organized
-// (width x height as in the LaserScan) with one point per beam and these fields, all of which
-// round-trip exactly:
+// Laser scans as PCL binary PCD files (docs/formats.md: DIR/scan/000000.pcd). The cloud is
+// organized (width x height as in the LaserScan) with one point per beam and these fields, all of
+// which round-trip exactly:
 //   x y z                 float32  LaserPoint::xyz (NaN for beams without a finite range)
 //   label                 uint32   instance_id (0 = structure, distractor or nothing)
 //   class_id              uint32

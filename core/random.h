@@ -6,7 +6,7 @@ namespace semloc {
 
 // Seeds of independent random streams, derived from a run's seed. Every generator in semloc is a
 // std::mt19937_64 owned by its caller and seeded through DeriveSeed, so a frame, a shard or a
-// detector draws the same numbers whatever else the run does (docs/conventions.md).
+// detector draws the same numbers whatever else the run does (docs/design.md, Randomness).
 
 // SplitMix64 (Steele, Lea and Flood, "Fast splittable pseudorandom number generators", 2014): one
 // step of the generator, i.e. the golden-ratio increment followed by the finaliser. A bijection
@@ -23,9 +23,9 @@ constexpr std::uint64_t SplitMix64(std::uint64_t x) {
 // index (0 <= index < 2^32) occupies the low bits, so (stream, index) pairs never coincide.
 namespace streams {
 inline constexpr std::uint64_t kFrame = 0;  // per trajectory frame: lasers, then degradations.
-inline constexpr std::uint64_t kSettling = 0x5e771e5e771e0001ull;  // clutter physics.
-inline constexpr std::uint64_t kOdometry = 0x0d0e7e50d0e70002ull;  // odometry noise, per lap.
-inline constexpr std::uint64_t kDetector = 0xde7ec7ed00000000ull;  // per detector of a run.
+inline constexpr std::uint64_t kSettling = 0x5e771e5e771e0001ull;   // clutter physics.
+inline constexpr std::uint64_t kOdometry = 0x0d0e7e50d0e70002ull;   // odometry noise, per lap.
+inline constexpr std::uint64_t kDetector = 0xde7ec7ed00000000ull;   // per detector of a run.
 inline constexpr std::uint64_t kLocalizer = 0x10ca112e00000000ull;  // per localizer of a run.
 }  // namespace streams
 

@@ -22,8 +22,8 @@ target_link_libraries(semloc_detection
   PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)
 # No FMA contraction: the hot loops' AVX-512 / AVX2 clones (internal/filters.h) then compute every
 # lane with the same roundings as the baseline x86-64 version, so a panorama gives the same bits
-# on every CPU (tests/detection/isa_bits_test). With contraction, about half the heatmap values
-# differed in the last bits (up to 2e-6 in HOGE) between an AVX2 and a pre-AVX2 machine.
+# on every CPU (ctest detection_isa_bits). With contraction the last bits differed between an AVX2
+# and a pre-AVX2 machine (docs/detection.md).
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(semloc_detection PRIVATE -ffp-contract=off)
 endif()

@@ -8,7 +8,7 @@
 
 namespace semloc::detection {
 
-// How 1D heatmaps are scored against ground truth (issue 4, `semloc detect-eval`).
+// How 1D heatmaps are scored against ground truth (`semloc detect-eval`, docs/detection.md).
 struct HeatmapEvalOptions {
   double tolerance = 0.05235987755982988;    // radians (3 deg): a peak or bin "at" a landmark.
   double peak_window = 0.05235987755982988;  // radians (3 deg): a peak is the maximum within it.
@@ -24,7 +24,7 @@ struct HeatmapEvalOptions {
 // One landmark of the evaluated class seen from one panorama.
 struct LandmarkTruth {
   double bearing = 0.0;  // radians, robot frame.
-  // Counts for recall and as an AUC positive (issue 4: within 20 m and at least half visible).
+  // Counts for recall and as an AUC positive (detect-eval: within 20 m and at least half visible).
   // Visible landmarks that are not eligible are neither positives nor false peaks.
   bool eligible = false;
 };

@@ -49,7 +49,7 @@ struct DetectorSettings {
 inline constexpr char kDetectorSettingsFormat[] = "semloc-detector-settings/1";
 
 // Reads a `semloc-detector-settings/1` YAML file over `base`: only the keys the file gives
-// change (docs/detection.md lists them). Throws InputError listing every problem with file:line:
+// change (docs/formats.md lists them). Throws InputError listing every problem with file:line:
 // a missing or malformed file, another format, an unknown key, a value of the wrong type or out
 // of range.
 DetectorSettings ReadDetectorSettings(const std::filesystem::path& path,

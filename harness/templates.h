@@ -14,18 +14,14 @@ namespace semloc::harness {
 struct TemplateCutOptions {
   // The exemplar is rendered from this far in front of the instance (metres, > 0), at camera
   // height, looking at it. Seed 000 used hand-picked photographs. Pyramid levels 1, 0.75 and 0.5
-  // match objects at template size from 7, 10.5 and 14 m; farther ones (up to detect-eval's 20 m)
-  // are at most 30 % smaller, which the block histograms absorb. 14 m was chosen on held-out
-  // frames (the station's odd trajectory frames, `semloc detect-eval --first-frame 1 --stride 2
-  // --template-distance D`): the worst class's AUC was 0.832 / 0.853 / 0.866 / 0.860 / 0.849 /
-  // 0.862 / 0.834 for D = 12 .. 18 m; the trashcan is 14 x 16 px (3 x 4 blocks) there instead of
-  // 14 x 14 (3 x 3) at 16 m.
+  // match objects at template size from 14, 10.5 and 7 m; farther ones (up to detect-eval's 20 m)
+  // are at most 30 % smaller, which the block histograms absorb.
+  // Chosen on the station's held-out frames: docs/detection.md.
   double distance_m = 14.0;
   // Background kept around the instance's pixel box (pixels, >= 0). 0: with a mask the
   // background does not count anyway, and the detector crops a template to its central whole
-  // blocks, so a margin only pushes object pixels out of the crop (the station's trashcan, 14 px
-  // wide at 14 m, lost a column of object on each side). Chosen on the held-out odd frames: the
-  // worst class's AUC was 0.875 / 0.866 / 0.864 for margins 0 / 1 / 2.
+  // blocks, so a margin only pushes object pixels out of the crop.
+  // Chosen on the station's held-out frames: docs/detection.md.
   int margin_px = 0;
   // Give each template the instance's mask from the render (SoftTemplate::mask), so blocks of
   // background around and behind the exemplar do not count.

@@ -17,8 +17,8 @@ namespace semloc::localization {
 
 // The per-measurement cost of a bearing residual r (radians, wrapped).
 enum class BearingLoss {
-  // r^2: seed 001 eq. 1-2 with the squared residual (README: the printed plain sum cannot be
-  // minimised). An unassociated measurement costs pi^2, the largest r^2.
+  // r^2: seed 001 eq. 1-2 with the squared residual (the printed plain sum cannot be minimised;
+  // docs/localization.md). An unassociated measurement costs pi^2, the largest r^2.
   kSquared,
   // min(r^2, truncation^2): robust to hallucinations and confused classes; an unassociated
   // measurement costs truncation^2.
@@ -74,7 +74,7 @@ struct GridLocalizerResult {
 };
 
 // Global localization from the labelled bearings of one panorama (seed 001 eq. 1-3, with
-// bearing = atan2(y_M - y_R, x_M - x_R) - theta_R under DESIGN.md's conventions): every cell
+// bearing = atan2(y_M - y_R, x_M - x_R) - theta_R under docs/design.md's conventions): every cell
 // centre of a cell_m grid over the floor times every heading_step heading; each measurement
 // is associated with an instance of its class such that no instance takes two measurements;
 // cost = sum of losses of the wrapped residuals. Stateless after construction; Locate is const

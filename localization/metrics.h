@@ -16,15 +16,15 @@ struct PoseError {
 
 PoseError ComputePoseError(const Pose2& estimate, const Pose2& truth);
 
-// When an error counts as "localized" (DESIGN.md: below 1 m and below 10 deg).
+// When an error counts as "localized" (docs/formats.md: below 1 m and below 10 deg).
 struct ConvergenceCriteria {
   double max_position_m = 1.0;
   double max_heading = DegToRad(10.0);
 };
 
-// DESIGN.md's converged_step: the first step k (1-based: errors[0] is step 1) such that from k
-// to the end every error is within `criteria`; nullopt if the last step is not (or errors is
-// empty).
+// metrics.json's converged_step (docs/formats.md): the first step k (1-based: errors[0] is step 1)
+// such that from k to the end every error is within `criteria`; nullopt if the last step is not (or
+// errors is empty).
 std::optional<int> ConvergedStep(const std::vector<PoseError>& errors,
                                  const ConvergenceCriteria& criteria = {});
 

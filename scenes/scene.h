@@ -18,7 +18,7 @@
 namespace semloc::scenes {
 
 // Which axis of a mesh file points up. Meshes are turned so that their up axis becomes the
-// world's z (DESIGN.md: `up: z | y`).
+// world's z (scene key `up: z | y`, scenes/README.md).
 enum class UpAxis { kZ, kY };
 
 // Where a scene entry came from, for error messages ("file:line").
@@ -189,7 +189,7 @@ struct LoadSceneOptions {
   std::vector<std::string> overrides;
 };
 
-// Parses, validates and resolves a `semloc-scene/1` file (DESIGN.md, scenes/README.md).
+// Parses, validates and resolves a `semloc-scene/1` file (docs/formats.md, scenes/README.md).
 // Throws semloc::InputError listing every problem of the file (and its includes), each with
 // file:line, key, value and what was expected.
 SceneDescription LoadScene(const std::filesystem::path& path, const LoadSceneOptions& options = {});

@@ -1,6 +1,6 @@
 format: semloc-detector-settings/1
 # Detector settings of the shipped station, read by `semloc detect-eval` and `semloc run` over
-# semloc's defaults (docs/detection.md lists every key).
+# semloc's defaults (docs/formats.md lists every key).
 #
 # Seed 000 Fig. 8 thresholds the soft heatmaps with a value "chosen appropriately for each object
 # category": these are the F1-optimal ones on the station's held-out odd trajectory frames,

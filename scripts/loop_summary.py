@@ -22,7 +22,7 @@ def on_twin(run_dir):
 
 def settles_on_truth_or_twin(run_dir, kidnap_step, within):
     """True if from some step <= kidnap_step + within to the end the estimate stays within
-    1 m and 10 deg of the true pose or of its twin (the DESIGN.md criteria, either pose)."""
+    1 m and 10 deg of the true pose or of its twin (the convergence criteria, either pose)."""
     rows = [list(map(float, r)) for r in list(csv.reader((run_dir / "errors.csv").open()))[1:]]
 
     def close(r):

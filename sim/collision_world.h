@@ -18,7 +18,7 @@ namespace semloc::sim {
 //   getUserIndex2() = the landmark's instance id (0 for structure and distractors),
 //   getUserIndex3() = the landmark's class id (0 for structure and distractors).
 // For collision checks (robot footprint) and dynamics (settling); laser rays are cast with
-// the faster RayCaster, and the two agree (tests/sim_laser).
+// the faster RayCaster, and the two agree (tests/sim/collision_world_test.cpp).
 //
 // Debian's Bullet is built without its thread-safety option, so a CollisionWorld must be used
 // by one thread at a time. Copies share the (read-only) mesh shapes and own their Bullet world,

@@ -12,8 +12,8 @@
 
 namespace semloc::sim {
 
-// Ground truth of one rendered panorama (DESIGN.md annotations schema): every landmark of
-// `map`, in map order, listed even when invisible, with
+// Ground truth of one rendered panorama (the annotations schema of docs/formats.md): every landmark
+// of `map`, in map order, listed even when invisible, with
 //  - bearing, elevation and range of its map position seen from the camera centre
 //    (T_world_robot's x, y at camera_height);
 //  - box and visible_pixels from panorama.instance_id (the box is the smallest circular

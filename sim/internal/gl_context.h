@@ -9,7 +9,7 @@ namespace semloc::sim::internal {
 //
 // Before creating the first context it sets LP_NUM_THREADS=2 in the environment unless the
 // variable is already set: llvmpipe rasterises with that many threads, and on the 2-core
-// machines semloc targets 2 is ~1.5x faster than 1 while more gains nothing (PROBES.md).
+// machines semloc targets 2 is ~1.5x faster than 1 while more gains nothing (docs/renderer.md).
 class GlContext {
  public:
   // Creates the context and makes it current on the calling thread. Throws std::runtime_error

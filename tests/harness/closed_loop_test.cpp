@@ -21,18 +21,13 @@ using ::testing::HasSubstr;
 
 const std::string kStation = std::string(SEMLOC_SOURCE_DIR) + "/scenes/station.yaml";
 
-// The CI closed loop of issue 5: station, oracle, 2,000 particles, 40 steps. Small panoramas
-// are enough because the oracle reads the ground truth, not the pixels. The station's landmarks
-// are near-symmetric but have no exact 180-degree twin (scenes/station.yaml header). The loop's
+// The CI closed loop: station, oracle, 2,000 particles, 40 steps. Small panoramas are enough
+// because the oracle reads the ground truth, not the pixels. The station's landmarks are
+// near-symmetric but have no exact 180-degree twin (scenes/station.yaml header). The loop's
 // default filter injects particles (augmented MCL with sensor resetting, ClosedLoopOptions::
-// particle_filter). Measured with this start frame (the north lane; the booth's doorway comes at
-// step ~10) over seeds 1..20 with `semloc run --detector oracle --particles 2000 --steps 40
-// --first-frame 55 --width 512 --height 128`: 20 / 20 succeed (converged, final error < 1 m and
-// < 10 deg), all converged by step 23 (median 15), final errors 0.02-0.45 m. Without injection
-// (`--injection 0`, seed 000's filter) 13 / 20 succeeded, 9 of them converged by step 30: five
-// failures settled on one mode 1-5 m off the true pose on the westward south lane and two were
-// lost. The seed is fixed (converged at step 20, final error 0.11 m), and a run is
-// deterministic for a seed, so the test guards the whole loop against regressions.
+// particle_filter). The start frame is on the north lane (the booth's doorway comes at step ~10).
+// The seed is fixed and a run is deterministic for a seed, so the test guards the whole loop
+// against regressions; the sweep over seeds that chose this setup: docs/experiments.md.
 ClosedLoopOptions CiOptions() {
   ClosedLoopOptions options;
   options.detectors = {DetectorKind::kOracle};

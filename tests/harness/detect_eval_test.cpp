@@ -1,12 +1,11 @@
-// Acceptance test of issue 4 on the shipped station: soft heatmaps along its trajectory, with its
-// default (mild) degradations, scored against ground truth. Needs an OpenGL (OSMesa) context.
+// Acceptance test of the soft detector on the shipped station: soft heatmaps along its trajectory,
+// with its default (mild) degradations, scored against ground truth. Needs an OpenGL (OSMesa)
+// context.
 //
-// It asserts the issue's goals: recall >= 0.8 for clocks and ticket machines and >= 0.6 for
+// It asserts the detection goals: recall >= 0.8 for clocks and ticket machines and >= 0.6 for
 // trashcans and payphones, AUC >= 0.85 for every class, with detect-eval's defaults (templates cut
 // at 14 m without margin, masked, a block counting when 3/4 covered; sigma 1.5 px; per-class
-// elevation bands from the class heights). Measured on these 45 frames: recall 1.00 / 0.97 / 1.00 /
-// 0.95, AUC 0.911 / 0.867 / 0.965 / 0.919 (clock / trashcan / payphone / ticket_machine). The
-// trashcan's AUC is the closest to its goal.
+// elevation bands from the class heights). The measured rows: docs/detection.md.
 #include "harness/detect_eval.h"
 
 #include <gtest/gtest.h>
@@ -20,17 +19,17 @@ namespace semloc::harness {
 namespace {
 
 struct ClassGoals {
-  double min_recall;  // issue 4.
-  double min_auc;     // issue 4.
+  double min_recall;
+  double min_auc;
 };
 
-TEST(StationDetectEval, SoftHeatmapsMeetTheIssueRecallAndAuc) {
+TEST(StationDetectEval, SoftHeatmapsMeetTheRecallAndAucGoals) {
   const scenes::SceneDescription scene =
       scenes::LoadScene(std::string(SEMLOC_SOURCE_DIR) + "/scenes/station.yaml");
   DetectEvalOptions options;
   // Every second frame of the 90 (the even ones, 45 panoramas, every 4 m) keeps the test near a
-  // minute on two cores; the README's table is of the same subset. The hard thresholds were chosen
-  // on the odd frames, so the hard rows printed here are held-out figures.
+  // minute on two cores; docs/detection.md's table is of the same subset. The hard thresholds were
+  // chosen on the odd frames, so the hard rows printed here are held-out figures.
   options.frame_stride = 2;
   options.picture_stride = 0;
   const DetectEvalReport report = RunDetectEval(scene, options);
@@ -48,7 +47,7 @@ TEST(StationDetectEval, SoftHeatmapsMeetTheIssueRecallAndAuc) {
                 row.detector.c_str(), row.class_name.c_str(), row.result.n_landmarks,
                 row.result.recall, row.result.auc, row.result.false_peaks_per_panorama);
     EXPECT_GT(row.result.n_landmarks, 0);
-    if (row.detector != "soft") continue;  // the issue sets goals for the soft heatmaps.
+    if (row.detector != "soft") continue;  // the goals are for the soft heatmaps.
     EXPECT_GE(row.result.recall, g.min_recall);
     EXPECT_GE(row.result.auc, g.min_auc);
   }

@@ -11,15 +11,12 @@ namespace {
 
 const std::string kStation = std::string(SEMLOC_SOURCE_DIR) + "/scenes/station.yaml";
 
-// Kidnapping in CI (issue 5): the CI loop's setup (station, oracle, 2,000 particles, start frame
-// 55, 512 x 128), the robot teleported half the trajectory ahead at step 20, injection as
+// Kidnapping in CI: the CI loop's setup (station, oracle, 2,000 particles, start frame 55,
+// 512 x 128), the robot teleported half the trajectory ahead at step 20, injection as
 // `semloc run --injection 0.02` sets it (augmented MCL, alpha_slow 0.05, alpha_fast 0.5, with
 // the default sensor resetting: 0.8 of the injected particles around the grid localizer's
-// modes for the panorama). Measured over seeds 1..20 with `semloc run --detector oracle
-// --particles 2000 --steps 40 --first-frame 55 --width 512 --height 128 --kidnap-step 20
-// --injection 0.02`: all 20 reconverge within 20 steps of the teleport (median 5.5 steps, at
-// most 14) and end within 0.5 m. Seed 4 (the CI loop's) reconverges 9 steps after it and
-// ends 0.17 m off; a run is deterministic for a seed, so this guards the recovery end to end.
+// modes for the panorama). A run is deterministic for a seed, so this guards the recovery end
+// to end; the sweep over seeds: docs/experiments.md.
 TEST(ClosedLoopKidnapping, OracleParticleFilterReconvergesWithinTwentySteps) {
   ClosedLoopOptions options;
   options.detectors = {DetectorKind::kOracle};

@@ -41,13 +41,11 @@ ClosedLoopOptions OracleOptions(int steps) {
 // Seed 001's grid localizer inside the loop: every frame is localized from its own panorama.
 // The station is a hard case for it: 2-6 landmarks in view, four classes, and look-alike
 // stretches of the hall. With the default oracle (1 deg noise, misses) the best pose over the
-// whole 88 m x 41 m grid is often elsewhere: measured over all 90 frames (seed 1, 512 x 128), 13
-// frames within 1.5 m of the true pose and none on its 180-degree twin (the symmetric layout
-// before commit 78d3292 gave 7 and 11), most others show only 2-3 bearings, which zero-cost
-// poses anywhere in the hall explain. So this test gives the oracle exact bearings (no noise, no
-// misses) on frames 31-34 (the south lane at x ~ 70, five landmarks in view), where the grid
-// must find the true pose to its resolution (10 cm, 1 deg): the loop, the association and the
-// grid together, not the grid's robustness.
+// whole 88 m x 41 m grid is often elsewhere (docs/experiments.md): most frames show only 2-3
+// bearings, which zero-cost poses anywhere in the hall explain. So this test gives the oracle
+// exact bearings (no noise, no misses) on frames 31-34 (the south lane at x ~ 70, five landmarks
+// in view), where the grid must find the true pose to its resolution (10 cm, 1 deg): the loop,
+// the association and the grid together, not the grid's robustness.
 constexpr int kGridFirstFrame = 31;
 
 TEST(ClosedLoopGrid, ExactOracleBearingsLocalizeStationFramesToTheGridResolution) {

@@ -75,11 +75,8 @@ double Agreement(const FloorPlanBuildOptions& plan_options) {
   return static_cast<double>(agree) / total;
 }
 
-// Measured at 1024 x 256 over the 89 frames: 413 / 428 = 0.965 with occluder layers and class
-// heights (the rest: ticket machines seen around the person standing in front of them, which
-// the binary model hides entirely), 406 / 428 = 0.949 with the single slice at camera height
-// (clocks over pilaster bases and payphones hidden). At no pair does either model expect a
-// landmark the renderer hides.
+// Occluder layers and class heights must agree with the renderer more often than the single
+// slice at camera height; the measured agreement: docs/localization.md.
 TEST(ExpectedVisibility, AgreesWithTheRendererAlongTheStationTrajectory) {
   const double layered = Agreement({});
   EXPECT_GE(layered, 0.9);

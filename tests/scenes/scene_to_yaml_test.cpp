@@ -146,7 +146,8 @@ TEST(SceneToYaml, WritesAbsoluteMeshPathsAndNoInclude) {
 // --- shipped scenes ----------------------------------------------------------------------------
 
 // Loads a shipped scene with its meshes and checks that it has at least `min_landmarks` of each
-// class. DESIGN.md names the classes but no counts, so every class needs at least one landmark.
+// class. docs/formats.md names the classes but no counts, so every class needs at least one
+// landmark.
 void ExpectShippedScene(const std::string& file,
                         const std::vector<std::pair<std::string, int>>& min_landmarks) {
   const SceneDescription scene = LoadScene(fs::path(SEMLOC_SOURCE_DIR) / file);

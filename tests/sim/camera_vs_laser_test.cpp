@@ -1,6 +1,6 @@
 // The laser and the camera see the same geometry: rays cast by the laser's RayCaster through
 // the centres of panorama pixels, from the camera centre, agree with the renderer's range
-// image (DESIGN.md: issue 3, "camera vs laser").
+// image (docs/lasers.md).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -27,10 +27,9 @@ struct Agreement {
   double Fraction() const { return rays == 0 ? 0.0 : static_cast<double>(agree) / rays; }
 };
 
-// With the default renderer about 99.1 % (station) and 99.6 % (office) of rays agree. Almost no
-// disagreement is at a depth edge or a hit on one side only. The rest are surfaces seen at
-// grazing angles, such as the far floor: there the renderer's nearest-sample resampling reads
-// a ray up to half a view pixel off the pixel centre. With resolution_scale 2 it is 99.7-99.9 %.
+// Disagreements are mostly surfaces seen at grazing angles, such as the far floor: there the
+// renderer's nearest-sample resampling reads a ray up to half a view pixel off the pixel centre
+// (measured agreement: docs/lasers.md).
 // Compares the range image of `frame` with rays cast through every pixel centre. A pair agrees
 // if both miss, or both hit within max(1 cm, the pixel's footprint at that range).
 Agreement Compare(const RayCaster& caster, const Panorama& panorama, const Pose2& pose,
