@@ -34,7 +34,7 @@ namespace {
 namespace fs = std::filesystem;
 
 // 500 boxes of assorted sizes in an 88 x 41 m hall with walls, floor and ceiling: the shape
-// of PROBES.md's scene, with far fewer triangles (boxes have 12).
+// of the probe scene of docs/renderer.md, with far fewer triangles (boxes have 12).
 scenes::SceneDescription SyntheticHall() {
   scenes::SceneDescription scene;
   scene.name = "synthetic-hall";
