@@ -1,12 +1,98 @@
 #include "apps/cli.h"
 
 #include <CLI/CLI.hpp>
+#include <map>
 #include <vector>
 
 #include "apps/command.h"
 #include "core/error.h"
 
 namespace semloc::cli {
+namespace {
+
+class CliOption : public FlagSet::Option {
+ public:
+  explicit CliOption(CLI::Option* option) : option_(option) {}
+  Option* required() override { return Apply(option_->required()); }
+  Option* check_positive() override { return Apply(option_->check(CLI::PositiveNumber)); }
+  Option* check_non_negative() override { return Apply(option_->check(CLI::NonNegativeNumber)); }
+  Option* capture_default_str() override { return Apply(option_->capture_default_str()); }
+  Option* delimiter(char separator) override { return Apply(option_->delimiter(separator)); }
+
+ private:
+  Option* Apply(CLI::Option*) { return this; }
+  CLI::Option* option_;
+};
+
+// A subcommand's flags, backed by its CLI::App.
+class CliFlags : public FlagSet {
+ public:
+  explicit CliFlags(CLI::App* app) : app_(app) {}
+  CLI::App* app() const { return app_; }
+
+  Option* add_option(const std::string& name, std::string& value,
+                     const std::string& help) override {
+    return Add(name, value, help);
+  }
+  Option* add_option(const std::string& name, std::optional<std::string>& value,
+                     const std::string& help) override {
+    return Add(name, value, help);
+  }
+  Option* add_option(const std::string& name, int& value, const std::string& help) override {
+    return Add(name, value, help);
+  }
+  Option* add_option(const std::string& name, std::optional<int>& value,
+                     const std::string& help) override {
+    return Add(name, value, help);
+  }
+  Option* add_option(const std::string& name, std::uint64_t& value,
+                     const std::string& help) override {
+    return Add(name, value, help);
+  }
+  Option* add_option(const std::string& name, double& value, const std::string& help) override {
+    return Add(name, value, help);
+  }
+  Option* add_option(const std::string& name, std::optional<double>& value,
+                     const std::string& help) override {
+    return Add(name, value, help);
+  }
+  Option* add_option(const std::string& name, std::vector<std::string>& value,
+                     const std::string& help) override {
+    return Add(name, value, help);
+  }
+  Option* add_option(const std::string& name, std::optional<std::vector<double>>& value,
+                     const std::string& help) override {
+    return Add(name, value, help);
+  }
+  void add_flag(const std::string& name, bool& value, const std::string& help) override {
+    app_->add_flag(name, value, help);
+  }
+
+ private:
+  template <typename T>
+  Option* Add(const std::string& name, T& value, const std::string& help) {
+    options_.push_back(std::make_unique<CliOption>(app_->add_option(name, value, help)));
+    return options_.back().get();
+  }
+
+  CLI::App* app_;
+  std::vector<std::unique_ptr<CliOption>> options_;
+};
+
+class CliSubcommands : public Subcommands {
+ public:
+  explicit CliSubcommands(CLI::App& app) : app_(app) {}
+  FlagSet* add_subcommand(const std::string& name, const std::string& description) override {
+    subcommands_.push_back(std::make_unique<CliFlags>(app_.add_subcommand(name, description)));
+    return subcommands_.back().get();
+  }
+
+ private:
+  CLI::App& app_;
+  std::vector<std::unique_ptr<CliFlags>> subcommands_;
+};
+
+}  // namespace
 
 int Run(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
   CLI::App app{"semloc: simulation-backed tests for object-based robot localization"};
@@ -20,8 +106,11 @@ int Run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   commands.push_back(MakeTemplatesCommand());
   commands.push_back(MakeDetectEvalCommand());
   commands.push_back(MakeRunCommand());
+  CliSubcommands declared(app);
   std::vector<CLI::App*> subcommands;
-  for (const auto& command : commands) subcommands.push_back(command->Register(app));
+  for (const auto& command : commands) {
+    subcommands.push_back(static_cast<CliFlags*>(command->Register(declared))->app());
+  }
 
   try {
     app.parse(argc, argv);

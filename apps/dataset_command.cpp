@@ -12,8 +12,8 @@ namespace {
 
 class DatasetCommand : public Command {
  public:
-  CLI::App* Register(CLI::App& app) override {
-    CLI::App* sub = app.add_subcommand(
+  FlagSet* Register(Subcommands& app) override {
+    FlagSet* sub = app.add_subcommand(
         "dataset",
         "Record a semloc-dataset/1 dataset along the scene's trajectory: panoramas, laser scans, "
         "odometry, ground truth. Written into DIR.partial-PID and renamed to DIR when complete. "
@@ -24,15 +24,15 @@ class DatasetCommand : public Command {
     sub->add_option("--out", out_, "output folder; must be missing or empty unless --force")
         ->required();
     sub->add_option("--frames", frames_, "first N frames of the trajectory (default: all)")
-        ->check(CLI::PositiveNumber);
+        ->check_positive();
     sub->add_option("--seed", options_.seed,
                     "seeds every random draw (odometry, laser noise, settling, degradations)")
         ->capture_default_str();
     sub->add_option("--shard", shard_, "I/N: write only frames with index % N == I (0 <= I < N)");
     sub->add_option("--width", options_.width, "panorama width in pixels (default: scene)")
-        ->check(CLI::PositiveNumber);
+        ->check_positive();
     sub->add_option("--height", options_.height, "panorama height in pixels (default: scene)")
-        ->check(CLI::PositiveNumber);
+        ->check_positive();
     sub->add_flag("--force", options_.force, "replace a non-empty output folder");
     sub->add_flag("--no-degrade", no_degrade_,
                   "skip the scene's image degradations (rgb/ as rendered)");

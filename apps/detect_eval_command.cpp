@@ -15,8 +15,8 @@ namespace fs = std::filesystem;
 
 class DetectEvalCommand : public Command {
  public:
-  CLI::App* Register(CLI::App& app) override {
-    CLI::App* sub = app.add_subcommand(
+  FlagSet* Register(Subcommands& app) override {
+    FlagSet* sub = app.add_subcommand(
         "detect-eval",
         "Render the scene's trajectory, run the soft/hard detector and score its bearing "
         "heatmaps");
@@ -26,15 +26,14 @@ class DetectEvalCommand : public Command {
     sub->add_option("--templates", templates_,
                     "folder of <class>.png templates (default: cut from the scene)");
     sub->add_option("--frames", options_.max_frames, "at most N frames (0 = all)")
-        ->check(CLI::NonNegativeNumber);
+        ->check_non_negative();
     sub->add_option("--stride", options_.frame_stride, "every S-th trajectory frame")
-        ->check(CLI::PositiveNumber);
+        ->check_positive();
     sub->add_option("--seed", options_.seed, "seed of the frames (image degradations)");
     sub->add_flag("--no-degrade", no_degrade_, "skip the scene's image degradations");
     sub->add_option("--threshold", threshold_,
                     "hard detector threshold for every class (default: per class)");
-    sub->add_option("--block", block_px_, "HOGE/HQC block side, pixels")
-        ->check(CLI::PositiveNumber);
+    sub->add_option("--block", block_px_, "HOGE/HQC block side, pixels")->check_positive();
     sub->add_option("--scales", scales_, "pyramid scales, e.g. 1,0.75,0.5")->delimiter(',');
     sub->add_option("--band", band_deg_,
                     "MIN_DEG,MAX_DEG elevation band of every class's 1D heatmap (instead of "
@@ -44,7 +43,7 @@ class DetectEvalCommand : public Command {
                     "metres from the instance the templates are cut at");
     sub->add_option("--first-frame", options_.first_frame,
                     "first trajectory frame (with --stride 2: 0 = even, 1 = odd frames)")
-        ->check(CLI::NonNegativeNumber);
+        ->check_non_negative();
     sub->add_flag("--no-class-bands", no_class_bands_,
                   "one elevation band for every class (--band) instead of per-class bands from "
                   "the class heights");

@@ -10,8 +10,8 @@ namespace {
 
 class RenderCommand : public Command {
  public:
-  CLI::App* Register(CLI::App& app) override {
-    CLI::App* sub = app.add_subcommand(
+  FlagSet* Register(Subcommands& app) override {
+    FlagSet* sub = app.add_subcommand(
         "render",
         "Render a 360-degree panorama (rgb, range, class, instance) and its ground truth");
     sub->add_option("SCENE", scene_, "semloc-scene/1 YAML file")->required();
@@ -19,9 +19,9 @@ class RenderCommand : public Command {
                     "X,Y,YAW_DEG robot pose in the world (metres, degrees); default: the "
                     "scene's start pose");
     sub->add_option("--width", options_.width, "panorama width in pixels (default: scene)")
-        ->check(CLI::PositiveNumber);
+        ->check_positive();
     sub->add_option("--height", options_.height, "panorama height in pixels (default: scene)")
-        ->check(CLI::PositiveNumber);
+        ->check_positive();
     sub->add_option("--model", model_,
                     "cylindrical | equirectangular (default: scene, else cylindrical)");
     sub->add_option("--out", out_, "output folder (created if missing)")->required();

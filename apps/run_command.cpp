@@ -36,8 +36,8 @@ const std::map<std::string, std::string> kRunFlags = {
 
 class RunCommand : public Command {
  public:
-  CLI::App* Register(CLI::App& app) override {
-    CLI::App* sub = app.add_subcommand(
+  FlagSet* Register(Subcommands& app) override {
+    FlagSet* sub = app.add_subcommand(
         "run",
         "Closed loop: drive the scene's trajectory (or replay --dataset), detect, localize; "
         "print metrics.json and with --out write it with errors.csv, TUM trajectories and "
@@ -54,14 +54,14 @@ class RunCommand : public Command {
     sub->add_option("--dataset", dataset_, "replay a semloc-dataset/1 folder instead");
     sub->add_option("--out", out_, "output folder (created)");
     sub->add_option("--width", options_.width, "panorama width in pixels (default: scene)")
-        ->check(CLI::PositiveNumber);
+        ->check_positive();
     sub->add_option("--height", options_.height, "panorama height in pixels (default: scene)")
-        ->check(CLI::PositiveNumber);
+        ->check_positive();
     sub->add_option("--sigma", sigma_deg_,
                     "expected-heatmap bump width, degrees (eq. 7; default 3)");
     sub->add_option("--first-frame", options_.first_frame,
                     "trajectory frame of step 1 (closed trajectories wrap around)")
-        ->check(CLI::NonNegativeNumber);
+        ->check_non_negative();
     sub->add_option("--kidnap-step", options_.kidnap_step,
                     "teleport the robot half the trajectory ahead at this step");
     sub->add_option("--injection", injection_,

@@ -11,8 +11,8 @@ namespace {
 
 class TemplatesCommand : public Command {
  public:
-  CLI::App* Register(CLI::App& app) override {
-    CLI::App* sub = app.add_subcommand(
+  FlagSet* Register(Subcommands& app) override {
+    FlagSet* sub = app.add_subcommand(
         "templates", "Cut one exemplar per landmark class from rendered views (seed 000 V-A)");
     sub->add_option("SCENE", scene_, "semloc-scene/1 YAML file")->required();
     sub->add_option("--out", out_, "output folder for <class>.png")->required();

@@ -7,8 +7,8 @@ namespace {
 
 class ValidateCommand : public Command {
  public:
-  CLI::App* Register(CLI::App& app) override {
-    CLI::App* sub = app.add_subcommand(
+  FlagSet* Register(Subcommands& app) override {
+    FlagSet* sub = app.add_subcommand(
         "validate",
         "Check a scene file, its includes, meshes and detector settings; print a summary");
     sub->add_option("SCENE", scene_, "semloc-scene/1 YAML file")->required();

@@ -21,6 +21,7 @@ add_library(semloc_core
   pcd_io.cpp pcd_io.h
   pose2.cpp pose2.h
   random.h
+  validation.cpp validation.h
   robot_model.cpp robot_model.h
 )
 add_library(semloc::core ALIAS semloc_core)

@@ -1,35 +1,21 @@
 #include "core/odometry.h"
 
 #include <cmath>
-#include <sstream>
 #include <string>
 
 #include "core/angles.h"
 #include "core/error.h"
+#include "core/validation.h"
 
 namespace semloc {
-namespace {
-
-std::string FormatValue(double value) {
-  std::ostringstream text;
-  text << value;
-  return text.str();
-}
-
-}  // namespace
-
-std::string OdometryModel::Validate() const {
-  std::string violations;
-  const auto check = [&](bool ok, const char* name, double value, const char* wanted) {
-    if (!ok || !std::isfinite(value)) {
-      violations += std::string("OdometryModel.") + name + " = " + FormatValue(value) +
-                    ": must be a finite number " + wanted + "\n";
-    }
-  };
-  check(rate_hz > 0.0, "rate_hz", rate_hz, "> 0 (Hz)");
-  check(sigma_v_mps >= 0.0, "sigma_v_mps", sigma_v_mps, ">= 0 (m/s)");
-  check(sigma_w_radps >= 0.0, "sigma_w_radps", sigma_w_radps, ">= 0 (rad/s)");
-  return violations;
+std::string OdometryModel::Validate(const std::string& prefix) const {
+  std::string v;
+  RequireFinite(v, rate_hz > 0.0, prefix, "rate_hz", rate_hz, "a finite number > 0 (Hz)");
+  RequireFinite(v, sigma_v_mps >= 0.0, prefix, "sigma_v_mps", sigma_v_mps,
+                "a finite number >= 0 (m/s)");
+  RequireFinite(v, sigma_w_radps >= 0.0, prefix, "sigma_w_radps", sigma_w_radps,
+                "a finite number >= 0 (rad/s)");
+  return v;
 }
 
 Pose2 PredictMotion(const Pose2& T_world_robot, double v, double w, double dt) {

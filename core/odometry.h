@@ -33,7 +33,7 @@ struct OdometryModel {
 
   // Every violated constraint, one per line ("OdometryModel.rate_hz = 0: must be a finite number
   // > 0 (Hz)"), or "" if valid.
-  std::string Validate() const;
+  std::string Validate(const std::string& prefix = "OdometryModel") const;
 };
 
 // The differential-drive motion model of seed 000 eq. 5 without its noise terms: drives

@@ -16,8 +16,12 @@ semloc_add_test(detection_test
 # binary is a whole copy of detection/, so each is built from its sources.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND
    CMAKE_SYSTEM_NAME STREQUAL "Linux")
-  file(GLOB isa_detection_sources ${SEMLOC_SOURCE_DIR}/detection/*.cpp
-       ${SEMLOC_SOURCE_DIR}/detection/internal/*.cpp)
+  # The soft detector's sources only: the rest of detection/ has no per-ISA code.
+  set(isa_detection_sources "")
+  foreach(source soft_detector.cpp features.cpp templates.cpp internal/filters.cpp
+                 internal/geometry.cpp internal/soft_level_pass.cpp internal/soft_templates.cpp)
+    list(APPEND isa_detection_sources ${SEMLOC_SOURCE_DIR}/detection/${source})
+  endforeach()
   get_target_property(isa_detection_options semloc_detection COMPILE_OPTIONS)
   add_executable(detection_isa_bits_shipped isa_bits_main.cpp)
   target_link_libraries(detection_isa_bits_shipped PRIVATE semloc::detection)

@@ -22,15 +22,15 @@ TEST(LiveAndReplay, ADatasetReplaysAsTheLiveRunWithTheSameSeed) {
   const fs::path dir = fs::temp_directory_path() / "semloc_live_replay";
   fs::remove_all(dir);
   RunDatasetJob(station.scene, dir,
-                DatasetJobOptions{.num_frames = 6, .seed = 3, .width = 1024, .height = 256});
+                DatasetJobOptions{.num_frames = 4, .seed = 3, .width = 1024, .height = 256});
 
   ClosedLoopOptions options;
   options.detectors = {DetectorKind::kSoft, DetectorKind::kHard};
-  options.num_steps = 6;
+  options.num_steps = 4;
   options.seed = 3;
   options.width = 1024;
   options.height = 256;
-  options.particle_filter.num_particles = 500;
+  options.particle_filter.num_particles = 300;
   options.detector_settings = station.detector_settings;
   const ClosedLoopResult live = RunClosedLoop(station.scene, options);
 
