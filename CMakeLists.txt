@@ -13,11 +13,34 @@ option(SEMLOC_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(SEMLOC_BUILD_BENCH "Build the benchmarks in bench/" ON)
 option(SEMLOC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
+# Precompiled headers (the standard library and Eigen for every library target; GoogleTest too
+# for the test binaries, one PCH shared by all): on 2 cores they take about a fifth off a build
+# from scratch (docs/testing.md). ccache caches compiles that use them when told to overlook
+# the PCH's timestamps and macros.
+option(SEMLOC_PCH "Use precompiled headers" ON)
 find_program(SEMLOC_CCACHE ccache)
 if(SEMLOC_CCACHE)
-  set(CMAKE_CXX_COMPILER_LAUNCHER "${SEMLOC_CCACHE}")
-  set(CMAKE_C_COMPILER_LAUNCHER "${SEMLOC_CCACHE}")
+  set(semloc_launcher "${SEMLOC_CCACHE}")
+  if(SEMLOC_PCH)
+    set(semloc_launcher ${CMAKE_COMMAND} -E env
+        CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime
+        "${SEMLOC_CCACHE}")
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+      add_compile_options(-fpch-preprocess)
+    endif()
+  endif()
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${semloc_launcher})
+  set(CMAKE_C_COMPILER_LAUNCHER ${semloc_launcher})
 endif()
+
+# Gives a library target the project's precompiled header.
+function(semloc_precompile target)
+  if(SEMLOC_PCH)
+    target_precompile_headers(${target} PRIVATE
+      <algorithm> <cmath> <cstdint> <filesystem> <map> <memory> <optional> <sstream> <string>
+      <vector> <Eigen/Core>)
+  endif()
+endfunction()
 
 if(SEMLOC_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
@@ -27,7 +50,7 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter -Wno-missing-field-initi
 
 find_package(Threads REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs features2d flann calib3d)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -47,6 +70,7 @@ add_subdirectory(core)
 add_subdirectory(scenes)
 add_subdirectory(sim)
 add_subdirectory(detection)
+add_subdirectory(recognition)
 add_subdirectory(localization)
 add_subdirectory(harness)
 add_subdirectory(apps)

@@ -23,3 +23,4 @@ target_compile_definitions(semloc_cli PRIVATE SEMLOC_VERSION="${PROJECT_VERSION}
 
 add_executable(semloc main.cpp)
 target_link_libraries(semloc PRIVATE semloc::cli)
+semloc_precompile(semloc_cli)

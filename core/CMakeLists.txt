@@ -30,3 +30,4 @@ target_link_libraries(semloc_core
   PUBLIC Eigen3::Eigen
   PRIVATE opencv_core opencv_imgproc opencv_imgcodecs nlohmann_json::nlohmann_json
           pcl_common pcl_io)
+semloc_precompile(semloc_core)

@@ -19,3 +19,4 @@ add_library(semloc::harness ALIAS semloc_harness)
 target_link_libraries(semloc_harness
   PUBLIC semloc::core semloc::scenes semloc::localization semloc::detection
   PRIVATE semloc::sim opencv_core opencv_imgproc opencv_imgcodecs yaml-cpp)
+semloc_precompile(semloc_harness)

@@ -37,3 +37,4 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
     pose_modes.cpp
     PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
 endif()
+semloc_precompile(semloc_localization)

@@ -18,3 +18,4 @@ target_link_libraries(semloc_scenes
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/generator/CMakeLists.txt)
   add_subdirectory(generator)
 endif()
+semloc_precompile(semloc_scenes)

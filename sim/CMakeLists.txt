@@ -25,3 +25,4 @@ add_library(semloc::sim ALIAS semloc_sim)
 target_link_libraries(semloc_sim
   PUBLIC semloc::core semloc::scenes
   PRIVATE PkgConfig::OSMESA PkgConfig::BULLET opencv_core opencv_imgproc Threads::Threads embree)
+semloc_precompile(semloc_sim)

@@ -7,3 +7,4 @@ add_library(semloc_detection_reference
 )
 add_library(semloc::detection_reference ALIAS semloc_detection_reference)
 target_link_libraries(semloc_detection_reference PUBLIC semloc::detection semloc::core)
+semloc_precompile(semloc_detection_reference)

@@ -20,3 +20,4 @@ target_link_libraries(semloc_scenes_generator
 
 add_executable(semloc-make-assets main.cpp)
 target_link_libraries(semloc-make-assets PRIVATE semloc_scenes_generator)
+semloc_precompile(semloc_scenes_generator)

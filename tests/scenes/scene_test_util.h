@@ -9,6 +9,7 @@
 
 #include "core/error.h"
 #include "scenes/scene.h"
+#include "tests/support/scene_files.h"
 
 namespace semloc::scenes::test_util {
 
@@ -22,12 +23,7 @@ inline std::string Data(const std::string& name) { return (DataDir() / name).str
 
 // The message LoadScene throws for a scene file, or "" if it loads.
 inline std::string LoadErrorOf(const fs::path& path, bool check_meshes = true) {
-  try {
-    LoadScene(path, LoadSceneOptions{.check_meshes = check_meshes});
-  } catch (const InputError& error) {
-    return error.what();
-  }
-  return "";
+  return test_support::SceneLoadError(path, check_meshes);
 }
 
 // The message LoadScene throws for a data file, or "" if it loads.

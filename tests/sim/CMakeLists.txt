@@ -2,7 +2,7 @@
 # Bullet collision world.
 semloc_add_test(sim_test
   SOURCES
-    ../support/box_room.cpp ../support/box_room.h
+    ../support/box_room.cpp ../support/box_room.h ../support/scene_files.h
     collision_world_test.cpp
     degradation_keys_test.cpp
     degradation_test.cpp

@@ -4,11 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
 
 #include "core/error.h"
 #include "scenes/scene.h"
 #include "sim/degradation.h"
+#include "tests/support/scene_files.h"
 
 namespace semloc::sim {
 namespace {
@@ -17,11 +17,7 @@ namespace fs = std::filesystem;
 using testing::HasSubstr;
 
 fs::path WriteScene(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::temp_directory_path() / "semloc_sim_degrade_test";
-  fs::create_directories(dir);
-  const fs::path path = dir / name;
-  std::ofstream(path) << text;
-  return path;
+  return test_support::WriteTempFile("semloc_sim_degrade_test", name, text);
 }
 
 // Four lines; a scene's own keys start on line 5.
@@ -30,12 +26,7 @@ const std::string kHeader =
     "ceiling_height: 3\n";
 
 std::string LoadError(const std::string& name, const std::string& text) {
-  try {
-    scenes::LoadScene(WriteScene(name, text));
-  } catch (const InputError& error) {
-    return error.what();
-  }
-  return "";
+  return test_support::SceneLoadError(WriteScene(name, text));
 }
 
 const std::string kEveryKey =

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 #include "core/angles.h"
 #include "core/error.h"
@@ -57,6 +58,17 @@ double Analytic(const LaserPoint& point, const Pose2& T_world_scan) {
       Eigen::Vector3d(c * d.x() - s * d.y(), s * d.x() + c * d.y(), d.z()).normalized());
 }
 
+// The largest |range - analytic range| over a scan; infinite if a ray missed (every ray of a
+// closed room hits).
+double WorstAnalyticError(const LaserScan& scan, const Pose2& T_world_scan) {
+  double worst = 0.0;
+  for (const LaserPoint& point : scan.points) {
+    if (point.status != LaserReturn::kHit) return std::numeric_limits<double>::infinity();
+    worst = std::max(worst, std::abs(point.range - Analytic(point, T_world_scan)));
+  }
+  return worst;
+}
+
 void ExpectSameScan(const LaserScan& a, const LaserScan& b) {
   ASSERT_EQ(a.width, b.width);
   ASSERT_EQ(a.height, b.height);
@@ -70,12 +82,7 @@ TEST_F(BoxRoom, PlanarRangesEqualTheAnalyticValuesWithinAMillimetre) {
   ASSERT_EQ(scan.width, 10000);
   ASSERT_EQ(scan.height, 1);
   EXPECT_EQ(scan.Validate(), "");
-  double worst = 0.0;
-  for (const LaserPoint& point : scan.points) {
-    ASSERT_EQ(point.status, LaserReturn::kHit);
-    worst = std::max(worst, std::abs(point.range - Analytic(point, kRoomPose)));
-  }
-  EXPECT_LT(worst, kMillimetre);
+  EXPECT_LT(WorstAnalyticError(scan, kRoomPose), kMillimetre);
 }
 
 TEST_F(BoxRoom, PlanarBeamsRunRightToLeftFromMinusHalfTheFieldOfView) {
@@ -208,12 +215,7 @@ TEST_F(BoxRoom, SpinningRangesEqualTheAnalyticValuesWithinAMillimetre) {
   ASSERT_EQ(scan.width, 360);
   ASSERT_EQ(scan.height, 16);
   EXPECT_EQ(scan.Validate(), "");
-  double worst = 0.0;
-  for (const LaserPoint& point : scan.points) {
-    ASSERT_EQ(point.status, LaserReturn::kHit);
-    worst = std::max(worst, std::abs(point.range - Analytic(point, kRoomPose)));
-  }
-  EXPECT_LT(worst, kMillimetre);
+  EXPECT_LT(WorstAnalyticError(scan, kRoomPose), kMillimetre);
   // Row 0 is the top laser; column 0 looks just left of straight back, like panorama column 0.
   EXPECT_NEAR(std::asin(scan.at(0, 0).direction.z()), DegToRad(60.0), 1e-6);
   EXPECT_NEAR(std::asin(scan.at(15, 0).direction.z()), DegToRad(-60.0), 1e-6);

@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
 #include <random>
 
 #include "core/angles.h"
@@ -13,6 +12,7 @@
 #include "sim/odometry.h"
 #include "sim/robot.h"
 #include "sim/settling.h"
+#include "tests/support/scene_files.h"
 
 namespace semloc::sim {
 namespace {
@@ -23,11 +23,7 @@ using testing::HasSubstr;
 const std::string kAssets = SEMLOC_SOURCE_DIR "/scenes/assets/";
 
 fs::path WriteScene(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::temp_directory_path() / "semloc_sim_motion_test";
-  fs::create_directories(dir);
-  const fs::path path = dir / name;
-  std::ofstream(path) << text;
-  return path;
+  return test_support::WriteTempFile("semloc_sim_motion_test", name, text);
 }
 
 std::string Header() {
@@ -37,12 +33,7 @@ std::string Header() {
 }
 
 std::string LoadError(const std::string& name, const std::string& text) {
-  try {
-    scenes::LoadScene(WriteScene(name, text));
-  } catch (const InputError& error) {
-    return error.what();
-  }
-  return "";
+  return test_support::SceneLoadError(WriteScene(name, text));
 }
 
 TEST(SceneKeys, RobotFootprintWheelBaseAndOdometryReachTheRobotModel) {
