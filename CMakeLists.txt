@@ -13,10 +13,8 @@ option(SEMLOC_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(SEMLOC_BUILD_BENCH "Build the benchmarks in bench/" ON)
 option(SEMLOC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
-# Precompiled headers (the standard library and Eigen for every library target; GoogleTest too
-# for the test binaries, one PCH shared by all): on 2 cores they take about a fifth off a build
-# from scratch (docs/testing.md). ccache caches compiles that use them when told to overlook
-# the PCH's timestamps and macros.
+# Precompiled headers (the standard library and Eigen) for every library target. ccache caches
+# compiles that use them when told to overlook the PCH's timestamps and macros.
 option(SEMLOC_PCH "Use precompiled headers" ON)
 find_program(SEMLOC_CCACHE ccache)
 if(SEMLOC_CCACHE)

@@ -6,7 +6,9 @@ add_library(semloc_cli
   command.h
   dataset_command.cpp
   detect_eval_command.cpp
+  features_command.cpp
   flags.cpp flags.h
+  locate_command.cpp
   render_command.cpp
   run_command.cpp
   templates_command.cpp

@@ -67,6 +67,12 @@ class CliFlags : public FlagSet {
   void add_flag(const std::string& name, bool& value, const std::string& help) override {
     app_->add_flag(name, value, help);
   }
+  FlagSet* add_subcommand(const std::string& name, const std::string& description) override {
+    app_->require_subcommand(1);
+    children_.push_back(std::make_unique<CliFlags>(app_->add_subcommand(name, description)));
+    return children_.back().get();
+  }
+  bool parsed() const override { return app_->parsed(); }
 
  private:
   template <typename T>
@@ -77,6 +83,7 @@ class CliFlags : public FlagSet {
 
   CLI::App* app_;
   std::vector<std::unique_ptr<CliOption>> options_;
+  std::vector<std::unique_ptr<CliFlags>> children_;
 };
 
 class CliSubcommands : public Subcommands {
@@ -106,6 +113,8 @@ int Run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   commands.push_back(MakeTemplatesCommand());
   commands.push_back(MakeDetectEvalCommand());
   commands.push_back(MakeRunCommand());
+  commands.push_back(MakeLocateCommand());
+  commands.push_back(MakeFeaturesCommand());
   CliSubcommands declared(app);
   std::vector<CLI::App*> subcommands;
   for (const auto& command : commands) {

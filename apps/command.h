@@ -47,6 +47,10 @@ class FlagSet {
   virtual Option* add_option(const std::string& name, std::optional<std::vector<double>>& value,
                              const std::string& help) = 0;
   virtual void add_flag(const std::string& name, bool& value, const std::string& help) = 0;
+  // A nested subcommand ("semloc features train"); the parent then requires one.
+  virtual FlagSet* add_subcommand(const std::string& name, const std::string& description) = 0;
+  // Whether this (sub)command was on the command line (after parsing).
+  virtual bool parsed() const = 0;
 };
 
 // Where the subcommands are declared.
@@ -72,5 +76,7 @@ std::unique_ptr<Command> MakeDatasetCommand();
 std::unique_ptr<Command> MakeTemplatesCommand();
 std::unique_ptr<Command> MakeDetectEvalCommand();
 std::unique_ptr<Command> MakeRunCommand();
+std::unique_ptr<Command> MakeFeaturesCommand();
+std::unique_ptr<Command> MakeLocateCommand();
 
 }  // namespace semloc::cli

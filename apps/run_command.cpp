@@ -44,7 +44,12 @@ class RunCommand : public Command {
         "report/");
     sub->add_option("SCENE", scene_,
                     "semloc-scene/1 YAML file (default: the shipped scenes/station.yaml)");
-    sub->add_option("--detector", detector_, "soft | hard | oracle")->capture_default_str();
+    sub->add_option("--detector", detector_, "soft | hard | oracle | features")
+        ->capture_default_str();
+    sub->add_option("--db", db_,
+                    "features: object database (semloc features train); default: trained for "
+                    "the scene and cached under $SEMLOC_CACHE_DIR or ~/.cache/semloc");
+    sub->add_option("--extractor", extractor_, "features: grif | sift, when training");
     sub->add_option("--localizer", localizer_, "pf | grid")->capture_default_str();
     sub->add_option("--particles", options_.particle_filter.num_particles, "particle filter size")
         ->capture_default_str();
@@ -124,6 +129,7 @@ class RunCommand : public Command {
             << (p.step == p.num_steps ? "\n" : "") << std::flush;
       };
     }
+    options_.features.progress = ProgressBar(err, "training views");
     harness::ClosedLoopResult result;
     try {
       result = dataset ? harness::RunClosedLoopOnDataset(*dataset, file.scene, options_)
@@ -184,6 +190,12 @@ class RunCommand : public Command {
     }
     if (tempering_) options_.particle_filter.likelihood.tempering_exponent = *tempering_;
     if (templates_) options_.templates_dir = *templates_;
+    if (db_) options_.features.file = *db_;
+    if (extractor_) {
+      parse(recognition::ParseExtractorKind, *extractor_, "--extractor",
+            options_.features.extractor);
+    }
+    options_.features.cache_dir = harness::DefaultFeatureCacheDir();
     options_.degrade = !no_degrade_;
     options_.snapshot_steps = {1, 10, 20, 40};
     if (options_.num_steps < 40) options_.snapshot_steps.back() = options_.num_steps;
@@ -198,6 +210,8 @@ class RunCommand : public Command {
   harness::DetectorKind detector_kind_ = harness::DetectorKind::kSoft;
   std::string localizer_ = "pf";
   std::optional<std::string> dataset_;
+  std::optional<std::string> db_;
+  std::optional<std::string> extractor_;
   std::optional<std::string> out_;
   std::optional<double> sigma_deg_;
   std::optional<double> injection_;

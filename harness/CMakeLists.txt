@@ -5,9 +5,14 @@ add_library(semloc_harness
   dataset_job.cpp dataset_job.h
   detect_eval.cpp detect_eval.h
   detector_settings.cpp detector_settings.h
+  feature_database.cpp feature_database.h
+  feature_training.cpp feature_training.h
+  features_eval.cpp features_eval.h
   floor_plan_builder.cpp floor_plan_builder.h
   internal/detect_eval_picture.cpp internal/detect_eval_picture.h
+  internal/locate_picture.cpp internal/locate_picture.h
   internal/loop_localizer.cpp internal/loop_localizer.h
+  locate_job.cpp locate_job.h
   loop_outputs.cpp loop_outputs.h
   render_job.cpp render_job.h
   report.cpp report.h
@@ -17,6 +22,7 @@ add_library(semloc_harness
 )
 add_library(semloc::harness ALIAS semloc_harness)
 target_link_libraries(semloc_harness
-  PUBLIC semloc::core semloc::scenes semloc::localization semloc::detection
-  PRIVATE semloc::sim opencv_core opencv_imgproc opencv_imgcodecs yaml-cpp)
+  PUBLIC semloc::core semloc::scenes semloc::localization semloc::detection semloc::recognition
+  PRIVATE semloc::sim opencv_core opencv_imgproc opencv_imgcodecs yaml-cpp
+          nlohmann_json::nlohmann_json)
 semloc_precompile(semloc_harness)

@@ -14,6 +14,7 @@
 #include "detection/templates.h"
 #include "harness/internal/loop_localizer.h"
 #include "harness/templates.h"
+#include "recognition/feature_detector.h"
 #include "sim/episode.h"
 
 namespace semloc::harness {
@@ -25,9 +26,15 @@ double MsSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
+// Whether the detectors include the template-based soft or hard detector.
 bool NeedsImages(const std::vector<DetectorKind>& detectors) {
-  return std::any_of(detectors.begin(), detectors.end(),
-                     [](DetectorKind d) { return d != DetectorKind::kOracle; });
+  return std::any_of(detectors.begin(), detectors.end(), [](DetectorKind d) {
+    return d == DetectorKind::kSoft || d == DetectorKind::kHard;
+  });
+}
+
+bool NeedsFeatures(const std::vector<DetectorKind>& detectors) {
+  return std::find(detectors.begin(), detectors.end(), DetectorKind::kFeatures) != detectors.end();
 }
 
 std::optional<int> ReconvergedStep(const std::vector<StepRecord>& steps, int kidnap_step) {
@@ -69,6 +76,10 @@ ClosedLoopOptions WithTemplates(const ClosedLoopOptions& options,
                                 const scenes::SceneDescription& scene,
                                 const PanoramaCamera& camera) {
   ClosedLoopOptions with = options;
+  if (NeedsFeatures(options.detectors) && !options.feature_database) {
+    with.feature_database = std::make_shared<const recognition::ObjectDatabase>(
+        LoadOrTrainFeatureDatabase(scene, camera, options.features));
+  }
   if (!NeedsImages(options.detectors) || !options.templates.empty()) return with;
   std::vector<std::string> names;
   for (const auto& c : scene.classes) names.push_back(c.name);
@@ -110,6 +121,8 @@ std::string ToString(DetectorKind detector) {
       return "hard";
     case DetectorKind::kOracle:
       return "oracle";
+    case DetectorKind::kFeatures:
+      return "features";
   }
   return "?";
 }
@@ -122,12 +135,7 @@ DetectorKind ParseDetectorKind(const std::string& text, const std::string& flag)
   if (text == "soft") return DetectorKind::kSoft;
   if (text == "hard") return DetectorKind::kHard;
   if (text == "oracle") return DetectorKind::kOracle;
-  if (text == "features") {
-    throw InputError(Problem{.key = flag,
-                             .value = text,
-                             .expected = "the feature-based recognizer (seed 001) is not "
-                                         "available yet; expected soft, hard or oracle"});
-  }
+  if (text == "features") return DetectorKind::kFeatures;
   throw InputError(
       Problem{.key = flag, .value = text, .expected = "expected soft, hard, features or oracle"});
 }
@@ -237,6 +245,18 @@ std::vector<LoopDetector> MakeLoopDetectors(const ClosedLoopOptions& options, co
             options.oracle, map.class_names,
             std::mt19937_64(DeriveSeed(options.seed, streams::kDetector, d)));
         break;
+      case DetectorKind::kFeatures: {
+        if (!options.feature_database) {
+          throw InputError(
+              "ClosedLoopOptions.feature_database: empty: the features detector needs an object "
+              "database");
+        }
+        const recognition::ExtractorKind kind = options.feature_database->extractor;
+        loop_detector.detector = std::make_unique<recognition::FeatureDetector>(
+            recognition::Recognizer(*options.feature_database, recognition::MakeExtractor(kind)));
+        loop_detector.likelihood_gain = options.image_likelihood_gain;
+        break;
+      }
     }
     detectors.push_back(std::move(loop_detector));
   }

@@ -18,6 +18,7 @@
 #include "detection/oracle_detector.h"
 #include "detection/soft_detector.h"
 #include "harness/detector_settings.h"
+#include "harness/feature_database.h"
 #include "harness/floor_plan_builder.h"
 #include "localization/floor_plan.h"
 #include "localization/grid_localizer.h"
@@ -29,9 +30,10 @@ namespace semloc::harness {
 
 // The detectors `semloc run --detector` names.
 enum class DetectorKind {
-  kSoft,    // seed 000 soft heatmaps (detection::SoftBearingDetector).
-  kHard,    // threshold + NMS on the soft heatmaps (detection::HardBearingDetector).
-  kOracle,  // ground-truth annotations through detection::OracleDetector's error model.
+  kSoft,      // seed 000 soft heatmaps (detection::SoftBearingDetector).
+  kHard,      // threshold + NMS on the soft heatmaps (detection::HardBearingDetector).
+  kOracle,    // ground-truth annotations through detection::OracleDetector's error model.
+  kFeatures,  // seed 001's local-feature recognizer (recognition::FeatureDetector).
 };
 enum class LocalizerKind {
   kParticleFilter,  // seed 000 IV, over the whole run.
@@ -96,6 +98,11 @@ struct ClosedLoopOptions {
   // frames' camera; RunLoop's caller gives them (MakeLoopDetectors).
   std::vector<detection::SoftTemplate> templates;
   std::optional<std::filesystem::path> templates_dir;
+  // The features detector's object database: `feature_database` if set, else what
+  // `features` names (a file, or trained for the scene and cached). RunLoop's caller sets
+  // feature_database (MakeLoopDetectors).
+  FeatureDatabaseSource features;
+  std::shared_ptr<const recognition::ObjectDatabase> feature_database;
   FloorPlanBuildOptions floor_plan;
 
   // Particle clouds are kept at these steps (those within the run) for the report.

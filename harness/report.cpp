@@ -179,8 +179,8 @@ void WriteErrors(const ClosedLoopResult& result, const DetectorRun& run, const f
   const double h_max = std::max(20.0, *std::max_element(heading.begin(), heading.end()));
   cv::Mat image(480, 800, CV_8UC3, cv::Scalar(255, 255, 255));
   Text(image,
-       result.scene_name + ", " + run.detector + " + " + ToString(result.localizer) +
-           ", seed " + std::to_string(result.seed) + ": converged at step " +
+       result.scene_name + ", " + run.detector + " + " + ToString(result.localizer) + ", seed " +
+           std::to_string(result.seed) + ": converged at step " +
            (run.converged_step ? std::to_string(*run.converged_step) : "never"),
        {50, 20});
   Plot(image, {50, 40, 720, 170}, position, p_max, 1.0, "position error (m); limit 1 m; step on x",

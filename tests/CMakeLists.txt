@@ -2,17 +2,12 @@
 # binary for the tests that need an OpenGL (OSMesa) context. Those carry the label "gl", so
 # `ctest -LE gl` runs everything else without one. Fixtures shared between modules' tests are in
 # tests/support/.
-# One precompiled header for the test binaries: GoogleTest, the standard library and Eigen.
-# Binaries that link PCL compile with its -fPIC and so need a PCH of their own.
-set(semloc_test_pch_headers
-  <gmock/gmock.h> <gtest/gtest.h> <algorithm> <cmath> <cstdint> <filesystem> <fstream> <map>
-  <memory> <optional> <random> <sstream> <string> <vector> <Eigen/Core>)
-if(SEMLOC_PCH)
-  add_library(semloc_test_pch OBJECT pch_anchor.cpp)
-  target_link_libraries(semloc_test_pch PRIVATE GTest::gmock GTest::gtest Eigen3::Eigen)
-  target_compile_definitions(semloc_test_pch PRIVATE SEMLOC_SOURCE_DIR="${SEMLOC_SOURCE_DIR}")
-  target_precompile_headers(semloc_test_pch PRIVATE ${semloc_test_pch_headers})
-endif()
+# Each test binary compiles as one translation unit (a unity build): GoogleTest's headers are
+# parsed once per binary instead of once per file, which takes about a third off a build from
+# scratch on 2 cores (docs/testing.md). Helpers in test files' anonymous namespaces therefore
+# need names unique within their binary. -DSEMLOC_UNITY_TESTS=OFF compiles file by file (faster
+# when editing one test).
+option(SEMLOC_UNITY_TESTS "Compile each test binary as one translation unit" ON)
 
 function(semloc_add_test name)
   cmake_parse_arguments(ARG "" "LABELS" "SOURCES;LIBS" ${ARGN})
@@ -20,10 +15,8 @@ function(semloc_add_test name)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gmock GTest::gtest_main)
   # Tests find shipped scenes, assets and their data through the source tree.
   target_compile_definitions(${name} PRIVATE SEMLOC_SOURCE_DIR="${SEMLOC_SOURCE_DIR}")
-  if(SEMLOC_PCH AND "${ARG_LIBS}" MATCHES "pcl_")
-    target_precompile_headers(${name} PRIVATE ${semloc_test_pch_headers})
-  elseif(SEMLOC_PCH)
-    target_precompile_headers(${name} REUSE_FROM semloc_test_pch)
+  if(SEMLOC_UNITY_TESTS)
+    set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
   endif()
   gtest_discover_tests(${name} WORKING_DIRECTORY ${SEMLOC_SOURCE_DIR}
     PROPERTIES LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 60)

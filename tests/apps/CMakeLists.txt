@@ -1,7 +1,7 @@
 # Flags that are refused before anything renders.
 semloc_add_test(apps_test
-  SOURCES run_bad_input_test.cpp
-  LIBS semloc::cli semloc::core)
+  SOURCES features_bad_input_test.cpp run_bad_input_test.cpp
+  LIBS semloc::cli semloc::recognition semloc::core)
 # Every subcommand end to end (renders).
 semloc_add_test(apps_gl_test
   SOURCES cli_test.cpp

@@ -77,11 +77,16 @@ TEST(SemlocRunBadInput, SensorResetShareOutsideZeroOneExitsTwoNamingTheFlag) {
   EXPECT_THAT(r.err, HasSubstr("in [0, 1]"));
 }
 
-TEST(SemlocRunBadInput, FeatureDetectorExitsTwoSayingItIsNotAvailable) {
-  const Result r = RunSemloc({"run", "--detector", "features"});
+TEST(SemlocRunBadInput, FeatureDetectorWithAMissingDatabaseExitsTwoNamingIt) {
+  const Result r = RunSemloc({"run", "--detector", "features", "--db", "/nowhere/office.db"});
   EXPECT_EQ(r.status, kExitBadInput);
-  EXPECT_THAT(r.err, HasSubstr("--detector = features: the feature-based recognizer"));
-  EXPECT_THAT(r.err, HasSubstr("not available yet"));
+  EXPECT_THAT(r.err, HasSubstr("/nowhere/office.db: missing"));
+}
+
+TEST(SemlocRunBadInput, UnknownDetectorExitsTwoListingTheDetectors) {
+  const Result r = RunSemloc({"run", "--detector", "sonar"});
+  EXPECT_EQ(r.status, kExitBadInput);
+  EXPECT_THAT(r.err, HasSubstr("--detector = sonar: expected soft, hard, features or oracle"));
 }
 
 TEST(SemlocRunBadInput, UnknownLocalizerExitsTwo) {

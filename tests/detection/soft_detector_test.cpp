@@ -18,7 +18,7 @@ namespace {
 
 using ::testing::HasSubstr;
 
-PanoramaCamera SmallCamera() {
+PanoramaCamera SoftDetectorCamera() {
   PanoramaCamera camera;
   camera.width = 256;
   camera.height = 64;
@@ -59,7 +59,7 @@ void ExpectAgreement(const SoftDetection& fast, const std::vector<reference::Cla
 }
 
 TEST(SoftDetector, AgreesWithTheReferenceOnRandomImagesAtEveryScaleWithFlips) {
-  const PanoramaCamera camera = SmallCamera();
+  const PanoramaCamera camera = SoftDetectorCamera();
   const ImageRgb8 panorama = reference::RandomImage(camera.width, camera.height, 5, 21);
   std::vector<SoftTemplate> templates = {
       {"a", 1, reference::RandomImage(24, 16, 4, 22)},
@@ -95,7 +95,7 @@ ImageRgb8 EllipseMask(int width, int height) {
 // The configuration detect-eval and semloc run use: masked templates (only blocks mostly on the
 // object take part, b_T counts them) and a per-template elevation band.
 TEST(SoftDetector, AgreesWithTheReferenceForMaskedTemplatesAndTemplateBands) {
-  const PanoramaCamera camera = SmallCamera();
+  const PanoramaCamera camera = SoftDetectorCamera();
   const ImageRgb8 panorama = reference::RandomImage(camera.width, camera.height, 5, 41);
   std::vector<SoftTemplate> templates = {
       {"a", 1, reference::RandomImage(24, 20, 4, 42), EllipseMask(24, 20)},
@@ -116,7 +116,7 @@ TEST(SoftDetector, AgreesWithTheReferenceForMaskedTemplatesAndTemplateBands) {
 
 TEST(SoftDetector, AgreesWithTheReferenceForOtherBlocksSigmasAndColourLevels) {
   // Block 4 has its own HQC kernel, other sizes the general one; sigma 1.5 px is the station's.
-  const PanoramaCamera camera = SmallCamera();
+  const PanoramaCamera camera = SoftDetectorCamera();
   const ImageRgb8 panorama = reference::RandomImage(camera.width, camera.height, 5, 51);
   const std::vector<SoftTemplate> templates = {{"a", 1, reference::RandomImage(21, 15, 4, 52)},
                                                {"b", 2, Crop(panorama, 240, 30, 30, 18)}};
@@ -149,7 +149,7 @@ void ExpectSameBits(const SoftDetection& a, const SoftDetection& b) {
 }
 
 TEST(SoftDetector, ReusedWorkspaceOrMoreThreadsGiveTheSameBitsAsAFreshWorkspace) {
-  const PanoramaCamera camera = SmallCamera();
+  const PanoramaCamera camera = SoftDetectorCamera();
   const ImageRgb8 first = reference::RandomImage(camera.width, camera.height, 5, 61);
   const ImageRgb8 second = reference::RandomImage(camera.width, camera.height, 3, 62);
   const std::vector<SoftTemplate> templates = {{"a", 1, Crop(first, 30, 10, 24, 20)},
@@ -171,7 +171,7 @@ TEST(SoftDetector, ReusedWorkspaceOrMoreThreadsGiveTheSameBitsAsAFreshWorkspace)
 }
 
 TEST(SoftDetector, AgreesWithTheReferenceWithoutFlipsAndInAnElevationBand) {
-  const PanoramaCamera camera = SmallCamera();
+  const PanoramaCamera camera = SoftDetectorCamera();
   const ImageRgb8 panorama = reference::RandomImage(camera.width, camera.height, 7, 31);
   const std::vector<SoftTemplate> templates = {{"a", 1, reference::RandomImage(16, 24, 5, 32)}};
   SoftDetectorOptions options;
@@ -185,7 +185,7 @@ TEST(SoftDetector, AgreesWithTheReferenceWithoutFlipsAndInAnElevationBand) {
 }
 
 TEST(SoftDetector, TemplateBandReplacesTheOptionsBandForItsClassOnly) {
-  const PanoramaCamera camera = SmallCamera();
+  const PanoramaCamera camera = SoftDetectorCamera();
   const ImageRgb8 panorama = reference::RandomImage(camera.width, camera.height, 7, 33);
   const ImageRgb8 image = reference::RandomImage(16, 16, 5, 34);
   const ElevationBand band{0.1, 0.4};
@@ -215,7 +215,7 @@ TEST(SoftDetector, TemplateBandReplacesTheOptionsBandForItsClassOnly) {
 }
 
 TEST(SoftDetector, TemplateAcrossTheSeamPeaksAtTheSeamAndAgreesWithTheReference) {
-  const PanoramaCamera camera = SmallCamera();
+  const PanoramaCamera camera = SoftDetectorCamera();
   ImageRgb8 panorama = reference::RandomImage(camera.width, camera.height, 6, 41);
   const ImageRgb8 object = reference::RandomImage(32, 24, 4, 42);
   // Left edge 16 px before the seam: the object's centre is exactly on the seam (bearing pi).
@@ -236,7 +236,7 @@ TEST(SoftDetector, TemplateAcrossTheSeamPeaksAtTheSeamAndAgreesWithTheReference)
 }
 
 TEST(SoftDetector, MirroredObjectIsFoundOnlyWithFlippedTemplates) {
-  const PanoramaCamera camera = SmallCamera();
+  const PanoramaCamera camera = SoftDetectorCamera();
   ImageRgb8 panorama = reference::RandomImage(camera.width, camera.height, 6, 51);
   const ImageRgb8 object = reference::RandomImage(32, 24, 4, 52);
   // Centre at pixel (112, 36), the corner of blocks 27..28 x 8..9; an even-sized template centred
@@ -255,7 +255,7 @@ TEST(SoftDetector, MirroredObjectIsFoundOnlyWithFlippedTemplates) {
 }
 
 TEST(SoftDetector, HeatmapValuesLieInZeroOne) {
-  const PanoramaCamera camera = SmallCamera();
+  const PanoramaCamera camera = SoftDetectorCamera();
   const ImageRgb8 panorama = reference::RandomImage(camera.width, camera.height, 3, 61);
   const SoftDetector detector({}, {{"a", 1, reference::RandomImage(20, 20, 2, 62)}}, camera);
   const SoftDetection d = detector.Detect(panorama);
@@ -268,7 +268,7 @@ TEST(SoftDetector, HeatmapValuesLieInZeroOne) {
 
 TEST(SoftDetector, ColumnZeroMapsToTheLastBearingBin) {
   // Column u looks at bearing pi - 2 pi (u + 0.5) / W: column 0 is just below +pi.
-  PanoramaCamera camera = SmallCamera();
+  PanoramaCamera camera = SoftDetectorCamera();
   std::vector<float> columns(64, 0.0f);
   columns[0] = 1.0f;
   const BearingHeatmap h = ColumnsToBearingHeatmap(columns, camera, 3, 32);
@@ -281,7 +281,7 @@ TEST(SoftDetector, ColumnZeroMapsToTheLastBearingBin) {
 
 std::string ConstructionError(const ImageRgb8& image) {
   try {
-    SoftDetector({}, {{"clock", 1, image}}, SmallCamera());
+    SoftDetector({}, {{"clock", 1, image}}, SoftDetectorCamera());
   } catch (const InputError& e) {
     return e.what();
   }
@@ -307,7 +307,7 @@ TEST(SoftDetector, RejectsAGreyTemplate) {
 }
 
 TEST(SoftDetector, RejectsAGreyOrWrongSizePanorama) {
-  const SoftDetector detector({}, {{"clock", 1, ImageRgb8(16, 16, 3)}}, SmallCamera());
+  const SoftDetector detector({}, {{"clock", 1, ImageRgb8(16, 16, 3)}}, SoftDetectorCamera());
   EXPECT_THROW(detector.Detect(ImageRgb8(256, 64, 1)), InputError);
   EXPECT_THROW(detector.Detect(ImageRgb8(128, 64, 3)), InputError);
   EXPECT_THROW(detector.Detect(ImageRgb8()), InputError);
@@ -318,7 +318,7 @@ TEST(SoftDetector, RejectsInvalidOptionsListingEach) {
   options.block_px = 0;
   options.scales = {1.0, -2.0};
   try {
-    SoftDetector(options, {}, SmallCamera());
+    SoftDetector(options, {}, SoftDetectorCamera());
     FAIL();
   } catch (const InputError& e) {
     EXPECT_THAT(e.what(), HasSubstr("block_px = 0"));

@@ -13,11 +13,13 @@ semloc_add_test(harness_gl_test
     closed_loop_test.cpp
     dataset_test.cpp
     detect_eval_test.cpp
+    feature_training_test.cpp
     kidnap_test.cpp
     live_replay_test.cpp
     localizer_modes_test.cpp
     visibility_test.cpp
-  LIBS semloc::harness semloc::cli semloc::sim semloc::localization semloc::scenes semloc::core
+  LIBS semloc::harness semloc::cli semloc::sim semloc::localization semloc::scenes
+       semloc::recognition semloc::core
   LABELS gl)
 # The "killed part-way" dataset test runs the real binary in a child process.
 target_compile_definitions(harness_gl_test PRIVATE SEMLOC_BINARY="$<TARGET_FILE:semloc>")

@@ -19,7 +19,7 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-const std::string kStation = std::string(SEMLOC_SOURCE_DIR) + "/scenes/station.yaml";
+const std::string kClosedLoopStation = std::string(SEMLOC_SOURCE_DIR) + "/scenes/station.yaml";
 
 // The CI closed loop: station, oracle, 2,000 particles, 40 steps. Small panoramas are enough
 // because the oracle reads the ground truth, not the pixels. The station's landmarks are
@@ -41,7 +41,7 @@ ClosedLoopOptions CiOptions() {
 }
 
 TEST(ClosedLoop, OracleParticleFilterConvergesOnTheStationWithinOneMetre) {
-  const ClosedLoopResult result = RunClosedLoop(scenes::LoadScene(kStation), CiOptions());
+  const ClosedLoopResult result = RunClosedLoop(scenes::LoadScene(kClosedLoopStation), CiOptions());
   ASSERT_EQ(result.runs.size(), 1u);
   const DetectorRun& run = result.runs[0];
   ASSERT_EQ(run.steps.size(), 40u);
@@ -56,7 +56,7 @@ TEST(ClosedLoop, OracleParticleFilterConvergesOnTheStationWithinOneMetre) {
 TEST(ClosedLoop, SameSeedGivesTheSameEstimates) {
   ClosedLoopOptions options = CiOptions();
   options.num_steps = 5;
-  const scenes::SceneDescription scene = scenes::LoadScene(kStation);
+  const scenes::SceneDescription scene = scenes::LoadScene(kClosedLoopStation);
   const ClosedLoopResult a = RunClosedLoop(scene, options);
   const ClosedLoopResult b = RunClosedLoop(scene, options);
   for (int i = 0; i < 5; ++i) {

@@ -42,7 +42,7 @@ namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
 const std::string kSource = SEMLOC_SOURCE_DIR;
-const std::string kStation = kSource + "/scenes/station.yaml";
+const std::string kDatasetStation = kSource + "/scenes/station.yaml";
 const std::string kStationLasers = kSource + "/tests/harness/data/station_lasers.yaml";
 constexpr int kFrames = 10;
 constexpr int kWidth = 256;
@@ -119,7 +119,7 @@ fs::path* DatasetTest::root_ = nullptr;
 
 TEST_F(DatasetTest, ShippedStationWithTenFramesIsReadBackFrameByFrame) {
   const fs::path dir = Dir("station");
-  const CliResult r = RunSemloc(DatasetArgs(kStation, dir));
+  const CliResult r = RunSemloc(DatasetArgs(kDatasetStation, dir));
   ASSERT_EQ(r.status, cli::kExitOk) << r.err;
   EXPECT_THAT(r.out, HasSubstr("10 of 10 frames"));
   const DatasetReader reader(dir);
@@ -333,8 +333,9 @@ TEST_F(DatasetTest, ForceReplacesAnExistingDataset) {
   const fs::path dir = Dir("forced");
   fs::create_directories(dir / "old");
   std::ofstream(dir / "old" / "stale.txt") << "stale";
-  std::vector<std::string> args = {"dataset", kStation, "--out",    dir.string(), "--frames", "2",
-                                   "--width", "64",     "--height", "16",         "--force"};
+  std::vector<std::string> args = {"dataset", kDatasetStation, "--out", dir.string(), "--frames",
+                                   "2",       "--width",       "64",    "--height",   "16",
+                                   "--force"};
   const CliResult r = RunSemloc(args);
   ASSERT_EQ(r.status, cli::kExitOk) << r.err;
   EXPECT_FALSE(fs::exists(dir / "old"));
@@ -343,8 +344,8 @@ TEST_F(DatasetTest, ForceReplacesAnExistingDataset) {
 
 TEST_F(DatasetTest, MoreFramesThanTheTrajectoryHasIsBadInputNamingTheFlag) {
   const fs::path dir = Dir("too_many");
-  const CliResult r =
-      RunSemloc({"dataset", kStation, "--out", dir.string(), "--frames", "1000", "--width", "64"});
+  const CliResult r = RunSemloc(
+      {"dataset", kDatasetStation, "--out", dir.string(), "--frames", "1000", "--width", "64"});
   EXPECT_EQ(r.status, cli::kExitBadInput);
   EXPECT_THAT(r.err, HasSubstr("--frames = 1000: expected at most 90"));
   EXPECT_FALSE(fs::exists(dir));
@@ -352,7 +353,7 @@ TEST_F(DatasetTest, MoreFramesThanTheTrajectoryHasIsBadInputNamingTheFlag) {
 
 TEST_F(DatasetTest, MalformedShardIsBadInputNamingTheFlag) {
   const CliResult r =
-      RunSemloc({"dataset", kStation, "--out", Dir("bad_shard").string(), "--shard", "2/2"});
+      RunSemloc({"dataset", kDatasetStation, "--out", Dir("bad_shard").string(), "--shard", "2/2"});
   EXPECT_EQ(r.status, cli::kExitBadInput);
   EXPECT_THAT(r.err, HasSubstr("--shard = 2/2: expected I/N"));
 }
@@ -424,7 +425,7 @@ TEST_F(DatasetTest, WriterKilledPartWayLeavesNothingThatLooksLikeACompleteDatase
 TEST(DatasetFormat, TheStationsOdometryGroundTruthAndMapArePinned) {
   const fs::path dir = fs::temp_directory_path() / ("semloc_pinned_" + std::to_string(getpid()));
   fs::remove_all(dir);
-  const CliResult r = RunSemloc({"dataset", kStation, "--out", dir.string(), "--frames", "6",
+  const CliResult r = RunSemloc({"dataset", kDatasetStation, "--out", dir.string(), "--frames", "6",
                                  "--seed", "3", "--width", "64", "--height", "32"});
   ASSERT_EQ(r.status, cli::kExitOk) << r.err;
   const fs::path golden = fs::path(kSource) / "tests/harness/data/golden_station_seed3";

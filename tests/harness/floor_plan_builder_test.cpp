@@ -9,10 +9,10 @@
 namespace semloc::harness {
 namespace {
 
-const std::string kStation = std::string(SEMLOC_SOURCE_DIR) + "/scenes/station.yaml";
+const std::string kStationYaml = std::string(SEMLOC_SOURCE_DIR) + "/scenes/station.yaml";
 
 TEST(FloorPlanBuilder, StationLanesAreFreeAndBoothWallsAndPillarsAreNot) {
-  const localization::FloorPlan plan = BuildFloorPlan(scenes::LoadScene(kStation));
+  const localization::FloorPlan plan = BuildFloorPlan(scenes::LoadScene(kStationYaml));
   EXPECT_TRUE(plan.IsFree({8, 12}));     // start pose.
   EXPECT_TRUE(plan.IsFree({80, 29}));    // a trajectory corner.
   EXPECT_TRUE(plan.IsFree({49.3, 20}));  // beside the booth's doorway.
@@ -26,7 +26,7 @@ TEST(FloorPlanBuilder, StationLanesAreFreeAndBoothWallsAndPillarsAreNot) {
 
 // Sight in height (occluder layers): what the renderer sees from the lanes.
 TEST(FloorPlanBuilder, StationClocksShowOverPilasterBasesAndTheBoothHidesItsTrashcan) {
-  const localization::FloorPlan plan = BuildFloorPlan(scenes::LoadScene(kStation));
+  const localization::FloorPlan plan = BuildFloorPlan(scenes::LoadScene(kStationYaml));
   ASSERT_TRUE(plan.has_occluder_layers());
   // The clock 5.5 m up on the pilaster at x = 44, from the south lane at a grazing angle
   // (over the bases of the pilaster at 33 and its own).

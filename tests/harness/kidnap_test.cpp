@@ -9,7 +9,7 @@
 namespace semloc::harness {
 namespace {
 
-const std::string kStation = std::string(SEMLOC_SOURCE_DIR) + "/scenes/station.yaml";
+const std::string kKidnapStation = std::string(SEMLOC_SOURCE_DIR) + "/scenes/station.yaml";
 
 // Kidnapping in CI: the CI loop's setup (station, oracle, 2,000 particles, start frame 55,
 // 512 x 128), the robot teleported half the trajectory ahead at step 20, injection as
@@ -30,7 +30,7 @@ TEST(ClosedLoopKidnapping, OracleParticleFilterReconvergesWithinTwentySteps) {
   options.width = 512;
   options.height = 128;
   options.kidnap_step = 20;
-  const ClosedLoopResult result = RunClosedLoop(scenes::LoadScene(kStation), options);
+  const ClosedLoopResult result = RunClosedLoop(scenes::LoadScene(kKidnapStation), options);
   ASSERT_EQ(result.runs.size(), 1u);
   const DetectorRun& run = result.runs[0];
   ASSERT_EQ(run.steps.size(), 40u);

@@ -15,10 +15,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const fs::path kStation = fs::path(SEMLOC_SOURCE_DIR) / "scenes" / "station.yaml";
+const fs::path kReplayStation = fs::path(SEMLOC_SOURCE_DIR) / "scenes" / "station.yaml";
 
 TEST(LiveAndReplay, ADatasetReplaysAsTheLiveRunWithTheSameSeed) {
-  const SceneFile station = LoadSceneFile(kStation);
+  const SceneFile station = LoadSceneFile(kReplayStation);
   const fs::path dir = fs::temp_directory_path() / "semloc_live_replay";
   fs::remove_all(dir);
   RunDatasetJob(station.scene, dir,

@@ -17,7 +17,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kStation = std::string(SEMLOC_SOURCE_DIR) + "/scenes/station.yaml";
+const std::string kModesStation = std::string(SEMLOC_SOURCE_DIR) + "/scenes/station.yaml";
 
 int RunCli(const std::vector<std::string>& args, std::string* err_text = nullptr) {
   std::vector<const char*> argv;
@@ -56,7 +56,7 @@ TEST(ClosedLoopGrid, ExactOracleBearingsLocalizeStationFramesToTheGridResolution
   options.oracle.bearing_sigma = 0.0;
   options.oracle.miss_base = 0.0;
   options.oracle.miss_per_m = 0.0;
-  const ClosedLoopResult result = RunClosedLoop(scenes::LoadScene(kStation), options);
+  const ClosedLoopResult result = RunClosedLoop(scenes::LoadScene(kModesStation), options);
   ASSERT_EQ(result.runs.size(), 1u);
   EXPECT_EQ(result.num_particles, 0);
   for (const StepRecord& step : result.runs[0].steps) {
@@ -75,8 +75,8 @@ TEST(ClosedLoopDataset, ReplayOfAFiveFrameDatasetMatchesLiveSimulation) {
   const fs::path root = fs::temp_directory_path() / "semloc_loop_dataset_test";
   fs::remove_all(root);
   std::string err;
-  ASSERT_EQ(RunCli({"semloc", "dataset", kStation, "--out", (root / "ds").string(), "--frames", "5",
-                    "--width", "512", "--height", "128", "--seed", "3", "--no-degrade"},
+  ASSERT_EQ(RunCli({"semloc", "dataset", kModesStation, "--out", (root / "ds").string(), "--frames",
+                    "5", "--width", "512", "--height", "128", "--seed", "3", "--no-degrade"},
                    &err),
             0)
       << err;
@@ -93,7 +93,7 @@ TEST(ClosedLoopDataset, ReplayOfAFiveFrameDatasetMatchesLiveSimulation) {
   options.particle_filter.num_particles = 2000;
   const ClosedLoopResult replay = RunClosedLoopOnDataset(
       dataset, scenes::LoadScene((root / "ds" / "scene.yaml").string()), options);
-  const ClosedLoopResult live = RunClosedLoop(scenes::LoadScene(kStation), options);
+  const ClosedLoopResult live = RunClosedLoop(scenes::LoadScene(kModesStation), options);
   ASSERT_EQ(replay.runs[0].steps.size(), 5u);
   ASSERT_EQ(live.runs[0].steps.size(), 5u);
   for (int i = 0; i < 5; ++i) {

@@ -15,7 +15,7 @@
 namespace semloc::harness {
 namespace {
 
-const std::string kStation = std::string(SEMLOC_SOURCE_DIR) + "/scenes/station.yaml";
+const std::string kVisibilityStation = std::string(SEMLOC_SOURCE_DIR) + "/scenes/station.yaml";
 
 // The particle filter's expected visibility (eq. 7's Phi with occlusion from the floor plan)
 // against what the renderer sees, at every frame of the station's trajectory: a landmark within
@@ -25,7 +25,7 @@ const std::string kStation = std::string(SEMLOC_SOURCE_DIR) + "/scenes/station.y
 // Returns the fraction of (frame, landmark within range) pairs where they agree, and prints
 // the disagreements by class.
 double Agreement(const FloorPlanBuildOptions& plan_options) {
-  const scenes::SceneDescription scene = scenes::LoadScene(kStation);
+  const scenes::SceneDescription scene = scenes::LoadScene(kVisibilityStation);
   const ObjectMap map = scene.MakeObjectMap();
   localization::ParticleFilterOptions options;
   options.num_particles = 1;

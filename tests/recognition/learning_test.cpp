@@ -9,17 +9,6 @@
 namespace semloc::recognition {
 namespace {
 
-TrainingView ViewOf(const ImageRgb8& rgb, int class_id, int view_id) {
-  TrainingView view;
-  view.class_id = class_id;
-  view.view_id = view_id;
-  view.rgb = rgb;
-  view.mask = testing::FullMask(rgb);
-  view.centre_x = rgb.width / 2.0f;
-  view.centre_y = rgb.height / 2.0f;
-  return view;
-}
-
 ObjectDatabase Learn(const std::vector<TrainingView>& views, LearningOptions options = {}) {
   return LearnObjectDatabase(views, *MakeExtractor(ExtractorKind::kSift), options);
 }
@@ -27,8 +16,8 @@ ObjectDatabase Learn(const std::vector<TrainingView>& views, LearningOptions opt
 const ImageRgb8 kObject = testing::TexturedObject(180, 180, 21);
 
 TEST(Learning, Case3AViewASimilarityExplainsJoinsTheCfcm) {
-  const ObjectDatabase db =
-      Learn({ViewOf(kObject, 1, 0), ViewOf(testing::Warped(kObject, 0.9, 8.0), 1, 1)});
+  const ObjectDatabase db = Learn(
+      {testing::ViewOf(kObject, 1, 0), testing::ViewOf(testing::Warped(kObject, 0.9, 8.0), 1, 1)});
   EXPECT_EQ(db.stats.images_before, 2);
   EXPECT_EQ(db.stats.images_after, 1);
   EXPECT_EQ(db.stats.case3, 1);
@@ -39,8 +28,8 @@ TEST(Learning, Case3AViewASimilarityExplainsJoinsTheCfcm) {
 }
 
 TEST(Learning, Case1AViewWithFewMatchingPairsStartsItsOwnCfcm) {
-  const ObjectDatabase db =
-      Learn({ViewOf(kObject, 1, 0), ViewOf(testing::TexturedObject(180, 180, 99), 1, 1)});
+  const ObjectDatabase db = Learn({testing::ViewOf(kObject, 1, 0),
+                                   testing::ViewOf(testing::TexturedObject(180, 180, 99), 1, 1)});
   EXPECT_EQ(db.stats.case1, 2);
   EXPECT_EQ(db.stats.images_after, 2);
 }
@@ -48,28 +37,30 @@ TEST(Learning, Case1AViewWithFewMatchingPairsStartsItsOwnCfcm) {
 TEST(Learning, Case2MatchingPairsWithTooLargeASimilarityErrorShareEntriesInANewCfcm) {
   LearningOptions options;
   options.max_mean_error_px = 0.05;  // any real view misses a similarity by more.
-  const ObjectDatabase db =
-      Learn({ViewOf(kObject, 1, 0), ViewOf(testing::Warped(kObject, 0.9, 8.0), 1, 1)}, options);
+  const ObjectDatabase db = Learn(
+      {testing::ViewOf(kObject, 1, 0), testing::ViewOf(testing::Warped(kObject, 0.9, 8.0), 1, 1)},
+      options);
   EXPECT_EQ(db.stats.case2, 1);
   ASSERT_EQ(db.cfcms.size(), 2u);
   // Without k-means (every entry its own word) the shared entries show as shared words.
   LearningOptions exact = options;
   exact.word_fraction = 1.0;
-  const ObjectDatabase all =
-      Learn({ViewOf(kObject, 1, 0), ViewOf(testing::Warped(kObject, 0.9, 8.0), 1, 1)}, exact);
+  const ObjectDatabase all = Learn(
+      {testing::ViewOf(kObject, 1, 0), testing::ViewOf(testing::Warped(kObject, 0.9, 8.0), 1, 1)},
+      exact);
   EXPECT_LT(all.num_words(),
             static_cast<int>(all.cfcms[0].parts.size() + all.cfcms[1].parts.size()));
 }
 
 TEST(Learning, ViewsOfAnotherClassNeverMerge) {
-  const ObjectDatabase db = Learn({ViewOf(kObject, 1, 0), ViewOf(kObject, 2, 1)});
+  const ObjectDatabase db = Learn({testing::ViewOf(kObject, 1, 0), testing::ViewOf(kObject, 2, 1)});
   EXPECT_EQ(db.stats.case1, 2);
   EXPECT_EQ(db.cfcms[1].class_id, 2);
 }
 
 TEST(Learning, TheLibraryIsTheWordFractionOfTheEntriesAndUnitLength) {
-  ObjectDatabase db =
-      Learn({ViewOf(kObject, 1, 0), ViewOf(testing::TexturedObject(180, 180, 99), 1, 1)});
+  ObjectDatabase db = Learn({testing::ViewOf(kObject, 1, 0),
+                             testing::ViewOf(testing::TexturedObject(180, 180, 99), 1, 1)});
   db.class_names = {"card"};
   EXPECT_EQ(db.stats.parts_after, db.num_words());
   EXPECT_EQ(db.num_words(), static_cast<int>(std::ceil(0.56 * db.stats.parts_before)));
@@ -77,8 +68,8 @@ TEST(Learning, TheLibraryIsTheWordFractionOfTheEntriesAndUnitLength) {
 }
 
 TEST(Learning, TheSameViewsAndSeedGiveTheSameDatabase) {
-  const std::vector<TrainingView> views = {ViewOf(kObject, 1, 0),
-                                           ViewOf(testing::TexturedObject(150, 120, 4), 1, 1)};
+  const std::vector<TrainingView> views = {
+      testing::ViewOf(kObject, 1, 0), testing::ViewOf(testing::TexturedObject(150, 120, 4), 1, 1)};
   const ObjectDatabase a = Learn(views);
   const ObjectDatabase b = Learn(views);
   EXPECT_EQ(a.library, b.library);
@@ -103,7 +94,7 @@ TEST(LearningOptions, ReportsEveryViolation) {
 TEST(Learning, RefusesViewsWithoutAFeature) {
   const ImageRgb8 blank(64, 64, 3, 128);
   try {
-    Learn({ViewOf(blank, 1, 0)});
+    Learn({testing::ViewOf(blank, 1, 0)});
     FAIL();
   } catch (const InputError& e) {
     EXPECT_THAT(e.what(), ::testing::HasSubstr("no training view yielded a feature (1 views)"));

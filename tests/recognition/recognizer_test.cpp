@@ -24,16 +24,11 @@ PanoramaCamera Camera() {
   return camera;
 }
 
-TrainingView ViewOf(const ImageRgb8& rgb, int class_id, int view_id) {
-  TrainingView view{class_id,         view_id,          rgb, testing::FullMask(rgb),
-                    rgb.width / 2.0f, rgb.height / 2.0f};
-  return view;
-}
-
 // Two objects (classes 1 and 2), each learned from one view, as SIFT sees them.
 Recognizer TwoObjectRecognizer() {
-  const std::vector<TrainingView> views = {ViewOf(testing::TexturedObject(120, 120, 21), 1, 0),
-                                           ViewOf(testing::TexturedObject(120, 120, 22), 2, 1)};
+  const std::vector<TrainingView> views = {
+      testing::ViewOf(testing::TexturedObject(120, 120, 21), 1, 0),
+      testing::ViewOf(testing::TexturedObject(120, 120, 22), 2, 1)};
   ObjectDatabase db =
       LearnObjectDatabase(views, *MakeExtractor(ExtractorKind::kSift), LearningOptions{});
   db.class_names = {"a", "b"};

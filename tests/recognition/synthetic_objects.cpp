@@ -58,6 +58,10 @@ Image<std::uint8_t> FullMask(const ImageRgb8& image) {
   return Image<std::uint8_t>(image.width, image.height, 1, 255);
 }
 
+TrainingView ViewOf(const ImageRgb8& rgb, int class_id, int view_id) {
+  return TrainingView{class_id, view_id, rgb, FullMask(rgb), rgb.width / 2.0f, rgb.height / 2.0f};
+}
+
 void Paste(ImageRgb8& panorama, const ImageRgb8& object, int centre_x) {
   const int top = panorama.height / 2 - object.height / 2;
   const int left = centre_x - object.width / 2;

@@ -6,6 +6,7 @@
 #include <cstdint>
 
 #include "core/image.h"
+#include "recognition/learning.h"
 
 namespace semloc::recognition::testing {
 
@@ -27,6 +28,9 @@ Image<std::uint8_t> FullMask(const ImageRgb8& image);
 // centre column is `centre_x` (wrapping around the seam) and its centre row is height / 2.
 ImageRgb8 PanoramaWith(int width, int height, const ImageRgb8& object, int centre_x,
                        std::uint64_t seed);
+
+// A training view of the whole of `rgb` (full mask, centre in the middle).
+TrainingView ViewOf(const ImageRgb8& rgb, int class_id, int view_id);
 
 // Pastes `object` into `panorama` at centre column `centre_x` (wrapping), centre row height / 2.
 void Paste(ImageRgb8& panorama, const ImageRgb8& object, int centre_x);

@@ -14,7 +14,7 @@ namespace semloc::sim {
 namespace {
 
 namespace fs = std::filesystem;
-using testing::HasSubstr;
+using ::testing::HasSubstr;
 
 fs::path WriteScene(const std::string& name, const std::string& text) {
   return test_support::WriteTempFile("semloc_sim_degrade_test", name, text);

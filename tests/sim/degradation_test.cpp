@@ -15,7 +15,7 @@
 namespace semloc::sim {
 namespace {
 
-using testing::HasSubstr;
+using ::testing::HasSubstr;
 
 constexpr float kInf = std::numeric_limits<float>::infinity();
 constexpr double kPi = std::numbers::pi;

@@ -67,14 +67,14 @@ TEST(PredictMotion, IsExactForStraightDrivesAndTurnsOnTheSpot) {
 TEST(DeadReckon, RejectsTimestampsThatDoNotIncrease) {
   const std::vector<OdometrySample> samples = {{0.0, 0, 0}, {1.0, 1, 0}, {1.0, 1, 0}};
   EXPECT_THAT([&] { DeadReckon(Pose2{}, samples); },
-              testing::ThrowsMessage<InputError>(testing::HasSubstr("odometry[2]")));
+              ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("odometry[2]")));
 }
 
 TEST(OdometryModel, ValidateNamesEveryBadValue) {
   const OdometryModel model{.rate_hz = 0.0, .sigma_v_mps = -1.0, .sigma_w_radps = -2.0};
-  EXPECT_THAT(model.Validate(), testing::HasSubstr("OdometryModel.rate_hz = 0"));
-  EXPECT_THAT(model.Validate(), testing::HasSubstr("OdometryModel.sigma_v_mps = -1"));
-  EXPECT_THAT(model.Validate(), testing::HasSubstr("OdometryModel.sigma_w_radps = -2"));
+  EXPECT_THAT(model.Validate(), ::testing::HasSubstr("OdometryModel.rate_hz = 0"));
+  EXPECT_THAT(model.Validate(), ::testing::HasSubstr("OdometryModel.sigma_v_mps = -1"));
+  EXPECT_THAT(model.Validate(), ::testing::HasSubstr("OdometryModel.sigma_w_radps = -2"));
   EXPECT_EQ(OdometryModel{}.Validate(), "");
 }
 

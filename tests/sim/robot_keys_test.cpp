@@ -18,11 +18,11 @@ namespace semloc::sim {
 namespace {
 
 namespace fs = std::filesystem;
-using testing::HasSubstr;
+using ::testing::HasSubstr;
 
 const std::string kAssets = SEMLOC_SOURCE_DIR "/scenes/assets/";
 
-fs::path WriteScene(const std::string& name, const std::string& text) {
+fs::path WriteRobotScene(const std::string& name, const std::string& text) {
   return test_support::WriteTempFile("semloc_sim_motion_test", name, text);
 }
 
@@ -32,12 +32,12 @@ std::string Header() {
          kAssets + "mug.obj}\n";
 }
 
-std::string LoadError(const std::string& name, const std::string& text) {
-  return test_support::SceneLoadError(WriteScene(name, text));
+std::string RobotSceneError(const std::string& name, const std::string& text) {
+  return test_support::SceneLoadError(WriteRobotScene(name, text));
 }
 
 TEST(SceneKeys, RobotFootprintWheelBaseAndOdometryReachTheRobotModel) {
-  const scenes::SceneDescription scene = scenes::LoadScene(WriteScene(
+  const scenes::SceneDescription scene = scenes::LoadScene(WriteRobotScene(
       "robot.yaml", Header() + "robot: {camera_height: 1.2, footprint_radius: 0.25, wheel_base: "
                                "0.4, odometry: {rate_hz: 20, sigma_v: 0.03, sigma_w_deg: 2}}\n"));
   const RobotModel& robot = scene.robot;
@@ -50,15 +50,15 @@ TEST(SceneKeys, RobotFootprintWheelBaseAndOdometryReachTheRobotModel) {
 }
 
 TEST(SceneKeys, ReportsBadRobotAndClutterValuesWithFileAndLine) {
-  const std::string error =
-      LoadError("bad.yaml", Header() +
-                                "robot: {footprint_radius: 0, odometry: {sigma_v: -1}}\n"
-                                "clutter:\n"
-                                "  - {class: mugg, region: {min: [1, 1], max: [2, 2]}, drop_z: 1}\n"
-                                "  - {class: mug, mesh: a.obj, region: {min: [1, 1], max: [2, 2]}, "
-                                "drop_z: 1}\n"
-                                "  - {class: mug, region: {min: [1, 1], max: [9, 2]}, drop_z: 5, "
-                                "orientation: sideways}\n");
+  const std::string error = RobotSceneError(
+      "bad.yaml", Header() +
+                      "robot: {footprint_radius: 0, odometry: {sigma_v: -1}}\n"
+                      "clutter:\n"
+                      "  - {class: mugg, region: {min: [1, 1], max: [2, 2]}, drop_z: 1}\n"
+                      "  - {class: mug, mesh: a.obj, region: {min: [1, 1], max: [2, 2]}, "
+                      "drop_z: 1}\n"
+                      "  - {class: mug, region: {min: [1, 1], max: [9, 2]}, drop_z: 5, "
+                      "orientation: sideways}\n");
   EXPECT_THAT(error, HasSubstr("bad.yaml:7: robot.footprint_radius = 0: expected a number > 0"));
   EXPECT_THAT(error, HasSubstr("bad.yaml:7: robot.odometry.sigma_v = -1: expected a number >= 0"));
   EXPECT_THAT(error,
@@ -73,7 +73,7 @@ TEST(SceneKeys, ReportsBadRobotAndClutterValuesWithFileAndLine) {
 // A settled scene written with SceneToYaml loads back with the clutter at its resting poses
 // (roll and pitch included) and no clutter left to settle.
 TEST(SceneKeys, SettledClutterRoundTripsThroughSceneToYaml) {
-  const scenes::SceneDescription scene = scenes::LoadScene(WriteScene(
+  const scenes::SceneDescription scene = scenes::LoadScene(WriteRobotScene(
       "clutter.yaml", Header() +
                           "clutter:\n"
                           "  - {class: mug, count: 2, region: {min: [1, 1], max: [3, 3]}, "
@@ -88,15 +88,15 @@ TEST(SceneKeys, SettledClutterRoundTripsThroughSceneToYaml) {
   EXPECT_TRUE(scene.clutter[1].upright);
   EXPECT_EQ(scene.clutter[1].scale, 1.5);
   // Unsettled clutter round-trips as clutter.
-  EXPECT_EQ(
-      scenes::LoadScene(WriteScene("unsettled.yaml", scenes::SceneToYaml(scene))).clutter.size(),
-      2u);
+  EXPECT_EQ(scenes::LoadScene(WriteRobotScene("unsettled.yaml", scenes::SceneToYaml(scene)))
+                .clutter.size(),
+            2u);
 
   std::mt19937_64 rng(3);
   const SettlingResult settled = SettleClutter(scene, SettlingOptions{}, rng);
   ASSERT_TRUE(settled.at_rest);
   const scenes::SceneDescription reloaded =
-      scenes::LoadScene(WriteScene("settled.yaml", scenes::SceneToYaml(settled.scene)));
+      scenes::LoadScene(WriteRobotScene("settled.yaml", scenes::SceneToYaml(settled.scene)));
   EXPECT_TRUE(reloaded.clutter.empty());
   ASSERT_EQ(reloaded.objects.size(), 2u);
   ASSERT_EQ(reloaded.distractors.size(), 1u);

@@ -12,10 +12,10 @@
 namespace semloc::sim {
 namespace {
 
-using testing::HasSubstr;
+using ::testing::HasSubstr;
 
-const char* const kStation = SEMLOC_SOURCE_DIR "/scenes/station.yaml";
-const char* const kOffice = SEMLOC_SOURCE_DIR "/scenes/office.yaml";
+const char* const kStationYaml = SEMLOC_SOURCE_DIR "/scenes/station.yaml";
+const char* const kOfficeYaml = SEMLOC_SOURCE_DIR "/scenes/office.yaml";
 
 std::string DriveError(const scenes::SceneDescription& scene) {
   try {
@@ -29,7 +29,7 @@ std::string DriveError(const scenes::SceneDescription& scene) {
 // Must show: the robot follows the shipped station trajectory without collision, frames
 // where the scene puts them.
 TEST(DriveTrajectory, FollowsTheStationTrajectoryWithoutCollision) {
-  const scenes::SceneDescription scene = scenes::LoadScene(kStation);
+  const scenes::SceneDescription scene = scenes::LoadScene(kStationYaml);
   const RobotPath path = DriveTrajectory(scene);
   const std::vector<Pose2> expected = scene.TrajectoryFramePoses();
   ASSERT_EQ(path.frames.size(), expected.size());
@@ -47,12 +47,12 @@ TEST(DriveTrajectory, FollowsTheStationTrajectoryWithoutCollision) {
 }
 
 TEST(DriveTrajectory, FollowsTheOfficeTrajectoryWithoutCollision) {
-  const scenes::SceneDescription scene = scenes::LoadScene(kOffice);
+  const scenes::SceneDescription scene = scenes::LoadScene(kOfficeYaml);
   EXPECT_EQ(DriveError(scene), "");
 }
 
 TEST(DriveTrajectory, OdometryReadingsAreAtTheConfiguredRateAndCoverOneMotionEach) {
-  const scenes::SceneDescription scene = scenes::LoadScene(kStation);
+  const scenes::SceneDescription scene = scenes::LoadScene(kStationYaml);
   const RobotPath path = DriveTrajectory(scene, DriveOptions{.check_collisions = false});
   double longest = 0.0;
   for (std::size_t i = 1; i < path.odometry.size(); ++i) {
@@ -71,7 +71,7 @@ TEST(DriveTrajectory, OdometryReadingsAreAtTheConfiguredRateAndCoverOneMotionEac
 
 // Must show: a trajectory through a wall is rejected, naming the segment and what it hits.
 TEST(DriveTrajectory, RejectsATrajectoryThroughTheInformationBoothNamingTheSegment) {
-  scenes::SceneDescription scene = scenes::LoadScene(kStation);
+  scenes::SceneDescription scene = scenes::LoadScene(kStationYaml);
   // x = 42.5 misses the posters on the booth's faces (at x = 44 and y = 20.5).
   scene.trajectory->waypoints = {{8, 12}, {42.5, 12}, {42.5, 29}, {49.3, 29}};
   const std::string error = DriveError(scene);
@@ -80,12 +80,12 @@ TEST(DriveTrajectory, RejectsATrajectoryThroughTheInformationBoothNamingTheSegme
   // The booth's south wall is at y = 18.5; the first contact is there.
   EXPECT_THAT(error, HasSubstr("at (42."));
   EXPECT_THAT(error, HasSubstr(", 18."));
-  EXPECT_THAT(error, testing::Not(HasSubstr("waypoints[0]..[1]")));
-  EXPECT_THAT(error, testing::Not(HasSubstr("waypoints[2]..[3]")));
+  EXPECT_THAT(error, ::testing::Not(HasSubstr("waypoints[0]..[1]")));
+  EXPECT_THAT(error, ::testing::Not(HasSubstr("waypoints[2]..[3]")));
 }
 
 TEST(DriveTrajectory, RejectsAPathThatGrazesAPillarWithTheFootprint) {
-  scenes::SceneDescription scene = scenes::LoadScene(kStation);
+  scenes::SceneDescription scene = scenes::LoadScene(kStationYaml);
   // The pilaster at x = 33 on the south wall; a lane 0.5 m off the wall brushes it.
   scene.trajectory->waypoints = {{8, 1.2}, {40, 1.2}};
   EXPECT_THAT(DriveError(scene),
@@ -93,7 +93,7 @@ TEST(DriveTrajectory, RejectsAPathThatGrazesAPillarWithTheFootprint) {
 }
 
 TEST(DriveTrajectory, RejectsAnInvalidRobotNamingEveryBadValue) {
-  scenes::SceneDescription scene = scenes::LoadScene(kStation);
+  scenes::SceneDescription scene = scenes::LoadScene(kStationYaml);
   scene.robot.footprint_radius_m = 0.0;
   scene.robot.odometry.rate_hz = -1.0;
   const std::string error = DriveError(scene);
@@ -105,8 +105,9 @@ TEST(DriveOptions, ValidateNamesBadValues) {
   EXPECT_THAT(DriveOptions{.collision_step_m = 0.0}.Validate(),
               HasSubstr("DriveOptions.collision_step_m = 0"));
   EXPECT_EQ(DriveOptions{}.Validate(), "");
-  EXPECT_THROW(DriveTrajectory(scenes::LoadScene(kStation), DriveOptions{.collision_step_m = -1}),
-               InputError);
+  EXPECT_THROW(
+      DriveTrajectory(scenes::LoadScene(kStationYaml), DriveOptions{.collision_step_m = -1}),
+      InputError);
 }
 
 }  // namespace

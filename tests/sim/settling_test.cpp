@@ -13,7 +13,7 @@
 namespace semloc::sim {
 namespace {
 
-using testing::HasSubstr;
+using ::testing::HasSubstr;
 
 const char* const kOffice = SEMLOC_SOURCE_DIR "/scenes/office.yaml";
 
@@ -117,7 +117,7 @@ TEST(SettleClutter, LowestPointsSitOnTheFloorOrTheDeskTop) {
     if (item.clutter_index == 0) {
       EXPECT_THAT(item.support, HasSubstr("distractors[0] desk.obj"));
     } else {
-      EXPECT_THAT(item.support, testing::AnyOf("the floor", HasSubstr("office_room.obj")));
+      EXPECT_THAT(item.support, ::testing::AnyOf("the floor", HasSubstr("office_room.obj")));
     }
   }
 }
@@ -170,7 +170,7 @@ TEST(SettleClutter, RejectsARegionWithNoRoomNamingTheItem) {
   SettlingOptions options;
   options.max_drop_attempts = 5;
   EXPECT_THAT([&] { SettleClutter(scene, options, rng); },
-              testing::ThrowsMessage<InputError>(HasSubstr("clutter[0]: expected a drop region")));
+              ::testing::ThrowsMessage<InputError>(HasSubstr("clutter[0]: expected a drop region")));
 }
 
 TEST(SettlingOptions, ValidateNamesBadValues) {

@@ -1,0 +1,127 @@
+#include <iomanip>
+
+#include "apps/cli.h"
+#include "apps/command.h"
+#include "apps/flags.h"
+#include "harness/feature_training.h"
+#include "harness/features_eval.h"
+#include "harness/scene_file.h"
+
+namespace semloc::cli {
+namespace {
+
+// `semloc features train`: render the training views and learn a database.
+class FeaturesCommand : public Command {
+ public:
+  FlagSet* Register(Subcommands& app) override {
+    FlagSet* features = app.add_subcommand(
+        "features", "Seed 001's object recognizer: train a model database, evaluate it");
+    train_ = features->add_subcommand(
+        "train",
+        "Render labelled views of the scene's objects, learn view-clustered CFCMs and a shared "
+        "appearance library, write a semloc-features/1 database");
+    train_->add_option("SCENE", scene_, "semloc-scene/1 YAML file")->required();
+    train_->add_option("--out", out_, "database file to write")->required();
+    train_->add_option("--extractor", extractor_, "grif | sift")->capture_default_str();
+    train_
+        ->add_option("--classes", options_.views.classes,
+                     "only these classes (default: every class with big enough views)")
+        ->delimiter(',');
+    train_->add_option("--set", overrides_, "KEY=VALUE: override a scene key (repeatable)");
+
+    eval_flags_ = features->add_subcommand(
+        "eval",
+        "Recognize and localize along the scene's test path (<scene>_test_path.csv): per-object "
+        "precision and recall, the recognized-frame rate, grid-localization errors, time per "
+        "panorama; writes frames.csv, objects.csv, summary.json and pictures");
+    eval_flags_->add_option("SCENE", eval_scene_, "semloc-scene/1 YAML file")->required();
+    eval_flags_->add_option("--db", eval_db_,
+                            "object database (default: trained for the scene, cached)");
+    eval_flags_->add_option("--extractor", eval_extractor_, "grif | sift, when training");
+    eval_flags_->add_option("--path", eval_path_,
+                            "test path CSV x,y,yaw_deg (default: the scene's)");
+    eval_flags_->add_option("--out", eval_out_, "output folder (created)")->required();
+    eval_flags_->add_option("--seed", eval_.seed, "seeds the degradations")->capture_default_str();
+    eval_flags_->add_flag("--no-degrade", eval_no_degrade_, "skip the scene's image degradations");
+    eval_flags_->add_option(
+        "--set", eval_.overrides,
+        "KEY=VALUE: override a scene key (repeatable), e.g. lighting.ambient=0.3");
+    return features;
+  }
+
+  int Execute(std::ostream& out, std::ostream& err) override {
+    if (eval_flags_->parsed()) return Evaluate(out, err);
+    options_.extractor = recognition::ParseExtractorKind(extractor_, "--extractor");
+    options_.progress = ProgressBar(err, "training views");
+    const harness::SceneFile file = harness::LoadSceneFile(scene_, overrides_);
+    harness::FeatureTrainingResult result;
+    try {
+      result = harness::TrainFeatureDatabase(file.scene, file.scene.sensors.panorama, options_);
+    } catch (const InputError& e) {
+      RethrowNamingFlags(e, {{"TrainingViewOptions.classes", "--classes"}});
+    }
+    recognition::WriteObjectDatabase(result.database, out_);
+    const recognition::LearningStats& s = result.database.stats;
+    out << "trained " << recognition::ToString(result.database.extractor) << " models of "
+        << file.scene.name << " from " << result.views.train.size() << " views ("
+        << result.views.held_out.size() << " held out) in " << std::fixed << std::setprecision(1)
+        << (result.render_ms + result.learn_ms) / 1000.0 << " s\n"
+        << "images " << s.images_before << " -> " << s.images_after << " CFCMs, parts "
+        << s.parts_before << " -> " << s.parts_after << " library words (cases 1/2/3: " << s.case1
+        << "/" << s.case2 << "/" << s.case3 << ")\n";
+    if (!result.views.skipped_classes.empty()) {
+      out << "no usable view of:";
+      for (const std::string& name : result.views.skipped_classes) out << " " << name;
+      out << "\n";
+    }
+    out << "wrote " << out_ << "\n";
+    return kExitOk;
+  }
+
+ private:
+  int Evaluate(std::ostream& out, std::ostream& err) {
+    eval_.scene = eval_scene_;
+    eval_.out = eval_out_;
+    if (eval_path_) eval_.test_path = *eval_path_;
+    if (eval_db_) eval_.database.file = *eval_db_;
+    if (eval_extractor_) {
+      eval_.database.extractor = recognition::ParseExtractorKind(*eval_extractor_, "--extractor");
+    }
+    eval_.database.cache_dir = harness::DefaultFeatureCacheDir();
+    eval_.database.progress = ProgressBar(err, "training views");
+    eval_.degrade = !eval_no_degrade_;
+    eval_.progress = ProgressBar(err, "test panoramas");
+    harness::FeaturesEvalSummary s;
+    try {
+      s = harness::RunFeaturesEval(eval_);
+    } catch (const InputError& e) {
+      RethrowNamingFlags(e, {{"FeaturesEvalOptions.out", "--out"}});
+    }
+    out << harness::FeaturesEvalJson(s);
+    out << "wrote " << (std::filesystem::path(eval_out_) / "summary.json").string()
+        << ", frames.csv, objects.csv, picture_*.png\n";
+    return kExitOk;
+  }
+
+  FlagSet* eval_flags_ = nullptr;
+  std::string eval_scene_;
+  std::string eval_out_;
+  std::optional<std::string> eval_db_;
+  std::optional<std::string> eval_extractor_;
+  std::optional<std::string> eval_path_;
+  bool eval_no_degrade_ = false;
+  harness::FeaturesEvalOptions eval_;
+
+  FlagSet* train_ = nullptr;
+  std::string scene_;
+  std::string out_;
+  std::string extractor_ = "grif";
+  std::vector<std::string> overrides_;
+  harness::FeatureTrainingOptions options_;
+};
+
+}  // namespace
+
+std::unique_ptr<Command> MakeFeaturesCommand() { return std::make_unique<FeaturesCommand>(); }
+
+}  // namespace semloc::cli
