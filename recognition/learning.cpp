@@ -109,13 +109,21 @@ BestFit FindBestFit(const LocalFeatures& features, const LearningState& state,
   return best;
 }
 
-// Case 3: the view's parts that matched nothing join the CFCM, mapped into its frame.
+// Case 3: the view's parts that matched nothing join the CFCM, mapped into its frame. The
+// CFCM's object centre becomes the mean of its views' centres mapped into its frame, so a
+// recognition from a viewpoint between two merged views is not biased towards the first
+// (semloc's choice; the paper keeps one centre per CFCM without saying which).
 void MergeIntoCfcm(const LocalFeatures& features, const BestFit& best,
-                   const std::set<int>& matched_scene, LearningState& state, LearningCfcm& model,
-                   int view_id) {
+                   const std::set<int>& matched_scene, const TrainingView& view,
+                   LearningState& state, LearningCfcm& model) {
   const internal::Similarity& t = best.fit.transform;
   const double c = std::cos(-t.angle) / t.scale;
   const double s = std::sin(-t.angle) / t.scale;
+  const double vx = view.centre_x - t.tx;
+  const double vy = view.centre_y - t.ty;
+  const double k = static_cast<double>(model.cfcm.views.size());
+  model.cfcm.centre_x = static_cast<float>((k * model.cfcm.centre_x + c * vx - s * vy) / (k + 1));
+  model.cfcm.centre_y = static_cast<float>((k * model.cfcm.centre_y + s * vx + c * vy) / (k + 1));
   for (int j = 0; j < features.size(); ++j) {
     if (matched_scene.count(j) != 0) continue;
     const PartPose& p = features.poses[j];
@@ -126,7 +134,7 @@ void MergeIntoCfcm(const LocalFeatures& features, const BestFit& best,
                           static_cast<float>(WrapAngle(p.orientation - t.angle))};
     state.AddPart(model, mapped, state.AddEntry(features.descriptor(j)));
   }
-  model.cfcm.views.push_back(view_id);
+  model.cfcm.views.push_back(view.view_id);
 }
 
 // The k-means library: every entry becomes the word of its cluster (rows unit length).
@@ -203,8 +211,8 @@ ObjectDatabase LearnObjectDatabase(const std::vector<TrainingView>& views,
     for (int i : best.fit.inliers) matched_scene.insert(best.matches[i].scene);
     if (best.candidate >= 0 && best.fit.mean_residual_px <= options.max_mean_error_px) {
       ++db.stats.case3;
-      MergeIntoCfcm(features, best, matched_scene, state, state.cfcms[candidates[best.candidate]],
-                    view.view_id);
+      MergeIntoCfcm(features, best, matched_scene, view, state,
+                    state.cfcms[candidates[best.candidate]]);
       continue;
     }
     LearningCfcm model;
