@@ -43,6 +43,14 @@ class FeaturesCommand : public Command {
     eval_flags_->add_option("--out", eval_out_, "output folder (created)")->required();
     eval_flags_->add_option("--seed", eval_.seed, "seeds the degradations")->capture_default_str();
     eval_flags_->add_flag("--no-degrade", eval_no_degrade_, "skip the scene's image degradations");
+    eval_flags_
+        ->add_option("--min-inliers", eval_.recognizer.min_inliers,
+                     "similarity inliers a recognition needs")
+        ->capture_default_str();
+    eval_flags_
+        ->add_option("--max-word-distance", eval_.recognizer.max_word_distance,
+                     "farthest library word a part may vote through (unit descriptors)")
+        ->capture_default_str();
     eval_flags_->add_option(
         "--set", eval_.overrides,
         "KEY=VALUE: override a scene key (repeatable), e.g. lighting.ambient=0.3");
@@ -95,7 +103,9 @@ class FeaturesCommand : public Command {
     try {
       s = harness::RunFeaturesEval(eval_);
     } catch (const InputError& e) {
-      RethrowNamingFlags(e, {{"FeaturesEvalOptions.out", "--out"}});
+      RethrowNamingFlags(e, {{"FeaturesEvalOptions.out", "--out"},
+                             {"RecognizerOptions.min_inliers", "--min-inliers"},
+                             {"RecognizerOptions.max_word_distance", "--max-word-distance"}});
     }
     out << harness::FeaturesEvalJson(s);
     out << "wrote " << (std::filesystem::path(eval_out_) / "summary.json").string()

@@ -12,6 +12,7 @@ add_library(semloc_harness
   internal/detect_eval_picture.cpp internal/detect_eval_picture.h
   internal/locate_picture.cpp internal/locate_picture.h
   internal/loop_localizer.cpp internal/loop_localizer.h
+  internal/timing.h
   locate_job.cpp locate_job.h
   loop_outputs.cpp loop_outputs.h
   render_job.cpp render_job.h

@@ -13,6 +13,7 @@
 #include "detection/class_bands.h"
 #include "detection/templates.h"
 #include "harness/internal/loop_localizer.h"
+#include "harness/internal/timing.h"
 #include "harness/templates.h"
 #include "recognition/feature_detector.h"
 #include "sim/episode.h"
@@ -20,11 +21,8 @@
 namespace semloc::harness {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double MsSince(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
+using internal::Clock;
+using internal::MsSince;
 
 // Whether the detectors include the template-based soft or hard detector.
 bool NeedsImages(const std::vector<DetectorKind>& detectors) {

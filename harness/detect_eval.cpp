@@ -12,18 +12,17 @@
 #include "core/error.h"
 #include "detection/templates.h"
 #include "harness/internal/detect_eval_picture.h"
+#include "harness/internal/timing.h"
 #include "sim/degradation.h"
 #include "sim/episode.h"
 
 namespace semloc::harness {
 namespace {
 
-namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
+using internal::Clock;
+using internal::MsSince;
 
-double MsSince(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
+namespace fs = std::filesystem;
 
 }  // namespace
 

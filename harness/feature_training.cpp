@@ -7,10 +7,14 @@
 #include "core/angles.h"
 #include "core/error.h"
 #include "core/validation.h"
+#include "harness/internal/timing.h"
 #include "sim/simulator.h"
 
 namespace semloc::harness {
 namespace {
+
+using internal::Clock;
+using internal::MsSince;
 
 struct Viewpoint {
   int object = 0;  // index into scene.objects.
@@ -117,11 +121,6 @@ std::vector<int> ClassIds(const scenes::SceneDescription& scene,
   return ids;
 }
 
-double MsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-      .count();
-}
-
 }  // namespace
 
 std::string TrainingViewOptions::Validate() const {
@@ -185,10 +184,10 @@ FeatureTrainingResult TrainFeatureDatabase(const scenes::SceneDescription& scene
                                            const PanoramaCamera& camera,
                                            const FeatureTrainingOptions& options) {
   FeatureTrainingResult result;
-  auto start = std::chrono::steady_clock::now();
+  auto start = Clock::now();
   result.views = RenderTrainingViews(scene, camera, options.views, options.progress);
   result.render_ms = MsSince(start);
-  start = std::chrono::steady_clock::now();
+  start = Clock::now();
   const auto extractor = recognition::MakeExtractor(options.extractor);
   result.database =
       recognition::LearnObjectDatabase(result.views.train, *extractor, options.learning);

@@ -15,6 +15,7 @@
 #include "core/random.h"
 #include "harness/floor_plan_builder.h"
 #include "harness/internal/locate_picture.h"
+#include "harness/internal/timing.h"
 #include "harness/scene_file.h"
 #include "localization/metrics.h"
 #include "recognition/recognizer.h"
@@ -24,12 +25,10 @@
 namespace semloc::harness {
 namespace {
 
-namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
+using internal::Clock;
+using internal::MsSince;
 
-double MsSince(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
+namespace fs = std::filesystem;
 
 struct FrameScore {
   int appearances = 0;
@@ -145,7 +144,7 @@ std::string FeaturesEvalOptions::Validate() const {
     v += "FeaturesEvalOptions.min_objects_per_frame: must be >= 1\n";
   }
   if (out.empty()) v += "FeaturesEvalOptions.out: empty: must name an output folder\n";
-  return v + grid.Validate();
+  return v + recognizer.Validate() + grid.Validate();
 }
 
 FeaturesEvalSummary RunFeaturesEval(const FeaturesEvalOptions& options) {
@@ -160,7 +159,8 @@ FeaturesEvalSummary RunFeaturesEval(const FeaturesEvalOptions& options) {
   std::vector<bool> trained(map.class_names.size() + 1, false);
   for (const recognition::Cfcm& c : db.cfcms) trained[c.class_id] = true;
   const recognition::ExtractorKind kind = db.extractor;
-  const recognition::Recognizer recognizer(std::move(db), recognition::MakeExtractor(kind));
+  const recognition::Recognizer recognizer(std::move(db), recognition::MakeExtractor(kind),
+                                           options.recognizer);
   sim::SimulatorOptions sim_options;
   sim_options.compute_visible_fraction = false;
   sim::Simulator simulator(scene, sim_options);

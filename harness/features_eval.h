@@ -9,6 +9,7 @@
 #include "core/pose2.h"
 #include "harness/feature_database.h"
 #include "localization/grid_localizer.h"
+#include "recognition/recognizer.h"
 
 namespace semloc::harness {
 
@@ -25,6 +26,7 @@ struct FeaturesEvalOptions {
   std::vector<std::string> overrides;  // "dotted.key=VALUE", e.g. another lighting.
   std::filesystem::path test_path;     // ReadPosesCsv; DefaultTestPath(scene) if empty.
   FeatureDatabaseSource database;
+  recognition::RecognizerOptions recognizer;
   bool degrade = true;
   std::uint64_t seed = 1;  // degradations, per frame (core/random.h stream kFrame).
   localization::GridLocalizerOptions grid;

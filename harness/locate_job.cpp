@@ -13,6 +13,7 @@
 #include "detection/oracle_detector.h"
 #include "harness/floor_plan_builder.h"
 #include "harness/internal/locate_picture.h"
+#include "harness/internal/timing.h"
 #include "harness/scene_file.h"
 #include "localization/metrics.h"
 #include "recognition/feature_detector.h"
@@ -22,12 +23,10 @@
 namespace semloc::harness {
 namespace {
 
-namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
+using internal::Clock;
+using internal::MsSince;
 
-double MsSince(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
+namespace fs = std::filesystem;
 
 void CheckOnFloor(const scenes::SceneDescription& scene, const Pose2& pose) {
   if (pose.x < scene.floor_min.x() || pose.x > scene.floor_max.x() ||

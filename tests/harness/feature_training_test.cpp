@@ -20,9 +20,18 @@ namespace fs = std::filesystem;
 
 const fs::path kOffice = fs::path(SEMLOC_SOURCE_DIR) / "scenes" / "office.yaml";
 
+// The office's camera at half its size: a quarter of the pixels to render and describe.
+PanoramaCamera HalfSizeCamera(const scenes::SceneDescription& scene) {
+  PanoramaCamera camera = scene.sensors.panorama;
+  camera.width /= 2;
+  camera.height /= 2;
+  return camera;
+}
+
 // The printers and the wash stand from a coarse ring: quick to render, enough to recognize.
 TrainingViewOptions FewViews() {
   TrainingViewOptions views;
+  views.min_pixels = 600;  // a quarter of the default, for the half-size camera.
   views.classes = {"printer", "wash_stand"};
   views.angle_step_deg = 20.0;
   views.max_angle_deg = 60.0;
@@ -33,7 +42,7 @@ TrainingViewOptions FewViews() {
 TEST(TrainingViews, AlternateBetweenTrainingAndHeldOutAndAreMaskedCrops) {
   const SceneFile office = LoadSceneFile(kOffice);
   const TrainingSet set =
-      RenderTrainingViews(office.scene, office.scene.sensors.panorama, FewViews());
+      RenderTrainingViews(office.scene, HalfSizeCamera(office.scene), FewViews());
   ASSERT_GE(set.train.size(), 6u);
   ASSERT_GE(set.held_out.size(), 6u);
   EXPECT_LE(std::abs(static_cast<int>(set.train.size()) - static_cast<int>(set.held_out.size())),
@@ -54,7 +63,7 @@ TEST(TrainingViews, AnUnknownClassIsNamed) {
   TrainingViewOptions views = FewViews();
   views.classes = {"piano"};
   try {
-    RenderTrainingViews(office.scene, office.scene.sensors.panorama, views);
+    RenderTrainingViews(office.scene, HalfSizeCamera(office.scene), views);
     FAIL();
   } catch (const InputError& e) {
     EXPECT_THAT(e.what(), ::testing::HasSubstr("TrainingViewOptions.classes = piano: a class of "
@@ -70,6 +79,7 @@ TEST(FeatureTraining, TrainedObjectsAreFoundInHeldOutViewsWithinFourDegrees) {
   options.views = FewViews();
   options.views.classes = {"printer"};
   options.views.distances_m = {2.5};
+  options.views.min_pixels = TrainingViewOptions{}.min_pixels;  // the full-size camera's.
   options.extractor = recognition::ExtractorKind::kSift;
   const FeatureTrainingResult trained =
       TrainFeatureDatabase(office.scene, office.scene.sensors.panorama, options);
