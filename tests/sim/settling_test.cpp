@@ -169,8 +169,9 @@ TEST(SettleClutter, RejectsARegionWithNoRoomNamingTheItem) {
   std::mt19937_64 rng(1);
   SettlingOptions options;
   options.max_drop_attempts = 5;
-  EXPECT_THAT([&] { SettleClutter(scene, options, rng); },
-              ::testing::ThrowsMessage<InputError>(HasSubstr("clutter[0]: expected a drop region")));
+  EXPECT_THAT(
+      [&] { SettleClutter(scene, options, rng); },
+      ::testing::ThrowsMessage<InputError>(HasSubstr("clutter[0]: expected a drop region")));
 }
 
 TEST(SettlingOptions, ValidateNamesBadValues) {
