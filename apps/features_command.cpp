@@ -19,7 +19,7 @@ class FeaturesCommand : public Command {
     train_ = features->add_subcommand(
         "train",
         "Render labelled views of the scene's objects, learn view-clustered CFCMs and a shared "
-        "appearance library, write a semloc-features/1 database");
+        "appearance library, write a semloc-features/2 database");
     train_->add_option("SCENE", scene_, "semloc-scene/1 YAML file")->required();
     train_->add_option("--out", out_, "database file to write")->required();
     train_->add_option("--extractor", extractor_, "grif | sift")->capture_default_str();
@@ -50,6 +50,25 @@ class FeaturesCommand : public Command {
     eval_flags_
         ->add_option("--max-word-distance", eval_.recognizer.max_word_distance,
                      "farthest library word a part may vote through (unit descriptors)")
+        ->capture_default_str();
+    eval_flags_
+        ->add_option("--max-tilt-deg", eval_max_tilt_deg_,
+                     "largest rotation of a recognized model in the panorama (degrees; the camera "
+                     "is upright)")
+        ->capture_default_str();
+    eval_flags_
+        ->add_option("--max-horizon-error-px", eval_.recognizer.max_horizon_error_px,
+                     "farthest a recognized model's horizon may lie from the panorama's (pixels, "
+                     "plus a fraction of the object's distance from it)")
+        ->capture_default_str();
+    eval_flags_
+        ->add_option("--truncation-deg", eval_truncation_deg_,
+                     "grid localizer: the largest bearing residual that counts (degrees)")
+        ->capture_default_str();
+    eval_flags_
+        ->add_option("--range-tolerance", eval_.grid.range_tolerance,
+                     "grid localizer: relative range error at which a recognition may still "
+                     "take an instance (inf: bearings only, as seed 001)")
         ->capture_default_str();
     eval_flags_->add_option(
         "--set", eval_.overrides,
@@ -98,6 +117,8 @@ class FeaturesCommand : public Command {
     eval_.database.cache_dir = harness::DefaultFeatureCacheDir();
     eval_.database.progress = ProgressBar(err, "training views");
     eval_.degrade = !eval_no_degrade_;
+    eval_.recognizer.max_tilt = DegToRad(eval_max_tilt_deg_);
+    eval_.grid.truncation = DegToRad(eval_truncation_deg_);
     eval_.progress = ProgressBar(err, "test panoramas");
     harness::FeaturesEvalSummary s;
     try {
@@ -105,7 +126,11 @@ class FeaturesCommand : public Command {
     } catch (const InputError& e) {
       RethrowNamingFlags(e, {{"FeaturesEvalOptions.out", "--out"},
                              {"RecognizerOptions.min_inliers", "--min-inliers"},
-                             {"RecognizerOptions.max_word_distance", "--max-word-distance"}});
+                             {"RecognizerOptions.max_word_distance", "--max-word-distance"},
+                             {"RecognizerOptions.max_tilt", "--max-tilt-deg"},
+                             {"RecognizerOptions.max_horizon_error_px", "--max-horizon-error-px"},
+                             {"GridLocalizerOptions.truncation", "--truncation-deg"},
+                             {"GridLocalizerOptions.range_tolerance", "--range-tolerance"}});
     }
     out << harness::FeaturesEvalJson(s);
     out << "wrote " << (std::filesystem::path(eval_out_) / "summary.json").string()
@@ -118,6 +143,8 @@ class FeaturesCommand : public Command {
   std::string eval_out_;
   std::optional<std::string> eval_db_;
   std::optional<std::string> eval_extractor_;
+  double eval_max_tilt_deg_ = RadToDeg(recognition::RecognizerOptions{}.max_tilt);
+  double eval_truncation_deg_ = RadToDeg(harness::FeaturesEvalOptions{}.grid.truncation);
   std::optional<std::string> eval_path_;
   bool eval_no_degrade_ = false;
   harness::FeaturesEvalOptions eval_;

@@ -60,7 +60,7 @@ struct Fixture {
     std::mt19937_64 rng(DeriveSeed(1, streams::kFrame, 0));
     sim::ApplyDegradations(office.scene.degradations, sim::CameraMotion{}, rng, panorama);
     for (const auto& r : recognizer->Recognize(panorama.rgb, camera)) {
-      bearings.push_back({r.class_id, r.bearing, r.confidence});
+      bearings.push_back({r.class_id, r.bearing, r.confidence, r.range_m});
     }
   }
 };

@@ -4,6 +4,7 @@
 #include <functional>
 #include <sstream>
 
+#include "core/angles.h"
 #include "core/error.h"
 #include "harness/feature_training.h"
 
@@ -30,6 +31,12 @@ fs::path CacheFile(const fs::path& dir, const scenes::SceneDescription& scene,
 }
 
 }  // namespace
+
+localization::GridLocalizerOptions RecognitionGridOptions() {
+  localization::GridLocalizerOptions options;
+  options.truncation = DegToRad(3.0);
+  return options;
+}
 
 fs::path DefaultFeatureCacheDir() {
   if (const char* dir = std::getenv("SEMLOC_CACHE_DIR"); dir != nullptr && *dir != '\0') {

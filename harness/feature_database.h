@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/panorama_camera.h"
+#include "localization/grid_localizer.h"
 #include "recognition/object_database.h"
 #include "scenes/scene.h"
 
@@ -22,6 +23,11 @@ struct FeatureDatabaseSource {
   std::filesystem::path cache_dir;
   std::function<void(int, int)> progress;  // training views rendered / planned.
 };
+
+// The grid localizer's options for recognized bearings: they are good to about half a degree
+// and carry ranges, so a residual beyond 3 degrees is taken as a wrong association (measured on
+// the office's test path, docs/recognition.md).
+localization::GridLocalizerOptions RecognitionGridOptions();
 
 // $SEMLOC_CACHE_DIR, else $XDG_CACHE_HOME/semloc, else ~/.cache/semloc; empty if none is set.
 std::filesystem::path DefaultFeatureCacheDir();

@@ -45,6 +45,8 @@ bool CutView(const sim::RenderedFrame& frame, int instance_id, const PanoramaCam
   // against; the row is the crop's middle (only boxes use it).
   view.centre_x = static_cast<float>(camera.XOfBearing(it->bearing) - u0);
   view.centre_y = (v1 - v0 + 1) / 2.0f;
+  view.horizon_y = static_cast<float>(camera.YOfElevation(0.0) - v0);
+  view.range_m = static_cast<float>(it->range_m * std::cos(it->elevation));
   return true;
 }
 

@@ -34,11 +34,12 @@ struct FrameScore {
   int appearances = 0;
   int correct = 0;
   int wrong = 0;
+  std::string rows;  // recognitions.csv's lines of this frame.
 };
 
 // Greedy matching, most confident first: a recognition is correct when an unmatched appearance
 // of its class lies within max_error of its bearing.
-FrameScore ScoreFrame(const std::vector<recognition::Recognition>& found,
+FrameScore ScoreFrame(int frame, const std::vector<recognition::Recognition>& found,
                       const FrameAnnotations& annotations, const ObjectMap& map,
                       const std::vector<bool>& trained, const FeaturesEvalOptions& options,
                       std::vector<ClassScore>& classes) {
@@ -63,6 +64,27 @@ FrameScore ScoreFrame(const std::vector<recognition::Recognition>& found,
       const double gap = std::abs(WrapAngle(appearances[a]->bearing - r.bearing));
       if (gap <= best_gap) best = static_cast<int>(a), best_gap = gap;
     }
+    std::ostringstream row;
+    row << std::fixed << std::setprecision(3) << frame << "," << map.class_names[r.class_id - 1]
+        << "," << RadToDeg(r.bearing) << "," << r.centre_y << "," << r.num_inliers << "," << r.scale
+        << "," << RadToDeg(r.tilt) << "," << r.horizon_error_px << "," << r.range_m << ",";
+    // The nearest instance of its class in view, however little of it shows, and whether it
+    // was taken already: tells duplicates and small appearances from hallucinations.
+    const LandmarkAnnotation* nearest = nullptr;
+    for (const LandmarkAnnotation& l : annotations.landmarks) {
+      if (map.ClassId(l.class_name) != r.class_id) continue;
+      if (nearest == nullptr || std::abs(WrapAngle(l.bearing - r.bearing)) <
+                                    std::abs(WrapAngle(nearest->bearing - r.bearing))) {
+        nearest = &l;
+      }
+    }
+    if (nearest != nullptr) {
+      row << nearest->instance_id << "," << nearest->visible_pixels << ","
+          << nearest->range_m * std::cos(nearest->elevation) << "," << RadToDeg(nearest->bearing)
+          << "," << RadToDeg(WrapAngle(r.bearing - nearest->bearing)) << ",";
+    } else {
+      row << ",,,,,";
+    }
     if (best >= 0) {
       taken[best] = true;
       ++score.correct;
@@ -71,6 +93,8 @@ FrameScore ScoreFrame(const std::vector<recognition::Recognition>& found,
       ++score.wrong;
       ++classes[r.class_id - 1].false_positives;
     }
+    row << (best >= 0 ? 1 : 0) << "\n";
+    score.rows += row.str();
   }
   return score;
 }
@@ -176,6 +200,12 @@ FeaturesEvalSummary RunFeaturesEval(const FeaturesEvalOptions& options) {
   std::ostringstream frames_csv;
   frames_csv << "frame,x,y,yaw_deg,est_x,est_y,est_yaw_deg,dx_m,dy_m,heading_error_deg,"
                 "recognized,correct,appearances,frame_recognized,recognize_ms,localize_ms\n";
+  std::ostringstream recognitions_csv;
+  recognitions_csv
+      << "frame,class,bearing_deg,centre_y,inliers,scale,tilt_deg,horizon_error_px,range_m,"
+         "nearest_instance_id,nearest_visible_pixels,nearest_range_m,"
+         "nearest_bearing_deg,"
+         "bearing_error_deg,correct\n";
   std::vector<double> position_errors;
   for (int k = 0; k < static_cast<int>(poses.size()); ++k) {
     sim::RenderedFrame frame = simulator.Render(poses[k], camera);
@@ -187,11 +217,14 @@ FeaturesEvalSummary RunFeaturesEval(const FeaturesEvalOptions& options) {
     const auto found = recognizer.Recognize(frame.panorama.rgb, camera);
     const double recognize_ms = MsSince(start);
     LabelledBearings bearings;
-    for (const auto& r : found) bearings.push_back({r.class_id, r.bearing, r.confidence});
+    for (const auto& r : found)
+      bearings.push_back({r.class_id, r.bearing, r.confidence, r.range_m});
     start = Clock::now();
     const localization::GridLocalizerResult result = localizer.Locate(bearings);
     const double localize_ms = MsSince(start);
-    const FrameScore score = ScoreFrame(found, frame.annotations, map, trained, options, classes);
+    const FrameScore score =
+        ScoreFrame(k, found, frame.annotations, map, trained, options, classes);
+    recognitions_csv << score.rows;
     const bool recognized =
         score.appearances > 0 &&
         score.correct >= std::min(options.min_objects_per_frame, score.appearances);
@@ -241,6 +274,7 @@ FeaturesEvalSummary RunFeaturesEval(const FeaturesEvalOptions& options) {
   }
   std::ofstream(options.out / "frames.csv") << frames_csv.str();
   std::ofstream(options.out / "objects.csv") << objects_csv.str();
+  std::ofstream(options.out / "recognitions.csv") << recognitions_csv.str();
   std::ofstream(options.out / "summary.json") << FeaturesEvalJson(summary);
   return summary;
 }

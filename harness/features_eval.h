@@ -29,7 +29,7 @@ struct FeaturesEvalOptions {
   recognition::RecognizerOptions recognizer;
   bool degrade = true;
   std::uint64_t seed = 1;  // degradations, per frame (core/random.h stream kFrame).
-  localization::GridLocalizerOptions grid;
+  localization::GridLocalizerOptions grid = RecognitionGridOptions();
   // An object "appears" in a panorama when at least this many of its pixels are visible; a
   // recognition is correct when its class matches an appearance within max_bearing_error.
   int min_visible_pixels = 600;

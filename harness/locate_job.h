@@ -21,7 +21,7 @@ struct LocateJobOptions {
   FeatureDatabaseSource database;      // for "features".
   bool degrade = true;                 // the scene's image degradations.
   std::uint64_t seed = 1;              // degradations and the oracle's errors.
-  localization::GridLocalizerOptions grid;
+  localization::GridLocalizerOptions grid = RecognitionGridOptions();
   std::optional<std::filesystem::path> out;  // estimate.json and locate.png; created.
 
   // Every violated constraint, one per line, or "".

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <sstream>
 
-#include "core/error.h"
 #include "core/bearings.h"
+#include "core/error.h"
 #include "localization/internal/assignment.h"
 #include "localization/internal/fast_math.h"
 #include "localization/internal/format.h"
@@ -19,6 +19,24 @@ namespace {
 using internal::AssignRows;
 using internal::FastAtan2;
 using internal::Num;
+
+// Squared distances at which an instance may take `bearing`: max_range, narrowed by the
+// bearing's range estimate if it has one.
+struct RangeWindow {
+  double min2 = 0.0, max2 = 0.0;
+  bool Admits(double distance2) const { return distance2 >= min2 && distance2 <= max2; }
+};
+
+RangeWindow WindowOf(const LabelledBearing& bearing, const GridLocalizerOptions& options) {
+  RangeWindow w{0.0, options.max_range_m * options.max_range_m};
+  if (std::isfinite(bearing.range_m) && std::isfinite(options.range_tolerance)) {
+    const double far = bearing.range_m * (1.0 + options.range_tolerance);
+    const double near = bearing.range_m / (1.0 + options.range_tolerance);
+    w.min2 = near * near;
+    w.max2 = std::min(w.max2, far * far);
+  }
+  return w;
+}
 
 }  // namespace
 
@@ -36,6 +54,10 @@ std::string GridLocalizerOptions::Validate() const {
   }
   if (!(max_range_m > 0.0)) {
     out << p << "max_range_m = " << Num(max_range_m) << ": must be > 0 (metres)\n";
+  }
+  if (!(range_tolerance > 0.0)) {
+    out << p << "range_tolerance = " << Num(range_tolerance)
+        << ": must be > 0 (infinity: ignore)\n";
   }
   if (!(min_confidence >= 0.0 && min_confidence <= 1.0)) {
     out << p << "min_confidence = " << Num(min_confidence) << ": must be in [0, 1]\n";
@@ -92,7 +114,6 @@ GridPose GridLocalizer::Evaluate(const Pose2& T_world_robot,
   result.pose = T_world_robot;
   result.association.assign(bearings.size(), 0);
   const double miss = MissCost();
-  const double range2 = options_.max_range_m * options_.max_range_m;
   for (std::size_t c = 0; c < landmarks_of_class_.size(); ++c) {
     std::vector<int> rows;
     for (std::size_t k = 0; k < bearings.size(); ++k) {
@@ -100,16 +121,20 @@ GridPose GridLocalizer::Evaluate(const Pose2& T_world_robot,
     }
     if (rows.empty()) continue;
     std::vector<int> columns;
+    std::vector<double> distance2;
     for (int l : landmarks_of_class_[c]) {
       const Eigen::Vector2d d =
           map_.landmarks[l].xyz_world.head<2>() - Eigen::Vector2d(T_world_robot.x, T_world_robot.y);
-      if (d.squaredNorm() <= range2) columns.push_back(l);
+      columns.push_back(l);
+      distance2.push_back(d.squaredNorm());
     }
     // Columns: the instances, then one "unassociated" column per measurement.
     const std::size_t width = columns.size() + rows.size();
     std::vector<std::vector<double>> cost(rows.size(), std::vector<double>(width, miss));
     for (std::size_t i = 0; i < rows.size(); ++i) {
+      const RangeWindow window = WindowOf(bearings[rows[i]], options_);
       for (std::size_t j = 0; j < columns.size(); ++j) {
+        if (!window.Admits(distance2[j])) continue;
         const double predicted =
             T_world_robot.BearingTo(map_.landmarks[columns[j]].xyz_world.head<2>());
         cost[i][j] = Loss(AngleDifference(bearings[rows[i]].bearing, predicted));
@@ -228,10 +253,11 @@ struct HeadingSweep {
 };
 
 // Fills sweep.total for a cell from which landmark i of `relevant` has world bearing
-// world_bearing[i] and is associable if in_range[i]; candidates[k] lists measurement k's.
+// world_bearing[i] at squared distance distance2[i]; candidates[k] lists measurement k's,
+// associable within windows[k].
 void SweepHeadings(const LabelledBearings& used, const std::vector<std::vector<int>>& candidates,
-                   const std::vector<double>& world_bearing, const std::vector<char>& in_range,
-                   HeadingSweep& sweep) {
+                   const std::vector<RangeWindow>& ranges, const std::vector<double>& world_bearing,
+                   const std::vector<double>& distance2, HeadingSweep& sweep) {
   const int H = sweep.num_headings;
   const int window = sweep.window, window_length = sweep.window_length;
   const double step = sweep.step, cap2 = sweep.cap2;
@@ -243,7 +269,7 @@ void SweepHeadings(const LabelledBearings& used, const std::vector<std::vector<i
     // k is phi_k - (beta_l - theta) = theta - (beta_l - phi_k).
     windows.clear();
     for (int i : candidates[k]) {
-      if (!in_range[i]) continue;
+      if (!ranges[k].Admits(distance2[i])) continue;
       const double theta = internal::WrapNear(world_bearing[i] - used[k].bearing);
       // Grid heading h is -pi + h * step.
       const double u = (theta + kPi) * sweep.inv_step;
@@ -366,10 +392,11 @@ std::vector<int> GridLocalizer::SweepCostMap(const LabelledBearings& used,
   sweep.total.resize(headings_);
   sweep.scratch.assign(headings_, 0.0);
   sweep.base = sweep.cap2 * static_cast<double>(used.size());
-  const double range2 = options_.max_range_m * options_.max_range_m;
+  std::vector<RangeWindow> ranges;
+  for (const LabelledBearing& b : used) ranges.push_back(WindowOf(b, options_));
   const std::size_t num_relevant = relevant.x.size();
   std::vector<double> world_bearing(num_relevant);
-  std::vector<char> in_range(num_relevant);
+  std::vector<double> distance2(num_relevant);
   std::vector<int> best_heading(static_cast<std::size_t>(cols_) * rows_, 0);
   result.cost_map.assign(static_cast<std::size_t>(cols_) * rows_,
                          std::numeric_limits<float>::infinity());
@@ -380,10 +407,10 @@ std::vector<int> GridLocalizer::SweepCostMap(const LabelledBearings& used,
       if (floor_plan_ && !floor_plan_->IsFree({x, y})) continue;
       for (std::size_t i = 0; i < num_relevant; ++i) {
         const double dx = relevant.x[i] - x, dy = relevant.y[i] - y;
-        in_range[i] = dx * dx + dy * dy <= range2;
+        distance2[i] = dx * dx + dy * dy;
         world_bearing[i] = FastAtan2(dy, dx);
       }
-      SweepHeadings(used, relevant.candidates, world_bearing, in_range, sweep);
+      SweepHeadings(used, relevant.candidates, ranges, world_bearing, distance2, sweep);
       double best_total = 0.0;
       const int best = FirstMinimum(sweep.total, best_total);
       const std::size_t index = static_cast<std::size_t>(r) * cols_ + c;

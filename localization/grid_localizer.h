@@ -34,6 +34,10 @@ struct GridLocalizerOptions {
   // Instances farther than this from a cell cannot be associated there (metres, > 0);
   // infinite by default, as in seed 001's lab where every object is in view.
   double max_range_m = std::numeric_limits<double>::infinity();
+  // A bearing with a range estimate r can only be associated with instances between
+  // r / (1 + range_tolerance) and r * (1 + range_tolerance) away (> 0; infinity ignores ranges).
+  // Not in seed 001, which has bearings only; docs/recognition.md.
+  double range_tolerance = 0.5;
   // Bearings with lower confidence are ignored; [0, 1].
   double min_confidence = 0.0;
   // The best `num_candidates` (>= 1) local minima of the grid cost are re-scored with the

@@ -28,7 +28,7 @@ detection::Observation FeatureDetector::Detect(const Frame& frame) {
       recognizer_.Recognize(frame.panorama.rgb, frame.panorama.camera);
   detection::Observation observation;
   for (const Recognition& r : found) {
-    observation.bearings.push_back({r.class_id, r.bearing, r.confidence});
+    observation.bearings.push_back({r.class_id, r.bearing, r.confidence, r.range_m});
     observation.boxes.push_back({r.class_id, r.box, r.confidence, r.bearing});
   }
   observation.heatmaps = HeatmapsFromBearings(

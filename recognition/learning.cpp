@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <opencv2/core.hpp>
 #include <opencv2/features2d.hpp>
 #include <set>
@@ -21,6 +22,7 @@ using internal::Correspondence;
 struct LearningCfcm {
   Cfcm cfcm;  // parts' `word` holds the entry index until k-means.
   std::vector<PartPose> poses;
+  std::vector<int> sightings;  // per part: the views whose centres its centre averages.
 };
 
 struct LearningState {
@@ -32,9 +34,12 @@ struct LearningState {
     entries.insert(entries.end(), descriptor, descriptor + dim);
     return static_cast<int>(entries.size() / dim) - 1;
   }
-  void AddPart(LearningCfcm& model, const PartPose& pose, int entry) {
-    model.cfcm.parts.push_back({pose, entry});
+  void AddPart(LearningCfcm& model, const PartPose& pose, int entry, double centre_x,
+               double centre_y) {
+    model.cfcm.parts.push_back(
+        {pose, entry, static_cast<float>(centre_x), static_cast<float>(centre_y)});
     model.poses.push_back(pose);
+    model.sightings.push_back(1);
   }
 };
 
@@ -122,8 +127,29 @@ void MergeIntoCfcm(const LocalFeatures& features, const BestFit& best,
   const double vx = view.centre_x - t.tx;
   const double vy = view.centre_y - t.ty;
   const double k = static_cast<double>(model.cfcm.views.size());
-  model.cfcm.centre_x = static_cast<float>((k * model.cfcm.centre_x + c * vx - s * vy) / (k + 1));
-  model.cfcm.centre_y = static_cast<float>((k * model.cfcm.centre_y + s * vx + c * vy) / (k + 1));
+  const double centre_x = c * vx - s * vy;
+  const double centre_y = s * vx + c * vy;
+  model.cfcm.centre_x = static_cast<float>((k * model.cfcm.centre_x + centre_x) / (k + 1));
+  model.cfcm.centre_y = static_cast<float>((k * model.cfcm.centre_y + centre_y) / (k + 1));
+  std::set<int> seen;
+  for (int i : best.fit.inliers) seen.insert(best.matches[i].model);
+  for (int part : seen) {
+    ModelPart& p = model.cfcm.parts[part];
+    const double n = model.sightings[part]++;
+    p.centre_x = static_cast<float>((n * p.centre_x + centre_x) / (n + 1));
+    p.centre_y = static_cast<float>((n * p.centre_y + centre_y) / (n + 1));
+  }
+  // The horizon as the row, in the model frame, of the view's horizon point below its centre.
+  const double hy = view.horizon_y - t.ty;
+  const double horizon = s * vx + c * hy;
+  model.cfcm.horizon_y = std::isfinite(horizon) && std::isfinite(model.cfcm.horizon_y)
+                             ? static_cast<float>((k * model.cfcm.horizon_y + horizon) / (k + 1))
+                             : std::numeric_limits<float>::quiet_NaN();
+  // The view shows the model t.scale times larger, so at t.scale times less range.
+  const double range = view.range_m * t.scale;
+  model.cfcm.range_m = std::isfinite(range) && std::isfinite(model.cfcm.range_m)
+                           ? static_cast<float>((k * model.cfcm.range_m + range) / (k + 1))
+                           : std::numeric_limits<float>::quiet_NaN();
   for (int j = 0; j < features.size(); ++j) {
     if (matched_scene.count(j) != 0) continue;
     const PartPose& p = features.poses[j];
@@ -132,7 +158,7 @@ void MergeIntoCfcm(const LocalFeatures& features, const BestFit& best,
     const PartPose mapped{static_cast<float>(c * x - s * y), static_cast<float>(s * x + c * y),
                           static_cast<float>(p.size / t.scale),
                           static_cast<float>(WrapAngle(p.orientation - t.angle))};
-    state.AddPart(model, mapped, state.AddEntry(features.descriptor(j)));
+    state.AddPart(model, mapped, state.AddEntry(features.descriptor(j)), centre_x, centre_y);
   }
   model.cfcm.views.push_back(view.view_id);
 }
@@ -220,6 +246,8 @@ ObjectDatabase LearnObjectDatabase(const std::vector<TrainingView>& views,
     model.cfcm.views = {view.view_id};
     model.cfcm.centre_x = view.centre_x;
     model.cfcm.centre_y = view.centre_y;
+    model.cfcm.horizon_y = view.horizon_y;
+    model.cfcm.range_m = view.range_m;
     std::vector<int> shared(features.size(), -1);
     if (best.candidate >= 0) {
       ++db.stats.case2;
@@ -232,7 +260,7 @@ ObjectDatabase LearnObjectDatabase(const std::vector<TrainingView>& views,
     }
     for (int j = 0; j < features.size(); ++j) {
       const int entry = shared[j] >= 0 ? shared[j] : state.AddEntry(features.descriptor(j));
-      state.AddPart(model, features.poses[j], entry);
+      state.AddPart(model, features.poses[j], entry, view.centre_x, view.centre_y);
     }
     state.cfcms.push_back(std::move(model));
   }

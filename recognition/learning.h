@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,11 @@ struct TrainingView {
   Image<std::uint8_t> mask;  // 1 channel, same size; nonzero on the object.
   float centre_x = 0.0f;     // the object's centre in the crop (its bearing column), pixels.
   float centre_y = 0.0f;
+  // The row of the camera's horizon (elevation 0) in the crop's pixels, which may lie outside
+  // it; NaN if unknown (the recognizer then skips its horizon check for this view's CFCM).
+  float horizon_y = std::numeric_limits<float>::quiet_NaN();
+  // Horizontal distance from the camera to the object's centre, metres; NaN if unknown.
+  float range_m = std::numeric_limits<float>::quiet_NaN();
 };
 
 // Seed 001 sec. 4.2's sequential view clustering. T1 and T2 are the paper's; the rest are

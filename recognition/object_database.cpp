@@ -32,11 +32,15 @@ json ToJson(const ObjectDatabase& db) {
     for (const ModelPart& part : cfcm.parts) {
       json entry = PoseToJson(part.pose);
       entry.push_back(part.word);
+      entry.push_back(part.centre_x);
+      entry.push_back(part.centre_y);
       parts.push_back(std::move(entry));
     }
     cfcms.push_back({{"class_id", cfcm.class_id},
                      {"views", cfcm.views},
                      {"centre", {cfcm.centre_x, cfcm.centre_y}},
+                     {"horizon", std::isfinite(cfcm.horizon_y) ? json(cfcm.horizon_y) : json()},
+                     {"range_m", std::isfinite(cfcm.range_m) ? json(cfcm.range_m) : json()},
                      {"parts", std::move(parts)}});
   }
   const LearningStats& s = db.stats;
@@ -81,7 +85,12 @@ ObjectDatabase FromJson(const json& j) {
     cfcm.views = c.at("views").get<std::vector<int>>();
     cfcm.centre_x = c.at("centre").at(0).get<float>();
     cfcm.centre_y = c.at("centre").at(1).get<float>();
-    for (const json& p : c.at("parts")) cfcm.parts.push_back({PoseFromJson(p), p.at(4).get<int>()});
+    if (const json& h = c.at("horizon"); !h.is_null()) cfcm.horizon_y = h.get<float>();
+    if (const json& r = c.at("range_m"); !r.is_null()) cfcm.range_m = r.get<float>();
+    for (const json& p : c.at("parts")) {
+      cfcm.parts.push_back(
+          {PoseFromJson(p), p.at(4).get<int>(), p.at(5).get<float>(), p.at(6).get<float>()});
+    }
     db.cfcms.push_back(std::move(cfcm));
   }
   return db;

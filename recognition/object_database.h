@@ -1,6 +1,7 @@
 #pragma once
 
 #include <filesystem>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -15,6 +16,11 @@ namespace semloc::recognition {
 struct ModelPart {
   PartPose pose;
   int word = -1;  // index into ObjectDatabase::library, >= 0.
+  // The object's centre in the model frame as the training views that showed this part placed
+  // it (their mean): parts seen from one side vote for that side's centre, so a recognition
+  // from between merged viewpoints gets the centre of the views it resembles.
+  float centre_x = 0.0f;
+  float centre_y = 0.0f;
 };
 
 // A view-tuned CFCM: one object class seen from a cluster of similar viewpoints (views whose
@@ -24,6 +30,12 @@ struct Cfcm {
   std::vector<int> views;  // training views merged into it (TrainingView::view_id).
   float centre_x = 0.0f;   // the object's centre in the model frame, pixels.
   float centre_y = 0.0f;
+  // The camera's horizon row in the model frame (mean over the merged views), NaN if unknown.
+  // An upright camera on a flat floor keeps it on the panorama's horizon row (Recognizer).
+  float horizon_y = std::numeric_limits<float>::quiet_NaN();
+  // The horizontal range (metres) at which the object shows at the model frame's scale: apparent
+  // size goes as 1 / range, so a recognition at scale s is range_m / s away. NaN if unknown.
+  float range_m = std::numeric_limits<float>::quiet_NaN();
   std::vector<ModelPart> parts;
 };
 
@@ -41,7 +53,7 @@ struct LearningStats {
 // A learned object database: the shared appearance library and the CFCMs, plus what it was made
 // for, so a database is never used with another scene or extractor.
 struct ObjectDatabase {
-  static constexpr const char* kFormat = "semloc-features/1";
+  static constexpr const char* kFormat = "semloc-features/2";
 
   std::string scene_name;  // SceneDescription::name it was trained on.
   ExtractorKind extractor = ExtractorKind::kGrif;
@@ -61,7 +73,7 @@ struct ObjectDatabase {
 void WriteObjectDatabase(const ObjectDatabase& database, const std::filesystem::path& path);
 
 // Reads a database written by WriteObjectDatabase. Throws InputError naming the file if it is
-// missing, not a semloc-features/1 database, corrupt or inconsistent.
+// missing, not a semloc-features/2 database, corrupt or inconsistent.
 ObjectDatabase ReadObjectDatabase(const std::filesystem::path& path);
 
 // Throws InputError naming `path` unless `database` was made for a scene called `scene_name`

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <opencv2/core.hpp>
 #include <opencv2/flann.hpp>
 #include <set>
@@ -65,6 +66,11 @@ std::string RecognizerOptions::Validate() const {
   RequireFinite(v, inlier_threshold_px > 0.0, p, "inlier_threshold_px", inlier_threshold_px,
                 "> 0 (pixels)");
   RequireFinite(v, max_scale >= 1.0, p, "max_scale", max_scale, ">= 1");
+  RequireFinite(v, max_tilt >= 0.0, p, "max_tilt", max_tilt, ">= 0 (radians)");
+  RequireFinite(v, max_horizon_error_px >= 0.0, p, "max_horizon_error_px", max_horizon_error_px,
+                ">= 0 (pixels)");
+  RequireFinite(v, horizon_error_fraction >= 0.0, p, "horizon_error_fraction",
+                horizon_error_fraction, ">= 0");
   RequireFinite(v, min_separation >= 0.0, p, "min_separation", min_separation, ">= 0 (radians)");
   RequireFinite(v, seam_margin >= 0.0 && seam_margin <= 0.5, p, "seam_margin", seam_margin,
                 "in [0, 0.5]");
@@ -141,10 +147,12 @@ std::optional<Recognition> Recognizer::Impl::Verify(const internal::Hypothesis& 
                                                     std::set<int>& used,
                                                     const PanoramaCamera& camera) const {
   std::vector<PartPose> from, to;
-  std::vector<int> scene_of_pair;
+  std::vector<int> scene_of_pair, pair_of;
   std::set<int> scene_parts;
-  for (const Correspondence& c : hypothesis.matches) {
+  for (int m = 0; m < static_cast<int>(hypothesis.matches.size()); ++m) {
+    const Correspondence& c = hypothesis.matches[m];
     if (used.count(c.scene) != 0) continue;
+    pair_of.push_back(m);
     from.push_back(model_poses[c.cfcm][c.model]);
     to.push_back(features.poses[c.scene]);
     scene_of_pair.push_back(c.scene);
@@ -156,20 +164,42 @@ std::optional<Recognition> Recognizer::Impl::Verify(const internal::Hypothesis& 
   if (!fit) return std::nullopt;
   const double scale = fit->transform.scale;
   if (scale > options.max_scale || scale < 1.0 / options.max_scale) return std::nullopt;
+  const double tilt = WrapAngle(fit->transform.angle);
+  if (std::abs(tilt) > options.max_tilt) return std::nullopt;
+  const Cfcm& cfcm = database.cfcms[hypothesis.cfcm];
+  // The centre the inlier parts place, each by the views it was seen in.
+  double cx = 0.0, cy = 0.0;
+  for (int i : fit->inliers) {
+    const ModelPart& part = cfcm.parts[hypothesis.matches[pair_of[i]].model];
+    double x = 0.0, y = 0.0;
+    fit->transform.Apply(part.centre_x, part.centre_y, x, y);
+    cx += x;
+    cy += y;
+  }
+  cx /= static_cast<double>(fit->inliers.size());
+  cy /= static_cast<double>(fit->inliers.size());
+  double hx = 0.0, hy = std::numeric_limits<double>::quiet_NaN();
+  if (std::isfinite(cfcm.horizon_y)) fit->transform.Apply(cfcm.centre_x, cfcm.horizon_y, hx, hy);
+  const double horizon_row = camera.YOfElevation(0.0);
+  const double horizon_error = hy - horizon_row;
+  if (std::abs(horizon_error) >
+      options.max_horizon_error_px + options.horizon_error_fraction * std::abs(cy - horizon_row)) {
+    return std::nullopt;
+  }
   // Each scene part counts once, however many model parts it matched.
   std::set<int> inlier_parts;
   for (int i : fit->inliers) inlier_parts.insert(scene_of_pair[i]);
   if (static_cast<int>(inlier_parts.size()) < options.min_inliers) return std::nullopt;
-  const Cfcm& cfcm = database.cfcms[hypothesis.cfcm];
   Recognition r;
   r.class_id = cfcm.class_id;
   r.cfcm = hypothesis.cfcm;
-  double cx = 0.0, cy = 0.0;
-  fit->transform.Apply(cfcm.centre_x, cfcm.centre_y, cx, cy);
   r.centre_x = std::fmod(std::fmod(cx, camera.width) + camera.width, camera.width);
   r.centre_y = cy;
   r.bearing = camera.BearingOfX(r.centre_x);
   r.scale = scale;
+  r.tilt = tilt;
+  r.horizon_error_px = horizon_error;
+  r.range_m = cfcm.range_m / scale;
   r.num_inliers = static_cast<int>(inlier_parts.size());
   r.confidence = r.num_inliers / static_cast<double>(r.num_inliers + options.min_inliers);
   double u0 = 1e30, v0 = 1e30, u1 = -1e30, v1 = -1e30;

@@ -20,6 +20,14 @@ struct RecognizerOptions {
   double inlier_threshold_px = 4.0;
   // A recognized object's scale against its CFCM must lie in [1/max_scale, max_scale].
   double max_scale = 4.0;
+  // The panorama's camera is upright on a flat floor (semloc's prior; the paper has none), so a
+  // true match neither rotates its CFCM by more than max_tilt (radians) nor moves the CFCM's
+  // horizon row off the panorama's horizon by more than max_horizon_error_px plus
+  // horizon_error_fraction of the object centre's distance from that row (a scale error moves
+  // the horizon in proportion). CFCMs learned without a horizon skip the second check.
+  double max_tilt = 0.3490658503988659;  // 20 degrees.
+  double max_horizon_error_px = 8.0;
+  double horizon_error_fraction = 0.2;
   // Two recognitions of one class closer than this (radians) are one object (the better kept).
   double min_separation = 0.05;
   // Columns of the panorama's left edge repeated past its right edge, so an object across the
@@ -39,6 +47,12 @@ struct Recognition {
   double centre_y = 0.0;
   double bearing = 0.0;  // radians, robot frame, from centre_x by the camera model.
   double scale = 1.0;    // of the CFCM in the panorama.
+  double tilt = 0.0;     // rotation of the CFCM in the panorama, radians.
+  // Panorama row of the CFCM's horizon minus the camera's horizon row; NaN if not learned.
+  double horizon_error_px = 0.0;
+  // Horizontal range of the object from its scale (Cfcm::range_m / scale), metres; NaN if the
+  // CFCM has no range.
+  double range_m = 0.0;
   int num_inliers = 0;
   double confidence = 0.0;  // [0, 1]: num_inliers / (num_inliers + min_inliers).
   // Inclusive pixel box of the CFCM's parts in the panorama; u1 < u0 across the seam.

@@ -33,7 +33,7 @@ fs::path WriteDatabase(const std::string& name, const std::string& scene,
   db.dim = 2;
   db.class_names = classes;
   db.library = {1.0f, 0.0f};
-  db.cfcms.push_back({1, {0}, 0.0f, 0.0f, {{{1.0f, 1.0f, 2.0f, 0.0f}, 0}}});
+  db.cfcms.push_back({1, {0}, 0.0f, 0.0f, 0.0f, 1.0f, {{{1.0f, 1.0f, 2.0f, 0.0f}, 0}}});
   const fs::path path = Temp(name);
   recognition::WriteObjectDatabase(db, path);
   return path;
@@ -66,7 +66,7 @@ TEST(LocateBadInput, ADatabaseOfAnotherFormatVersionExitsTwoNamingIt) {
   std::ifstream in(path, std::ios::binary);
   std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   in.close();
-  bytes[bytes.find("semloc-features/1") + 16] = '0';
+  bytes[bytes.find("semloc-features/2") + 16] = '0';
   std::ofstream(path, std::ios::binary) << bytes;
   const auto r = RunSemloc({"locate", kOffice, "--pose", "5,5,0", "--db", path.string()});
   EXPECT_EQ(r.status, cli::kExitBadInput);

@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <random>
 
 #include "core/bearings.h"
@@ -82,6 +83,31 @@ TEST(GridLocalizer, NoInstanceTakesTwoMeasurements) {
   EXPECT_THAT(pose.association, ::testing::UnorderedElementsAre(0, 1));
 }
 
+TEST(GridLocalizer, ARangeEstimateOnlyTakesInstancesAtThatRange) {
+  ObjectMap map;
+  map.class_names = {"a"};
+  map.landmarks = {{1, 1, {2, 0, 0}, 0}, {2, 1, {0, 6, 0}, 0}};
+  GridLocalizer localizer(GridLocalizerOptions{}, map, {-1, -1}, {7, 7});
+  // Pointing at landmark 1 (2 m away) but estimated 6 m away: nothing at that range there.
+  const GridPose far = localizer.Evaluate({0, 0, 0}, {{1, 0.0, 1.0, 6.0}});
+  EXPECT_EQ(far.num_inliers, 0);
+  const GridPose near = localizer.Evaluate({0, 0, 0}, {{1, 0.0, 1.0, 2.5}});
+  EXPECT_EQ(near.association, std::vector<int>{1});
+  // Facing landmark 2 the 6 m estimate fits, and the search finds that heading.
+  const GridPose turned = localizer.Evaluate({0, 0, DegToRad(90.0)}, {{1, 0.0, 1.0, 6.0}});
+  EXPECT_EQ(turned.association, std::vector<int>{2});
+}
+
+TEST(GridLocalizer, WithoutARangeToleranceRangesAreIgnored) {
+  ObjectMap map;
+  map.class_names = {"a"};
+  map.landmarks = {{1, 1, {2, 0, 0}, 0}};
+  GridLocalizerOptions options;
+  options.range_tolerance = std::numeric_limits<double>::infinity();
+  GridLocalizer localizer(options, map, {-1, -1}, {3, 3});
+  EXPECT_EQ(localizer.Evaluate({0, 0, 0}, {{1, 0.0, 1.0, 6.0}}).num_inliers, 1);
+}
+
 TEST(GridLocalizer, SymmetricMapReturnsTheMirrorPoseAsRunnerUp) {
   // Point-symmetric about (5, 5): the pose turned by 180 deg about the centre fits equally.
   ObjectMap map;
@@ -121,12 +147,14 @@ TEST(GridLocalizerInput, RejectsBadOptionsAndAMapWithoutLandmarks) {
   empty.class_names = {"a"};
   GridLocalizerOptions options;
   options.cell_m = 0.0;
+  options.range_tolerance = 0.0;
   try {
     GridLocalizer localizer(options, empty, {0, 0}, {1, 1});
     FAIL() << "no throw";
   } catch (const InputError& e) {
     EXPECT_STREQ(e.what(),
                  "GridLocalizerOptions.cell_m = 0: must be > 0 (metres)\n"
+                 "GridLocalizerOptions.range_tolerance = 0: must be > 0 (infinity: ignore)\n"
                  "ObjectMap: no landmarks: the grid localizer needs at least one");
   }
 }

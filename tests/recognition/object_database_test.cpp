@@ -22,7 +22,7 @@ ObjectDatabase Small() {
   db.dim = 2;
   db.class_names = {"printer", "bookshelf"};
   db.library = {1.0f, 0.0f, 0.0f, 1.0f};
-  db.cfcms.push_back({2, {0, 2}, 10.0f, 20.0f, {{{1.0f, 2.0f, 3.0f, 0.5f}, 1}}});
+  db.cfcms.push_back({2, {0, 2}, 10.0f, 20.0f, 30.0f, 2.5f, {{{1.0f, 2.0f, 3.0f, 0.5f}, 1}}});
   db.stats = {2, 1, 7, 2, 1, 0, 1};
   return db;
 }
@@ -51,6 +51,7 @@ TEST(ObjectDatabase, ReadsBackWhatWasWritten) {
   EXPECT_EQ(back.library, Small().library);
   ASSERT_EQ(back.cfcms.size(), 1u);
   EXPECT_EQ(back.cfcms[0].views, (std::vector<int>{0, 2}));
+  EXPECT_EQ(back.cfcms[0].horizon_y, 30.0f);
   EXPECT_EQ(back.cfcms[0].parts[0].word, 1);
   EXPECT_EQ(back.cfcms[0].parts[0].pose.orientation, 0.5f);
   EXPECT_EQ(back.stats.parts_before, 7);
@@ -78,12 +79,12 @@ TEST(ObjectDatabase, AnotherFormatVersionIsRefused) {
   std::ifstream in(path, std::ios::binary);
   std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   in.close();
-  const size_t at = bytes.find("semloc-features/1");
+  const size_t at = bytes.find("semloc-features/2");
   ASSERT_NE(at, std::string::npos);
   bytes[at + 16] = '9';
   std::ofstream(path, std::ios::binary) << bytes;
   EXPECT_THAT(ReadError(path), HasSubstr("version.db: format semloc-features/9: "
-                                         "semloc-features/1 (re-train with semloc features "
+                                         "semloc-features/2 (re-train with semloc features "
                                          "train)"));
 }
 

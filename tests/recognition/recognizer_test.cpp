@@ -95,6 +95,51 @@ TEST(Recognizer, RejectsAPanoramaOfAnotherSize) {
   }
 }
 
+// One object learned from a view that knows where the camera's horizon and the object were:
+// the panorama puts the object's centre row at height / 2, `horizon_offset_px` below it.
+Recognizer UprightRecognizer(double horizon_offset_px, const RecognizerOptions& options = {}) {
+  TrainingView view = testing::ViewOf(testing::TexturedObject(120, 120, 21), 1, 0);
+  view.horizon_y = static_cast<float>(view.centre_y + horizon_offset_px);
+  view.range_m = 3.0f;
+  ObjectDatabase db =
+      LearnObjectDatabase({view}, *MakeExtractor(ExtractorKind::kSift), LearningOptions{});
+  db.class_names = {"a"};
+  return Recognizer(std::move(db), MakeExtractor(ExtractorKind::kSift), options);
+}
+
+double HorizonBelowCentre() { return Camera().YOfElevation(0.0) - kHeight / 2.0; }
+
+TEST(Recognizer, EstimatesRangeFromScale) {
+  const Recognizer recognizer = UprightRecognizer(HorizonBelowCentre());
+  const ImageRgb8 half = testing::Warped(testing::TexturedObject(120, 120, 21), 0.5, 0.0);
+  const auto found =
+      recognizer.Recognize(testing::PanoramaWith(kWidth, kHeight, half, 500, 3), Camera());
+  ASSERT_EQ(found.size(), 1u);
+  EXPECT_NEAR(found[0].range_m, 6.0, 0.3);
+}
+
+TEST(Recognizer, RejectsATiltedObjectUnlessTiltIsAllowed) {
+  const ImageRgb8 tilted = testing::Warped(testing::TexturedObject(120, 120, 21), 1.0, 30.0);
+  const ImageRgb8 panorama = testing::PanoramaWith(kWidth, kHeight, tilted, 500, 4);
+  EXPECT_TRUE(UprightRecognizer(HorizonBelowCentre()).Recognize(panorama, Camera()).empty());
+  RecognizerOptions any_tilt;
+  any_tilt.max_tilt = kPi;
+  const auto found =
+      UprightRecognizer(HorizonBelowCentre(), any_tilt).Recognize(panorama, Camera());
+  ASSERT_EQ(found.size(), 1u);
+  EXPECT_NEAR(std::abs(RadToDeg(found[0].tilt)), 30.0, 1.0);
+}
+
+TEST(Recognizer, RejectsAnObjectWhoseHorizonMissesThePanoramas) {
+  const ImageRgb8 panorama =
+      testing::PanoramaWith(kWidth, kHeight, testing::TexturedObject(120, 120, 21), 500, 5);
+  const auto on_horizon = UprightRecognizer(HorizonBelowCentre()).Recognize(panorama, Camera());
+  ASSERT_EQ(on_horizon.size(), 1u);
+  EXPECT_NEAR(on_horizon[0].horizon_error_px, 0.0, 1.0);
+  // Learned 40 px farther from the horizon than the panorama shows it: a different object.
+  EXPECT_TRUE(UprightRecognizer(HorizonBelowCentre() + 40.0).Recognize(panorama, Camera()).empty());
+}
+
 TEST(RecognizerOptions, ReportsEveryViolation) {
   RecognizerOptions options;
   options.min_inliers = 0;
