@@ -99,6 +99,20 @@ FrameScore ScoreFrame(int frame, const std::vector<recognition::Recognition>& fo
   return score;
 }
 
+// objects.csv's text: per class, appearances, correct and false reports, recall, precision.
+std::string ObjectsCsv(const std::vector<ClassScore>& classes) {
+  std::ostringstream csv;
+  csv << "class,appearances,true_positives,false_positives,recall,precision\n";
+  for (const ClassScore& c : classes) {
+    const int reported = c.true_positives + c.false_positives;
+    csv << c.class_name << "," << c.appearances << "," << c.true_positives << ","
+        << c.false_positives << "," << std::fixed << std::setprecision(3)
+        << (c.appearances > 0 ? static_cast<double>(c.true_positives) / c.appearances : 0) << ","
+        << (reported > 0 ? static_cast<double>(c.true_positives) / reported : 0) << "\n";
+  }
+  return csv.str();
+}
+
 LocateSummary PictureSummary(const std::vector<recognition::Recognition>& found,
                              const localization::GridLocalizerResult& result, const ObjectMap& map,
                              const Pose2& truth) {
@@ -260,20 +274,11 @@ FeaturesEvalSummary RunFeaturesEval(const FeaturesEvalOptions& options) {
   summary.mean_ms = summary.mean_recognize_ms + summary.mean_localize_ms;
   std::sort(position_errors.begin(), position_errors.end());
   summary.median_position_error_m = position_errors[position_errors.size() / 2];
-  std::ostringstream objects_csv;
-  objects_csv << "class,appearances,true_positives,false_positives,recall,precision\n";
   for (const ClassScore& c : classes) {
-    if (c.appearances == 0 && c.false_positives == 0) continue;
-    summary.classes.push_back(c);
-    const int reported = c.true_positives + c.false_positives;
-    objects_csv << c.class_name << "," << c.appearances << "," << c.true_positives << ","
-                << c.false_positives << "," << std::fixed << std::setprecision(3)
-                << (c.appearances > 0 ? static_cast<double>(c.true_positives) / c.appearances : 0)
-                << "," << (reported > 0 ? static_cast<double>(c.true_positives) / reported : 0)
-                << "\n";
+    if (c.appearances > 0 || c.false_positives > 0) summary.classes.push_back(c);
   }
   std::ofstream(options.out / "frames.csv") << frames_csv.str();
-  std::ofstream(options.out / "objects.csv") << objects_csv.str();
+  std::ofstream(options.out / "objects.csv") << ObjectsCsv(summary.classes);
   std::ofstream(options.out / "recognitions.csv") << recognitions_csv.str();
   std::ofstream(options.out / "summary.json") << FeaturesEvalJson(summary);
   return summary;

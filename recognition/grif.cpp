@@ -25,10 +25,16 @@ constexpr int kBorderPx = 2;
 struct Octave {
   std::vector<cv::Mat> gauss;  // intervals + 3 levels, CV_32F grey in [0, 1].
   std::vector<cv::Mat> dog;    // intervals + 2 levels.
-  cv::Mat hue;                 // CV_32F, degrees [0, 360).
-  cv::Mat saturation;          // CV_32F, [0, 1].
   double a = 1.0;
   double b = 0.5;
+};
+
+// The octaves, and the input's colour once: descriptors read hue and saturation at the input
+// pixel under each support point. Colour planes per octave (and of the doubled image) would
+// multiply the memory a panorama touches several times over for no gain in the 4 hue bins.
+struct ScaleSpace {
+  std::vector<Octave> octaves;
+  cv::Mat hsv;  // CV_8UC3, OpenCV's HSV_FULL: hue 0-255 for 0-360 degrees, saturation 0-255.
 };
 
 // A part found in an octave, before description (octave pixels).
@@ -40,25 +46,28 @@ struct Candidate {
   float sigma = 1.0f;
 };
 
-std::vector<Octave> BuildScaleSpace(const ImageRgb8& rgb, const GrifOptions& options) {
+ScaleSpace BuildScaleSpace(const ImageRgb8& rgb, const GrifOptions& options) {
+  ScaleSpace space;
+  const cv::Mat input = cv_bridge::AsMat(rgb);
+  cv::cvtColor(input, space.hsv, cv::COLOR_RGB2HSV_FULL);
   cv::Mat rgb_f;
-  cv_bridge::AsMat(rgb).convertTo(rgb_f, CV_32FC3, 1.0 / 255.0);
+  input.convertTo(rgb_f, CV_32FC3, 1.0 / 255.0);
+  cv::Mat grey;
+  cv::cvtColor(rgb_f, grey, cv::COLOR_RGB2GRAY);
   double a = 1.0;
   double b = 0.5;
   double assumed_sigma = 0.5;  // the camera's own blur (semloc's choice, as SIFT).
   if (options.upsample) {
-    cv::resize(rgb_f, rgb_f, cv::Size(), 2.0, 2.0, cv::INTER_LINEAR);
+    cv::resize(grey, grey, cv::Size(), 2.0, 2.0, cv::INTER_LINEAR);
     a = 0.5;
     b = 0.25;
     assumed_sigma = 1.0;
   }
-  cv::Mat grey;
-  cv::cvtColor(rgb_f, grey, cv::COLOR_RGB2GRAY);
   const double first = std::sqrt(
       std::max(0.01, options.base_sigma * options.base_sigma - assumed_sigma * assumed_sigma));
   cv::GaussianBlur(grey, grey, cv::Size(), first, first, cv::BORDER_REFLECT);
 
-  std::vector<Octave> octaves;
+  std::vector<Octave>& octaves = space.octaves;
   const int levels = options.intervals + 3;
   const double k = std::pow(2.0, 1.0 / options.intervals);
   while (std::min(grey.cols, grey.rows) >= options.min_octave_side_px) {
@@ -75,21 +84,13 @@ std::vector<Octave> BuildScaleSpace(const ImageRgb8& rgb, const GrifOptions& opt
     }
     for (int i = 0; i + 1 < levels; ++i)
       octave.dog.push_back(octave.gauss[i + 1] - octave.gauss[i]);
-    cv::Mat colour;
-    cv::resize(rgb_f, colour, grey.size(), 0, 0, cv::INTER_AREA);
-    cv::Mat hsv;
-    cv::cvtColor(colour, hsv, cv::COLOR_RGB2HSV);
-    std::vector<cv::Mat> channels;
-    cv::split(hsv, channels);
-    octave.hue = channels[0];
-    octave.saturation = channels[1];
     // The next octave starts from the level blurred twice the base: every second pixel.
     const cv::Mat& source = octave.gauss[options.intervals];
     cv::resize(source, grey, cv::Size(source.cols / 2, source.rows / 2), 0, 0, cv::INTER_NEAREST);
     octaves.push_back(std::move(octave));
     a *= 2.0;
   }
-  return octaves;
+  return space;
 }
 
 // Vertex offset of a parabola through (-1, m), (0, c), (1, p), clamped to [-0.5, 0.5].
@@ -261,7 +262,7 @@ RegionSlot RegionOf(double r, double a) {
   return {9, 12, turn * 12.0};
 }
 
-void Describe(const Octave& octave, const Candidate& part, float orientation,
+void Describe(const Octave& octave, const cv::Mat& hsv, const Candidate& part, float orientation,
               const GrifOptions& options, float* out) {
   constexpr int kEdge = 5;
   constexpr int kHue = 4;
@@ -293,8 +294,11 @@ void Describe(const Octave& octave, const Candidate& part, float orientation,
       // Edge orientation relative to the part, modulo pi, in 4 bins.
       double relative = std::atan2(g[1], g[0]) - orientation;
       relative = std::fmod(std::fmod(relative, kPi) + kPi, kPi);
-      const double saturation = octave.saturation.at<float>(y, x);
-      const double hue_position = octave.hue.at<float>(y, x) / 90.0;
+      const int u = std::clamp(static_cast<int>(octave.a * x + octave.b), 0, hsv.cols - 1);
+      const int v = std::clamp(static_cast<int>(octave.a * y + octave.b), 0, hsv.rows - 1);
+      const cv::Vec3b colour = hsv.at<cv::Vec3b>(v, u);
+      const double saturation = colour[1] / 255.0;
+      const double hue_position = colour[0] / 64.0;  // 4 bins over 256 hue steps.
       // A sector position splits between two neighbouring sectors of the ring.
       const double sp = slot.position - 0.5;
       const double lower = std::floor(sp);
@@ -358,7 +362,8 @@ LocalFeatures GrifExtractor::Extract(const ImageRgb8& rgb, const Image<std::uint
   LocalFeatures features;
   features.dim = dim();
   if (std::min(rgb.width, rgb.height) < 8) return features;
-  const std::vector<Octave> octaves = BuildScaleSpace(rgb, options_);
+  const ScaleSpace space = BuildScaleSpace(rgb, options_);
+  const std::vector<Octave>& octaves = space.octaves;
   std::vector<Candidate> candidates;
   for (int o = 0; o < static_cast<int>(octaves.size()); ++o) {
     FindConvexParts(octaves[o], o, options_, candidates);
@@ -372,7 +377,7 @@ LocalFeatures GrifExtractor::Extract(const ImageRgb8& rgb, const Image<std::uint
                         static_cast<float>(octave.a * part.sigma), 0.0f};
     if (mask != nullptr && !internal::OnMask(*mask, pose.x, pose.y)) continue;
     const float orientation = DominantOrientation(octave.gauss[part.level], part);
-    Describe(octave, part, orientation, options_, descriptor.data());
+    Describe(octave, space.hsv, part, orientation, options_, descriptor.data());
     features.poses.push_back({pose.x, pose.y, pose.size, orientation});
     features.descriptors.insert(features.descriptors.end(), descriptor.begin(), descriptor.end());
   }
