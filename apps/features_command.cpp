@@ -3,6 +3,8 @@
 #include "apps/cli.h"
 #include "apps/command.h"
 #include "apps/flags.h"
+#include "core/error.h"
+#include "core/validation.h"
 #include "harness/feature_training.h"
 #include "harness/features_eval.h"
 #include "harness/scene_file.h"
@@ -117,6 +119,19 @@ class FeaturesCommand : public Command {
     eval_.database.cache_dir = harness::DefaultFeatureCacheDir();
     eval_.database.progress = ProgressBar(err, "training views");
     eval_.degrade = !eval_no_degrade_;
+    // Checked here, in the flags' degrees; the options would report radians.
+    std::vector<Problem> problems;
+    if (!(eval_max_tilt_deg_ >= 0.0 && eval_max_tilt_deg_ <= 180.0)) {
+      problems.push_back({.key = "--max-tilt-deg",
+                          .value = FormatViolationValue(eval_max_tilt_deg_),
+                          .expected = "an angle in [0, 180] (degrees)"});
+    }
+    if (!(eval_truncation_deg_ > 0.0 && eval_truncation_deg_ <= 180.0)) {
+      problems.push_back({.key = "--truncation-deg",
+                          .value = FormatViolationValue(eval_truncation_deg_),
+                          .expected = "an angle in (0, 180] (degrees)"});
+    }
+    if (!problems.empty()) throw InputError(std::move(problems));
     eval_.recognizer.max_tilt = DegToRad(eval_max_tilt_deg_);
     eval_.grid.truncation = DegToRad(eval_truncation_deg_);
     eval_.progress = ProgressBar(err, "test panoramas");

@@ -105,5 +105,13 @@ TEST(FeaturesBadInput, EvalWithABrokenTestPathExitsTwoNamingTheLine) {
   EXPECT_THAT(r.err, HasSubstr("path.csv:3: 4,five,6: three finite numbers x,y,yaw_deg"));
 }
 
+TEST(FeaturesBadInput, EvalNamesBadAngleFlagsInDegrees) {
+  const auto r = RunSemloc({"features", "eval", kOffice, "--out", Temp("eval").string(),
+                            "--max-tilt-deg", "200", "--truncation-deg", "0"});
+  EXPECT_EQ(r.status, cli::kExitBadInput);
+  EXPECT_THAT(r.err, HasSubstr("--max-tilt-deg = 200: an angle in [0, 180] (degrees)"));
+  EXPECT_THAT(r.err, HasSubstr("--truncation-deg = 0: an angle in (0, 180] (degrees)"));
+}
+
 }  // namespace
 }  // namespace semloc
