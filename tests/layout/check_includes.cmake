@@ -1,19 +1,20 @@
 # Checks that every #include "module/..." in a library module points down the floors
-# (core -> scenes / detection / localization -> sim -> harness -> apps, with recognition on
-# detection) and that a module's
+# (core -> scenes / detection / depth / localization -> sim -> harness -> apps, with
+# recognition on detection) and that a module's
 # internal/ headers are included only by that module. Run by ctest as `layout_includes`:
 #   cmake -DROOT=<source dir> -P check_includes.cmake
 set(allowed_core core)
 set(allowed_scenes core scenes)
 set(allowed_detection core detection)
 set(allowed_recognition core detection recognition)
+set(allowed_depth core depth)
 set(allowed_localization core localization)
 set(allowed_sim core scenes sim)
 set(allowed_harness core scenes detection recognition localization sim harness)
 set(allowed_apps core harness apps)
 
 set(violations "")
-foreach(module core scenes detection recognition localization sim harness apps)
+foreach(module core scenes detection recognition depth localization sim harness apps)
   file(GLOB_RECURSE sources "${ROOT}/${module}/*.h" "${ROOT}/${module}/*.cpp")
   foreach(source IN LISTS sources)
     file(STRINGS "${source}" includes REGEX "^#include \"[a-z_]+/")

@@ -1,0 +1,150 @@
+#include "depth/super_resolution.h"
+
+#include <LBFGS.h>
+
+#include <Eigen/Core>
+#include <chrono>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+#include <set>
+#include <stdexcept>
+
+#include "core/error.h"
+#include "core/opencv_bridge.h"
+#include "core/validation.h"
+#include "depth/internal/energies.h"
+
+namespace semloc::depth {
+namespace {
+
+using Vector = Eigen::VectorXd;
+
+void CheckInputs(const ImageRgb8& rgb, const SparseDepth& depth, const MrfOptions& options,
+                 const Image<float>* initial) {
+  ThrowIfInvalid(options.Validate() + depth.Validate());
+  if (rgb.width != depth.width || rgb.height != depth.height || rgb.channels != 3) {
+    throw InputError("super-resolution: image is " + std::to_string(rgb.width) + "x" +
+                     std::to_string(rgb.height) + "x" + std::to_string(rgb.channels) +
+                     "; expected RGB of the depth's " + std::to_string(depth.width) + "x" +
+                     std::to_string(depth.height));
+  }
+  if (initial != nullptr && (initial->width != depth.width || initial->height != depth.height ||
+                             initial->channels != 1)) {
+    throw InputError("super-resolution: the initial depth is " + std::to_string(initial->width) +
+                     "x" + std::to_string(initial->height) + "; expected " +
+                     std::to_string(depth.width) + "x" + std::to_string(depth.height) +
+                     ", one channel");
+  }
+}
+
+template <typename Energy>
+SuperResolutionResult Minimise(const Energy& energy, const SparseDepth& depth,
+                               const MrfOptions& options, const Image<float>* initial) {
+  const auto start = std::chrono::steady_clock::now();
+  const Image<float> first = initial != nullptr ? *initial : InterpolateNearest(depth);
+  Vector y(static_cast<Eigen::Index>(first.data.size()));
+  for (size_t i = 0; i < first.data.size(); ++i) y[i] = first.data[i];
+  LBFGSpp::LBFGSParam<double> param;
+  param.m = options.history;
+  param.epsilon = 1e-10;
+  param.epsilon_rel = options.tolerance;
+  param.max_iterations = options.max_iterations;
+  LBFGSpp::LBFGSSolver<double> solver(param);
+  SuperResolutionResult result;
+  double fx = 0.0;
+  auto f = [&energy](const Vector& x, Vector& g) { return energy(x, g); };
+  try {
+    result.iterations = solver.minimize(f, y, fx);
+    result.converged = result.iterations < options.max_iterations;
+  } catch (const std::runtime_error&) {
+    // The line search could not improve further: y holds the last accepted iterate, at the
+    // limit of double precision for this energy.
+    Vector g;
+    fx = energy(y, g);
+    result.iterations = options.max_iterations;
+    result.converged = true;
+  }
+  result.objective = fx;
+  result.depth_m = Image<float>(depth.width, depth.height, 1);
+  for (size_t i = 0; i < result.depth_m.data.size(); ++i) {
+    result.depth_m.data[i] = static_cast<float>(y[i]);
+  }
+  result.ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+}  // namespace
+
+std::string SparseDepth::Validate() const {
+  std::string v;
+  const std::string p = "SparseDepth";
+  RequireFinite(v, width >= 3 && height >= 3, p, "width", width, "and height >= 3 (pixels)");
+  if (pixels.size() != depth_m.size()) {
+    v += p + ": " + std::to_string(pixels.size()) + " pixels but " +
+         std::to_string(depth_m.size()) + " depths; must be one each\n";
+  }
+  if (pixels.empty()) v += p + ".pixels: empty: must hold at least one measurement\n";
+  std::set<int> seen;
+  for (size_t m = 0; m < pixels.size(); ++m) {
+    if (pixels[m] < 0 || pixels[m] >= width * height || !seen.insert(pixels[m]).second) {
+      v += p + ".pixels[" + std::to_string(m) + "] = " + std::to_string(pixels[m]) +
+           ": must be a pixel of the image, once\n";
+      break;
+    }
+    if (m < depth_m.size() && !(std::isfinite(depth_m[m]) && depth_m[m] > 0.0f)) {
+      v += p + ".depth_m[" + std::to_string(m) + "] = " + FormatViolationValue(depth_m[m]) +
+           ": must be finite and > 0 (metres)\n";
+      break;
+    }
+  }
+  return v;
+}
+
+std::string MrfOptions::Validate() const {
+  std::string v;
+  const std::string p = "MrfOptions";
+  RequireFinite(v, lambda_m > 0.0, p, "lambda_m", lambda_m, "> 0 (metres)");
+  RequireFinite(v, k > 0.0, p, "k", k, "> 0");
+  RequireFinite(v, c >= 0.0, p, "c", c, ">= 0");
+  RequireFinite(v, max_iterations >= 1, p, "max_iterations", max_iterations, ">= 1");
+  RequireFinite(v, tolerance > 0.0, p, "tolerance", tolerance, "> 0");
+  RequireFinite(v, history >= 1, p, "history", history, ">= 1");
+  return v;
+}
+
+Image<float> InterpolateNearest(const SparseDepth& depth) {
+  ThrowIfInvalid(depth.Validate());
+  // distanceTransform measures to the nearest zero pixel: zeros at the measurements.
+  cv::Mat free(depth.height, depth.width, CV_8U, cv::Scalar(1));
+  for (int p : depth.pixels) free.at<std::uint8_t>(p / depth.width, p % depth.width) = 0;
+  cv::Mat distance, labels;
+  cv::distanceTransform(free, distance, labels, cv::DIST_L2, cv::DIST_MASK_5, cv::DIST_LABEL_PIXEL);
+  // Labels number the zero pixels 1.. in row-major order.
+  std::vector<int> order(depth.pixels.size());
+  std::vector<std::pair<int, float>> sorted;
+  for (size_t m = 0; m < depth.pixels.size(); ++m)
+    sorted.push_back({depth.pixels[m], depth.depth_m[m]});
+  std::sort(sorted.begin(), sorted.end());
+  Image<float> out(depth.width, depth.height, 1);
+  for (int v = 0; v < depth.height; ++v) {
+    for (int u = 0; u < depth.width; ++u) {
+      out.at(u, v) = sorted[labels.at<int>(v, u) - 1].second;
+    }
+  }
+  return out;
+}
+
+SuperResolutionResult SolveMrf(const ImageRgb8& rgb, const SparseDepth& depth,
+                               const MrfOptions& options, const Image<float>* initial) {
+  CheckInputs(rgb, depth, options, initial);
+  return Minimise(internal::MakeMrfEnergy(rgb, depth, options), depth, options, initial);
+}
+
+SuperResolutionResult SolveDiebelThrun(const ImageRgb8& rgb, const SparseDepth& depth,
+                                       const MrfOptions& options, const Image<float>* initial) {
+  CheckInputs(rgb, depth, options, initial);
+  return Minimise(internal::MakeDiebelThrunEnergy(rgb, depth, options), depth, options, initial);
+}
+
+}  // namespace semloc::depth

@@ -1,0 +1,5 @@
+# Seed 002's depth super-resolution on synthetic images: no GL context.
+semloc_add_test(depth_test
+  SOURCES
+    super_resolution_test.cpp
+  LIBS semloc::depth semloc::core Eigen3::Eigen)
