@@ -19,10 +19,12 @@ add_library(semloc_core
   panorama.cpp panorama.h
   panorama_camera.cpp panorama_camera.h
   pcd_io.cpp pcd_io.h
+  pinhole_camera.cpp pinhole_camera.h
   pose2.cpp pose2.h
   random.h
   validation.cpp validation.h
   robot_model.cpp robot_model.h
+  scene_representation.cpp scene_representation.h
 )
 add_library(semloc::core ALIAS semloc_core)
 target_include_directories(semloc_core PUBLIC ${SEMLOC_SOURCE_DIR})

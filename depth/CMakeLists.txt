@@ -4,6 +4,7 @@ add_library(semloc_depth
   baselines.cpp baselines.h
   huber.h
   internal/energies.cpp internal/energies.h
+  normals.cpp normals.h
   super_resolution.cpp super_resolution.h
 )
 add_library(semloc::depth ALIAS semloc_depth)
