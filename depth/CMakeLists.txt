@@ -5,6 +5,7 @@ add_library(semloc_depth
   huber.h
   internal/energies.cpp internal/energies.h
   normals.cpp normals.h
+  registration.cpp registration.h
   super_resolution.cpp super_resolution.h
 )
 add_library(semloc::depth ALIAS semloc_depth)

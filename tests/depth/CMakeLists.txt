@@ -2,5 +2,6 @@
 semloc_add_test(depth_test
   SOURCES
     normals_test.cpp
+    registration_test.cpp
     super_resolution_test.cpp
   LIBS semloc::depth semloc::core Eigen3::Eigen)

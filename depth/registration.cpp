@@ -1,0 +1,72 @@
+#include "depth/registration.h"
+
+#include <cmath>
+#include <map>
+
+#include "core/error.h"
+
+namespace semloc::depth {
+
+Eigen::Isometry3d ToIsometry(const Pose2& pose) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = Eigen::AngleAxisd(pose.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  T.translation() = Eigen::Vector3d(pose.x, pose.y, 0.0);
+  return T;
+}
+
+RegisteredDepth RegisterScan(const LaserScan& scan, const RegistrationGeometry& geometry) {
+  const PinholeCamera& camera = geometry.camera;
+  ThrowIfInvalid(camera.Validate() + scan.Validate(), "registration");
+  if (geometry.camera_depth_m && (geometry.camera_depth_m->width != camera.width ||
+                                  geometry.camera_depth_m->height != camera.height ||
+                                  geometry.camera_depth_m->channels != 1)) {
+    throw InputError("registration: camera depth is " +
+                     std::to_string(geometry.camera_depth_m->width) + "x" +
+                     std::to_string(geometry.camera_depth_m->height) + "; expected the camera's " +
+                     std::to_string(camera.width) + "x" + std::to_string(camera.height));
+  }
+  const Eigen::Isometry3d T_camera_scan =
+      (ToIsometry(geometry.T_world_robot_at_image) * geometry.T_robot_camera).inverse() *
+      ToIsometry(geometry.T_world_scan);
+  RegisteredDepth out;
+  out.depth.width = camera.width;
+  out.depth.height = camera.height;
+  std::map<int, float> nearest;  // pixel -> z; ordered, so the output order is deterministic.
+  for (const LaserPoint& point : scan.points) {
+    if (point.status != LaserReturn::kHit || !point.xyz.allFinite()) continue;
+    ++out.stats.hits;
+    const Eigen::Vector3d p_C = T_camera_scan * point.xyz.cast<double>();
+    if (p_C.z() <= 1e-6) {
+      ++out.stats.behind;
+      continue;
+    }
+    const Eigen::Vector2d uv = camera.Project(p_C);
+    const int u = static_cast<int>(std::floor(uv.x())), v = static_cast<int>(std::floor(uv.y()));
+    if (u < 0 || v < 0 || u >= camera.width || v >= camera.height) {
+      ++out.stats.outside;
+      continue;
+    }
+    if (geometry.camera_depth_m) {
+      const float seen = geometry.camera_depth_m->at(u, v);
+      const double margin = geometry.occlusion_margin_m + geometry.occlusion_fraction * p_C.z();
+      if (std::isfinite(seen) && p_C.z() > seen + margin) {
+        ++out.stats.occluded;
+        continue;
+      }
+    }
+    const int pixel = v * camera.width + u;
+    const auto [it, inserted] = nearest.try_emplace(pixel, static_cast<float>(p_C.z()));
+    if (!inserted) {
+      ++out.stats.same_pixel;
+      it->second = std::min(it->second, static_cast<float>(p_C.z()));
+    }
+  }
+  for (const auto& [pixel, z] : nearest) {
+    out.depth.pixels.push_back(pixel);
+    out.depth.depth_m.push_back(z);
+  }
+  out.stats.kept = static_cast<int>(out.depth.pixels.size());
+  return out;
+}
+
+}  // namespace semloc::depth
