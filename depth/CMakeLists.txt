@@ -7,6 +7,7 @@ add_library(semloc_depth
   normals.cpp normals.h
   registration.cpp registration.h
   super_resolution.cpp super_resolution.h
+  warm_start.cpp warm_start.h
 )
 add_library(semloc::depth ALIAS semloc_depth)
 target_link_libraries(semloc_depth

@@ -4,4 +4,5 @@ semloc_add_test(depth_test
     normals_test.cpp
     registration_test.cpp
     super_resolution_test.cpp
+    warm_start_test.cpp
   LIBS semloc::depth semloc::core Eigen3::Eigen)
