@@ -17,6 +17,7 @@
 #include <cmath>
 #include <opencv2/core.hpp>
 
+#include "core/process_tuning.h"
 #include "depth/baselines.h"
 #include "depth/super_resolution.h"
 
@@ -117,4 +118,11 @@ BENCHMARK(BM_Guided) SEMLOC_SIZES;
 }  // namespace
 }  // namespace semloc::depth
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  semloc::KeepFreedMemoryForReuse();  // as the semloc command line does.
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -19,6 +19,7 @@
 #include <opencv2/core.hpp>
 #include <random>
 
+#include "core/process_tuning.h"
 #include "core/random.h"
 #include "harness/feature_database.h"
 #include "harness/features_eval.h"
@@ -89,6 +90,8 @@ BENCHMARK(BM_Localize)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->
 }  // namespace semloc
 
 int main(int argc, char** argv) {
+  // As the semloc command line does (core/process_tuning.h).
+  semloc::KeepFreedMemoryForReuse();
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();

@@ -21,6 +21,7 @@ add_library(semloc_core
   pcd_io.cpp pcd_io.h
   pinhole_camera.cpp pinhole_camera.h
   pose2.cpp pose2.h
+  process_tuning.cpp process_tuning.h
   random.h
   validation.cpp validation.h
   robot_model.cpp robot_model.h
