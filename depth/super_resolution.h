@@ -26,7 +26,7 @@ struct MrfOptions {
   double lambda_m = 0.05;  // Huber threshold of both potentials, metres; > 0.
   double k = 10.0;         // weight of the data term against smoothness (eq. 3); > 0.
   // Edge weights w = exp(-c |x_a - x_b|^2) on RGB in [0, 1]; >= 0 (0: smooth everywhere).
-  double c = 30.0;
+  double c = 100.0;
   int max_iterations = 200;  // L-BFGS iterations, >= 1 (the early stop of the paper).
   double tolerance = 1e-4;   // relative gradient norm at which L-BFGS stops; > 0.
   int history = 6;           // L-BFGS correction pairs, >= 1.
