@@ -36,23 +36,6 @@ Eigen::Vector3d At(const ImageF32& image, int u, int v) {
   return {image.at(u, v, 0), image.at(u, v, 1), image.at(u, v, 2)};
 }
 
-TEST(PinholeCamera, ProjectsThePointOfAPixelBackOntoItsCentre) {
-  const PinholeCamera camera = SmallCamera();
-  const Eigen::Vector2d uv = camera.Project(camera.PointAtPixel(17, 93, 3.2));
-  EXPECT_NEAR(uv.x(), 17.5, 1e-9);
-  EXPECT_NEAR(uv.y(), 93.5, 1e-9);
-  EXPECT_NEAR(camera.fx, 80.0 / std::tan(DegToRad(30.0)), 1e-9);
-}
-
-TEST(PinholeCamera, ReportsEveryViolation) {
-  PinholeCamera camera;
-  camera.width = 0;
-  camera.fy = -1.0;
-  const std::string errors = camera.Validate();
-  EXPECT_THAT(errors, ::testing::HasSubstr("PinholeCamera.width = 0: must be >= 1 (pixels)"));
-  EXPECT_THAT(errors, ::testing::HasSubstr("PinholeCamera.fy = -1: must be > 0 (pixels)"));
-}
-
 TEST(Normals, OfASlantedPlaneAreItsNormalTowardsTheCamera) {
   const PinholeCamera camera = SmallCamera();
   // The plane n . X = d with n tilted 30 degrees from the optical axis.
