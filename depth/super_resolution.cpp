@@ -3,6 +3,7 @@
 #include <LBFGS.h>
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
@@ -121,7 +122,6 @@ Image<float> InterpolateNearest(const SparseDepth& depth) {
   cv::Mat distance, labels;
   cv::distanceTransform(free, distance, labels, cv::DIST_L2, cv::DIST_MASK_5, cv::DIST_LABEL_PIXEL);
   // Labels number the zero pixels 1.. in row-major order.
-  std::vector<int> order(depth.pixels.size());
   std::vector<std::pair<int, float>> sorted;
   for (size_t m = 0; m < depth.pixels.size(); ++m)
     sorted.push_back({depth.pixels[m], depth.depth_m[m]});

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <opencv2/core.hpp>
 #include <opencv2/features2d.hpp>
 #include <set>
@@ -74,6 +73,11 @@ std::vector<Correspondence> MatchView(const LocalFeatures& features, const Learn
   return pairs;
 }
 
+// The mean of k values and `value`, from the mean of the k; NaN (unknown) in either stays NaN.
+float RunningMean(float mean, double value, double k) {
+  return static_cast<float>((k * mean + value) / (k + 1.0));
+}
+
 struct BestFit {
   int candidate = -1;
   internal::VerifiedSimilarity fit;
@@ -129,27 +133,23 @@ void MergeIntoCfcm(const LocalFeatures& features, const BestFit& best,
   const double k = static_cast<double>(model.cfcm.views.size());
   const double centre_x = c * vx - s * vy;
   const double centre_y = s * vx + c * vy;
-  model.cfcm.centre_x = static_cast<float>((k * model.cfcm.centre_x + centre_x) / (k + 1));
-  model.cfcm.centre_y = static_cast<float>((k * model.cfcm.centre_y + centre_y) / (k + 1));
+  model.cfcm.centre_x = RunningMean(model.cfcm.centre_x, centre_x, k);
+  model.cfcm.centre_y = RunningMean(model.cfcm.centre_y, centre_y, k);
   std::set<int> seen;
   for (int i : best.fit.inliers) seen.insert(best.matches[i].model);
   for (int part : seen) {
     ModelPart& p = model.cfcm.parts[part];
     const double n = model.sightings[part]++;
-    p.centre_x = static_cast<float>((n * p.centre_x + centre_x) / (n + 1));
-    p.centre_y = static_cast<float>((n * p.centre_y + centre_y) / (n + 1));
+    p.centre_x = RunningMean(p.centre_x, centre_x, n);
+    p.centre_y = RunningMean(p.centre_y, centre_y, n);
   }
   // The horizon as the row, in the model frame, of the view's horizon point below its centre.
   const double hy = view.horizon_y - t.ty;
   const double horizon = s * vx + c * hy;
-  model.cfcm.horizon_y = std::isfinite(horizon) && std::isfinite(model.cfcm.horizon_y)
-                             ? static_cast<float>((k * model.cfcm.horizon_y + horizon) / (k + 1))
-                             : std::numeric_limits<float>::quiet_NaN();
+  model.cfcm.horizon_y = RunningMean(model.cfcm.horizon_y, horizon, k);
   // The view shows the model t.scale times larger, so at t.scale times less range.
   const double range = view.range_m * t.scale;
-  model.cfcm.range_m = std::isfinite(range) && std::isfinite(model.cfcm.range_m)
-                           ? static_cast<float>((k * model.cfcm.range_m + range) / (k + 1))
-                           : std::numeric_limits<float>::quiet_NaN();
+  model.cfcm.range_m = RunningMean(model.cfcm.range_m, range, k);
   for (int j = 0; j < features.size(); ++j) {
     if (matched_scene.count(j) != 0) continue;
     const PartPose& p = features.poses[j];
