@@ -42,23 +42,22 @@ Image<float> InterpolateLinear(const SparseDepth& depth) {
   for (int p : depth.pixels)
     points.emplace_back(static_cast<float>(p % w), static_cast<float>(p / w));
   subdiv.insert(points);
-  // Subdiv2D numbers inserted points from 4 (0-3 are its outer frame).
+  // Triangle corners are measured pixels (integer coordinates); the frame Subdiv2D adds lies
+  // outside the image and maps to none.
+  std::vector<int> measurement_of_pixel(static_cast<size_t>(w) * depth.height, -1);
+  for (size_t m = 0; m < depth.pixels.size(); ++m) {
+    measurement_of_pixel[depth.pixels[m]] = static_cast<int>(m);
+  }
+  const auto measurement_at = [&](const cv::Point2f& p) {
+    const int u = static_cast<int>(std::lround(p.x)), v = static_cast<int>(std::lround(p.y));
+    return u < 0 || v < 0 || u >= w || v >= depth.height ? -1 : measurement_of_pixel[v * w + u];
+  };
   std::vector<cv::Vec6f> triangles;
   subdiv.getTriangleList(triangles);
   for (const cv::Vec6f& t : triangles) {
     const cv::Point2f a(t[0], t[1]), b(t[2], t[3]), c(t[4], t[5]);
-    int ids[3];
-    const cv::Point2f corners[3] = {a, b, c};
-    bool inside = true;
-    for (int i = 0; i < 3; ++i) {
-      int edge = 0, vertex = 0;
-      if (subdiv.locate(corners[i], edge, vertex) != cv::Subdiv2D::PTLOC_VERTEX || vertex < 4) {
-        inside = false;
-        break;
-      }
-      ids[i] = vertex - 4;
-    }
-    if (!inside) continue;
+    const int ids[3] = {measurement_at(a), measurement_at(b), measurement_at(c)};
+    if (ids[0] < 0 || ids[1] < 0 || ids[2] < 0) continue;
     const double area = (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
     if (std::abs(area) < 1e-9) continue;
     const int u0 = std::max(0, static_cast<int>(std::floor(std::min({a.x, b.x, c.x}))));
