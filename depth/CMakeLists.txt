@@ -4,6 +4,7 @@ add_library(semloc_depth
   baselines.cpp baselines.h
   huber.h
   internal/energies.cpp internal/energies.h
+  internal/nearest_depths.h
   normals.cpp normals.h
   registration.cpp registration.h
   super_resolution.cpp super_resolution.h

@@ -1,9 +1,9 @@
 #include "depth/registration.h"
 
 #include <cmath>
-#include <map>
 
 #include "core/error.h"
+#include "depth/internal/nearest_depths.h"
 
 namespace semloc::depth {
 
@@ -29,9 +29,7 @@ RegisteredDepth RegisterScan(const LaserScan& scan, const RegistrationGeometry& 
       (ToIsometry(geometry.T_world_robot_at_image) * geometry.T_robot_camera).inverse() *
       ToIsometry(geometry.T_world_scan);
   RegisteredDepth out;
-  out.depth.width = camera.width;
-  out.depth.height = camera.height;
-  std::map<int, float> nearest;  // pixel -> z; ordered, so the output order is deterministic.
+  internal::NearestDepths nearest;
   for (const LaserPoint& point : scan.points) {
     if (point.status != LaserReturn::kHit || !point.xyz.allFinite()) continue;
     ++out.stats.hits;
@@ -54,17 +52,9 @@ RegisteredDepth RegisterScan(const LaserScan& scan, const RegistrationGeometry& 
         continue;
       }
     }
-    const int pixel = v * camera.width + u;
-    const auto [it, inserted] = nearest.try_emplace(pixel, static_cast<float>(p_C.z()));
-    if (!inserted) {
-      ++out.stats.same_pixel;
-      it->second = std::min(it->second, static_cast<float>(p_C.z()));
-    }
+    if (!nearest.Add(v * camera.width + u, static_cast<float>(p_C.z()))) ++out.stats.same_pixel;
   }
-  for (const auto& [pixel, z] : nearest) {
-    out.depth.pixels.push_back(pixel);
-    out.depth.depth_m.push_back(z);
-  }
+  out.depth = nearest.ToSparseDepth(camera.width, camera.height);
   out.stats.kept = static_cast<int>(out.depth.pixels.size());
   return out;
 }

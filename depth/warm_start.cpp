@@ -1,9 +1,9 @@
 #include "depth/warm_start.h"
 
 #include <cmath>
-#include <map>
 
 #include "core/error.h"
+#include "depth/internal/nearest_depths.h"
 #include "depth/super_resolution.h"
 
 namespace semloc::depth {
@@ -17,7 +17,7 @@ Image<float> WarpDepth(const Image<float>& previous_depth_m, const PinholeCamera
                      "x" + std::to_string(previous_depth_m.height) + "; expected the camera's " +
                      std::to_string(camera.width) + "x" + std::to_string(camera.height));
   }
-  std::map<int, float> nearest;
+  internal::NearestDepths nearest;
   for (int v = 0; v < camera.height; ++v) {
     for (int u = 0; u < camera.width; ++u) {
       const float z = previous_depth_m.at(u, v);
@@ -27,21 +27,13 @@ Image<float> WarpDepth(const Image<float>& previous_depth_m, const PinholeCamera
       const Eigen::Vector2d uv = camera.Project(p);
       const int x = static_cast<int>(std::floor(uv.x())), y = static_cast<int>(std::floor(uv.y()));
       if (x < 0 || y < 0 || x >= camera.width || y >= camera.height) continue;
-      const auto [it, inserted] = nearest.try_emplace(y * camera.width + x, p.z());
-      if (!inserted) it->second = std::min(it->second, static_cast<float>(p.z()));
+      nearest.Add(y * camera.width + x, static_cast<float>(p.z()));
     }
   }
   if (nearest.empty()) {
     throw InputError("warm start: no pixel of the previous depth lands in the current image");
   }
-  SparseDepth landed;
-  landed.width = camera.width;
-  landed.height = camera.height;
-  for (const auto& [pixel, z] : nearest) {
-    landed.pixels.push_back(pixel);
-    landed.depth_m.push_back(z);
-  }
-  return InterpolateNearest(landed);
+  return InterpolateNearest(nearest.ToSparseDepth(camera.width, camera.height));
 }
 
 }  // namespace semloc::depth
