@@ -113,5 +113,13 @@ TEST(FeaturesBadInput, EvalNamesBadAngleFlagsInDegrees) {
   EXPECT_THAT(r.err, HasSubstr("--truncation-deg = 0: an angle in (0, 180] (degrees)"));
 }
 
+TEST(FeaturesBadInput, EvalNamesABadRangeToleranceAndHorizonError) {
+  const auto r = RunSemloc({"features", "eval", kOffice, "--out", Temp("eval").string(),
+                            "--range-tolerance", "-1", "--max-horizon-error-px", "-2"});
+  EXPECT_EQ(r.status, cli::kExitBadInput);
+  EXPECT_THAT(r.err, HasSubstr("--range-tolerance = -1: must be > 0 (infinity: ignore)"));
+  EXPECT_THAT(r.err, HasSubstr("--max-horizon-error-px = -2: must be >= 0 (pixels)"));
+}
+
 }  // namespace
 }  // namespace semloc
