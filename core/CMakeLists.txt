@@ -3,6 +3,8 @@ add_library(semloc_core
   annotations.cpp annotations.h
   bearing_heatmap.cpp bearing_heatmap.h
   bearings.cpp bearings.h
+  camera_annotations.cpp camera_annotations.h
+  camera_image.cpp camera_image.h
   dataset.cpp dataset.h dataset_reader.cpp
   degradation_model.cpp degradation_model.h
   error.cpp error.h

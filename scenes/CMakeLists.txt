@@ -7,6 +7,7 @@ add_library(semloc_scenes
   internal/scene_parser_appearance.cpp
   internal/scene_parser_geometry.cpp
   internal/scene_parser_robot.cpp
+  internal/scene_parser_camera.cpp
   internal/scene_parser_sensors.cpp
   internal/yaml_tree.cpp internal/yaml_tree.h
 )

@@ -99,6 +99,9 @@ sensors:
   laser_2d: {fov_deg: 270, resolution_deg: 0.25, mount_height: 0.3, max_range: 20,
              noise: {range_sigma: 0.01, dropout_probability: 0.005}}
   tilting_laser: {noise: {range_sigma: 0.005}}
+  # Seed 002's camera next to that scanner (defaults: 640 x 480, 60 deg across, 1.25 m up,
+  # 10 deg down); `semloc sr-eval` fuses the two.
+  camera: {width: 640, height: 480, hfov_deg: 60, mount: {xyz: [0, 0, 1.25], pitch_deg: -10}}
 
 lighting: {sun_direction: [0.2, -0.4, -1.0], sun_intensity: 0.4, ambient: 0.6}
 

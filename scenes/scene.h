@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/camera_image.h"
 #include "core/degradation_model.h"
 #include "core/laser_model.h"
 #include "core/object_map.h"
@@ -112,6 +113,8 @@ struct SensorsSpec {
   std::optional<PlanarLaserModel> laser_2d;
   std::optional<SpinningLaserModel> laser_3d;
   std::optional<TiltingLaserModel> tilting_laser;  // seed 002's pan/tilt line scanner.
+  // A perspective camera (seed 002's), rendered next to the panorama; absent if not configured.
+  std::optional<CameraSensor> camera;
 };
 
 // Lighting (scene extension): one directional sun plus ambient.

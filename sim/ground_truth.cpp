@@ -98,4 +98,53 @@ FrameAnnotations ComputeAnnotations(const ObjectMap& map, const Panorama& panora
   return annotations;
 }
 
+CameraAnnotations ComputeCameraAnnotations(const ObjectMap& map, const CameraImage& image,
+                                           const Pose2& T_world_robot, const CameraSensor& sensor,
+                                           const std::map<int, long>& unoccluded_pixels) {
+  CameraAnnotations annotations;
+  annotations.pose = T_world_robot;
+  annotations.sensor = sensor;
+  struct Coverage {
+    long pixels = 0;
+    int u0 = 0, v0 = 0, u1 = -1, v1 = -1;
+  };
+  int max_id = 0;
+  for (const Landmark& landmark : map.landmarks) max_id = std::max(max_id, landmark.instance_id);
+  std::vector<Coverage> coverage(static_cast<size_t>(max_id) + 1);
+  const ImageU16& ids = image.instance_id;
+  for (int v = 0; v < ids.height; ++v) {
+    for (int u = 0; u < ids.width; ++u) {
+      const int id = ids.at(u, v);
+      if (id == 0 || id > max_id) continue;
+      Coverage& c = coverage[id];
+      if (c.pixels == 0) {
+        c.u0 = c.u1 = u;
+        c.v0 = v;
+      }
+      ++c.pixels;
+      c.u0 = std::min(c.u0, u);
+      c.u1 = std::max(c.u1, u);
+      c.v1 = v;
+    }
+  }
+  const Eigen::Isometry3d T_camera_world = image.T_world_camera.inverse();
+  for (const Landmark& landmark : map.landmarks) {
+    CameraLandmarkAnnotation annotation;
+    annotation.instance_id = landmark.instance_id;
+    annotation.class_name = map.ClassName(landmark.class_id);
+    annotation.xyz_camera = T_camera_world * landmark.xyz_world;
+    const Coverage& c = coverage[landmark.instance_id];
+    annotation.visible_pixels = static_cast<int>(c.pixels);
+    if (c.pixels > 0) annotation.box = {c.u0, c.v0, c.u1, c.v1};
+    const auto it = unoccluded_pixels.find(landmark.instance_id);
+    const long unoccluded = it == unoccluded_pixels.end() ? 0 : it->second;
+    if (c.pixels > 0 && unoccluded > 0) {
+      annotation.visible_fraction =
+          std::min(1.0, static_cast<double>(c.pixels) / static_cast<double>(unoccluded));
+    }
+    annotations.landmarks.push_back(std::move(annotation));
+  }
+  return annotations;
+}
+
 }  // namespace semloc::sim

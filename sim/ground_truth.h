@@ -6,6 +6,8 @@
 #include <vector>
 
 #include "core/annotations.h"
+#include "core/camera_annotations.h"
+#include "core/camera_image.h"
 #include "core/object_map.h"
 #include "core/panorama.h"
 #include "core/pose2.h"
@@ -24,6 +26,13 @@ namespace semloc::sim {
 FrameAnnotations ComputeAnnotations(const ObjectMap& map, const Panorama& panorama,
                                     const Pose2& T_world_robot, double camera_height,
                                     const std::map<int, long>& unoccluded_pixels);
+
+// Ground truth of one perspective image: every landmark of `map`, in map order, with its map
+// position in the image's optical frame, the box and count of its pixels in image.instance_id
+// and visible_fraction = visible / unoccluded_pixels[instance id] (0 when either is 0).
+CameraAnnotations ComputeCameraAnnotations(const ObjectMap& map, const CameraImage& image,
+                                           const Pose2& T_world_robot, const CameraSensor& sensor,
+                                           const std::map<int, long>& unoccluded_pixels);
 
 // The smallest circular interval [u0, u1] of columns that holds every column with
 // occupied[u]; u1 < u0 when the interval wraps from the last column to the first. nullopt if

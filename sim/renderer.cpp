@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
@@ -13,6 +15,7 @@
 
 #include "core/angles.h"
 #include "core/error.h"
+#include "core/opencv_bridge.h"
 #include "sim/internal/atlas_resampling.h"
 #include "sim/internal/frustum.h"
 #include "sim/internal/gl.h"
@@ -53,6 +56,14 @@ void SetMatrixUniforms(GLint model_location, GLint normal_location, const FrameI
   glUniformMatrix3fv(normal_location, 1, GL_FALSE, frame.normal_matrix.data());
 }
 
+// The robot frame R (on the floor) in W.
+Eigen::Isometry3d WorldFromRobot(const Pose2& pose) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = Eigen::AngleAxisd(pose.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  T.translation() = Eigen::Vector3d(pose.x, pose.y, 0.0);
+  return T;
+}
+
 void SetCulling(bool cull, bool& culling) {
   if (cull == culling) return;
   cull ? glEnable(GL_CULL_FACE) : glDisable(GL_CULL_FACE);
@@ -74,8 +85,9 @@ struct PanoramaRenderer::Impl {
   internal::GlContext context;
   internal::GlPrograms programs;
   internal::GpuWorld gpu;
-  GLuint count_storage = 0;   // UnoccludedPixels' count per ObjectMap landmark.
-  internal::ViewAtlas atlas;  // per camera model.
+  GLuint count_storage = 0;          // UnoccludedPixels' count per ObjectMap landmark.
+  internal::ViewAtlas atlas;         // per panorama camera model.
+  internal::ViewAtlas camera_atlas;  // per perspective camera model and mount.
   internal::ResampleScratch resample_scratch;
   RenderStats stats;
 
@@ -116,39 +128,78 @@ struct PanoramaRenderer::Impl {
     ThrowIfInvalid(camera.Validate());
     context.MakeCurrent();
     atlas.Prepare(camera, options);
+    const Eigen::Vector3d centre(pose.x, pose.y, camera_height);
+    const auto read = DrawAndReadBack(atlas, centre, pose.yaw);
+    internal::ResampleAtlas(atlas.layout(), atlas.images(), camera, resample_scratch, panorama);
+    stats.resample_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - read).count();
+  }
+
+  void RenderCamera(const Pose2& pose, const CameraSensor& sensor, CameraImage& image) {
+    ThrowIfInvalid(sensor.Validate(), "camera");
+    context.MakeCurrent();
+    const Eigen::Isometry3d T_robot_camera = sensor.T_robot_camera();
+    camera_atlas.Prepare(sensor.intrinsics, T_robot_camera.linear(), options);
+    const Eigen::Isometry3d T_world_camera = WorldFromRobot(pose) * T_robot_camera;
+    const auto read = DrawAndReadBack(camera_atlas, T_world_camera.translation(), pose.yaw);
+    // The atlas is the image upside down (GL's rows count from the bottom).
+    const PinholeCamera& camera = sensor.intrinsics;
+    image.camera = camera;
+    image.T_world_camera = T_world_camera;
+    image.rgb = ImageRgb8(camera.width, camera.height, 3);
+    image.range = ImageF32(camera.width, camera.height, 1);
+    image.class_id = ImageU16(camera.width, camera.height, 1);
+    image.instance_id = ImageU16(camera.width, camera.height, 1);
+    const internal::AtlasImages& images = camera_atlas.images();
+    cv::Mat rgb = cv_bridge::AsMat(image.rgb), range = cv_bridge::AsMat(image.range);
+    cv::Mat rgba;
+    cv::flip(images.rgba, rgba, 0);
+    cv::cvtColor(rgba, rgb, cv::COLOR_RGBA2RGB);
+    cv::flip(images.range, range, 0);
+    cv::Mat ids;
+    cv::flip(images.ids, ids, 0);
+    cv::Mat channels[4];
+    cv::split(ids, channels);
+    channels[0].copyTo(cv_bridge::AsMat(image.class_id));
+    channels[1].copyTo(cv_bridge::AsMat(image.instance_id));
+    stats.resample_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - read).count();
+  }
+
+  // Draws every view of `target` from the eye at `centre` (world frame) turned by `yaw`, and
+  // reads the atlas back; fills stats but for resample_ms. Returns when the read-back ended.
+  std::chrono::steady_clock::time_point DrawAndReadBack(internal::ViewAtlas& target,
+                                                        const Eigen::Vector3d& centre, double yaw) {
     const auto start = std::chrono::steady_clock::now();
     stats = RenderStats{};
-    stats.atlas_width = atlas.layout().atlas_width;
-    stats.atlas_height = atlas.layout().atlas_height;
-    const Eigen::Vector3d centre(pose.x, pose.y, camera_height);
+    stats.atlas_width = target.layout().atlas_width;
+    stats.atlas_height = target.layout().atlas_height;
     const std::vector<FrameInstance> frame =
         gpu.FrameInstances(centre, options.near_m, options.cull_back_faces);
 
-    BeginScenePass();
+    BeginScenePass(target);
     ScenePassState state;
-    const std::vector<PerspectiveView>& views = atlas.layout().views;
+    const std::vector<PerspectiveView>& views = target.layout().views;
     for (size_t v = 0; v < views.size(); ++v) {
-      DrawView(views[v], atlas.projections()[v], internal::EyeFromWorld(views[v], pose.yaw), centre,
+      DrawView(views[v], target.projections()[v], internal::EyeFromWorld(views[v], yaw), centre,
                frame, state);
     }
     glBindVertexArray(0);
     // Waiting here costs nothing extra (glReadPixels would wait) and separates the timings.
     glFinish();
     const auto drawn = std::chrono::steady_clock::now();
-    atlas.ReadBack();
-    internal::CheckGl("panorama rendering");
+    target.ReadBack();
+    internal::CheckGl("rendering");
     const auto read = std::chrono::steady_clock::now();
-    internal::ResampleAtlas(atlas.layout(), atlas.images(), camera, resample_scratch, panorama);
-    const auto resampled = std::chrono::steady_clock::now();
     using Ms = std::chrono::duration<double, std::milli>;
     stats.draw_ms = Ms(drawn - start).count();
     stats.read_back_ms = Ms(read - drawn).count();
-    stats.resample_ms = Ms(resampled - read).count();
+    return read;
   }
 
   // Binds and clears the scene framebuffer's targets and makes the scene program current.
-  void BeginScenePass() {
-    glBindFramebuffer(GL_FRAMEBUFFER, atlas.scene_framebuffer());
+  void BeginScenePass(const internal::ViewAtlas& target) {
+    glBindFramebuffer(GL_FRAMEBUFFER, target.scene_framebuffer());
     glDisable(GL_SCISSOR_TEST);
     glDisable(GL_STENCIL_TEST);
     glEnable(GL_DEPTH_TEST);
@@ -243,15 +294,29 @@ struct PanoramaRenderer::Impl {
     ThrowIfInvalid(camera.Validate());
     context.MakeCurrent();
     atlas.Prepare(camera, options);
-    const Eigen::Vector3d centre(pose.x, pose.y, camera_height);
+    return CountLandmarks(atlas, Eigen::Vector3d(pose.x, pose.y, camera_height), pose.yaw);
+  }
+
+  std::map<int, long> UnoccludedCameraPixels(const Pose2& pose, const CameraSensor& sensor) {
+    ThrowIfInvalid(sensor.Validate(), "camera");
+    context.MakeCurrent();
+    const Eigen::Isometry3d T_robot_camera = sensor.T_robot_camera();
+    camera_atlas.Prepare(sensor.intrinsics, T_robot_camera.linear(), options);
+    return CountLandmarks(camera_atlas, (WorldFromRobot(pose) * T_robot_camera).translation(),
+                          pose.yaw);
+  }
+
+  // Every landmark drawn alone into `target`'s views from `centre` turned by `yaw`, its pixels
+  // counted with the atlas weights.
+  std::map<int, long> CountLandmarks(const internal::ViewAtlas& target,
+                                     const Eigen::Vector3d& centre, double yaw) {
     const std::vector<FrameInstance> frame =
         gpu.FrameInstances(centre, options.near_m, options.cull_back_faces);
-
-    BeginCountPass();
+    BeginCountPass(target);
     bool culling = false;
     std::vector<Eigen::Matrix3d> eye_from_world;
-    for (size_t v = 0; v < atlas.layout().views.size(); ++v) {
-      eye_from_world.push_back(internal::EyeFromWorld(atlas.layout().views[v], pose.yaw));
+    for (size_t v = 0; v < target.layout().views.size(); ++v) {
+      eye_from_world.push_back(internal::EyeFromWorld(target.layout().views[v], yaw));
     }
     const std::vector<int>& landmark_instances = gpu.landmark_instances();
     for (size_t slot = 0; slot < landmark_instances.size(); ++slot) {
@@ -267,19 +332,20 @@ struct PanoramaRenderer::Impl {
       }
       glStencilFunc(GL_NOTEQUAL, reference, 0xFF);
       glUniform1ui(programs.count.slot, static_cast<GLuint>(slot));
-      DrawLandmarkAlone(gpu.instances()[index], frame[index], eye_from_world, centre, culling);
+      DrawLandmarkAlone(target, gpu.instances()[index], frame[index], eye_from_world, centre,
+                        culling);
     }
     return EndCountPass();
   }
 
   // Zeroes the counts, binds the count framebuffer with a cleared stencil and makes the count
   // program current with the resampling weights at texture unit 1.
-  void BeginCountPass() {
+  void BeginCountPass(const internal::ViewAtlas& target) {
     const GLuint zero = 0;
     glBindBuffer(GL_SHADER_STORAGE_BUFFER, count_storage);
     glClearBufferData(GL_SHADER_STORAGE_BUFFER, GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, count_storage);
-    glBindFramebuffer(GL_FRAMEBUFFER, atlas.count_framebuffer());
+    glBindFramebuffer(GL_FRAMEBUFFER, target.count_framebuffer());
     glDisable(GL_DEPTH_TEST);
     glDepthMask(GL_FALSE);
     glDisable(GL_SCISSOR_TEST);
@@ -291,18 +357,19 @@ struct PanoramaRenderer::Impl {
     glEnable(GL_SCISSOR_TEST);
     glUseProgram(programs.count.program);
     glActiveTexture(GL_TEXTURE1);
-    glBindTexture(GL_TEXTURE_2D, atlas.weight_texture());
+    glBindTexture(GL_TEXTURE_2D, target.weight_texture());
     glActiveTexture(GL_TEXTURE0);
     glDisable(GL_CULL_FACE);
   }
 
   // The landmark alone into every view it reaches, scissored to its projected box.
-  void DrawLandmarkAlone(const GpuInstance& landmark, const FrameInstance& frame,
+  void DrawLandmarkAlone(const internal::ViewAtlas& target, const GpuInstance& landmark,
+                         const FrameInstance& frame,
                          const std::vector<Eigen::Matrix3d>& eye_from_world,
                          const Eigen::Vector3d& centre, bool& culling) {
     bool matrices_set = false;
-    for (size_t v = 0; v < atlas.layout().views.size(); ++v) {
-      const PerspectiveView& view = atlas.layout().views[v];
+    for (size_t v = 0; v < target.layout().views.size(); ++v) {
+      const PerspectiveView& view = target.layout().views[v];
       if (!internal::InFrustum(view, eye_from_world[v], centre, *landmark.instance,
                                options.near_m)) {
         continue;
@@ -317,7 +384,7 @@ struct PanoramaRenderer::Impl {
       }
       Eigen::Matrix4f view_projection = Eigen::Matrix4f::Identity();
       view_projection.block<3, 3>(0, 0) = eye_from_world[v].cast<float>();
-      view_projection = atlas.projections()[v] * view_projection;
+      view_projection = target.projections()[v] * view_projection;
       glUniformMatrix4fv(programs.count.view_projection, 1, GL_FALSE, view_projection.data());
       glViewport(view.atlas_x, 0, view.width, view.height);
       glScissor(view.atlas_x + rect->x, rect->y, rect->width, rect->height);
@@ -373,6 +440,17 @@ std::map<int, long> PanoramaRenderer::UnoccludedPixels(const Pose2& T_world_robo
                                                        double camera_height,
                                                        const PanoramaCamera& camera) {
   return impl_->UnoccludedPixels(T_world_robot, camera_height, camera);
+}
+
+CameraImage PanoramaRenderer::RenderCamera(const Pose2& T_world_robot, const CameraSensor& sensor) {
+  CameraImage image;
+  impl_->RenderCamera(T_world_robot, sensor, image);
+  return image;
+}
+
+std::map<int, long> PanoramaRenderer::UnoccludedCameraPixels(const Pose2& T_world_robot,
+                                                             const CameraSensor& sensor) {
+  return impl_->UnoccludedCameraPixels(T_world_robot, sensor);
 }
 
 const RenderStats& PanoramaRenderer::last_stats() const { return impl_->stats; }

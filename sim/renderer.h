@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 
+#include "core/camera_image.h"
 #include "core/panorama.h"
 #include "core/panorama_camera.h"
 #include "core/pose2.h"
@@ -97,7 +98,16 @@ class PanoramaRenderer {
   std::map<int, long> UnoccludedPixels(const Pose2& T_world_robot, double camera_height,
                                        const PanoramaCamera& camera);
 
-  // Timings of the last Render (zeros before the first).
+  // The perspective image `sensor` sees on the robot at T_world_robot (the panoramas' lighting,
+  // range and id conventions; every pixel drawn directly, no resampling, so range is exact at
+  // each pixel centre). Throws InputError if the sensor is invalid. Deterministic.
+  CameraImage RenderCamera(const Pose2& T_world_robot, const CameraSensor& sensor);
+  // UnoccludedPixels for the perspective image: per landmark, the image pixels it would cover
+  // with nothing in front.
+  std::map<int, long> UnoccludedCameraPixels(const Pose2& T_world_robot,
+                                             const CameraSensor& sensor);
+
+  // Timings of the last Render or RenderCamera (zeros before the first).
   const RenderStats& last_stats() const;
 
  private:

@@ -4,6 +4,8 @@
 #include <string>
 
 #include "core/annotations.h"
+#include "core/camera_annotations.h"
+#include "core/camera_image.h"
 #include "core/object_map.h"
 #include "core/panorama.h"
 #include "core/panorama_camera.h"
@@ -30,6 +32,12 @@ struct RenderedFrame {
   FrameAnnotations annotations;
 };
 
+// A rendered perspective image and its ground truth.
+struct RenderedCameraFrame {
+  CameraImage image;
+  CameraAnnotations annotations;
+};
+
 // The scene simulator the command line and the harness drive: a World with its renderer.
 // Owns one OpenGL context; use one Simulator per thread.
 class Simulator {
@@ -46,6 +54,13 @@ class Simulator {
   RenderedFrame Render(const Pose2& T_world_robot, const PanoramaCamera& camera);
   // The same into `frame`, reusing its image storage when sizes match (for frame loops).
   void RenderInto(const Pose2& T_world_robot, const PanoramaCamera& camera, RenderedFrame& frame);
+
+  // Renders the scene's perspective camera (sensors.camera) on the robot at T_world_robot,
+  // plus its ground truth (ComputeCameraAnnotations). Throws InputError if the scene has no
+  // camera.
+  RenderedCameraFrame RenderCamera(const Pose2& T_world_robot);
+  // Whether the scene configures a perspective camera.
+  bool has_camera() const;
 
   const ObjectMap& object_map() const;
   // Timings of the panorama part of the last Render.

@@ -165,6 +165,33 @@ void EmitSensors(YAML::Emitter& out, const SensorsSpec& sensors) {
   Degrees(out, panorama.max_elevation);
   out << YAML::EndMap;
   EmitLasers(out, sensors);
+  if (const auto& sensor = sensors.camera) {
+    const PinholeCamera& camera = sensor->intrinsics;
+    Key(out, "camera");
+    out << YAML::BeginMap;
+    Key(out, "width");
+    out << camera.width;
+    Key(out, "height");
+    out << camera.height;
+    const std::pair<const char*, double> intrinsics[] = {
+        {"fx", camera.fx}, {"fy", camera.fy}, {"cx", camera.cx}, {"cy", camera.cy}};
+    for (const auto& [key, value] : intrinsics) {
+      Key(out, key);
+      Number(out, value);
+    }
+    Key(out, "mount");
+    out << YAML::Flow << YAML::BeginMap;
+    Key(out, "xyz");
+    Numbers(out, sensor->mount_xyz_m);
+    Key(out, "yaw_deg");
+    Degrees(out, sensor->mount_yaw);
+    Key(out, "pitch_deg");
+    Degrees(out, sensor->mount_pitch);
+    Key(out, "roll_deg");
+    Degrees(out, sensor->mount_roll);
+    out << YAML::EndMap;
+    out << YAML::EndMap;
+  }
   out << YAML::EndMap;
 }
 

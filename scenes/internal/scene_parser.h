@@ -116,6 +116,7 @@ class SceneParser {
   void ParseLaser2d(const TreeNode& node);
   void ParseLaser3d(const TreeNode& node);
   void ParseTiltingLaser(const TreeNode& node);
+  void ParseCamera(const TreeNode& node);
 
   // --- lighting and degradations (scene_parser_appearance.cpp) ---
   void ParseLighting(const TreeNode& node);

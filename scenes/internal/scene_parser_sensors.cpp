@@ -34,10 +34,9 @@ constexpr double kMaxElevationDeg = 89.0;
 void SceneParser::ParseSensors(const TreeNode& node) {
   using SectionParser = void (SceneParser::*)(const TreeNode&);
   static const std::vector<std::pair<std::string, SectionParser>> kSections = {
-      {"panorama", &SceneParser::ParsePanorama},
-      {"laser_2d", &SceneParser::ParseLaser2d},
-      {"laser_3d", &SceneParser::ParseLaser3d},
-      {"tilting_laser", &SceneParser::ParseTiltingLaser},
+      {"panorama", &SceneParser::ParsePanorama}, {"laser_2d", &SceneParser::ParseLaser2d},
+      {"laser_3d", &SceneParser::ParseLaser3d},  {"tilting_laser", &SceneParser::ParseTiltingLaser},
+      {"camera", &SceneParser::ParseCamera},
   };
   std::vector<std::string> known;
   for (const auto& section : kSections) known.push_back(section.first);

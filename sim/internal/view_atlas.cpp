@@ -17,6 +17,11 @@ bool SameCamera(const PanoramaCamera& a, const PanoramaCamera& b) {
          a.min_elevation == b.min_elevation && a.max_elevation == b.max_elevation;
 }
 
+bool SamePinhole(const PinholeCamera& a, const PinholeCamera& b) {
+  return a.width == b.width && a.height == b.height && a.fx == b.fx && a.fy == b.fy &&
+         a.cx == b.cx && a.cy == b.cy;
+}
+
 ViewLayout LayoutOf(const PanoramaCamera& camera, const RendererOptions& options) {
   ViewLayoutOptions view_options;
   view_options.side_views = options.side_views;
@@ -52,8 +57,26 @@ ViewAtlas::~ViewAtlas() { Release(); }
 
 void ViewAtlas::Prepare(const PanoramaCamera& camera, const RendererOptions& options) {
   if (camera_ && SameCamera(*camera_, camera)) return;
-  ViewLayout layout = LayoutOf(camera, options);
+  Build(LayoutOf(camera, options), options,
+        "panorama of " + std::to_string(camera.width) + " x " + std::to_string(camera.height) +
+            " px");
+  camera_ = camera;
+}
+
+void ViewAtlas::Prepare(const PinholeCamera& camera, const Eigen::Matrix3d& R_robot_optical,
+                        const RendererOptions& options) {
+  if (pinhole_ && SamePinhole(pinhole_->first, camera) && pinhole_->second == R_robot_optical) {
+    return;
+  }
+  Build(MakePinholeLayout(camera, R_robot_optical), options,
+        "camera image of " + std::to_string(camera.width) + " x " + std::to_string(camera.height) +
+            " px");
+  pinhole_ = std::make_pair(camera, R_robot_optical);
+}
+
+void ViewAtlas::Build(ViewLayout layout, const RendererOptions& options, const std::string& what) {
   camera_.reset();  // until every object below exists.
+  pinhole_.reset();
   layout_ = std::move(layout);
   projections_.clear();
   for (const PerspectiveView& view : layout_.views) {
@@ -64,10 +87,8 @@ void ViewAtlas::Prepare(const PanoramaCamera& camera, const RendererOptions& opt
   GLint max_size = 0;
   glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_size);
   if (width > max_size || height > max_size) {
-    throw InputError("panorama of " + std::to_string(camera.width) + " x " +
-                     std::to_string(camera.height) + " px needs a " + std::to_string(width) +
-                     " x " + std::to_string(height) + " px view atlas, over GL's limit of " +
-                     std::to_string(max_size));
+    throw InputError(what + " needs a " + std::to_string(width) + " x " + std::to_string(height) +
+                     " px view atlas, over GL's limit of " + std::to_string(max_size));
   }
   CreateSceneFramebuffer(width, height);
   CreateCountFramebuffer(width, height);
@@ -76,7 +97,6 @@ void ViewAtlas::Prepare(const PanoramaCamera& camera, const RendererOptions& opt
   images_.range.create(height, width, CV_32FC1);
   images_.ids.create(height, width, CV_16UC4);
   CheckGl("atlas set-up");
-  camera_ = camera;
 }
 
 void ViewAtlas::ReadBack() {

@@ -6,9 +6,12 @@
 
 #include <Eigen/Core>
 #include <optional>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "core/panorama_camera.h"
+#include "core/pinhole_camera.h"
 #include "sim/internal/atlas_resampling.h"
 #include "sim/internal/gl.h"
 #include "sim/internal/view_layout.h"
@@ -30,6 +33,10 @@ class ViewAtlas {
   // InputError if the atlas exceeds 16384 px or GL's renderbuffer limit, std::runtime_error if
   // a framebuffer is incomplete or GL reports an error. Leaves texture unit 0 active.
   void Prepare(const PanoramaCamera& camera, const RendererOptions& options);
+  // The same for a perspective camera mounted with R_robot_optical (MakePinholeLayout): one
+  // view of the image's size, rebuilt when the intrinsics or the mount's rotation change.
+  void Prepare(const PinholeCamera& camera, const Eigen::Matrix3d& R_robot_optical,
+               const RendererOptions& options);
 
   // Reads every target of the whole atlas (all views at once) into images(); the scene
   // framebuffer must be bound for reading.
@@ -47,12 +54,16 @@ class ViewAtlas {
   const AtlasImages& images() const { return images_; }
 
  private:
+  // Replaces the layout and every GL object sized by it; `what` names the camera in errors.
+  void Build(ViewLayout layout, const RendererOptions& options, const std::string& what);
   void Release();
   void CreateSceneFramebuffer(int width, int height);
   void CreateCountFramebuffer(int width, int height);
   void CreateWeightTexture(int width, int height);
 
-  std::optional<PanoramaCamera> camera_;  // the camera model of layout_, once built.
+  // The camera model of layout_, once built: a panorama or a mounted pinhole.
+  std::optional<PanoramaCamera> camera_;
+  std::optional<std::pair<PinholeCamera, Eigen::Matrix3d>> pinhole_;
   ViewLayout layout_;
   std::vector<Eigen::Matrix4f> projections_;
   GLuint scene_framebuffer_ = 0, count_framebuffer_ = 0;

@@ -184,4 +184,22 @@ ViewLayout MakeViewLayout(const PanoramaCamera& camera, const ViewLayoutOptions&
   return layout;
 }
 
+ViewLayout MakePinholeLayout(const PinholeCamera& camera, const Eigen::Matrix3d& R_robot_optical) {
+  PerspectiveView view;
+  // GL's eye frame is the optical frame with y and z negated (y up, looking along -z).
+  view.R_eye_camera = Eigen::Vector3d(1.0, -1.0, -1.0).asDiagonal() * R_robot_optical.transpose();
+  view.focal_x_px = camera.fx;
+  view.focal_y_px = camera.fy;
+  view.cx = camera.cx;
+  view.cy = camera.height - camera.cy;  // from the bottom edge.
+  view.width = camera.width;
+  view.height = camera.height;
+  ViewLayout layout;
+  layout.views.push_back(view);
+  layout.atlas_width = camera.width;
+  layout.atlas_height = camera.height;
+  layout.atlas_weights.assign(static_cast<size_t>(camera.width) * camera.height, 1);
+  return layout;
+}
+
 }  // namespace semloc::sim::internal

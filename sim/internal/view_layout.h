@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/panorama_camera.h"
+#include "core/pinhole_camera.h"
 
 namespace semloc::sim::internal {
 
@@ -70,5 +71,11 @@ struct ViewLayout {
 // sector of bearings and the camera's elevation range up to +-max_side_elevation, plus an up
 // (down) view when the camera sees above (below) that.
 ViewLayout MakeViewLayout(const PanoramaCamera& camera, const ViewLayoutOptions& options);
+
+// One view that is the perspective camera itself: its pixels are the image's (flipped
+// vertically, as GL counts rows from the bottom), so no resampling; every atlas weight is 1.
+// R_robot_optical turns the camera's optical frame (x right, y down, z forward) into the robot
+// frame R. The remap tables stay empty.
+ViewLayout MakePinholeLayout(const PinholeCamera& camera, const Eigen::Matrix3d& R_robot_optical);
 
 }  // namespace semloc::sim::internal

@@ -9,6 +9,7 @@ semloc_add_test(core_test
     laser_model_test.cpp
     object_map_test.cpp
     panorama_camera_test.cpp
+    camera_image_test.cpp
     pinhole_camera_test.cpp
     pose2_test.cpp
     random_test.cpp

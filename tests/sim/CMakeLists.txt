@@ -22,9 +22,10 @@ semloc_add_test(sim_gl_test
     camera_vs_laser_test.cpp
     episode_test.cpp
     ground_truth_test.cpp
+    perspective_camera_test.cpp
     renderer_test.cpp
     station_test.cpp
     view_layout_test.cpp
     world_test.cpp
-  LIBS semloc::sim opencv_core
+  LIBS semloc::sim semloc::depth opencv_core
   LABELS gl)

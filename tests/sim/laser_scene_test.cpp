@@ -2,6 +2,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 
 #include "core/angles.h"
@@ -114,6 +115,67 @@ TEST(SceneLaserKeys, SceneToYamlRoundTripsTheLasers) {
   ASSERT_TRUE(again.sensors.tilting_laser.has_value());
   EXPECT_EQ(again.sensors.tilting_laser->mount_height_m, 1.1);
   EXPECT_EQ(again.sensors.laser_3d->columns, 2048);
+}
+
+TEST(SceneCameraKeys, DefaultsToSixtyDegreesAt640x480LookingTenDegreesDown) {
+  const SceneDescription scene = LoadScene(WriteScene("  camera: {}\n"));
+  ASSERT_TRUE(scene.sensors.camera.has_value());
+  const CameraSensor& sensor = *scene.sensors.camera;
+  EXPECT_EQ(sensor.intrinsics.width, 640);
+  EXPECT_EQ(sensor.intrinsics.height, 480);
+  EXPECT_NEAR(sensor.intrinsics.fx, 320.0 / std::tan(DegToRad(30.0)), 1e-9);
+  EXPECT_EQ(sensor.intrinsics.fy, sensor.intrinsics.fx);
+  EXPECT_EQ(sensor.intrinsics.cx, 320.0);
+  EXPECT_EQ(sensor.intrinsics.cy, 240.0);
+  EXPECT_NEAR(RadToDeg(sensor.mount_pitch), -10.0, 1e-12);
+  EXPECT_EQ(sensor.mount_xyz_m.z(), 1.25);
+  EXPECT_FALSE(LoadScene(WriteScene("  panorama: {width: 512}\n")).sensors.camera.has_value());
+}
+
+TEST(SceneCameraKeys, ReadsIntrinsicsInPixelsOrAsAFieldOfView) {
+  const SceneDescription pixels = LoadScene(WriteScene(
+      "  camera: {width: 320, height: 240, fx: 300, cx: 150.5, cy: 119,\n"
+      "           mount: {xyz: [0.1, -0.05, 1.4], yaw_deg: 5, pitch_deg: 12, roll_deg: 1}}\n"));
+  const CameraSensor& a = *pixels.sensors.camera;
+  EXPECT_EQ(a.intrinsics.fx, 300.0);
+  EXPECT_EQ(a.intrinsics.fy, 300.0);
+  EXPECT_EQ(a.intrinsics.cx, 150.5);
+  EXPECT_EQ(a.intrinsics.cy, 119.0);
+  EXPECT_EQ(a.mount_xyz_m, Eigen::Vector3d(0.1, -0.05, 1.4));
+  EXPECT_NEAR(RadToDeg(a.mount_yaw), 5.0, 1e-12);
+  EXPECT_NEAR(RadToDeg(a.mount_pitch), 12.0, 1e-12);
+  EXPECT_NEAR(RadToDeg(a.mount_roll), 1.0, 1e-12);
+  const SceneDescription fov =
+      LoadScene(WriteScene("  camera: {width: 320, height: 240, hfov_deg: 90}\n"));
+  EXPECT_NEAR(fov.sensors.camera->intrinsics.fx, 160.0, 1e-9);
+  EXPECT_EQ(fov.sensors.camera->intrinsics.cx, 160.0);
+}
+
+TEST(SceneCameraKeys, ReportsEveryBadCameraValue) {
+  const std::string error =
+      ErrorOf(WriteScene("  camera: {width: 0, hfov_deg: 200, fx: 500, fy: -3, focal: 2,\n"
+                         "           mount: {xyz: [1, 2], pitch_deg: 95, tilt_deg: 3}}\n"));
+  EXPECT_THAT(error, HasSubstr("scene.yaml:6: sensors.camera.width = 0"));
+  EXPECT_THAT(error, HasSubstr("sensors.camera.hfov_deg = 200: expected a number in (0, 180)"));
+  EXPECT_THAT(error, HasSubstr("sensors.camera.fx = 500: expected either hfov_deg or fx"));
+  EXPECT_THAT(error, HasSubstr("sensors.camera.fy = -3"));
+  EXPECT_THAT(error, HasSubstr("focal: unknown key"));
+  EXPECT_THAT(error, HasSubstr("sensors.camera.mount.xyz"));
+  EXPECT_THAT(error, HasSubstr("sensors.camera.mount.pitch_deg = 95"));
+  EXPECT_THAT(error, HasSubstr("tilt_deg: unknown key"));
+}
+
+TEST(SceneCameraKeys, SceneToYamlRoundTripsTheCamera) {
+  const SceneDescription scene =
+      LoadScene(WriteScene("  camera: {width: 320, height: 240, hfov_deg: 70,\n"
+                           "           mount: {xyz: [0.1, 0, 1.3], pitch_deg: -15}}\n"));
+  const std::string text = SceneToYaml(scene);
+  const std::filesystem::path path = TempDir("camera_round_trip") / "resolved.yaml";
+  std::ofstream(path) << text;
+  const SceneDescription again = LoadScene(path);
+  EXPECT_EQ(SceneToYaml(again), text);
+  EXPECT_EQ(again.sensors.camera->intrinsics.fx, scene.sensors.camera->intrinsics.fx);
+  EXPECT_NEAR(again.sensors.camera->mount_pitch, DegToRad(-15.0), 1e-12);
 }
 
 }  // namespace
