@@ -11,6 +11,7 @@ add_library(semloc_cli
   locate_command.cpp
   render_command.cpp
   run_command.cpp
+  sr_eval_command.cpp
   templates_command.cpp
   validate_command.cpp
 )

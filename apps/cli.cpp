@@ -115,6 +115,7 @@ int Run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   commands.push_back(MakeRunCommand());
   commands.push_back(MakeLocateCommand());
   commands.push_back(MakeFeaturesCommand());
+  commands.push_back(MakeSrEvalCommand());
   CliSubcommands declared(app);
   std::vector<CLI::App*> subcommands;
   for (const auto& command : commands) {

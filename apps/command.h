@@ -77,6 +77,7 @@ std::unique_ptr<Command> MakeTemplatesCommand();
 std::unique_ptr<Command> MakeDetectEvalCommand();
 std::unique_ptr<Command> MakeRunCommand();
 std::unique_ptr<Command> MakeFeaturesCommand();
+std::unique_ptr<Command> MakeSrEvalCommand();
 std::unique_ptr<Command> MakeLocateCommand();
 
 }  // namespace semloc::cli

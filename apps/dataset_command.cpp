@@ -36,6 +36,8 @@ class DatasetCommand : public Command {
     sub->add_flag("--force", options_.force, "replace a non-empty output folder");
     sub->add_flag("--no-degrade", no_degrade_,
                   "skip the scene's image degradations (rgb/ as rendered)");
+    sub->add_flag("--no-camera", no_camera_,
+                  "skip the perspective camera's frames (camera/) of a scene with sensors.camera");
     sub->add_option("--set", overrides_,
                     "KEY=VALUE: override a scene key for this run (repeatable), e.g. "
                     "sensors.laser_2d.noise.range_sigma=0.02");
@@ -46,6 +48,7 @@ class DatasetCommand : public Command {
     options_.num_frames = frames_.value_or(0);
     if (shard_) std::tie(options_.shard_index, options_.shard_count) = harness::ParseShard(*shard_);
     options_.degrade = !no_degrade_;
+    options_.camera = !no_camera_;
     options_.semloc_version = SEMLOC_VERSION;
     options_.progress = ProgressBar(err, "frames");
     const scenes::SceneDescription scene = harness::LoadSceneFile(scene_, overrides_).scene;
@@ -59,7 +62,7 @@ class DatasetCommand : public Command {
     for (size_t i = 0; i < s.laser_folders.size(); ++i) {
       out << (i ? ", " : "") << s.laser_folders[i];
     }
-    out << (s.settled_clutter ? "; clutter settled" : "")
+    out << (s.camera ? "; camera frames" : "") << (s.settled_clutter ? "; clutter settled" : "")
         << (s.degraded ? "; images degraded" : "; images not degraded") << "\n";
     return kExitOk;
   }
@@ -70,6 +73,7 @@ class DatasetCommand : public Command {
   std::optional<int> frames_;
   std::optional<std::string> shard_;
   bool no_degrade_ = false;
+  bool no_camera_ = false;
   std::vector<std::string> overrides_;
   harness::DatasetJobOptions options_;
 };

@@ -3,7 +3,8 @@
 // A synthetic room corner: three slanted planes and a box, coloured per surface, measured on
 // every third row and column (about the density of seed 002's tilting laser projected into a
 // 60-degree camera). Each method upsamples the same input:
-// - mrf_cold: SolveMrf from the nearest-neighbour start to convergence (default tolerance);
+// - mrf_cold: SolveMrf with its default start (linear interpolation, coarse to fine) to
+//   convergence (default tolerance);
 //   goal <= 200 ms at 320 x 240 (seed 002: "less than 10 seconds").
 // - mrf_warm: SolveMrf started from the previous frame's result (here the converged depth of a
 //   frame 2 cm closer); goal <= 50 ms at 320 x 240.

@@ -12,6 +12,7 @@ add_library(semloc_core
   image.h
   image_io.cpp image_io.h
   internal/dataset_json.cpp internal/dataset_json.h
+  internal/camera_json.h internal/image_checks.h internal/json_numbers.h
   labelled_bearing.h
   laser_model.cpp laser_model.h
   laser_scan.cpp laser_scan.h

@@ -5,16 +5,11 @@
 
 #include "core/angles.h"
 #include "core/error.h"
+#include "core/internal/json_numbers.h"
 
 namespace semloc {
-namespace {
 
-// User-facing numbers keep 6 decimals (micro-degrees, micrometres): exact enough for ground
-// truth, and free of float noise like 29.999999999999996 so files read well and re-serialise
-// identically.
-double Round6(double value) { return std::round(value * 1e6) / 1e6; }
-
-}  // namespace
+using internal::Round6;
 
 std::string AnnotationsToJson(const FrameAnnotations& a) {
   nlohmann::ordered_json j;

@@ -5,32 +5,56 @@
 
 #include "core/angles.h"
 #include "core/error.h"
+#include "core/internal/camera_json.h"
+#include "core/internal/json_numbers.h"
 
 namespace semloc {
-namespace {
 
-// As in annotations.cpp: 6 decimals read well and re-serialise identically.
-double Round6(double value) { return std::round(value * 1e6) / 1e6; }
+using internal::Round6;
 
-}  // namespace
+namespace internal {
+
+nlohmann::ordered_json CameraSensorToJson(const CameraSensor& sensor) {
+  const PinholeCamera& c = sensor.intrinsics;
+  const Eigen::Vector3d& xyz = sensor.mount_xyz_m;
+  return {{"width", c.width},
+          {"height", c.height},
+          {"fx", Round6(c.fx)},
+          {"fy", Round6(c.fy)},
+          {"cx", Round6(c.cx)},
+          {"cy", Round6(c.cy)},
+          {"mount",
+           {{"xyz", {Round6(xyz.x()), Round6(xyz.y()), Round6(xyz.z())}},
+            {"yaw_deg", Round6(RadToDeg(sensor.mount_yaw))},
+            {"pitch_deg", Round6(RadToDeg(sensor.mount_pitch))},
+            {"roll_deg", Round6(RadToDeg(sensor.mount_roll))}}}};
+}
+
+CameraSensor CameraSensorFromJson(const nlohmann::json& j) {
+  CameraSensor sensor;
+  PinholeCamera& camera = sensor.intrinsics;
+  camera.width = j.at("width").get<int>();
+  camera.height = j.at("height").get<int>();
+  camera.fx = j.at("fx").get<double>();
+  camera.fy = j.at("fy").get<double>();
+  camera.cx = j.at("cx").get<double>();
+  camera.cy = j.at("cy").get<double>();
+  const nlohmann::json& mount = j.at("mount");
+  const auto xyz = mount.at("xyz").get<std::array<double, 3>>();
+  sensor.mount_xyz_m = Eigen::Vector3d(xyz[0], xyz[1], xyz[2]);
+  sensor.mount_yaw = DegToRad(mount.at("yaw_deg").get<double>());
+  sensor.mount_pitch = DegToRad(mount.at("pitch_deg").get<double>());
+  sensor.mount_roll = DegToRad(mount.at("roll_deg").get<double>());
+  return sensor;
+}
+
+}  // namespace internal
 
 std::string CameraAnnotationsToJson(const CameraAnnotations& a) {
   nlohmann::ordered_json j;
   j["pose"] = {
       {"x", Round6(a.pose.x)}, {"y", Round6(a.pose.y)}, {"yaw_deg", Round6(RadToDeg(a.pose.yaw))}};
-  const PinholeCamera& c = a.sensor.intrinsics;
-  const Eigen::Vector3d& xyz = a.sensor.mount_xyz_m;
-  j["camera"] = {{"width", c.width},
-                 {"height", c.height},
-                 {"fx", Round6(c.fx)},
-                 {"fy", Round6(c.fy)},
-                 {"cx", Round6(c.cx)},
-                 {"cy", Round6(c.cy)},
-                 {"mount",
-                  {{"xyz", {Round6(xyz.x()), Round6(xyz.y()), Round6(xyz.z())}},
-                   {"yaw_deg", Round6(RadToDeg(a.sensor.mount_yaw))},
-                   {"pitch_deg", Round6(RadToDeg(a.sensor.mount_pitch))},
-                   {"roll_deg", Round6(RadToDeg(a.sensor.mount_roll))}}}};
+  j["camera"] = internal::CameraSensorToJson(a.sensor);
   nlohmann::ordered_json landmarks = nlohmann::ordered_json::array();
   for (const CameraLandmarkAnnotation& l : a.landmarks) {
     nlohmann::ordered_json e;
@@ -55,20 +79,7 @@ CameraAnnotations CameraAnnotationsFromJson(const std::string& json_text,
     a.pose.x = j.at("pose").at("x").get<double>();
     a.pose.y = j.at("pose").at("y").get<double>();
     a.pose.yaw = WrapAngle(DegToRad(j.at("pose").at("yaw_deg").get<double>()));
-    const nlohmann::json& c = j.at("camera");
-    PinholeCamera& camera = a.sensor.intrinsics;
-    camera.width = c.at("width").get<int>();
-    camera.height = c.at("height").get<int>();
-    camera.fx = c.at("fx").get<double>();
-    camera.fy = c.at("fy").get<double>();
-    camera.cx = c.at("cx").get<double>();
-    camera.cy = c.at("cy").get<double>();
-    const nlohmann::json& mount = c.at("mount");
-    const auto xyz = mount.at("xyz").get<std::array<double, 3>>();
-    a.sensor.mount_xyz_m = Eigen::Vector3d(xyz[0], xyz[1], xyz[2]);
-    a.sensor.mount_yaw = DegToRad(mount.at("yaw_deg").get<double>());
-    a.sensor.mount_pitch = DegToRad(mount.at("pitch_deg").get<double>());
-    a.sensor.mount_roll = DegToRad(mount.at("roll_deg").get<double>());
+    a.sensor = internal::CameraSensorFromJson(j.at("camera"));
     for (const nlohmann::json& e : j.at("landmarks")) {
       CameraLandmarkAnnotation l;
       l.instance_id = e.at("instance").get<int>();

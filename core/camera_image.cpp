@@ -4,24 +4,10 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/internal/image_checks.h"
 #include "core/validation.h"
 
 namespace semloc {
-namespace {
-
-template <typename T>
-void CheckChannel(const Image<T>& image, const char* name, const PinholeCamera& camera,
-                  int channels, std::ostringstream& out) {
-  if (image.width != camera.width || image.height != camera.height || image.channels != channels ||
-      image.data.size() != static_cast<size_t>(image.width) * image.height * image.channels) {
-    out << "CameraImage." << name << " is " << image.width << "x" << image.height << "x"
-        << image.channels << ": expected " << camera.width << "x" << camera.height << "x"
-        << channels << "\n";
-  }
-}
-
-}  // namespace
-
 Eigen::Isometry3d CameraSensor::T_robot_camera() const {
   // Columns: the optical axes (x right, y down, z forward) in the body frame (x forward, y left,
   // z up).
@@ -36,6 +22,14 @@ Eigen::Isometry3d CameraSensor::T_robot_camera() const {
   pose.linear() = R_robot_body * R_body_optical;
   pose.translation() = mount_xyz_m;
   return pose;
+}
+
+Eigen::Isometry3d CameraPoseInWorld(const Pose2& T_world_robot, const CameraSensor& sensor) {
+  Eigen::Isometry3d T_world_robot_3d = Eigen::Isometry3d::Identity();
+  T_world_robot_3d.linear() =
+      Eigen::AngleAxisd(T_world_robot.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  T_world_robot_3d.translation() = Eigen::Vector3d(T_world_robot.x, T_world_robot.y, 0.0);
+  return T_world_robot_3d * sensor.T_robot_camera();
 }
 
 std::string CameraSensor::Validate() const {
@@ -54,10 +48,12 @@ std::string CameraSensor::Validate() const {
 std::string CameraImage::Validate() const {
   std::ostringstream out;
   out << camera.Validate();
-  CheckChannel(rgb, "rgb", camera, 3, out);
-  CheckChannel(range, "range", camera, 1, out);
-  CheckChannel(class_id, "class_id", camera, 1, out);
-  CheckChannel(instance_id, "instance_id", camera, 1, out);
+  internal::CheckImageShape(rgb, "CameraImage", "rgb", camera.width, camera.height, 3, out);
+  internal::CheckImageShape(range, "CameraImage", "range", camera.width, camera.height, 1, out);
+  internal::CheckImageShape(class_id, "CameraImage", "class_id", camera.width, camera.height, 1,
+                            out);
+  internal::CheckImageShape(instance_id, "CameraImage", "instance_id", camera.width, camera.height,
+                            1, out);
   return out.str();
 }
 

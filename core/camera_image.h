@@ -5,6 +5,7 @@
 
 #include "core/image.h"
 #include "core/pinhole_camera.h"
+#include "core/pose2.h"
 
 namespace semloc {
 
@@ -27,6 +28,9 @@ struct CameraSensor {
   // Every violated invariant, one per line ("CameraSensor.mount_pitch = nan: ..."), or "".
   std::string Validate() const;
 };
+
+// The optical frame C in W of `sensor` on the robot at T_world_robot (R on the floor, z = 0).
+Eigen::Isometry3d CameraPoseInWorld(const Pose2& T_world_robot, const CameraSensor& sensor);
 
 // One perspective image with per-pixel ground truth, all of camera.width x camera.height, as
 // the renderer produces it. Invariants (Validate): rgb has 3 channels (R, G, B); range is float32

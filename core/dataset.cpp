@@ -10,8 +10,10 @@
 #include <stdexcept>
 
 #include "core/angles.h"
+#include "core/camera_annotations.h"
 #include "core/error.h"
 #include "core/image_io.h"
+#include "core/internal/camera_json.h"
 #include "core/internal/dataset_json.h"
 #include "core/pcd_io.h"
 
@@ -27,6 +29,32 @@ using internal::WriteText;
 
 std::string Describe(const PanoramaCamera& camera) {
   return std::to_string(camera.width) + "x" + std::to_string(camera.height);
+}
+
+// The camera's files of `frame`, files[first] on (DatasetFrameFiles' order).
+void WriteCameraFiles(const fs::path& dir, const std::vector<std::string>& files, size_t first,
+                      const DatasetMeta& meta, const Frame& frame) {
+  const std::string at = "WriteDatasetFrame: frame " + std::to_string(frame.index);
+  if (!frame.camera) throw InputError(at + " has no camera image; meta.json lists a camera");
+  const CameraFrame& c = *frame.camera;
+  ThrowIfInvalid(c.image.Validate(), at);
+  const PinholeCamera& camera = meta.camera_sensor->intrinsics;
+  if (c.image.camera.width != camera.width || c.image.camera.height != camera.height) {
+    throw InputError(at + ": camera image is " + std::to_string(c.image.camera.width) + "x" +
+                     std::to_string(c.image.camera.height) + ", meta.json says " +
+                     std::to_string(camera.width) + "x" + std::to_string(camera.height));
+  }
+  WriteRgbPng(dir / files[first], c.image.rgb);
+  WriteRangeTiff(dir / files[first + 1], c.image.range);
+  WriteU16Png(dir / files[first + 2], c.image.class_id);
+  WriteU16Png(dir / files[first + 3], c.image.instance_id);
+  WriteText(dir / files[first + 4], CameraAnnotationsToJson(c.annotations));
+  if (meta.camera_laser_depth) {
+    if (c.laser_depth_m.width != camera.width || c.laser_depth_m.height != camera.height) {
+      throw InputError(at + " has no laser depth of the camera's size; meta.json lists one");
+    }
+    WriteRangeTiff(dir / files[first + 5], c.laser_depth_m);
+  }
 }
 
 }  // namespace
@@ -72,6 +100,13 @@ std::string DatasetMeta::Validate() const {
       errors += "DatasetMeta.lasers[" + std::to_string(i) + "].folder is empty\n";
     }
   }
+  if (camera_sensor) {
+    const std::string v = camera_sensor->Validate();
+    if (!v.empty()) errors += "DatasetMeta.camera_sensor: " + v;
+    if (!errors.empty() && errors.back() != '\n') errors += '\n';
+  } else if (camera_laser_depth) {
+    errors += "DatasetMeta.camera_laser_depth without a camera_sensor\n";
+  }
   if (!errors.empty()) errors.pop_back();
   return errors;
 }
@@ -88,6 +123,16 @@ std::vector<std::string> DatasetFrameFiles(const DatasetMeta& meta, int index) {
                                     "class/" + stem + ".png", "instance/" + stem + ".png",
                                     "annotations/" + stem + ".json"};
   for (const DatasetLaser& laser : meta.lasers) files.push_back(laser.folder + "/" + stem + ".pcd");
+  if (meta.camera_sensor) {
+    for (const char* f : {"camera/rgb/", "camera/range/", "camera/class/", "camera/instance/",
+                          "camera/annotations/"}) {
+      const std::string name = f;
+      const bool tiff = name == "camera/range/";
+      const bool json = name == "camera/annotations/";
+      files.push_back(name + stem + (tiff ? ".tiff" : json ? ".json" : ".png"));
+    }
+    if (meta.camera_laser_depth) files.push_back("camera/laser_depth/" + stem + ".tiff");
+  }
   return files;
 }
 
@@ -145,24 +190,29 @@ std::string DatasetMetaToJson(const DatasetMeta& meta) {
   }
   Json degradation = Json::object();
   for (const auto& [name, value] : meta.degradation) degradation[name] = value;
-  const Json j{{"format", kDatasetFormat},
-               {"scene", meta.scene_name},
-               {"seed", meta.seed},
-               {"frames", meta.num_frames},
-               {"semloc_version", meta.semloc_version},
-               {"panorama",
-                {{"width", meta.camera.width},
-                 {"height", meta.camera.height},
-                 {"model", ToString(meta.camera.model)},
-                 {"min_elevation_deg", Deg6(meta.camera.min_elevation)},
-                 {"max_elevation_deg", Deg6(meta.camera.max_elevation)}}},
-               {"camera_height", meta.camera_height},
-               {"lasers", std::move(lasers)},
-               {"odometry",
-                {{"rate_hz", meta.odometry.rate_hz},
-                 {"sigma_v", meta.odometry.sigma_v_mps},
-                 {"sigma_w_deg", Deg6(meta.odometry.sigma_w_radps)}}},
-               {"degradation", degradation}};
+  Json j{{"format", kDatasetFormat},
+         {"scene", meta.scene_name},
+         {"seed", meta.seed},
+         {"frames", meta.num_frames},
+         {"semloc_version", meta.semloc_version},
+         {"panorama",
+          {{"width", meta.camera.width},
+           {"height", meta.camera.height},
+           {"model", ToString(meta.camera.model)},
+           {"min_elevation_deg", Deg6(meta.camera.min_elevation)},
+           {"max_elevation_deg", Deg6(meta.camera.max_elevation)}}},
+         {"camera_height", meta.camera_height},
+         {"lasers", std::move(lasers)},
+         {"odometry",
+          {{"rate_hz", meta.odometry.rate_hz},
+           {"sigma_v", meta.odometry.sigma_v_mps},
+           {"sigma_w_deg", Deg6(meta.odometry.sigma_w_radps)}}},
+         {"degradation", degradation}};
+  if (meta.camera_sensor) {
+    Json camera = internal::CameraSensorToJson(*meta.camera_sensor);
+    camera["laser_depth"] = meta.camera_laser_depth;
+    j["camera"] = std::move(camera);
+  }
   return j.dump(1) + "\n";
 }
 
@@ -203,6 +253,7 @@ void WriteDatasetFrame(const fs::path& dir, const DatasetMeta& meta, const Frame
   WriteText(dir / files[4], AnnotationsToJson(frame.annotations));
   for (size_t i = 0; i < frame.scans.size(); ++i)
     WriteLaserScanPcd(dir / files[5 + i], frame.scans[i]);
+  if (meta.camera_sensor) WriteCameraFiles(dir, files, 5 + frame.scans.size(), meta, frame);
 }
 
 void WriteDatasetMeta(const fs::path& dir, const DatasetMeta& meta) {

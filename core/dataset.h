@@ -2,12 +2,14 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <utility>
 #include <variant>
 #include <vector>
 
 #include "core/annotations.h"
+#include "core/camera_image.h"
 #include "core/frame.h"
 #include "core/laser_model.h"
 #include "core/laser_scan.h"
@@ -73,6 +75,10 @@ struct DatasetMeta {
   // The image degradations applied to rgb/ (core/degradation_model.h), as (field name, value)
   // in the order the writer gives them; empty when rgb/ holds the undegraded render.
   std::vector<std::pair<std::string, double>> degradation;
+  // The perspective camera whose frames are in camera/ (absent: no camera/ folder), and whether
+  // camera/laser_depth/ holds the tilting laser registered into them.
+  std::optional<CameraSensor> camera_sensor;
+  bool camera_laser_depth = false;
 
   // Every violated constraint, one per line, or "" if valid.
   std::string Validate() const;
@@ -87,7 +93,9 @@ struct StampedPose {
 // "000000": the six-digit stem of frame `index`'s files.
 std::string DatasetFrameStem(int index);
 
-// The per-frame file names relative to DIR, e.g. "rgb/000003.png"; scans in meta.lasers order.
+// The per-frame file names relative to DIR, e.g. "rgb/000003.png"; scans in meta.lasers order,
+// then, with a camera, camera/rgb, camera/range, camera/class, camera/instance,
+// camera/annotations and (with laser depth) camera/laser_depth.
 std::vector<std::string> DatasetFrameFiles(const DatasetMeta& meta, int index);
 
 // groundtruth.txt text: one TUM line per pose, `timestamp tx ty tz qx qy qz qw` with the

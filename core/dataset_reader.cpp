@@ -7,6 +7,7 @@
 #include "core/dataset.h"
 #include "core/error.h"
 #include "core/image_io.h"
+#include "core/internal/camera_json.h"
 #include "core/internal/dataset_json.h"
 #include "core/pcd_io.h"
 
@@ -14,6 +15,7 @@ namespace semloc {
 namespace {
 
 namespace fs = std::filesystem;
+using internal::CameraSensorFromJson;
 using internal::ModelFromJson;
 using internal::ReadText;
 
@@ -50,6 +52,18 @@ std::vector<std::pair<int, std::string>> DataLines(const std::string& text) {
 
 std::string Describe(const PanoramaCamera& camera) {
   return std::to_string(camera.width) + "x" + std::to_string(camera.height);
+}
+
+template <typename T>
+void CheckCameraImageSize(const Image<T>& image, const PinholeCamera& camera,
+                          const fs::path& file) {
+  if (image.width != camera.width || image.height != camera.height) {
+    throw InputError(
+        Problem{.file = file.string(),
+                .value = std::to_string(image.width) + "x" + std::to_string(image.height),
+                .expected = "expected the " + std::to_string(camera.width) + "x" +
+                            std::to_string(camera.height) + " camera image of meta.json"});
+  }
 }
 
 template <typename T>
@@ -107,6 +121,10 @@ DatasetMeta ReadMetaJson(const fs::path& dir) {
                                   .sigma_w_radps = DegToRad(o.at("sigma_w_deg").get<double>())};
     for (const auto& [name, value] : j.at("degradation").items()) {
       meta.degradation.emplace_back(name, value.get<double>());
+    }
+    if (j.contains("camera")) {
+      meta.camera_sensor = CameraSensorFromJson(j["camera"]);
+      meta.camera_laser_depth = j["camera"].at("laser_depth").get<bool>();
     }
   } catch (const nlohmann::json::exception& e) {
     throw InputError(Problem{.file = meta_file.string(),
@@ -296,6 +314,28 @@ Frame DatasetReader::ReadFrame(int index) const {
   frame.annotations = AnnotationsFromJson(ReadText(dir_ / files[4]), (dir_ / files[4]).string());
   for (size_t i = 0; i < meta_.lasers.size(); ++i) {
     frame.scans.push_back(ReadLaserScanPcd(dir_ / files[5 + i]));
+  }
+  if (meta_.camera_sensor) {
+    const size_t first = 5 + meta_.lasers.size();
+    const PinholeCamera& camera = meta_.camera_sensor->intrinsics;
+    CameraFrame c;
+    c.image.camera = camera;
+    c.image.rgb = ReadRgbPng(dir_ / files[first]);
+    CheckCameraImageSize(c.image.rgb, camera, dir_ / files[first]);
+    c.image.range = ReadRangeTiff(dir_ / files[first + 1]);
+    CheckCameraImageSize(c.image.range, camera, dir_ / files[first + 1]);
+    c.image.class_id = ReadU16Png(dir_ / files[first + 2]);
+    CheckCameraImageSize(c.image.class_id, camera, dir_ / files[first + 2]);
+    c.image.instance_id = ReadU16Png(dir_ / files[first + 3]);
+    CheckCameraImageSize(c.image.instance_id, camera, dir_ / files[first + 3]);
+    const fs::path annotations = dir_ / files[first + 4];
+    c.annotations = CameraAnnotationsFromJson(ReadText(annotations), annotations.string());
+    c.image.T_world_camera = CameraPoseInWorld(frame.T_world_robot, *meta_.camera_sensor);
+    if (meta_.camera_laser_depth) {
+      c.laser_depth_m = ReadRangeTiff(dir_ / files[first + 5]);
+      CheckCameraImageSize(c.laser_depth_m, camera, dir_ / files[first + 5]);
+    }
+    frame.camera = std::move(c);
   }
   return frame;
 }

@@ -4,6 +4,8 @@
 #include <vector>
 
 #include "core/annotations.h"
+#include "core/camera_annotations.h"
+#include "core/camera_image.h"
 #include "core/laser_scan.h"
 #include "core/odometry.h"
 #include "core/panorama.h"
@@ -11,6 +13,16 @@
 #include "core/pose2.h"
 
 namespace semloc {
+
+// One image of the perspective camera (the scene's sensors.camera) with its ground truth.
+struct CameraFrame {
+  CameraImage image;
+  CameraAnnotations annotations;
+  // The tilting laser's sweep from this frame registered into the image (depth/registration.h):
+  // z-depth in metres at the pixels a point landed on, NaN elsewhere; empty when the source has
+  // no tilting laser or did not register it.
+  ImageF32 laser_depth_m;
+};
 
 // What the robot's sensors gave at one instant, with the ground truth a simulation or a recorded
 // dataset knows: the one frame type of a live simulation (sim::Episode), a dataset replay
@@ -30,6 +42,8 @@ struct Frame {
   // One scan per laser of the source (FrameSource::num_lasers), in the source's order; empty
   // when the source does not cast its lasers.
   std::vector<LaserScan> scans;
+  // The perspective camera's image, when the source has one and was asked for it.
+  std::optional<CameraFrame> camera;
   // A kidnapping: the robot was carried here while the odometry reported an ordinary step.
   bool teleported = false;
 };

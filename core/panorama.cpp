@@ -2,29 +2,17 @@
 
 #include <sstream>
 
+#include "core/internal/image_checks.h"
+
 namespace semloc {
-namespace {
-
-template <typename T>
-void CheckChannel(const Image<T>& image, const char* name, const PanoramaCamera& camera,
-                  int channels, std::ostringstream& out) {
-  if (image.width != camera.width || image.height != camera.height || image.channels != channels ||
-      image.data.size() != static_cast<size_t>(image.width) * image.height * image.channels) {
-    out << "Panorama." << name << " is " << image.width << "x" << image.height << "x"
-        << image.channels << ": expected " << camera.width << "x" << camera.height << "x"
-        << channels << "\n";
-  }
-}
-
-}  // namespace
-
 std::string Panorama::Validate() const {
   std::ostringstream out;
   out << camera.Validate();
-  CheckChannel(rgb, "rgb", camera, 3, out);
-  CheckChannel(range, "range", camera, 1, out);
-  CheckChannel(class_id, "class_id", camera, 1, out);
-  CheckChannel(instance_id, "instance_id", camera, 1, out);
+  internal::CheckImageShape(rgb, "Panorama", "rgb", camera.width, camera.height, 3, out);
+  internal::CheckImageShape(range, "Panorama", "range", camera.width, camera.height, 1, out);
+  internal::CheckImageShape(class_id, "Panorama", "class_id", camera.width, camera.height, 1, out);
+  internal::CheckImageShape(instance_id, "Panorama", "instance_id", camera.width, camera.height, 1,
+                            out);
   return out.str();
 }
 

@@ -23,10 +23,10 @@ constexpr std::uint64_t SplitMix64(std::uint64_t x) {
 // index (0 <= index < 2^32) occupies the low bits, so (stream, index) pairs never coincide.
 namespace streams {
 inline constexpr std::uint64_t kFrame = 0;  // per trajectory frame: lasers, then degradations.
-inline constexpr std::uint64_t kSettling = 0x5e771e5e771e0001ull;   // clutter physics.
-inline constexpr std::uint64_t kOdometry = 0x0d0e7e50d0e70002ull;   // odometry noise, per lap.
-inline constexpr std::uint64_t kDetector = 0xde7ec7ed00000000ull;   // per detector of a run.
-inline constexpr std::uint64_t kLocalizer = 0x10ca112e00000000ull;  // per localizer of a run.
+inline constexpr std::uint64_t kSettling = 0x5e771e5e771e0001ull;    // clutter physics.
+inline constexpr std::uint64_t kOdometry = 0x0d0e7e50d0e70002ull;    // odometry noise, per lap.
+inline constexpr std::uint64_t kDetector = 0xde7ec7ed00000000ull;    // per detector of a run.
+inline constexpr std::uint64_t kLocalizer = 0x10ca112e00000000ull;   // per localizer of a run.
 inline constexpr std::uint64_t kDepthViews = 0xde97450000000000ull;  // sr-eval: per view.
 }  // namespace streams
 

@@ -9,10 +9,13 @@
 #include <opencv2/imgproc.hpp>
 #include <set>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 #include "core/error.h"
 #include "core/opencv_bridge.h"
 #include "core/validation.h"
+#include "depth/baselines.h"
 #include "depth/internal/energies.h"
 
 namespace semloc::depth {
@@ -42,7 +45,10 @@ template <typename Energy>
 SuperResolutionResult Minimise(const Energy& energy, const SparseDepth& depth,
                                const MrfOptions& options, const Image<float>* initial) {
   const auto start = std::chrono::steady_clock::now();
-  const Image<float> first = initial != nullptr ? *initial : InterpolateNearest(depth);
+  const Image<float> first = initial != nullptr ? *initial
+                                                : (options.start == MrfOptions::Start::kLinear
+                                                       ? InterpolateLinear(depth)
+                                                       : InterpolateNearest(depth));
   Vector y(static_cast<Eigen::Index>(first.data.size()));
   for (size_t i = 0; i < first.data.size(); ++i) y[i] = first.data[i];
   LBFGSpp::LBFGSParam<double> param;
@@ -70,6 +76,53 @@ SuperResolutionResult Minimise(const Energy& energy, const SparseDepth& depth,
   for (size_t i = 0; i < result.depth_m.data.size(); ++i) {
     result.depth_m.data[i] = static_cast<float>(y[i]);
   }
+  result.ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+// The image and measurements at half resolution: coarse pixel (U, V) covers fine pixels
+// (2U..2U+1, 2V..2V+1); where several measurements fall into one, the nearest is kept (as
+// registration does).
+std::pair<ImageRgb8, SparseDepth> Halve(const ImageRgb8& rgb, const SparseDepth& depth) {
+  const int width = (depth.width + 1) / 2, height = (depth.height + 1) / 2;
+  ImageRgb8 coarse_rgb(width, height, 3);
+  cv::Mat coarse = cv_bridge::AsMat(coarse_rgb);
+  cv::resize(cv_bridge::AsMat(rgb), coarse, cv::Size(width, height), 0, 0, cv::INTER_AREA);
+  std::vector<float> nearest(static_cast<size_t>(width) * height, 0.0f);
+  for (size_t m = 0; m < depth.pixels.size(); ++m) {
+    const int u = depth.pixels[m] % depth.width, v = depth.pixels[m] / depth.width;
+    float& d = nearest[static_cast<size_t>(v / 2) * width + u / 2];
+    if (d == 0.0f || depth.depth_m[m] < d) d = depth.depth_m[m];
+  }
+  SparseDepth coarse_depth{width, height, {}, {}};
+  for (size_t p = 0; p < nearest.size(); ++p) {
+    if (nearest[p] > 0.0f) {
+      coarse_depth.pixels.push_back(static_cast<int>(p));
+      coarse_depth.depth_m.push_back(nearest[p]);
+    }
+  }
+  return {std::move(coarse_rgb), std::move(coarse_depth)};
+}
+
+// Minimise at `levels` pyramid levels, coarsest first (MrfOptions::pyramid_levels).
+template <typename MakeEnergy>
+SuperResolutionResult SolvePyramid(const ImageRgb8& rgb, const SparseDepth& depth,
+                                   const MrfOptions& options, const Image<float>* initial,
+                                   int levels, const MakeEnergy& make_energy) {
+  if (initial != nullptr || levels <= 1 || depth.width < 32 || depth.height < 32) {
+    return Minimise(make_energy(rgb, depth, options), depth, options, initial);
+  }
+  const auto start = std::chrono::steady_clock::now();
+  const auto [coarse_rgb, coarse_depth] = Halve(rgb, depth);
+  const SuperResolutionResult coarse =
+      SolvePyramid(coarse_rgb, coarse_depth, options, nullptr, levels - 1, make_energy);
+  Image<float> upsampled(depth.width, depth.height, 1);
+  cv::Mat fine = cv_bridge::AsMat(upsampled);
+  cv::resize(cv_bridge::AsMat(coarse.depth_m), fine, fine.size(), 0, 0, cv::INTER_LINEAR);
+  SuperResolutionResult result =
+      Minimise(make_energy(rgb, depth, options), depth, options, &upsampled);
+  result.coarse_iterations = coarse.iterations + coarse.coarse_iterations;
   result.ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return result;
@@ -111,6 +164,7 @@ std::string MrfOptions::Validate() const {
   RequireFinite(v, max_iterations >= 1, p, "max_iterations", max_iterations, ">= 1");
   RequireFinite(v, tolerance > 0.0, p, "tolerance", tolerance, "> 0");
   RequireFinite(v, history >= 1, p, "history", history, ">= 1");
+  RequireFinite(v, pyramid_levels >= 1, p, "pyramid_levels", pyramid_levels, ">= 1");
   return v;
 }
 
@@ -138,13 +192,19 @@ Image<float> InterpolateNearest(const SparseDepth& depth) {
 SuperResolutionResult SolveMrf(const ImageRgb8& rgb, const SparseDepth& depth,
                                const MrfOptions& options, const Image<float>* initial) {
   CheckInputs(rgb, depth, options, initial);
-  return Minimise(internal::MakeMrfEnergy(rgb, depth, options), depth, options, initial);
+  return SolvePyramid(rgb, depth, options, initial, options.pyramid_levels,
+                      [](const ImageRgb8& x, const SparseDepth& z, const MrfOptions& o) {
+                        return internal::MakeMrfEnergy(x, z, o);
+                      });
 }
 
 SuperResolutionResult SolveDiebelThrun(const ImageRgb8& rgb, const SparseDepth& depth,
                                        const MrfOptions& options, const Image<float>* initial) {
   CheckInputs(rgb, depth, options, initial);
-  return Minimise(internal::MakeDiebelThrunEnergy(rgb, depth, options), depth, options, initial);
+  return SolvePyramid(rgb, depth, options, initial, options.pyramid_levels,
+                      [](const ImageRgb8& x, const SparseDepth& z, const MrfOptions& o) {
+                        return internal::MakeDiebelThrunEnergy(x, z, o);
+                      });
 }
 
 }  // namespace semloc::depth

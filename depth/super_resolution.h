@@ -20,16 +20,28 @@ struct SparseDepth {
   std::string Validate() const;
 };
 
-// Options of the super-resolution MRF (seed 002 eq. 1-3). The paper gives no values; these are
-// semloc's (docs/depth.md).
+// Options of the super-resolution MRF (seed 002 eq. 1-3). The paper gives no values; lambda_m,
+// k and c were chosen with `semloc sr-eval` on held-out rendered office views (docs/depth.md).
 struct MrfOptions {
-  double lambda_m = 0.05;  // Huber threshold of both potentials, metres; > 0.
-  double k = 10.0;         // weight of the data term against smoothness (eq. 3); > 0.
+  double lambda_m = 0.1;  // Huber threshold of both potentials, metres; > 0.
+  double k = 3.0;         // weight of the data term against smoothness (eq. 3); > 0.
   // Edge weights w = exp(-c |x_a - x_b|^2) on RGB in [0, 1]; >= 0 (0: smooth everywhere).
-  double c = 100.0;
+  double c = 300.0;
   int max_iterations = 200;  // L-BFGS iterations, >= 1 (the early stop of the paper).
   double tolerance = 1e-4;   // relative gradient norm at which L-BFGS stops; > 0.
   int history = 6;           // L-BFGS correction pairs, >= 1.
+  // Where L-BFGS starts when no `initial` depth is given: linear interpolation over the
+  // Delaunay triangulation of the measurements (InterpolateLinear; the paper interpolates
+  // quadratically), or the nearest measurement's depth (InterpolateNearest). From nearest
+  // depths the false steps between measurements take hundreds more iterations to smooth out.
+  enum class Start { kLinear, kNearest };
+  Start start = Start::kLinear;
+  // Coarse to fine (without `initial`): the same energy is first minimised on images halved
+  // pyramid_levels - 1 times, each result upsampled as the next finer level's start; the
+  // coarsest level starts from `start`. Smoothness then spreads across the image in few
+  // iterations, which a second-order MRF at full resolution needs thousands for
+  // (docs/depth.md). Levels stop halving below 16 pixels; 1 = full resolution only; >= 1.
+  int pyramid_levels = 3;
 
   // Every violated constraint, one per line ("MrfOptions.k = 0: must be > 0"), or "".
   std::string Validate() const;
@@ -37,10 +49,11 @@ struct MrfOptions {
 
 // A dense depth image and how it was found.
 struct SuperResolutionResult {
-  Image<float> depth_m;  // one channel, the image's size.
-  int iterations = 0;
-  double objective = 0.0;  // the minimised energy.
-  bool converged = false;  // stopped by the tolerance rather than the iteration cap.
+  Image<float> depth_m;       // one channel, the image's size.
+  int iterations = 0;         // L-BFGS iterations at full resolution.
+  int coarse_iterations = 0;  // at the coarser pyramid levels, summed.
+  double objective = 0.0;     // the minimised energy.
+  bool converged = false;     // stopped by the tolerance rather than the iteration cap.
   double ms = 0.0;
 };
 
@@ -51,8 +64,8 @@ Image<float> InterpolateNearest(const SparseDepth& depth);
 // Seed 002 eq. 1-3: minimises k sum_L h(y - z) + sum_I [w^v h(2 y_ij - y_i,j-1 - y_i,j+1)
 // + w^h h(2 y_ij - y_i-1,j - y_i+1,j)] over the depths y of every pixel by L-BFGS (LBFGSpp)
 // with the analytic gradient, from `initial` (e.g. the previous frame's result) or, if null,
-// InterpolateNearest. Second differences only where both neighbours exist. Throws InputError
-// if the options or `depth` are invalid, `rgb` is not the depth's size or `initial` is.
+// options.start's interpolation. Second differences only where both neighbours exist. Throws
+// InputError if the options or `depth` are invalid, `rgb` is not the depth's size or `initial` is.
 SuperResolutionResult SolveMrf(const ImageRgb8& rgb, const SparseDepth& depth,
                                const MrfOptions& options, const Image<float>* initial = nullptr);
 

@@ -12,18 +12,22 @@ add_library(semloc_harness
   internal/detect_eval_picture.cpp internal/detect_eval_picture.h
   internal/locate_picture.cpp internal/locate_picture.h
   internal/loop_localizer.cpp internal/loop_localizer.h
+  internal/sr_metrics.cpp internal/sr_metrics.h
+  internal/sr_pictures.cpp internal/sr_pictures.h
   internal/timing.h
   locate_job.cpp locate_job.h
   loop_outputs.cpp loop_outputs.h
   render_job.cpp render_job.h
   report.cpp report.h
   scene_file.cpp scene_file.h
+  sr_eval.cpp sr_eval.h
   templates.cpp templates.h
   validate_job.cpp validate_job.h
 )
 add_library(semloc::harness ALIAS semloc_harness)
 target_link_libraries(semloc_harness
   PUBLIC semloc::core semloc::scenes semloc::localization semloc::detection semloc::recognition
+         semloc::depth
   PRIVATE semloc::sim opencv_core opencv_imgproc opencv_imgcodecs yaml-cpp
           nlohmann_json::nlohmann_json)
 semloc_precompile(semloc_harness)

@@ -4,11 +4,13 @@
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
 #include <sstream>
 #include <system_error>
 
 #include "core/dataset.h"
 #include "core/error.h"
+#include "depth/registration.h"
 #include "sim/degradation.h"
 #include "sim/episode.h"
 
@@ -88,6 +90,29 @@ class PartialFolder {
   bool released_ = false;
 };
 
+// The frame's tilting sweep registered into its camera image (depth/registration.h): z-depth at
+// the pixels points land on, NaN elsewhere. The sweep starts at the frame, as the image does.
+void AddLaserDepth(const DatasetMeta& meta, Frame& frame) {
+  size_t tilting = 0;
+  while (tilting < meta.lasers.size() &&
+         !std::holds_alternative<TiltingLaserModel>(meta.lasers[tilting].model)) {
+    ++tilting;
+  }
+  CameraFrame& camera = *frame.camera;
+  depth::RegistrationGeometry geometry;
+  geometry.camera = meta.camera_sensor->intrinsics;
+  geometry.T_robot_camera = meta.camera_sensor->T_robot_camera();
+  geometry.T_world_robot_at_image = frame.T_world_robot;
+  geometry.T_world_scan = frame.T_world_robot;
+  geometry.camera_depth_m = DepthFromRange(camera.image.camera, camera.image.range);
+  const depth::SparseDepth sparse = depth::RegisterScan(frame.scans.at(tilting), geometry).depth;
+  camera.laser_depth_m =
+      ImageF32(sparse.width, sparse.height, 1, std::numeric_limits<float>::quiet_NaN());
+  for (size_t m = 0; m < sparse.pixels.size(); ++m) {
+    camera.laser_depth_m.data[static_cast<size_t>(sparse.pixels[m])] = sparse.depth_m[m];
+  }
+}
+
 }  // namespace
 
 std::string DatasetJobOptions::Validate() const {
@@ -148,7 +173,8 @@ DatasetJobSummary RunDatasetJob(const scenes::SceneDescription& scene, const fs:
                                                   .seed = options.seed,
                                                   .width = options.width,
                                                   .height = options.height,
-                                                  .degrade = options.degrade});
+                                                  .degrade = options.degrade,
+                                                  .render_camera = options.camera});
   const int num_frames = episode.num_frames();
   DatasetJobSummary summary;
   summary.settled_clutter = episode.settled_clutter();
@@ -166,6 +192,10 @@ DatasetJobSummary RunDatasetJob(const scenes::SceneDescription& scene, const fs:
   const DegradationModel degradation = options.degrade ? settled.degradations : DegradationModel{};
   meta.degradation = DegradationEntries(degradation);
   summary.degraded = !degradation.IsIdentity();
+  if (options.camera && settled.sensors.camera) {
+    meta.camera_sensor = settled.sensors.camera;
+    meta.camera_laser_depth = settled.sensors.tilting_laser.has_value();
+  }
   ThrowIfInvalid(meta.Validate());
 
   // The pid keeps concurrent shards writing into one parent folder apart.
@@ -179,7 +209,9 @@ DatasetJobSummary RunDatasetJob(const scenes::SceneDescription& scene, const fs:
   int to_write = 0;
   for (int i = options.shard_index; i < num_frames; i += options.shard_count) ++to_write;
   for (int i = options.shard_index; i < num_frames; i += options.shard_count) {
-    WriteDatasetFrame(partial.path(), meta, episode.FrameAt(i + 1));
+    Frame frame = episode.FrameAt(i + 1);
+    if (meta.camera_laser_depth) AddLaserDepth(meta, frame);
+    WriteDatasetFrame(partial.path(), meta, frame);
     ++summary.frames_written;
     if (options.progress) options.progress(summary.frames_written, to_write);
   }
@@ -204,6 +236,7 @@ DatasetJobSummary RunDatasetJob(const scenes::SceneDescription& scene, const fs:
   }
 
   summary.dir = dir;
+  summary.camera = meta.camera_sensor.has_value();
   summary.frames_total = num_frames;
   summary.shard_index = options.shard_index;
   summary.shard_count = options.shard_count;

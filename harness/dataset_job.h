@@ -33,6 +33,9 @@ struct DatasetJobOptions {
   // Apply the scene's `degradations:` to rgb/ (per-run override; other per-run sensor changes
   // are a five-line scene that includes this one and overrides `sensors:`).
   bool degrade = true;
+  // Write the perspective camera's frames to camera/ when the scene has sensors.camera, with
+  // the tilting laser registered into them (camera/laser_depth/) when it has one too.
+  bool camera = true;
   // Written to meta.json.
   std::string semloc_version = "unknown";
   // Called after each frame this shard writes with (frames written, frames this shard
@@ -55,6 +58,7 @@ struct DatasetJobSummary {
   std::vector<std::string> laser_folders;  // scan folders, e.g. {"scan"}; empty without lasers.
   bool settled_clutter = false;
   bool degraded = false;  // image degradations were applied to rgb/.
+  bool camera = false;    // camera/ holds the perspective camera's frames.
 };
 
 // Generates a `semloc-dataset/1` dataset (core/dataset.h) of `scene` into `out`: settles the

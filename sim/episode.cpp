@@ -219,6 +219,12 @@ Frame Episode::Impl::Make(int step) {
   }
   frame.panorama = std::move(rendered.panorama);
   frame.annotations = std::move(rendered.annotations);
+  if (options.render_camera && simulator->has_camera()) {
+    RenderedCameraFrame image = simulator->RenderCamera(frame.T_world_robot);
+    frame.camera = CameraFrame{.image = std::move(image.image),
+                               .annotations = std::move(image.annotations),
+                               .laser_depth_m = {}};
+  }
   return frame;
 }
 
@@ -278,8 +284,9 @@ const ObjectMap& Episode::object_map() const { return impl_->map; }
 void Episode::SetOutputs(bool degrade, bool cast_lasers, bool visible_fraction) {
   Impl& m = *impl_;
   if (m.simulator) {
-    throw std::logic_error("Episode::SetOutputs after the first frame: the frames made so far "
-                           "would differ from the rest");
+    throw std::logic_error(
+        "Episode::SetOutputs after the first frame: the frames made so far "
+        "would differ from the rest");
   }
   m.options.degrade = degrade;
   m.options.cast_lasers = cast_lasers;

@@ -39,6 +39,10 @@ struct EpisodeOptions {
   // Count each landmark's visible fraction for the annotations (one extra render per landmark in
   // view); off, a landmark with any visible pixel has visible fraction 1.
   bool visible_fraction = true;
+  // Render the scene's perspective camera (sensors.camera) into Frame::camera, with its
+  // annotations (its laser depth stays empty: registration is the depth module's). Ignored when
+  // the scene has no camera. The camera draws nothing random, so other outputs do not change.
+  bool render_camera = false;
 
   // Every violated constraint, one per line, or "" if valid.
   std::string Validate() const;

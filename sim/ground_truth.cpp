@@ -4,6 +4,19 @@
 #include <cmath>
 
 namespace semloc::sim {
+namespace {
+
+// visible / unoccluded pixels of `instance_id`, 0 when either is 0 (landmarks missing from the
+// map cover nothing).
+double VisibleFraction(long visible, const std::map<int, long>& unoccluded_pixels,
+                       int instance_id) {
+  const auto it = unoccluded_pixels.find(instance_id);
+  const long unoccluded = it == unoccluded_pixels.end() ? 0 : it->second;
+  if (visible <= 0 || unoccluded <= 0) return 0.0;
+  return std::min(1.0, static_cast<double>(visible) / static_cast<double>(unoccluded));
+}
+
+}  // namespace
 
 std::optional<std::pair<int, int>> CircularColumnSpan(const std::vector<bool>& occupied) {
   const int n = static_cast<int>(occupied.size());
@@ -87,12 +100,8 @@ FrameAnnotations ComputeAnnotations(const ObjectMap& map, const Panorama& panora
       const auto span = CircularColumnSpan(c.columns);
       annotation.box = {span->first, c.min_row, span->second, c.max_row};
     }
-    const auto it = unoccluded_pixels.find(landmark.instance_id);
-    const long unoccluded = it == unoccluded_pixels.end() ? 0 : it->second;
-    if (c.pixels > 0 && unoccluded > 0) {
-      annotation.visible_fraction =
-          std::min(1.0, static_cast<double>(c.pixels) / static_cast<double>(unoccluded));
-    }
+    annotation.visible_fraction =
+        VisibleFraction(c.pixels, unoccluded_pixels, landmark.instance_id);
     annotations.landmarks.push_back(std::move(annotation));
   }
   return annotations;
@@ -136,12 +145,8 @@ CameraAnnotations ComputeCameraAnnotations(const ObjectMap& map, const CameraIma
     const Coverage& c = coverage[landmark.instance_id];
     annotation.visible_pixels = static_cast<int>(c.pixels);
     if (c.pixels > 0) annotation.box = {c.u0, c.v0, c.u1, c.v1};
-    const auto it = unoccluded_pixels.find(landmark.instance_id);
-    const long unoccluded = it == unoccluded_pixels.end() ? 0 : it->second;
-    if (c.pixels > 0 && unoccluded > 0) {
-      annotation.visible_fraction =
-          std::min(1.0, static_cast<double>(c.pixels) / static_cast<double>(unoccluded));
-    }
+    annotation.visible_fraction =
+        VisibleFraction(c.pixels, unoccluded_pixels, landmark.instance_id);
     annotations.landmarks.push_back(std::move(annotation));
   }
   return annotations;

@@ -56,14 +56,6 @@ void SetMatrixUniforms(GLint model_location, GLint normal_location, const FrameI
   glUniformMatrix3fv(normal_location, 1, GL_FALSE, frame.normal_matrix.data());
 }
 
-// The robot frame R (on the floor) in W.
-Eigen::Isometry3d WorldFromRobot(const Pose2& pose) {
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear() = Eigen::AngleAxisd(pose.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  T.translation() = Eigen::Vector3d(pose.x, pose.y, 0.0);
-  return T;
-}
-
 void SetCulling(bool cull, bool& culling) {
   if (cull == culling) return;
   cull ? glEnable(GL_CULL_FACE) : glDisable(GL_CULL_FACE);
@@ -140,7 +132,7 @@ struct PanoramaRenderer::Impl {
     context.MakeCurrent();
     const Eigen::Isometry3d T_robot_camera = sensor.T_robot_camera();
     camera_atlas.Prepare(sensor.intrinsics, T_robot_camera.linear(), options);
-    const Eigen::Isometry3d T_world_camera = WorldFromRobot(pose) * T_robot_camera;
+    const Eigen::Isometry3d T_world_camera = CameraPoseInWorld(pose, sensor);
     const auto read = DrawAndReadBack(camera_atlas, T_world_camera.translation(), pose.yaw);
     // The atlas is the image upside down (GL's rows count from the bottom).
     const PinholeCamera& camera = sensor.intrinsics;
@@ -302,8 +294,7 @@ struct PanoramaRenderer::Impl {
     context.MakeCurrent();
     const Eigen::Isometry3d T_robot_camera = sensor.T_robot_camera();
     camera_atlas.Prepare(sensor.intrinsics, T_robot_camera.linear(), options);
-    return CountLandmarks(camera_atlas, (WorldFromRobot(pose) * T_robot_camera).translation(),
-                          pose.yaw);
+    return CountLandmarks(camera_atlas, CameraPoseInWorld(pose, sensor).translation(), pose.yaw);
   }
 
   // Every landmark drawn alone into `target`'s views from `centre` turned by `yaw`, its pixels

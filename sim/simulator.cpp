@@ -64,7 +64,7 @@ RenderedCameraFrame Simulator::RenderCamera(const Pose2& T_world_robot) {
     throw InputError(Problem{.file = impl_->scene_file,
                              .key = "sensors.camera",
                              .value = "missing",
-                             .expected = "a perspective camera to render"});
+                             .expected = "expected a perspective camera to render"});
   }
   const CameraSensor& sensor = *impl_->camera;
   RenderedCameraFrame frame;

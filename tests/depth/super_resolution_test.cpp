@@ -172,6 +172,47 @@ TEST(SolveMrf, StartsFromAGivenDepthAndStopsAtTheIterationCap) {
   EXPECT_LE(warm.iterations, 3);
 }
 
+TEST(SolveMrf, CoarseToFineReachesALowerEnergyInTheSameIterations) {
+  // Two slanted planes as above at 320 x 200, measured on every 15th row and column: at full
+  // resolution alone, smoothness spreads too slowly across the gaps in 60 iterations.
+  const int width = 320, height = 200;
+  ImageRgb8 rgb(width, height, 3);
+  Image<float> truth(width, height, 1);
+  SparseDepth depth{width, height, {}, {}};
+  for (int v = 0; v < height; ++v) {
+    for (int u = 0; u < width; ++u) {
+      const bool left = u < width / 2;
+      const double x = u / 100.0, y = v / 100.0;
+      truth.at(u, v) = static_cast<float>(left ? 2.0 + 0.4 * x : 4.0 - 0.3 * x + 0.2 * y);
+      for (int c = 0; c < 3; ++c) rgb.at(u, v, c) = left ? 60 : 200;
+      if (u % 15 == 7 && v % 15 == 7) {
+        depth.pixels.push_back(v * width + u);
+        depth.depth_m.push_back(truth.at(u, v));
+      }
+    }
+  }
+  const auto rmse = [&](const Image<float>& estimate) {
+    double sum = 0.0;
+    for (size_t i = 0; i < truth.data.size(); ++i) {
+      sum += std::pow(estimate.data[i] - truth.data[i], 2);
+    }
+    return std::sqrt(sum / truth.data.size());
+  };
+  MrfOptions options;
+  options.max_iterations = 60;
+  options.tolerance = 1e-9;
+  options.start = MrfOptions::Start::kNearest;
+  options.pyramid_levels = 1;
+  const SuperResolutionResult single = SolveMrf(rgb, depth, options);
+  options.pyramid_levels = 3;
+  const SuperResolutionResult pyramid = SolveMrf(rgb, depth, options);
+  EXPECT_GT(pyramid.coarse_iterations, 0);
+  EXPECT_EQ(single.coarse_iterations, 0);
+  EXPECT_LT(pyramid.objective, single.objective);
+  EXPECT_LT(rmse(pyramid.depth_m), 0.5 * rmse(single.depth_m))
+      << rmse(pyramid.depth_m) << " vs " << rmse(single.depth_m);
+}
+
 TEST(InterpolateNearest, TakesTheNearestMeasurement) {
   SparseDepth depth;
   depth.width = 10;
@@ -188,6 +229,7 @@ TEST(SuperResolutionInput, ReportsEveryBadOptionAndMeasurement) {
   MrfOptions options;
   options.k = 0.0;
   options.lambda_m = -1.0;
+  options.pyramid_levels = 0;
   SparseDepth depth;
   depth.width = 4;
   depth.height = 4;
@@ -200,6 +242,7 @@ TEST(SuperResolutionInput, ReportsEveryBadOptionAndMeasurement) {
   } catch (const InputError& e) {
     EXPECT_THAT(e.what(), HasSubstr("MrfOptions.k = 0: must be > 0"));
     EXPECT_THAT(e.what(), HasSubstr("MrfOptions.lambda_m = -1: must be > 0 (metres)"));
+    EXPECT_THAT(e.what(), HasSubstr("MrfOptions.pyramid_levels = 0: must be >= 1"));
     EXPECT_THAT(e.what(), HasSubstr("SparseDepth.pixels[1] = 99: must be a pixel of the image"));
   }
 }

@@ -10,6 +10,7 @@ semloc_add_test(harness_test
 # live and on a replay, kidnapping, the grid localizer, visibility against the renderer.
 semloc_add_test(harness_gl_test
   SOURCES
+    camera_dataset_test.cpp
     closed_loop_test.cpp
     dataset_test.cpp
     detect_eval_test.cpp
@@ -17,6 +18,7 @@ semloc_add_test(harness_gl_test
     kidnap_test.cpp
     live_replay_test.cpp
     localizer_modes_test.cpp
+    sr_eval_test.cpp
     visibility_test.cpp
   LIBS semloc::harness semloc::cli semloc::sim semloc::localization semloc::scenes
        semloc::recognition semloc::core

@@ -1,0 +1,359 @@
+#include "harness/sr_eval.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <sstream>
+
+#include "core/angles.h"
+#include "core/camera_image.h"
+#include "core/error.h"
+#include "core/random.h"
+#include "core/validation.h"
+#include "depth/registration.h"
+#include "harness/internal/sr_metrics.h"
+#include "harness/internal/sr_pictures.h"
+#include "harness/internal/timing.h"
+#include "harness/scene_file.h"
+#include "sim/laser.h"
+#include "sim/robot.h"
+#include "sim/simulator.h"
+
+namespace semloc::harness {
+namespace fs = std::filesystem;
+using internal::ErrorSums;
+
+std::string SrEvalOptions::Validate() const {
+  std::string v;
+  const std::string p = "SrEvalOptions";
+  RequireFinite(v, views >= 1, p, "views", views, ">= 1");
+  RequireFinite(v, held_out_fraction >= 0.0 && held_out_fraction <= 0.9, p, "held_out_fraction",
+                held_out_fraction, "in [0, 0.9]");
+  RequireFinite(v, min_points > 0, p, "min_points", min_points, "> 0");
+  RequireFinite(v, edge_jump_m > 0.0, p, "edge_jump_m", edge_jump_m, "> 0 (metres)");
+  RequireFinite(v, edge_jump_fraction >= 0.0, p, "edge_jump_fraction", edge_jump_fraction, ">= 0");
+  RequireFinite(v, edge_radius_px >= 0, p, "edge_radius_px", edge_radius_px, ">= 0 (pixels)");
+  RequireFinite(v, planar_tolerance_m > 0.0, p, "planar_tolerance_m", planar_tolerance_m,
+                "> 0 (metres)");
+  RequireFinite(v, pictures >= 0, p, "pictures", pictures, ">= 0");
+  if (out.empty()) v += "SrEvalOptions.out is empty: expected an output folder\n";
+  return v + mrf.Validate() + filters.Validate() + normals.Validate();
+}
+
+const std::vector<std::string>& SrMethods() {
+  static const std::vector<std::string> methods = {"nearest", "linear",       "joint_bilateral",
+                                                   "guided",  "diebel_thrun", "mrf"};
+  return methods;
+}
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+struct MethodResult {
+  ImageF32 depth;
+  double ms = 0.0;
+  int iterations = 0;
+};
+
+MethodResult RunMethod(const std::string& method, const ImageRgb8& rgb,
+                       const depth::SparseDepth& input, const SrEvalOptions& options) {
+  const auto start = internal::Clock::now();
+  MethodResult result;
+  if (method == "nearest") {
+    result.depth = depth::InterpolateNearest(input);
+  } else if (method == "linear") {
+    result.depth = depth::InterpolateLinear(input);
+  } else if (method == "joint_bilateral") {
+    result.depth = depth::JointBilateralUpsample(rgb, input, options.filters);
+  } else if (method == "guided") {
+    result.depth = depth::GuidedUpsample(rgb, input, options.filters);
+  } else {
+    depth::SuperResolutionResult solved = method == "mrf"
+                                              ? depth::SolveMrf(rgb, input, options.mrf)
+                                              : depth::SolveDiebelThrun(rgb, input, options.mrf);
+    result.depth = std::move(solved.depth_m);
+    result.iterations = solved.iterations;
+  }
+  result.ms = internal::MsSince(start);
+  return result;
+}
+
+// Moves a seeded share of `all`'s points into `held_out`, the rest into `input`.
+void Split(const depth::SparseDepth& all, double fraction, std::mt19937_64& rng,
+           depth::SparseDepth& input, depth::SparseDepth& held_out) {
+  input = held_out = depth::SparseDepth{all.width, all.height, {}, {}};
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  for (size_t i = 0; i < all.pixels.size(); ++i) {
+    depth::SparseDepth& to = uniform(rng) < fraction ? held_out : input;
+    to.pixels.push_back(all.pixels[i]);
+    to.depth_m.push_back(all.depth_m[i]);
+  }
+}
+
+const scenes::SceneDescription& CheckScene(const scenes::SceneDescription& scene) {
+  std::vector<Problem> problems;
+  const std::string file = scene.source_file.string();
+  const auto missing = [&](const char* key, const char* what) {
+    problems.push_back(Problem{.file = file, .key = key, .value = "missing", .expected = what});
+  };
+  if (!scene.sensors.camera)
+    missing("sensors.camera", "expected a perspective camera to upsample for");
+  if (!scene.sensors.tilting_laser)
+    missing("sensors.tilting_laser", "expected the laser to upsample");
+  if (!scene.trajectory)
+    missing("trajectory", "expected waypoints: the views are taken along them");
+  if (!problems.empty()) throw InputError(std::move(problems));
+  return scene;
+}
+
+// Per-method sums over every view.
+struct MethodTotals {
+  ErrorSums all, edge, held_out;
+  double normal_median = 0.0, normal_under_10 = 0.0, planar_median = 0.0, ms = 0.0;
+  int planar_views = 0;
+};
+
+std::string Number(double value, int decimals) {
+  if (!std::isfinite(value)) return "nan";
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(decimals) << value;
+  return out.str();
+}
+
+std::string RowsCsv(const std::vector<SrRow>& rows) {
+  std::ostringstream out;
+  out << "method,view,rmse_m,mae_m,edge_rmse_m,edge_mae_m,held_out_rmse_m,held_out_mae_m,"
+         "normal_median_deg,normal_under_10_pct,planar_normal_median_deg,ms,iterations\n";
+  for (const SrRow& r : rows) {
+    out << r.method << "," << r.view << "," << Number(r.rmse_m, 5) << "," << Number(r.mae_m, 5)
+        << "," << Number(r.edge_rmse_m, 5) << "," << Number(r.edge_mae_m, 5) << ","
+        << Number(r.held_out_rmse_m, 5) << "," << Number(r.held_out_mae_m, 5) << ","
+        << Number(r.normal_median_deg, 2) << "," << Number(r.normal_under_10_pct, 1) << ","
+        << Number(r.planar_normal_median_deg, 2) << "," << Number(r.ms, 1) << "," << r.iterations
+        << "\n";
+  }
+  return out.str();
+}
+
+std::string MethodsCsv(const std::vector<SrMethodSummary>& methods) {
+  std::ostringstream out;
+  out << "method,rmse_m,mae_m,edge_rmse_m,held_out_rmse_m,normal_median_deg,"
+         "normal_under_10_pct,planar_normal_median_deg,mean_ms\n";
+  for (const SrMethodSummary& m : methods) {
+    out << m.method << "," << Number(m.rmse_m, 5) << "," << Number(m.mae_m, 5) << ","
+        << Number(m.edge_rmse_m, 5) << "," << Number(m.held_out_rmse_m, 5) << ","
+        << Number(m.normal_median_deg, 2) << "," << Number(m.normal_under_10_pct, 1) << ","
+        << Number(m.planar_normal_median_deg, 2) << "," << Number(m.mean_ms, 1) << "\n";
+  }
+  return out.str();
+}
+
+}  // namespace
+
+namespace {
+
+// One rendered view with its registered laser depths, ready to score.
+struct ViewData {
+  int frame = 0;
+  Pose2 pose;
+  CameraImage image;
+  ImageF32 truth;  // z-depth.
+  depth::RegisteredDepth registered;
+  depth::SparseDepth input, held_out;
+};
+
+// The scoring of every method on one view; appends its rows and adds to the totals.
+void ScoreView(int view, const ViewData& data, const SrEvalOptions& options,
+               std::vector<MethodTotals>& totals, SrEvalSummary& summary) {
+  const PinholeCamera& camera = data.image.camera;
+  const SceneRepresentation truth =
+      depth::MakeSceneRepresentation(data.image.rgb, data.truth, camera, options.normals);
+  internal::MaskOptions mask_options;
+  mask_options.edge_jump_m = options.edge_jump_m;
+  mask_options.edge_jump_fraction = options.edge_jump_fraction;
+  mask_options.edge_radius_px = options.edge_radius_px;
+  mask_options.normal_radius_px = options.normals.radius_px;
+  mask_options.planar_tolerance_m = options.planar_tolerance_m;
+  const internal::ScoringMasks masks =
+      internal::MakeScoringMasks(data.truth, truth, data.input, mask_options);
+  summary.scored_pixels += cv::countNonZero(masks.scored);
+  summary.edge_pixels += cv::countNonZero(masks.edge);
+  summary.planar_pixels += cv::countNonZero(masks.planar);
+  summary.held_out_points += static_cast<long>(data.held_out.pixels.size());
+  const std::vector<std::string>& methods = SrMethods();
+  MethodResult nearest, mrf;
+  SceneRepresentation mrf_scene;
+  for (size_t m = 0; m < methods.size(); ++m) {
+    MethodResult result = RunMethod(methods[m], data.image.rgb, data.input, options);
+    const SceneRepresentation estimated =
+        depth::MakeSceneRepresentation(data.image.rgb, result.depth, camera, options.normals);
+    const ErrorSums all = internal::DepthErrors(result.depth, data.truth, masks.scored);
+    const ErrorSums edge = internal::DepthErrors(result.depth, data.truth, masks.edge);
+    const ErrorSums held_out = internal::HeldOutErrors(result.depth, data.held_out);
+    const internal::NormalErrors normals =
+        internal::CompareNormals(estimated.normals, truth.normals, masks.scored, masks.planar);
+    SrRow row{.method = methods[m],
+              .view = view,
+              .rmse_m = all.Rmse(),
+              .mae_m = all.Mae(),
+              .edge_rmse_m = edge.Rmse(),
+              .edge_mae_m = edge.Mae(),
+              .held_out_rmse_m = held_out.Rmse(),
+              .held_out_mae_m = held_out.Mae(),
+              .normal_median_deg = normals.median_deg,
+              .normal_under_10_pct = normals.under_10_pct,
+              .planar_normal_median_deg = normals.planar_median_deg,
+              .ms = result.ms,
+              .iterations = result.iterations};
+    summary.rows.push_back(row);
+    MethodTotals& t = totals[m];
+    t.all.Merge(all);
+    t.edge.Merge(edge);
+    t.held_out.Merge(held_out);
+    t.normal_median += std::isfinite(normals.median_deg) ? normals.median_deg : 0.0;
+    t.normal_under_10 += std::isfinite(normals.under_10_pct) ? normals.under_10_pct : 0.0;
+    if (std::isfinite(normals.planar_median_deg)) {
+      t.planar_median += normals.planar_median_deg;
+      ++t.planar_views;
+    }
+    t.ms += result.ms;
+    if (methods[m] == "nearest") nearest = std::move(result);
+    if (methods[m] == "mrf") {
+      mrf = std::move(result);
+      mrf_scene = estimated;
+    }
+  }
+  if (view < options.pictures) {
+    std::ostringstream prefix;
+    prefix << "view_" << std::setw(3) << std::setfill('0') << view;
+    internal::WriteSrPictures(options.out / prefix.str(), {.rgb = &data.image.rgb,
+                                                           .input = &data.input,
+                                                           .held_out = &data.held_out,
+                                                           .truth = &data.truth,
+                                                           .initial = &nearest.depth,
+                                                           .mrf = &mrf.depth,
+                                                           .mrf_normals = &mrf_scene.normals,
+                                                           .scored = &masks.scored});
+  }
+}
+
+std::vector<SrMethodSummary> Summaries(const std::vector<MethodTotals>& totals, int views) {
+  std::vector<SrMethodSummary> methods;
+  for (size_t m = 0; m < totals.size(); ++m) {
+    const MethodTotals& t = totals[m];
+    methods.push_back(
+        {.method = SrMethods()[m],
+         .rmse_m = t.all.Rmse(),
+         .mae_m = t.all.Mae(),
+         .edge_rmse_m = t.edge.Rmse(),
+         .held_out_rmse_m = t.held_out.Rmse(),
+         .normal_median_deg = t.normal_median / views,
+         .normal_under_10_pct = t.normal_under_10 / views,
+         .planar_normal_median_deg = t.planar_views == 0 ? kNaN : t.planar_median / t.planar_views,
+         .mean_ms = t.ms / views});
+  }
+  return methods;
+}
+
+}  // namespace
+
+SrEvalSummary RunSrEval(const SrEvalOptions& options) {
+  ThrowIfInvalid(options.Validate());
+  const SceneFile file = LoadSceneFile(options.scene, options.overrides);
+  const scenes::SceneDescription& scene = CheckScene(file.scene);
+  const sim::RobotPath path = sim::DriveTrajectory(scene);
+  sim::SimulatorOptions sim_options;
+  sim_options.compute_visible_fraction = false;
+  sim::Simulator simulator(scene, sim_options);
+  const sim::LaserScanner scanner(simulator.world());
+  const CameraSensor& sensor = *scene.sensors.camera;
+  fs::create_directories(options.out);
+  fs::remove(options.out / "summary.json");  // written last: present only when complete.
+
+  SrEvalSummary summary;
+  summary.scene_name = scene.name;
+  std::vector<MethodTotals> totals(SrMethods().size());
+  std::ostringstream views_csv;
+  views_csv << "view,frame,x,y,yaw_deg,laser_hits,registered,held_out,occluded,outside,behind\n";
+  const int max_attempts = 20 * options.views;
+  int attempt = 0;
+  while (summary.views < options.views && attempt < max_attempts) {
+    std::mt19937_64 rng(DeriveSeed(options.seed, streams::kDepthViews, attempt++));
+    ViewData data;
+    data.frame =
+        std::uniform_int_distribution<int>(0, static_cast<int>(path.frames.size()) - 1)(rng);
+    data.pose = path.frames[data.frame].T_world_robot;
+    data.pose.yaw = WrapAngle(std::uniform_real_distribution<double>(-kPi, kPi)(rng));
+    data.image = simulator.RenderCamera(data.pose).image;
+    data.truth = DepthFromRange(data.image.camera, data.image.range);
+    const LaserScan scan = scanner.Scan(*scene.sensors.tilting_laser, data.pose, rng);
+    depth::RegistrationGeometry geometry;
+    geometry.camera = sensor.intrinsics;
+    geometry.T_robot_camera = sensor.T_robot_camera();
+    geometry.T_world_robot_at_image = data.pose;
+    geometry.T_world_scan = data.pose;
+    geometry.camera_depth_m = data.truth;
+    data.registered = depth::RegisterScan(scan, geometry);
+    if (data.registered.stats.kept < options.min_points) continue;
+    Split(data.registered.depth, options.held_out_fraction, rng, data.input, data.held_out);
+    const int view = summary.views++;
+    const depth::RegistrationStats& s = data.registered.stats;
+    views_csv << view << "," << data.frame << "," << Number(data.pose.x, 3) << ","
+              << Number(data.pose.y, 3) << "," << Number(RadToDeg(data.pose.yaw), 2) << ","
+              << s.hits << "," << s.kept << "," << data.held_out.pixels.size() << "," << s.occluded
+              << "," << s.outside << "," << s.behind << "\n";
+    ScoreView(view, data, options, totals, summary);
+    if (options.progress) options.progress(summary.views, options.views);
+  }
+  if (summary.views < options.views) {
+    throw InputError(
+        Problem{.file = scene.source_file.string(),
+                .key = "--views",
+                .value = std::to_string(options.views),
+                .expected = "expected views where at least " + std::to_string(options.min_points) +
+                            " laser points register into the camera image; found " +
+                            std::to_string(summary.views) + " in " + std::to_string(max_attempts) +
+                            " tries (is the camera looking where the tilting laser scans?)"});
+  }
+  summary.methods = Summaries(totals, summary.views);
+  std::ofstream(options.out / "sr_eval.csv") << RowsCsv(summary.rows);
+  std::ofstream(options.out / "sr_eval_summary.csv") << MethodsCsv(summary.methods);
+  std::ofstream(options.out / "views.csv") << views_csv.str();
+  std::ofstream(options.out / "summary.json") << SrEvalJson(summary);
+  return summary;
+}
+
+std::string SrEvalJson(const SrEvalSummary& summary) {
+  const auto number = [](double value) -> nlohmann::ordered_json {
+    if (!std::isfinite(value)) return nullptr;
+    return std::round(value * 1e6) / 1e6;
+  };
+  nlohmann::ordered_json methods = nlohmann::ordered_json::array();
+  for (const SrMethodSummary& m : summary.methods) {
+    methods.push_back({{"method", m.method},
+                       {"rmse_m", number(m.rmse_m)},
+                       {"mae_m", number(m.mae_m)},
+                       {"edge_rmse_m", number(m.edge_rmse_m)},
+                       {"held_out_rmse_m", number(m.held_out_rmse_m)},
+                       {"normal_median_deg", number(m.normal_median_deg)},
+                       {"normal_under_10_pct", number(m.normal_under_10_pct)},
+                       {"planar_normal_median_deg", number(m.planar_normal_median_deg)},
+                       {"mean_ms", number(m.mean_ms)}});
+  }
+  nlohmann::ordered_json j;
+  j["scene"] = summary.scene_name;
+  j["views"] = summary.views;
+  j["scored_pixels"] = summary.scored_pixels;
+  j["edge_pixels"] = summary.edge_pixels;
+  j["planar_pixels"] = summary.planar_pixels;
+  j["held_out_points"] = summary.held_out_points;
+  j["methods"] = std::move(methods);
+  return j.dump(1) + "\n";
+}
+
+}  // namespace semloc::harness
