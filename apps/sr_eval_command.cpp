@@ -1,4 +1,6 @@
 #include <iomanip>
+#include <map>
+#include <string>
 
 #include "apps/cli.h"
 #include "apps/command.h"
@@ -30,6 +32,12 @@ class SrEvalCommand : public Command {
         ->capture_default_str();
     sub->add_option("--pictures", options_.pictures, "views drawn as pictures")
         ->capture_default_str();
+    sub->add_option("--warm-step", options_.warm_step_m,
+                    "metres the robot moves after each view for the warm-started MRF (0: skip)")
+        ->capture_default_str();
+    sub->add_option("--warm-iterations", options_.warm_max_iterations,
+                    "iteration cap of the warm-started MRF (0: --max-iterations)")
+        ->capture_default_str();
     sub->add_option("--lambda", options_.mrf.lambda_m, "MRF Huber threshold, metres")
         ->capture_default_str();
     sub->add_option("--k", options_.mrf.k, "MRF data weight (eq. 3)")->capture_default_str();
@@ -40,7 +48,13 @@ class SrEvalCommand : public Command {
         ->capture_default_str();
     sub->add_option("--max-iterations", options_.mrf.max_iterations, "L-BFGS iteration cap")
         ->capture_default_str();
-    sub->add_option("--start", start_, "linear | nearest: where the MRFs' L-BFGS starts")
+    sub->add_option("--pyramid-levels", options_.mrf.pyramid_levels,
+                    "MRFs' coarse-to-fine levels (1 = full resolution only)")
+        ->capture_default_str();
+    sub->add_option("--history", options_.mrf.history, "L-BFGS correction pairs")
+        ->capture_default_str();
+    sub->add_option("--start", start_,
+                    "linear | nearest | first_order: where the MRF's L-BFGS starts")
         ->capture_default_str();
     sub->add_option("--set", options_.overrides, "KEY=VALUE: override a scene key (repeatable)");
     return sub;
@@ -49,23 +63,31 @@ class SrEvalCommand : public Command {
   int Execute(std::ostream& out, std::ostream& err) override {
     options_.scene = scene_;
     options_.out = out_;
-    if (start_ == "nearest" || start_ == "linear") {
-      options_.mrf.start = start_ == "linear" ? depth::MrfOptions::Start::kLinear
-                                              : depth::MrfOptions::Start::kNearest;
-    } else {
-      throw InputError(
-          Problem{.key = "--start", .value = start_, .expected = "expected linear or nearest"});
+    static const std::map<std::string, depth::MrfOptions::Start> kStarts = {
+        {"linear", depth::MrfOptions::Start::kLinear},
+        {"nearest", depth::MrfOptions::Start::kNearest},
+        {"first_order", depth::MrfOptions::Start::kFirstOrder}};
+    const auto start = kStarts.find(start_);
+    if (start == kStarts.end()) {
+      throw InputError(Problem{.key = "--start",
+                               .value = start_,
+                               .expected = "expected linear, nearest or first_order"});
     }
+    options_.mrf.start = start->second;
     options_.progress = ProgressBar(err, "views");
     const std::map<std::string, std::string> flags = {
         {"SrEvalOptions.views", "--views"},
         {"SrEvalOptions.held_out_fraction", "--held-out-fraction"},
         {"SrEvalOptions.pictures", "--pictures"},
+        {"SrEvalOptions.warm_step_m", "--warm-step"},
+        {"SrEvalOptions.warm_max_iterations", "--warm-iterations"},
         {"MrfOptions.lambda_m", "--lambda"},
         {"MrfOptions.k", "--k"},
         {"MrfOptions.c", "--c"},
         {"MrfOptions.tolerance", "--tolerance"},
-        {"MrfOptions.max_iterations", "--max-iterations"}};
+        {"MrfOptions.max_iterations", "--max-iterations"},
+        {"MrfOptions.pyramid_levels", "--pyramid-levels"},
+        {"MrfOptions.history", "--history"}};
     ThrowIfAny(ProblemsNamingFlags(options_.Validate(), flags));
     harness::SrEvalSummary s;
     try {
@@ -93,7 +115,7 @@ class SrEvalCommand : public Command {
  private:
   std::string scene_;
   std::string out_;
-  std::string start_ = "linear";
+  std::string start_ = "first_order";
   harness::SrEvalOptions options_;
 };
 

@@ -45,10 +45,11 @@ template <typename Energy>
 SuperResolutionResult Minimise(const Energy& energy, const SparseDepth& depth,
                                const MrfOptions& options, const Image<float>* initial) {
   const auto start = std::chrono::steady_clock::now();
+  // kFirstOrder's own first-order solve starts from linear interpolation too.
   const Image<float> first = initial != nullptr ? *initial
-                                                : (options.start == MrfOptions::Start::kLinear
-                                                       ? InterpolateLinear(depth)
-                                                       : InterpolateNearest(depth));
+                             : options.start == MrfOptions::Start::kNearest
+                                 ? InterpolateNearest(depth)
+                                 : InterpolateLinear(depth);
   Vector y(static_cast<Eigen::Index>(first.data.size()));
   for (size_t i = 0; i < first.data.size(); ++i) y[i] = first.data[i];
   LBFGSpp::LBFGSParam<double> param;
@@ -192,10 +193,21 @@ Image<float> InterpolateNearest(const SparseDepth& depth) {
 SuperResolutionResult SolveMrf(const ImageRgb8& rgb, const SparseDepth& depth,
                                const MrfOptions& options, const Image<float>* initial) {
   CheckInputs(rgb, depth, options, initial);
-  return SolvePyramid(rgb, depth, options, initial, options.pyramid_levels,
-                      [](const ImageRgb8& x, const SparseDepth& z, const MrfOptions& o) {
-                        return internal::MakeMrfEnergy(x, z, o);
-                      });
+  const auto make_energy = [](const ImageRgb8& x, const SparseDepth& z, const MrfOptions& o) {
+    return internal::MakeMrfEnergy(x, z, o);
+  };
+  if (initial == nullptr && options.start == MrfOptions::Start::kFirstOrder) {
+    const auto start = std::chrono::steady_clock::now();
+    MrfOptions first_order = options;
+    first_order.start = MrfOptions::Start::kLinear;
+    const SuperResolutionResult dt = SolveDiebelThrun(rgb, depth, first_order);
+    SuperResolutionResult result = SolvePyramid(rgb, depth, options, &dt.depth_m, 1, make_energy);
+    result.coarse_iterations = dt.iterations + dt.coarse_iterations;
+    result.ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    return result;
+  }
+  return SolvePyramid(rgb, depth, options, initial, options.pyramid_levels, make_energy);
 }
 
 SuperResolutionResult SolveDiebelThrun(const ImageRgb8& rgb, const SparseDepth& depth,

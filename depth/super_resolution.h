@@ -28,19 +28,24 @@ struct MrfOptions {
   // Edge weights w = exp(-c |x_a - x_b|^2) on RGB in [0, 1]; >= 0 (0: smooth everywhere).
   double c = 300.0;
   int max_iterations = 200;  // L-BFGS iterations, >= 1 (the early stop of the paper).
-  double tolerance = 1e-4;   // relative gradient norm at which L-BFGS stops; > 0.
-  int history = 6;           // L-BFGS correction pairs, >= 1.
-  // Where L-BFGS starts when no `initial` depth is given: linear interpolation over the
-  // Delaunay triangulation of the measurements (InterpolateLinear; the paper interpolates
-  // quadratically), or the nearest measurement's depth (InterpolateNearest). From nearest
-  // depths the false steps between measurements take hundreds more iterations to smooth out.
-  enum class Start { kLinear, kNearest };
-  Start start = Start::kLinear;
+  double tolerance = 3e-4;   // relative gradient norm at which L-BFGS stops; > 0.
+  int history = 4;           // L-BFGS correction pairs, >= 1 (docs/depth.md: speed).
+  // Where L-BFGS starts when no `initial` depth is given. kFirstOrder (the default): the
+  // solution of Diebel-Thrun's first-order energy with these options (SolveDiebelThrun, coarse
+  // to fine, cheap to converge), then the MRF at full resolution from it. kLinear: linear
+  // interpolation over the Delaunay triangulation of the measurements (InterpolateLinear; the
+  // paper interpolates quadratically), coarse to fine. kNearest: the nearest measurement's
+  // depth (InterpolateNearest), coarse to fine. With the early stop the result depends on the
+  // start; on rendered office views the first-order start is both the fastest and the most
+  // accurate (docs/depth.md).
+  enum class Start { kLinear, kNearest, kFirstOrder };
+  Start start = Start::kFirstOrder;
   // Coarse to fine (without `initial`): the same energy is first minimised on images halved
   // pyramid_levels - 1 times, each result upsampled as the next finer level's start; the
   // coarsest level starts from `start`. Smoothness then spreads across the image in few
   // iterations, which a second-order MRF at full resolution needs thousands for
   // (docs/depth.md). Levels stop halving below 16 pixels; 1 = full resolution only; >= 1.
+  // A warm start (`initial`) is solved at full resolution only.
   int pyramid_levels = 3;
 
   // Every violated constraint, one per line ("MrfOptions.k = 0: must be > 0"), or "".

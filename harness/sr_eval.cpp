@@ -15,6 +15,7 @@
 #include "core/random.h"
 #include "core/validation.h"
 #include "depth/registration.h"
+#include "depth/warm_start.h"
 #include "harness/internal/sr_metrics.h"
 #include "harness/internal/sr_pictures.h"
 #include "harness/internal/timing.h"
@@ -40,8 +41,11 @@ std::string SrEvalOptions::Validate() const {
   RequireFinite(v, planar_tolerance_m > 0.0, p, "planar_tolerance_m", planar_tolerance_m,
                 "> 0 (metres)");
   RequireFinite(v, pictures >= 0, p, "pictures", pictures, ">= 0");
+  RequireFinite(v, warm_step_m >= 0.0, p, "warm_step_m", warm_step_m, ">= 0 (metres)");
+  RequireFinite(v, warm_max_iterations >= 0, p, "warm_max_iterations", warm_max_iterations,
+                ">= 0 (0: the MRF's cap)");
   if (out.empty()) v += "SrEvalOptions.out is empty: expected an output folder\n";
-  return v + mrf.Validate() + filters.Validate() + normals.Validate();
+  return v + mrf.Validate() + diebel_thrun.Validate() + filters.Validate() + normals.Validate();
 }
 
 const std::vector<std::string>& SrMethods() {
@@ -73,9 +77,9 @@ MethodResult RunMethod(const std::string& method, const ImageRgb8& rgb,
   } else if (method == "guided") {
     result.depth = depth::GuidedUpsample(rgb, input, options.filters);
   } else {
-    depth::SuperResolutionResult solved = method == "mrf"
-                                              ? depth::SolveMrf(rgb, input, options.mrf)
-                                              : depth::SolveDiebelThrun(rgb, input, options.mrf);
+    depth::SuperResolutionResult solved =
+        method == "mrf" ? depth::SolveMrf(rgb, input, options.mrf)
+                        : depth::SolveDiebelThrun(rgb, input, options.diebel_thrun);
     result.depth = std::move(solved.depth_m);
     result.iterations = solved.iterations;
   }
@@ -116,7 +120,11 @@ struct MethodTotals {
   ErrorSums all, edge, held_out;
   double normal_median = 0.0, normal_under_10 = 0.0, planar_median = 0.0, ms = 0.0;
   int planar_views = 0;
+  int views = 0;
 };
+
+// The warm-started MRF's rows: the frame after each view, solved from the view's result.
+constexpr char kWarmMethod[] = "mrf_warm";
 
 std::string Number(double value, int decimals) {
   if (!std::isfinite(value)) return "nan";
@@ -167,65 +175,87 @@ struct ViewData {
   depth::SparseDepth input, held_out;
 };
 
-// The scoring of every method on one view; appends its rows and adds to the totals.
-void ScoreView(int view, const ViewData& data, const SrEvalOptions& options,
-               std::vector<MethodTotals>& totals, SrEvalSummary& summary) {
-  const PinholeCamera& camera = data.image.camera;
-  const SceneRepresentation truth =
-      depth::MakeSceneRepresentation(data.image.rgb, data.truth, camera, options.normals);
+// What a view is scored against: the true scene representation and the masks.
+struct ViewTruth {
+  SceneRepresentation scene;
+  internal::ScoringMasks masks;
+};
+
+ViewTruth TruthOf(const ViewData& data, const SrEvalOptions& options) {
+  ViewTruth truth;
+  truth.scene = depth::MakeSceneRepresentation(data.image.rgb, data.truth, data.image.camera,
+                                               options.normals);
   internal::MaskOptions mask_options;
   mask_options.edge_jump_m = options.edge_jump_m;
   mask_options.edge_jump_fraction = options.edge_jump_fraction;
   mask_options.edge_radius_px = options.edge_radius_px;
   mask_options.normal_radius_px = options.normals.radius_px;
   mask_options.planar_tolerance_m = options.planar_tolerance_m;
-  const internal::ScoringMasks masks =
-      internal::MakeScoringMasks(data.truth, truth, data.input, mask_options);
-  summary.scored_pixels += cv::countNonZero(masks.scored);
-  summary.edge_pixels += cv::countNonZero(masks.edge);
-  summary.planar_pixels += cv::countNonZero(masks.planar);
+  truth.masks = internal::MakeScoringMasks(data.truth, truth.scene, data.input, mask_options);
+  return truth;
+}
+
+// Scores one method's result on a view: appends its row, adds to its totals and returns its
+// scene representation (for the pictures).
+SceneRepresentation ScoreResult(const std::string& method, int view, const MethodResult& result,
+                                const ViewData& data, const ViewTruth& truth,
+                                const SrEvalOptions& options, MethodTotals& t,
+                                SrEvalSummary& summary) {
+  SceneRepresentation estimated = depth::MakeSceneRepresentation(
+      data.image.rgb, result.depth, data.image.camera, options.normals);
+  const internal::ScoringMasks& masks = truth.masks;
+  const ErrorSums all = internal::DepthErrors(result.depth, data.truth, masks.scored);
+  const ErrorSums edge = internal::DepthErrors(result.depth, data.truth, masks.edge);
+  const ErrorSums held_out = internal::HeldOutErrors(result.depth, data.held_out);
+  const internal::NormalErrors normals =
+      internal::CompareNormals(estimated.normals, truth.scene.normals, masks.scored, masks.planar);
+  summary.rows.push_back(SrRow{.method = method,
+                               .view = view,
+                               .rmse_m = all.Rmse(),
+                               .mae_m = all.Mae(),
+                               .edge_rmse_m = edge.Rmse(),
+                               .edge_mae_m = edge.Mae(),
+                               .held_out_rmse_m = held_out.Rmse(),
+                               .held_out_mae_m = held_out.Mae(),
+                               .normal_median_deg = normals.median_deg,
+                               .normal_under_10_pct = normals.under_10_pct,
+                               .planar_normal_median_deg = normals.planar_median_deg,
+                               .ms = result.ms,
+                               .iterations = result.iterations});
+  t.all.Merge(all);
+  t.edge.Merge(edge);
+  t.held_out.Merge(held_out);
+  t.normal_median += std::isfinite(normals.median_deg) ? normals.median_deg : 0.0;
+  t.normal_under_10 += std::isfinite(normals.under_10_pct) ? normals.under_10_pct : 0.0;
+  if (std::isfinite(normals.planar_median_deg)) {
+    t.planar_median += normals.planar_median_deg;
+    ++t.planar_views;
+  }
+  t.ms += result.ms;
+  ++t.views;
+  return estimated;
+}
+
+// Every method of SrMethods() on one view; appends their rows, adds to the totals, draws the
+// pictures of the first views, and returns the MRF's depth (the next frame's warm start).
+ImageF32 ScoreView(int view, const ViewData& data, const SrEvalOptions& options,
+                   std::vector<MethodTotals>& totals, SrEvalSummary& summary) {
+  const ViewTruth truth = TruthOf(data, options);
+  summary.scored_pixels += cv::countNonZero(truth.masks.scored);
+  summary.edge_pixels += cv::countNonZero(truth.masks.edge);
+  summary.planar_pixels += cv::countNonZero(truth.masks.planar);
   summary.held_out_points += static_cast<long>(data.held_out.pixels.size());
   const std::vector<std::string>& methods = SrMethods();
-  MethodResult nearest, mrf;
+  MethodResult linear, mrf;
   SceneRepresentation mrf_scene;
   for (size_t m = 0; m < methods.size(); ++m) {
     MethodResult result = RunMethod(methods[m], data.image.rgb, data.input, options);
-    const SceneRepresentation estimated =
-        depth::MakeSceneRepresentation(data.image.rgb, result.depth, camera, options.normals);
-    const ErrorSums all = internal::DepthErrors(result.depth, data.truth, masks.scored);
-    const ErrorSums edge = internal::DepthErrors(result.depth, data.truth, masks.edge);
-    const ErrorSums held_out = internal::HeldOutErrors(result.depth, data.held_out);
-    const internal::NormalErrors normals =
-        internal::CompareNormals(estimated.normals, truth.normals, masks.scored, masks.planar);
-    SrRow row{.method = methods[m],
-              .view = view,
-              .rmse_m = all.Rmse(),
-              .mae_m = all.Mae(),
-              .edge_rmse_m = edge.Rmse(),
-              .edge_mae_m = edge.Mae(),
-              .held_out_rmse_m = held_out.Rmse(),
-              .held_out_mae_m = held_out.Mae(),
-              .normal_median_deg = normals.median_deg,
-              .normal_under_10_pct = normals.under_10_pct,
-              .planar_normal_median_deg = normals.planar_median_deg,
-              .ms = result.ms,
-              .iterations = result.iterations};
-    summary.rows.push_back(row);
-    MethodTotals& t = totals[m];
-    t.all.Merge(all);
-    t.edge.Merge(edge);
-    t.held_out.Merge(held_out);
-    t.normal_median += std::isfinite(normals.median_deg) ? normals.median_deg : 0.0;
-    t.normal_under_10 += std::isfinite(normals.under_10_pct) ? normals.under_10_pct : 0.0;
-    if (std::isfinite(normals.planar_median_deg)) {
-      t.planar_median += normals.planar_median_deg;
-      ++t.planar_views;
-    }
-    t.ms += result.ms;
-    if (methods[m] == "nearest") nearest = std::move(result);
+    SceneRepresentation estimated =
+        ScoreResult(methods[m], view, result, data, truth, options, totals[m], summary);
+    if (methods[m] == "linear") linear = std::move(result);
     if (methods[m] == "mrf") {
       mrf = std::move(result);
-      mrf_scene = estimated;
+      mrf_scene = std::move(estimated);
     }
   }
   if (view < options.pictures) {
@@ -235,27 +265,79 @@ void ScoreView(int view, const ViewData& data, const SrEvalOptions& options,
                                                            .input = &data.input,
                                                            .held_out = &data.held_out,
                                                            .truth = &data.truth,
-                                                           .initial = &nearest.depth,
+                                                           .initial = &linear.depth,
                                                            .mrf = &mrf.depth,
                                                            .mrf_normals = &mrf_scene.normals,
-                                                           .scored = &masks.scored});
+                                                           .scored = &truth.masks.scored});
   }
+  return std::move(mrf.depth);
 }
 
-std::vector<SrMethodSummary> Summaries(const std::vector<MethodTotals>& totals, int views) {
+// Renders the camera at `pose`, sweeps the tilting laser there (standing still) and registers
+// it; the points are split into input and held out. Too few points: see registered.stats.
+ViewData MakeView(int frame, const Pose2& pose, const scenes::SceneDescription& scene,
+                  sim::Simulator& simulator, const sim::LaserScanner& scanner,
+                  const SrEvalOptions& options, std::mt19937_64& rng) {
+  const CameraSensor& sensor = *scene.sensors.camera;
+  ViewData data;
+  data.frame = frame;
+  data.pose = pose;
+  data.image = simulator.RenderCamera(pose).image;
+  data.truth = DepthFromRange(data.image.camera, data.image.range);
+  const LaserScan scan = scanner.Scan(*scene.sensors.tilting_laser, pose, rng);
+  depth::RegistrationGeometry geometry;
+  geometry.camera = sensor.intrinsics;
+  geometry.T_robot_camera = sensor.T_robot_camera();
+  geometry.T_world_robot_at_image = pose;
+  geometry.T_world_scan = pose;
+  geometry.camera_depth_m = data.truth;
+  data.registered = depth::RegisterScan(scan, geometry);
+  if (data.registered.stats.kept >= options.min_points) {
+    Split(data.registered.depth, options.held_out_fraction, rng, data.input, data.held_out);
+  }
+  return data;
+}
+
+// The frame after `data`, warm_step_m further along the robot's heading: the MRF warm-started
+// from `previous` (the view's result, warped by the camera's motion, depth/warm_start.h), scored
+// as kWarmMethod. Skipped if that frame has too few laser points.
+void ScoreWarmStart(int view, const ViewData& data, const ImageF32& previous,
+                    const scenes::SceneDescription& scene, sim::Simulator& simulator,
+                    const sim::LaserScanner& scanner, const SrEvalOptions& options,
+                    std::mt19937_64& rng, MethodTotals& totals, SrEvalSummary& summary) {
+  Pose2 pose = data.pose;
+  pose.x += options.warm_step_m * std::cos(pose.yaw);
+  pose.y += options.warm_step_m * std::sin(pose.yaw);
+  const ViewData next = MakeView(data.frame, pose, scene, simulator, scanner, options, rng);
+  if (next.registered.stats.kept < options.min_points) return;
+  const auto start = internal::Clock::now();
+  const Eigen::Isometry3d T_current_previous =
+      next.image.T_world_camera.inverse() * data.image.T_world_camera;
+  const ImageF32 warped = depth::WarpDepth(previous, next.image.camera, T_current_previous);
+  depth::MrfOptions mrf = options.mrf;
+  if (options.warm_max_iterations > 0) mrf.max_iterations = options.warm_max_iterations;
+  depth::SuperResolutionResult solved = depth::SolveMrf(next.image.rgb, next.input, mrf, &warped);
+  MethodResult result{.depth = std::move(solved.depth_m),
+                      .ms = internal::MsSince(start),
+                      .iterations = solved.iterations};
+  ScoreResult(kWarmMethod, view, result, next, TruthOf(next, options), options, totals, summary);
+}
+
+std::vector<SrMethodSummary> Summaries(const std::vector<MethodTotals>& totals) {
   std::vector<SrMethodSummary> methods;
   for (size_t m = 0; m < totals.size(); ++m) {
     const MethodTotals& t = totals[m];
+    if (t.views == 0) continue;
     methods.push_back(
-        {.method = SrMethods()[m],
+        {.method = m < SrMethods().size() ? SrMethods()[m] : kWarmMethod,
          .rmse_m = t.all.Rmse(),
          .mae_m = t.all.Mae(),
          .edge_rmse_m = t.edge.Rmse(),
          .held_out_rmse_m = t.held_out.Rmse(),
-         .normal_median_deg = t.normal_median / views,
-         .normal_under_10_pct = t.normal_under_10 / views,
+         .normal_median_deg = t.normal_median / t.views,
+         .normal_under_10_pct = t.normal_under_10 / t.views,
          .planar_normal_median_deg = t.planar_views == 0 ? kNaN : t.planar_median / t.planar_views,
-         .mean_ms = t.ms / views});
+         .mean_ms = t.ms / t.views});
   }
   return methods;
 }
@@ -271,43 +353,35 @@ SrEvalSummary RunSrEval(const SrEvalOptions& options) {
   sim_options.compute_visible_fraction = false;
   sim::Simulator simulator(scene, sim_options);
   const sim::LaserScanner scanner(simulator.world());
-  const CameraSensor& sensor = *scene.sensors.camera;
   fs::create_directories(options.out);
   fs::remove(options.out / "summary.json");  // written last: present only when complete.
 
   SrEvalSummary summary;
   summary.scene_name = scene.name;
-  std::vector<MethodTotals> totals(SrMethods().size());
+  std::vector<MethodTotals> totals(SrMethods().size() + 1);  // the last for kWarmMethod.
   std::ostringstream views_csv;
   views_csv << "view,frame,x,y,yaw_deg,laser_hits,registered,held_out,occluded,outside,behind\n";
   const int max_attempts = 20 * options.views;
   int attempt = 0;
   while (summary.views < options.views && attempt < max_attempts) {
     std::mt19937_64 rng(DeriveSeed(options.seed, streams::kDepthViews, attempt++));
-    ViewData data;
-    data.frame =
+    const int frame =
         std::uniform_int_distribution<int>(0, static_cast<int>(path.frames.size()) - 1)(rng);
-    data.pose = path.frames[data.frame].T_world_robot;
-    data.pose.yaw = WrapAngle(std::uniform_real_distribution<double>(-kPi, kPi)(rng));
-    data.image = simulator.RenderCamera(data.pose).image;
-    data.truth = DepthFromRange(data.image.camera, data.image.range);
-    const LaserScan scan = scanner.Scan(*scene.sensors.tilting_laser, data.pose, rng);
-    depth::RegistrationGeometry geometry;
-    geometry.camera = sensor.intrinsics;
-    geometry.T_robot_camera = sensor.T_robot_camera();
-    geometry.T_world_robot_at_image = data.pose;
-    geometry.T_world_scan = data.pose;
-    geometry.camera_depth_m = data.truth;
-    data.registered = depth::RegisterScan(scan, geometry);
+    Pose2 pose = path.frames[frame].T_world_robot;
+    pose.yaw = WrapAngle(std::uniform_real_distribution<double>(-kPi, kPi)(rng));
+    const ViewData data = MakeView(frame, pose, scene, simulator, scanner, options, rng);
     if (data.registered.stats.kept < options.min_points) continue;
-    Split(data.registered.depth, options.held_out_fraction, rng, data.input, data.held_out);
     const int view = summary.views++;
     const depth::RegistrationStats& s = data.registered.stats;
     views_csv << view << "," << data.frame << "," << Number(data.pose.x, 3) << ","
               << Number(data.pose.y, 3) << "," << Number(RadToDeg(data.pose.yaw), 2) << ","
               << s.hits << "," << s.kept << "," << data.held_out.pixels.size() << "," << s.occluded
               << "," << s.outside << "," << s.behind << "\n";
-    ScoreView(view, data, options, totals, summary);
+    const ImageF32 mrf = ScoreView(view, data, options, totals, summary);
+    if (options.warm_step_m > 0.0) {
+      ScoreWarmStart(view, data, mrf, scene, simulator, scanner, options, rng, totals.back(),
+                     summary);
+    }
     if (options.progress) options.progress(summary.views, options.views);
   }
   if (summary.views < options.views) {
@@ -320,7 +394,7 @@ SrEvalSummary RunSrEval(const SrEvalOptions& options) {
                             std::to_string(summary.views) + " in " + std::to_string(max_attempts) +
                             " tries (is the camera looking where the tilting laser scans?)"});
   }
-  summary.methods = Summaries(totals, summary.views);
+  summary.methods = Summaries(totals);
   std::ofstream(options.out / "sr_eval.csv") << RowsCsv(summary.rows);
   std::ofstream(options.out / "sr_eval_summary.csv") << MethodsCsv(summary.methods);
   std::ofstream(options.out / "views.csv") << views_csv.str();

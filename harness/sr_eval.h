@@ -34,7 +34,22 @@ struct SrEvalOptions {
   // A pixel is on a planar surface when every true point of its normal neighbourhood lies within
   // planar_tolerance_m of the plane through it with its true normal; > 0.
   double planar_tolerance_m = 0.002;
+  // After each view the robot moves this far ahead (metres; a 10 Hz camera at 0.5 m/s) and the
+  // MRF solves that frame warm-started from the view's result (rows "mrf_warm"); 0: skip; >= 0.
+  double warm_step_m = 0.05;
+  // L-BFGS iteration cap of the warm-started solve (its early stop); 0: mrf.max_iterations.
+  int warm_max_iterations = 0;
   depth::MrfOptions mrf;
+  // Diebel-Thrun's own options, tuned like the MRF's on the held-out views (docs/depth.md): a
+  // stronger data term, a tighter tolerance (without it it stops visibly short), and the start
+  // it does best from.
+  depth::MrfOptions diebel_thrun = [] {
+    depth::MrfOptions o;
+    o.k = 10.0;
+    o.tolerance = 1e-4;
+    o.start = depth::MrfOptions::Start::kNearest;
+    return o;
+  }();
   depth::FilterOptions filters;
   depth::NormalOptions normals;
   int pictures = 3;           // views drawn as pictures (the first ones), >= 0.
@@ -45,7 +60,8 @@ struct SrEvalOptions {
   std::string Validate() const;
 };
 
-// The method names of sr_eval.csv, in its order.
+// The method names of sr_eval.csv, in its order; with warm_step_m > 0 every view adds a row
+// "mrf_warm" after them.
 const std::vector<std::string>& SrMethods();
 
 // One method on one view (a row of sr_eval.csv). Errors are NaN where a region is empty.

@@ -15,7 +15,7 @@ struct SrPictureInputs {
   const depth::SparseDepth* input = nullptr;     // the laser points the methods saw.
   const depth::SparseDepth* held_out = nullptr;  // the points kept for scoring.
   const ImageF32* truth = nullptr;               // rendered z-depth.
-  const ImageF32* initial = nullptr;             // the MRF's start (nearest interpolation).
+  const ImageF32* initial = nullptr;             // the MRF's start (linear interpolation).
   const ImageF32* mrf = nullptr;
   const ImageF32* mrf_normals = nullptr;  // 3 channels, NaN where none.
   const cv::Mat* scored = nullptr;        // CV_8U scoring mask.

@@ -33,7 +33,7 @@ TEST(SrEvalBadInput, ZeroViewsAndBadMrfOptionsExitTwoNamingEveryFlag) {
 TEST(SrEvalBadInput, AnUnknownStartExitsTwoNamingIt) {
   const auto r = RunSemloc({"sr-eval", kOfficeScene, "--out", OutDir(), "--start", "cubic"});
   EXPECT_EQ(r.status, cli::kExitBadInput);
-  EXPECT_THAT(r.err, HasSubstr("--start = cubic: expected linear or nearest"));
+  EXPECT_THAT(r.err, HasSubstr("--start = cubic: expected linear, nearest or first_order"));
 }
 
 TEST(SrEvalBadInput, ASceneWithoutCameraOrTiltingLaserExitsTwoNamingTheKeys) {

@@ -53,9 +53,14 @@ TEST(SrEval, WritesOneRowPerMethodAndViewWithTheContractColumns) {
   std::getline(csv, header);
   EXPECT_EQ(header.rfind("method,view,rmse_m,mae_m,", 0), 0u);
   EXPECT_NE(header.find(",ms,"), std::string::npos);
-  int rows = 0;
-  while (std::getline(csv, line)) ++rows;
-  EXPECT_EQ(rows, 12);
+  int rows = 0, warm = 0;
+  while (std::getline(csv, line)) {
+    ++rows;
+    if (line.rfind("mrf_warm,", 0) == 0) ++warm;
+  }
+  // Six methods per view, and the warm-started MRF on the frame after it.
+  EXPECT_EQ(rows, 14);
+  EXPECT_EQ(warm, 2);
   EXPECT_TRUE(std::filesystem::exists(out / "summary.json"));
   EXPECT_TRUE(std::filesystem::exists(out / "view_000_mrf.png"));
   EXPECT_FALSE(std::filesystem::exists(out / "view_001_mrf.png"));
