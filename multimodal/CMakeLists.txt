@@ -1,0 +1,16 @@
+# Seed 002's multi-modal object detector: the patch-dictionary image features (sec. 4.1), the
+# 17-D 3D features of a window of the scene representation (eq. 5-11) and the logistic model
+# over 2D and 3D features (eq. 12). On core
+# only, so it runs on recorded data.
+add_library(semloc_multimodal
+  boosting.cpp boosting.h
+  evaluation.cpp evaluation.h
+  features_3d.cpp features_3d.h
+  logistic.cpp logistic.h
+  patch_features.cpp patch_features.h
+)
+add_library(semloc::multimodal ALIAS semloc_multimodal)
+target_link_libraries(semloc_multimodal
+  PUBLIC semloc::core Eigen3::Eigen
+  PRIVATE opencv_core opencv_imgproc opencv_ml)
+semloc_precompile(semloc_multimodal)

@@ -1,0 +1,94 @@
+#include "multimodal/boosting.h"
+
+#include <cmath>
+#include <opencv2/core.hpp>
+#include <opencv2/ml.hpp>
+#include <set>
+
+#include "core/error.h"
+#include "core/validation.h"
+
+namespace semloc::multimodal {
+
+struct BoostedClassifier::Impl {
+  cv::Ptr<cv::ml::Boost> boost;
+};
+
+std::string BoostOptions::Validate() const {
+  std::string v;
+  const std::string p = "BoostOptions";
+  RequireFinite(v, rounds >= 1, p, "rounds", rounds, ">= 1");
+  RequireFinite(v, depth >= 1, p, "depth", depth, ">= 1");
+  RequireFinite(v, weight_trim_rate >= 0.0 && weight_trim_rate <= 1.0, p, "weight_trim_rate",
+                weight_trim_rate, "0 or in (0, 1]");
+  return v;
+}
+
+BoostedClassifier::BoostedClassifier(std::unique_ptr<Impl> impl, int num_features)
+    : impl_(std::move(impl)), num_features_(num_features) {}
+BoostedClassifier::BoostedClassifier(BoostedClassifier&&) noexcept = default;
+BoostedClassifier& BoostedClassifier::operator=(BoostedClassifier&&) noexcept = default;
+BoostedClassifier::~BoostedClassifier() = default;
+
+BoostedClassifier BoostedClassifier::Train(const Eigen::MatrixXf& features,
+                                           const std::vector<int>& labels,
+                                           const BoostOptions& options) {
+  ThrowIfInvalid(options.Validate());
+  if (static_cast<Eigen::Index>(labels.size()) != features.rows() || features.cols() < 1) {
+    throw InputError("BoostedClassifier::Train: " + std::to_string(features.rows()) + "x" +
+                     std::to_string(features.cols()) + " features for " +
+                     std::to_string(labels.size()) + " labels");
+  }
+  int positives = 0;
+  cv::Mat responses(static_cast<int>(labels.size()), 1, CV_32S);
+  for (size_t i = 0; i < labels.size(); ++i) {
+    if (labels[i] != 0 && labels[i] != 1) {
+      throw InputError("BoostedClassifier::Train: label " + std::to_string(i) + " = " +
+                       std::to_string(labels[i]) + ": must be 0 or 1");
+    }
+    positives += labels[i];
+    responses.at<int>(static_cast<int>(i)) = labels[i];
+  }
+  if (positives == 0 || positives == static_cast<int>(labels.size())) {
+    throw InputError("BoostedClassifier::Train: " + std::to_string(positives) + " positives of " +
+                     std::to_string(labels.size()) + " examples: need both labels");
+  }
+  // OpenCV wants row-major samples; Eigen's default is column-major.
+  const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rows = features;
+  const cv::Mat samples(static_cast<int>(rows.rows()), static_cast<int>(rows.cols()), CV_32F,
+                        const_cast<float*>(rows.data()));
+  auto impl = std::make_unique<Impl>();
+  impl->boost = cv::ml::Boost::create();
+  impl->boost->setBoostType(cv::ml::Boost::GENTLE);
+  impl->boost->setWeakCount(options.rounds);
+  impl->boost->setMaxDepth(options.depth);
+  impl->boost->setWeightTrimRate(options.weight_trim_rate);
+  impl->boost->setUseSurrogates(false);
+  impl->boost->setCVFolds(0);
+  impl->boost->setMinSampleCount(2);
+  if (!impl->boost->train(cv::ml::TrainData::create(samples, cv::ml::ROW_SAMPLE, responses))) {
+    throw std::runtime_error("BoostedClassifier::Train: OpenCV's Boost did not train");
+  }
+  return BoostedClassifier(std::move(impl), static_cast<int>(features.cols()));
+}
+
+double BoostedClassifier::LogOdds(const float* features) const {
+  const cv::Mat sample(1, num_features_, CV_32F, const_cast<float*>(features));
+  // RAW_OUTPUT alone still returns the class label; with PREDICT_SUM it is the sum of the weak
+  // trees' responses F(x), positive for class 1.
+  const int flags = static_cast<int>(cv::ml::StatModel::RAW_OUTPUT) |
+                    static_cast<int>(cv::ml::DTrees::PREDICT_SUM);
+  return 2.0 * impl_->boost->predict(sample, cv::noArray(), flags);
+}
+
+double BoostedClassifier::Probability(const float* features) const {
+  return 1.0 / (1.0 + std::exp(-LogOdds(features)));
+}
+
+std::vector<int> BoostedClassifier::UsedFeatures() const {
+  std::set<int> used;
+  for (const cv::ml::DTrees::Split& split : impl_->boost->getSplits()) used.insert(split.varIdx);
+  return {used.begin(), used.end()};
+}
+
+}  // namespace semloc::multimodal

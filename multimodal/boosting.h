@@ -1,0 +1,54 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace semloc::multimodal {
+
+// Options of the image-only classifier: seed 002's "gentle-boost classifier over two-split
+// decision stumps" (sec. 4.1), OpenCV's ml::Boost with Boost::GENTLE.
+struct BoostOptions {
+  int rounds = 50;  // weak learners, >= 1 (the paper's first stage: 50).
+  int depth = 2;    // of each weak tree: 2 splits on a path ("two-split stumps"); >= 1.
+  // OpenCV's weight trimming: each round uses the examples holding this share of the weight;
+  // 0 or in (0, 1]. Deterministic either way.
+  double weight_trim_rate = 0.95;
+
+  // Every violated constraint, one per line, or "".
+  std::string Validate() const;
+};
+
+// A trained GentleBoost classifier over a fixed-length feature vector (one patch response per
+// dictionary entry). GentleBoost's sum of weak responses F(x) estimates half the log-odds
+// (Friedman, Hastie and Tibshirani 2000), so LogOdds is 2 F(x): seed 002's f^2d (eq. 4).
+// Immutable after training; predicting is thread-safe.
+class BoostedClassifier {
+ public:
+  // Trains on the rows of `features` (one example per row, float32 responses) with labels 0 or
+  // 1. Throws InputError for invalid options, mismatched sizes, labels other than 0/1, or a set
+  // without both labels.
+  static BoostedClassifier Train(const Eigen::MatrixXf& features, const std::vector<int>& labels,
+                                 const BoostOptions& options = {});
+
+  BoostedClassifier(BoostedClassifier&&) noexcept;
+  BoostedClassifier& operator=(BoostedClassifier&&) noexcept;
+  ~BoostedClassifier();
+
+  // log(P / (1 - P)) of the example `features` (its length is num_features()).
+  double LogOdds(const float* features) const;
+  double Probability(const float* features) const;
+  int num_features() const { return num_features_; }
+  // The features some split of some weak tree tests, ascending: what the dictionary is trimmed
+  // to after the first stage.
+  std::vector<int> UsedFeatures() const;
+
+ private:
+  struct Impl;
+  explicit BoostedClassifier(std::unique_ptr<Impl> impl, int num_features);
+  std::unique_ptr<Impl> impl_;
+  int num_features_ = 0;
+};
+
+}  // namespace semloc::multimodal
