@@ -56,6 +56,21 @@ class SrEvalCommand : public Command {
     sub->add_option("--start", start_,
                     "linear | nearest | first_order: where the MRF's L-BFGS starts")
         ->capture_default_str();
+    sub->add_option("--bilateral-radius", options_.filters.radius_px,
+                    "joint bilateral window half-width, pixels")
+        ->capture_default_str();
+    sub->add_option("--guided-radius", options_.filters.guided_radius_px,
+                    "guided filter window half-width, pixels")
+        ->capture_default_str();
+    sub->add_option("--sigma-colour", options_.filters.sigma_colour,
+                    "joint bilateral colour sigma on 0-255 RGB")
+        ->capture_default_str();
+    sub->add_option("--sigma-space", options_.filters.sigma_space_px,
+                    "joint bilateral spatial sigma, pixels")
+        ->capture_default_str();
+    sub->add_option("--guided-eps", options_.filters.guided_eps,
+                    "guided filter regularisation on [0, 1] RGB")
+        ->capture_default_str();
     sub->add_option("--set", options_.overrides, "KEY=VALUE: override a scene key (repeatable)");
     return sub;
   }
@@ -87,7 +102,12 @@ class SrEvalCommand : public Command {
         {"MrfOptions.tolerance", "--tolerance"},
         {"MrfOptions.max_iterations", "--max-iterations"},
         {"MrfOptions.pyramid_levels", "--pyramid-levels"},
-        {"MrfOptions.history", "--history"}};
+        {"MrfOptions.history", "--history"},
+        {"FilterOptions.radius_px", "--bilateral-radius"},
+        {"FilterOptions.guided_radius_px", "--guided-radius"},
+        {"FilterOptions.sigma_colour", "--sigma-colour"},
+        {"FilterOptions.sigma_space_px", "--sigma-space"},
+        {"FilterOptions.guided_eps", "--guided-eps"}};
     ThrowIfAny(ProblemsNamingFlags(options_.Validate(), flags));
     harness::SrEvalSummary s;
     try {

@@ -28,6 +28,7 @@ std::string FilterOptions::Validate() const {
   std::string v;
   const std::string p = "FilterOptions";
   RequireFinite(v, radius_px >= 1, p, "radius_px", radius_px, ">= 1 (pixels)");
+  RequireFinite(v, guided_radius_px >= 1, p, "guided_radius_px", guided_radius_px, ">= 1 (pixels)");
   RequireFinite(v, sigma_colour > 0.0, p, "sigma_colour", sigma_colour, "> 0");
   RequireFinite(v, sigma_space_px > 0.0, p, "sigma_space_px", sigma_space_px, "> 0 (pixels)");
   RequireFinite(v, guided_eps > 0.0, p, "guided_eps", guided_eps, "> 0");
@@ -117,7 +118,7 @@ Image<float> GuidedUpsample(const ImageRgb8& rgb, const SparseDepth& depth,
   cv::Mat guide;
   cv_bridge::AsMat(rgb).convertTo(guide, CV_32FC3, 1.0 / 255.0);
   cv::Mat filtered;
-  cv::ximgproc::guidedFilter(guide, cv_bridge::AsMat(nearest), filtered, options.radius_px,
+  cv::ximgproc::guidedFilter(guide, cv_bridge::AsMat(nearest), filtered, options.guided_radius_px,
                              options.guided_eps);
   Image<float> out(depth.width, depth.height, 1);
   for (int v = 0; v < depth.height; ++v) {

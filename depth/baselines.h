@@ -15,10 +15,11 @@ namespace semloc::depth {
 Image<float> InterpolateLinear(const SparseDepth& depth);
 
 struct FilterOptions {
-  // semloc's defaults until they are chosen on rendered office views (docs/depth.md).
-  int radius_px = 4;            // the filters' window half-width, >= 1.
-  double sigma_colour = 20.0;   // joint bilateral: colour sigma on 0-255 RGB, > 0.
-  double sigma_space_px = 5.0;  // joint bilateral: spatial sigma, > 0.
+  // Chosen on held-out rendered office views (docs/depth.md, "Choosing the options").
+  int radius_px = 12;           // joint bilateral: window half-width, >= 1.
+  double sigma_colour = 10.0;   // joint bilateral: colour sigma on 0-255 RGB, > 0.
+  double sigma_space_px = 3.0;  // joint bilateral: spatial sigma, > 0.
+  int guided_radius_px = 4;     // guided filter: window half-width, >= 1.
   double guided_eps = 1e-2;     // guided filter: regularisation on [0, 1] RGB, > 0.
 
   // Every violated constraint, one per line, or "".

@@ -6,6 +6,7 @@ add_library(semloc_multimodal
   boosting.cpp boosting.h
   evaluation.cpp evaluation.h
   features_3d.cpp features_3d.h
+  image_detector.cpp image_detector.h
   logistic.cpp logistic.h
   patch_features.cpp patch_features.h
 )

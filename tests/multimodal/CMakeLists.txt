@@ -4,6 +4,7 @@ semloc_add_test(multimodal_test
     boosting_test.cpp
     evaluation_test.cpp
     features_3d_test.cpp
+    image_detector_test.cpp
     logistic_test.cpp
     patch_features_test.cpp
   LIBS semloc::multimodal semloc::core Eigen3::Eigen)

@@ -1,0 +1,193 @@
+#include "multimodal/image_detector.h"
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+#include <utility>
+
+#include "core/error.h"
+#include "core/opencv_bridge.h"
+#include "core/validation.h"
+
+namespace semloc::multimodal {
+namespace {
+
+ImageF32 Crop(const ImageF32& image, int x, int y, int size) {
+  ImageF32 out(size, size, 1);
+  for (int v = 0; v < size; ++v) {
+    for (int u = 0; u < size; ++u) out.at(u, v) = image.at(x + u, y + v);
+  }
+  return out;
+}
+
+// Patches cut at random from the positives (seed 002: 10 per positive, 4-16 px, from the
+// intensity or the gradient image with equal chance).
+PatchDictionary DrawDictionary(const std::vector<PatchChannels>& positives, int width, int height,
+                               const ImageDetectorOptions& options, std::mt19937_64& rng) {
+  PatchDictionary dictionary;
+  dictionary.window_width = width;
+  dictionary.window_height = height;
+  dictionary.mask_size = options.mask_size;
+  const int max_side = std::min({options.max_patch_px, width, height});
+  const int min_side = std::min(options.min_patch_px, max_side);
+  for (const PatchChannels& channels : positives) {
+    for (int k = 0; k < options.patches_per_positive; ++k) {
+      const int side = std::uniform_int_distribution<int>(min_side, max_side)(rng);
+      const int x = std::uniform_int_distribution<int>(0, width - side)(rng);
+      const int y = std::uniform_int_distribution<int>(0, height - side)(rng);
+      const bool gradient = std::uniform_int_distribution<int>(0, 1)(rng) == 1;
+      const ImageF32& source = gradient ? channels.gradient : channels.intensity;
+      dictionary.patches.push_back({gradient ? PatchChannel::kGradient : PatchChannel::kIntensity,
+                                    Crop(source, x, y, side), x, y});
+    }
+  }
+  return dictionary;
+}
+
+// One row of responses per window (each window is exactly the dictionary's window size).
+Eigen::MatrixXf WindowFeatures(const std::vector<const PatchChannels*>& windows,
+                               const PatchDictionary& dictionary) {
+  Eigen::MatrixXf features(static_cast<Eigen::Index>(windows.size()),
+                           static_cast<Eigen::Index>(dictionary.patches.size()));
+  cv::parallel_for_(cv::Range(0, static_cast<int>(windows.size())), [&](const cv::Range& r) {
+    for (int i = r.start; i < r.end; ++i) {
+      const std::vector<ImageF32> responses = PatchResponses(*windows[i], dictionary);
+      for (size_t f = 0; f < responses.size(); ++f) features(i, f) = responses[f].data[0];
+    }
+  });
+  return features;
+}
+
+void CheckWindows(const std::vector<ImageRgb8>& windows, const char* what, int width, int height) {
+  for (size_t i = 0; i < windows.size(); ++i) {
+    if (windows[i].width != width || windows[i].height != height || windows[i].channels != 3) {
+      throw InputError(std::string("ImageDetector::Train: ") + what + "[" + std::to_string(i) +
+                       "] is " + std::to_string(windows[i].width) + "x" +
+                       std::to_string(windows[i].height) + "x" +
+                       std::to_string(windows[i].channels) + "; expected " + std::to_string(width) +
+                       "x" + std::to_string(height) + " RGB");
+    }
+  }
+}
+
+}  // namespace
+
+std::string ImageDetectorOptions::Validate() const {
+  std::string v;
+  const std::string p = "ImageDetectorOptions";
+  RequireFinite(v, patches_per_positive >= 1, p, "patches_per_positive", patches_per_positive,
+                ">= 1");
+  RequireFinite(v, min_patch_px >= 1 && min_patch_px <= max_patch_px, p, "min_patch_px",
+                min_patch_px, ">= 1 and <= max_patch_px");
+  RequireFinite(v, mask_size >= 1 && mask_size % 2 == 1, p, "mask_size", mask_size, "odd and >= 1");
+  RequireFinite(v, first_stage_negatives >= 1, p, "first_stage_negatives", first_stage_negatives,
+                ">= 1");
+  RequireFinite(v, first_stage_rounds >= 1, p, "first_stage_rounds", first_stage_rounds, ">= 1");
+  RequireFinite(v, stride_px >= 1, p, "stride_px", stride_px, ">= 1");
+  RequireFinite(v, scale_step > 1.0, p, "scale_step", scale_step, "> 1");
+  return v + boost.Validate();
+}
+
+ImageDetector::ImageDetector(PatchDictionary dictionary, BoostedClassifier classifier,
+                             ImageDetectorOptions options)
+    : dictionary_(std::move(dictionary)),
+      classifier_(std::move(classifier)),
+      options_(std::move(options)) {}
+
+ImageDetector ImageDetector::Train(const std::vector<ImageRgb8>& positives,
+                                   const std::vector<ImageRgb8>& negatives,
+                                   const ImageDetectorOptions& options, std::mt19937_64& rng) {
+  ThrowIfInvalid(options.Validate());
+  if (positives.empty() || negatives.empty()) {
+    throw InputError("ImageDetector::Train: " + std::to_string(positives.size()) +
+                     " positives and " + std::to_string(negatives.size()) +
+                     " negatives: need at least one of each");
+  }
+  const int width = positives[0].width, height = positives[0].height;
+  CheckWindows(positives, "positives", width, height);
+  CheckWindows(negatives, "negatives", width, height);
+  std::vector<PatchChannels> pos, neg;
+  for (const ImageRgb8& w : positives) pos.push_back(MakePatchChannels(w));
+  for (const ImageRgb8& w : negatives) neg.push_back(MakePatchChannels(w));
+  PatchDictionary dictionary = DrawDictionary(pos, width, height, options, rng);
+
+  // Stage 1: every positive and a random subset of the negatives, few rounds.
+  std::vector<int> order(neg.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+  std::shuffle(order.begin(), order.end(), rng);
+  order.resize(std::min<size_t>(order.size(), options.first_stage_negatives));
+  std::vector<const PatchChannels*> windows;
+  std::vector<int> labels;
+  for (const PatchChannels& p : pos) {
+    windows.push_back(&p);
+    labels.push_back(1);
+  }
+  for (int i : order) {
+    windows.push_back(&neg[i]);
+    labels.push_back(0);
+  }
+  BoostOptions first = options.boost;
+  first.rounds = options.first_stage_rounds;
+  const BoostedClassifier stage1 =
+      BoostedClassifier::Train(WindowFeatures(windows, dictionary), labels, first);
+  // Trim the dictionary to the patches stage 1 used.
+  PatchDictionary trimmed = dictionary;
+  trimmed.patches.clear();
+  for (int f : stage1.UsedFeatures()) trimmed.patches.push_back(dictionary.patches[f]);
+
+  // Stage 2: every example, the trimmed dictionary.
+  windows.clear();
+  labels.clear();
+  for (const PatchChannels& p : pos) {
+    windows.push_back(&p);
+    labels.push_back(1);
+  }
+  for (const PatchChannels& n : neg) {
+    windows.push_back(&n);
+    labels.push_back(0);
+  }
+  BoostedClassifier stage2 =
+      BoostedClassifier::Train(WindowFeatures(windows, trimmed), labels, options.boost);
+  return ImageDetector(std::move(trimmed), std::move(stage2), options);
+}
+
+double ImageDetector::LogOdds(const ImageRgb8& window) const {
+  const std::vector<ImageF32> responses = PatchResponses(MakePatchChannels(window), dictionary_);
+  std::vector<float> features(responses.size());
+  for (size_t f = 0; f < responses.size(); ++f) features[f] = responses[f].data[0];
+  return classifier_.LogOdds(features.data());
+}
+
+std::vector<Detection> ImageDetector::Detect(const ImageRgb8& image, double min_log_odds) const {
+  std::vector<Detection> detections;
+  const int ww = dictionary_.window_width, wh = dictionary_.window_height;
+  cv::Mat level = cv_bridge::AsMat(image).clone();
+  double scale = 1.0;  // image pixels per level pixel.
+  while (level.cols >= ww && level.rows >= wh) {
+    const PatchChannels channels = MakePatchChannels(cv_bridge::FromMat<std::uint8_t>(level));
+    const std::vector<ImageF32> responses = PatchResponses(channels, dictionary_);
+    const int out_w = level.cols - ww + 1, out_h = level.rows - wh + 1;
+    std::vector<float> features(responses.size());
+    for (int y = 0; y < out_h; y += options_.stride_px) {
+      for (int x = 0; x < out_w; x += options_.stride_px) {
+        for (size_t f = 0; f < responses.size(); ++f) features[f] = responses[f].at(x, y);
+        const double score = classifier_.LogOdds(features.data());
+        if (score < min_log_odds) continue;
+        Detection d;
+        d.box = {static_cast<int>(std::lround(x * scale)), static_cast<int>(std::lround(y * scale)),
+                 static_cast<int>(std::lround((x + ww) * scale)) - 1,
+                 static_cast<int>(std::lround((y + wh) * scale)) - 1};
+        d.score = score;
+        detections.push_back(d);
+      }
+    }
+    scale *= options_.scale_step;
+    const cv::Size next(static_cast<int>(std::lround(image.width / scale)),
+                        static_cast<int>(std::lround(image.height / scale)));
+    if (next.width < ww || next.height < wh) break;
+    cv::resize(cv_bridge::AsMat(image), level, next, 0, 0, cv::INTER_AREA);
+  }
+  return detections;
+}
+
+}  // namespace semloc::multimodal

@@ -1,0 +1,63 @@
+#pragma once
+
+#include <cstdint>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "core/image.h"
+#include "multimodal/boosting.h"
+#include "multimodal/evaluation.h"
+#include "multimodal/patch_features.h"
+
+namespace semloc::multimodal {
+
+// Options of seed 002's image-only detector (sec. 4.1).
+struct ImageDetectorOptions {
+  int patches_per_positive = 10;  // dictionary patches cut from each positive, >= 1.
+  int min_patch_px = 4;           // square patch sides drawn uniformly in [min, max].
+  int max_patch_px = 16;
+  int mask_size = 7;  // w_f, odd.
+  // The two stages: boost `first_stage_rounds` rounds on first_stage_negatives of the
+  // negatives, trim the dictionary to the patches used, then boost `boost.rounds` rounds on all.
+  int first_stage_negatives = 2000;
+  int first_stage_rounds = 50;
+  BoostOptions boost;
+  // Sliding windows: every `stride_px` pixels at each scale; scales shrink the image by
+  // `scale_step` per level until it is smaller than a window; the first level is the image.
+  int stride_px = 2;         // >= 1 (seed 002 does not say).
+  double scale_step = 1.25;  // > 1 (seed 002 does not say).
+
+  // Every violated constraint, one per line, or "".
+  std::string Validate() const;
+};
+
+// A trained image-only detector for one class: its patch dictionary and boosted classifier over
+// the dictionary's responses in a window of the training size.
+class ImageDetector {
+ public:
+  // Trains on windows already cut and scaled to one size (seed 002: 32 px on the smaller side):
+  // positives and negatives, RGB, all of the same width and height. Patches are drawn with
+  // `rng`. Throws InputError for invalid options, no positives or negatives, or windows of
+  // different sizes.
+  static ImageDetector Train(const std::vector<ImageRgb8>& positives,
+                             const std::vector<ImageRgb8>& negatives,
+                             const ImageDetectorOptions& options, std::mt19937_64& rng);
+
+  // f^2d (eq. 4) of one window of the training size.
+  double LogOdds(const ImageRgb8& window) const;
+  // Every window position at every scale with f^2d >= min_log_odds, as boxes in the image's
+  // pixels with score f^2d (image index 0), not suppressed.
+  std::vector<Detection> Detect(const ImageRgb8& image, double min_log_odds) const;
+
+  const PatchDictionary& dictionary() const { return dictionary_; }
+
+ private:
+  ImageDetector(PatchDictionary dictionary, BoostedClassifier classifier,
+                ImageDetectorOptions options);
+  PatchDictionary dictionary_;
+  BoostedClassifier classifier_;
+  ImageDetectorOptions options_;
+};
+
+}  // namespace semloc::multimodal

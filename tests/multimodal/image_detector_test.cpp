@@ -1,0 +1,108 @@
+#include "multimodal/image_detector.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "core/error.h"
+
+namespace semloc::multimodal {
+namespace {
+
+// A noisy background with, optionally, the "object": a dark ring of radius r around (cx, cy).
+ImageRgb8 Scene(int width, int height, double cx, double cy, double r, std::mt19937_64& rng) {
+  std::normal_distribution<double> noise(0.0, 12.0);
+  std::uniform_real_distribution<double> tone(90.0, 200.0);
+  const double background = tone(rng);
+  ImageRgb8 image(width, height, 3);
+  for (int v = 0; v < height; ++v) {
+    for (int u = 0; u < width; ++u) {
+      double value = background + noise(rng);
+      if (r > 0.0) {
+        const double d = std::hypot(u + 0.5 - cx, v + 0.5 - cy);
+        if (std::abs(d - r) < 0.25 * r) value = 30.0 + noise(rng);
+      }
+      for (int c = 0; c < 3; ++c)
+        image.at(u, v, c) = static_cast<std::uint8_t>(std::clamp(value, 0.0, 255.0));
+    }
+  }
+  return image;
+}
+
+struct Trained {
+  ImageDetector detector;
+  std::vector<ImageRgb8> held_positives, held_negatives;
+};
+
+Trained Train() {
+  std::mt19937_64 rng(11);
+  std::vector<ImageRgb8> positives, negatives, held_positives, held_negatives;
+  for (int i = 0; i < 80; ++i) {
+    std::uniform_real_distribution<double> jitter(-1.0, 1.0);
+    (i < 60 ? positives : held_positives)
+        .push_back(Scene(32, 32, 16 + jitter(rng), 16 + jitter(rng), 11 + jitter(rng), rng));
+  }
+  // Negatives: background, and rings off the window's centre by 10-20 px (as windows cut at
+  // random from views would be), or too small or too large.
+  std::uniform_real_distribution<double> offset(10.0, 20.0), sign(-1.0, 1.0);
+  for (int i = 0; i < 400; ++i) {
+    ImageRgb8 negative;
+    if (i % 3 == 0) {
+      negative = Scene(32, 32, 0, 0, 0, rng);
+    } else if (i % 3 == 1) {
+      const double dx = offset(rng) * (sign(rng) < 0 ? -1 : 1);
+      const double dy = offset(rng) * (sign(rng) < 0 ? -1 : 1) * (i % 2);
+      negative = Scene(32, 32, 16 + dx, 16 + dy, 11, rng);
+    } else {
+      negative = Scene(32, 32, 16, 16, i % 2 == 0 ? 6 : 20, rng);
+    }
+    (i < 300 ? negatives : held_negatives).push_back(negative);
+  }
+  ImageDetectorOptions options;
+  options.patches_per_positive = 3;
+  options.first_stage_negatives = 150;
+  options.first_stage_rounds = 20;
+  options.boost.rounds = 30;
+  return {ImageDetector::Train(positives, negatives, options, rng), held_positives, held_negatives};
+}
+
+TEST(ImageDetector, SeparatesHeldOutWindowsAndTrimsItsDictionary) {
+  const Trained t = Train();
+  int right = 0, total = 0;
+  for (const ImageRgb8& w : t.held_positives) right += t.detector.LogOdds(w) > 0, ++total;
+  for (const ImageRgb8& w : t.held_negatives) right += t.detector.LogOdds(w) < 0, ++total;
+  EXPECT_GT(static_cast<double>(right) / total, 0.95);
+  // Stage 2 keeps only the patches stage 1 used.
+  EXPECT_LT(t.detector.dictionary().patches.size(), 180u);
+  EXPECT_GT(t.detector.dictionary().patches.size(), 0u);
+}
+
+TEST(ImageDetector, FindsTheObjectInALargerImageAtTwoScales) {
+  const Trained t = Train();
+  std::mt19937_64 rng(5);
+  for (const double radius : {11.0, 14.0}) {  // 14 px: 1.25 x the training size.
+    const ImageRgb8 image = Scene(120, 90, 70, 40, radius, rng);
+    std::vector<Detection> found = NonMaximumSuppression(t.detector.Detect(image, 0.0), 0.3);
+    ASSERT_FALSE(found.empty()) << radius;
+    const double half = radius * 16.0 / 11.0;
+    const PixelBox truth{static_cast<int>(70 - half), static_cast<int>(40 - half),
+                         static_cast<int>(70 + half) - 1, static_cast<int>(40 + half) - 1};
+    EXPECT_GT(Overlap(found[0].box, truth), 0.5) << radius;
+  }
+}
+
+TEST(ImageDetector, RefusesWindowsOfMixedSizes) {
+  std::mt19937_64 rng(1);
+  const std::vector<ImageRgb8> positives = {ImageRgb8(32, 32, 3), ImageRgb8(30, 32, 3)};
+  EXPECT_THAT([&] { ImageDetector::Train(positives, {ImageRgb8(32, 32, 3)}, {}, rng); },
+              ::testing::ThrowsMessage<InputError>(
+                  ::testing::HasSubstr("positives[1] is 30x32x3; expected 32x32 RGB")));
+  EXPECT_THAT([&] { ImageDetector::Train(positives, {}, {}, rng); },
+              ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("0 negatives")));
+}
+
+}  // namespace
+}  // namespace semloc::multimodal
