@@ -88,8 +88,13 @@ SuperResolutionResult Minimise(const Energy& energy, const SparseDepth& depth,
 std::pair<ImageRgb8, SparseDepth> Halve(const ImageRgb8& rgb, const SparseDepth& depth) {
   const int width = (depth.width + 1) / 2, height = (depth.height + 1) / 2;
   ImageRgb8 coarse_rgb(width, height, 3);
+  // An odd side is padded by repeating its last row or column, so the halving is exactly 2 x 2
+  // blocks, aligned with the measurements' (u / 2, v / 2).
+  cv::Mat even;
+  cv::copyMakeBorder(cv_bridge::AsMat(rgb), even, 0, 2 * height - depth.height, 0,
+                     2 * width - depth.width, cv::BORDER_REPLICATE);
   cv::Mat coarse = cv_bridge::AsMat(coarse_rgb);
-  cv::resize(cv_bridge::AsMat(rgb), coarse, cv::Size(width, height), 0, 0, cv::INTER_AREA);
+  cv::resize(even, coarse, cv::Size(width, height), 0, 0, cv::INTER_AREA);
   std::vector<float> nearest(static_cast<size_t>(width) * height, 0.0f);
   for (size_t m = 0; m < depth.pixels.size(); ++m) {
     const int u = depth.pixels[m] % depth.width, v = depth.pixels[m] / depth.width;
@@ -118,9 +123,13 @@ SuperResolutionResult SolvePyramid(const ImageRgb8& rgb, const SparseDepth& dept
   const auto [coarse_rgb, coarse_depth] = Halve(rgb, depth);
   const SuperResolutionResult coarse =
       SolvePyramid(coarse_rgb, coarse_depth, options, nullptr, levels - 1, make_energy);
+  // Exactly twice the coarse size, then the fine image's part: the inverse of Halve's blocks.
+  cv::Mat doubled;
+  cv::resize(cv_bridge::AsMat(coarse.depth_m), doubled,
+             cv::Size(2 * coarse.depth_m.width, 2 * coarse.depth_m.height), 0, 0, cv::INTER_LINEAR);
   Image<float> upsampled(depth.width, depth.height, 1);
   cv::Mat fine = cv_bridge::AsMat(upsampled);
-  cv::resize(cv_bridge::AsMat(coarse.depth_m), fine, fine.size(), 0, 0, cv::INTER_LINEAR);
+  doubled(cv::Rect(0, 0, depth.width, depth.height)).copyTo(fine);
   SuperResolutionResult result =
       Minimise(make_energy(rgb, depth, options), depth, options, &upsampled);
   result.coarse_iterations = coarse.iterations + coarse.coarse_iterations;

@@ -54,11 +54,13 @@ struct MrfOptions {
 
 // A dense depth image and how it was found.
 struct SuperResolutionResult {
-  Image<float> depth_m;       // one channel, the image's size.
-  int iterations = 0;         // L-BFGS iterations at full resolution.
-  int coarse_iterations = 0;  // at the coarser pyramid levels, summed.
-  double objective = 0.0;     // the minimised energy.
-  bool converged = false;     // stopped by the tolerance rather than the iteration cap.
+  Image<float> depth_m;  // one channel, the image's size.
+  int iterations = 0;    // L-BFGS iterations at full resolution.
+  // Before the full-resolution solve: at the coarser pyramid levels, or (start kFirstOrder) in
+  // the first-order solve and its pyramid, summed.
+  int coarse_iterations = 0;
+  double objective = 0.0;  // the minimised energy.
+  bool converged = false;  // stopped by the tolerance rather than the iteration cap.
   double ms = 0.0;
 };
 

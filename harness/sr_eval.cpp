@@ -120,6 +120,7 @@ struct MethodTotals {
   ErrorSums all, edge, held_out;
   double normal_median = 0.0, normal_under_10 = 0.0, planar_median = 0.0, ms = 0.0;
   int planar_views = 0;
+  int normal_views = 0;  // views with a scored true normal.
   int views = 0;
 };
 
@@ -225,8 +226,11 @@ SceneRepresentation ScoreResult(const std::string& method, int view, const Metho
   t.all.Merge(all);
   t.edge.Merge(edge);
   t.held_out.Merge(held_out);
-  t.normal_median += std::isfinite(normals.median_deg) ? normals.median_deg : 0.0;
-  t.normal_under_10 += std::isfinite(normals.under_10_pct) ? normals.under_10_pct : 0.0;
+  if (std::isfinite(normals.median_deg)) {
+    t.normal_median += normals.median_deg;
+    t.normal_under_10 += normals.under_10_pct;
+    ++t.normal_views;
+  }
   if (std::isfinite(normals.planar_median_deg)) {
     t.planar_median += normals.planar_median_deg;
     ++t.planar_views;
@@ -234,6 +238,23 @@ SceneRepresentation ScoreResult(const std::string& method, int view, const Metho
   t.ms += result.ms;
   ++t.views;
   return estimated;
+}
+
+// Where the MRF's solve at full resolution starts without a warm start (MrfOptions::start):
+// the first-order solution, or the interpolation its coarsest level starts from.
+ImageF32 MrfStart(const ViewData& data, const depth::MrfOptions& mrf) {
+  switch (mrf.start) {
+    case depth::MrfOptions::Start::kFirstOrder: {
+      depth::MrfOptions first_order = mrf;
+      first_order.start = depth::MrfOptions::Start::kLinear;
+      return depth::SolveDiebelThrun(data.image.rgb, data.input, first_order).depth_m;
+    }
+    case depth::MrfOptions::Start::kLinear:
+      return depth::InterpolateLinear(data.input);
+    case depth::MrfOptions::Start::kNearest:
+      break;
+  }
+  return depth::InterpolateNearest(data.input);
 }
 
 // Every method of SrMethods() on one view; appends their rows, adds to the totals, draws the
@@ -246,26 +267,26 @@ ImageF32 ScoreView(int view, const ViewData& data, const SrEvalOptions& options,
   summary.planar_pixels += cv::countNonZero(truth.masks.planar);
   summary.held_out_points += static_cast<long>(data.held_out.pixels.size());
   const std::vector<std::string>& methods = SrMethods();
-  MethodResult linear, mrf;
+  MethodResult mrf;
   SceneRepresentation mrf_scene;
   for (size_t m = 0; m < methods.size(); ++m) {
     MethodResult result = RunMethod(methods[m], data.image.rgb, data.input, options);
     SceneRepresentation estimated =
         ScoreResult(methods[m], view, result, data, truth, options, totals[m], summary);
-    if (methods[m] == "linear") linear = std::move(result);
     if (methods[m] == "mrf") {
       mrf = std::move(result);
       mrf_scene = std::move(estimated);
     }
   }
   if (view < options.pictures) {
+    const ImageF32 initial = MrfStart(data, options.mrf);
     std::ostringstream prefix;
     prefix << "view_" << std::setw(3) << std::setfill('0') << view;
     internal::WriteSrPictures(options.out / prefix.str(), {.rgb = &data.image.rgb,
                                                            .input = &data.input,
                                                            .held_out = &data.held_out,
                                                            .truth = &data.truth,
-                                                           .initial = &linear.depth,
+                                                           .initial = &initial,
                                                            .mrf = &mrf.depth,
                                                            .mrf_normals = &mrf_scene.normals,
                                                            .scored = &truth.masks.scored});
@@ -334,8 +355,8 @@ std::vector<SrMethodSummary> Summaries(const std::vector<MethodTotals>& totals) 
          .mae_m = t.all.Mae(),
          .edge_rmse_m = t.edge.Rmse(),
          .held_out_rmse_m = t.held_out.Rmse(),
-         .normal_median_deg = t.normal_median / t.views,
-         .normal_under_10_pct = t.normal_under_10 / t.views,
+         .normal_median_deg = t.normal_views == 0 ? kNaN : t.normal_median / t.normal_views,
+         .normal_under_10_pct = t.normal_views == 0 ? kNaN : t.normal_under_10 / t.normal_views,
          .planar_normal_median_deg = t.planar_views == 0 ? kNaN : t.planar_median / t.planar_views,
          .mean_ms = t.ms / t.views});
   }

@@ -8,7 +8,9 @@ add_library(semloc_multimodal
   features_3d.cpp features_3d.h
   image_detector.cpp image_detector.h
   logistic.cpp logistic.h
+  multimodal_detector.cpp multimodal_detector.h
   patch_features.cpp patch_features.h
+  training_windows.cpp training_windows.h
 )
 add_library(semloc::multimodal ALIAS semloc_multimodal)
 target_link_libraries(semloc_multimodal

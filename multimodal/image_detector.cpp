@@ -24,6 +24,7 @@ ImageF32 Crop(const ImageF32& image, int x, int y, int size) {
 // intensity or the gradient image with equal chance).
 PatchDictionary DrawDictionary(const std::vector<PatchChannels>& positives, int width, int height,
                                const ImageDetectorOptions& options, std::mt19937_64& rng) {
+  const int m = options.context_px;
   PatchDictionary dictionary;
   dictionary.window_width = width;
   dictionary.window_height = height;
@@ -38,21 +39,24 @@ PatchDictionary DrawDictionary(const std::vector<PatchChannels>& positives, int 
       const bool gradient = std::uniform_int_distribution<int>(0, 1)(rng) == 1;
       const ImageF32& source = gradient ? channels.gradient : channels.intensity;
       dictionary.patches.push_back({gradient ? PatchChannel::kGradient : PatchChannel::kIntensity,
-                                    Crop(source, x, y, side), x, y});
+                                    Crop(source, m + x, m + y, side), x, y});
     }
   }
   return dictionary;
 }
 
-// One row of responses per window (each window is exactly the dictionary's window size).
+// One row of responses per window (each is the dictionary's window plus `context` on every
+// side): the responses of the window at (context, context).
 Eigen::MatrixXf WindowFeatures(const std::vector<const PatchChannels*>& windows,
-                               const PatchDictionary& dictionary) {
+                               const PatchDictionary& dictionary, int context) {
   Eigen::MatrixXf features(static_cast<Eigen::Index>(windows.size()),
                            static_cast<Eigen::Index>(dictionary.patches.size()));
   cv::parallel_for_(cv::Range(0, static_cast<int>(windows.size())), [&](const cv::Range& r) {
     for (int i = r.start; i < r.end; ++i) {
       const std::vector<ImageF32> responses = PatchResponses(*windows[i], dictionary);
-      for (size_t f = 0; f < responses.size(); ++f) features(i, f) = responses[f].data[0];
+      for (size_t f = 0; f < responses.size(); ++f) {
+        features(i, f) = responses[f].at(context, context);
+      }
     }
   });
   return features;
@@ -84,6 +88,8 @@ std::string ImageDetectorOptions::Validate() const {
                 ">= 1");
   RequireFinite(v, first_stage_rounds >= 1, p, "first_stage_rounds", first_stage_rounds, ">= 1");
   RequireFinite(v, stride_px >= 1, p, "stride_px", stride_px, ">= 1");
+  RequireFinite(v, context_px >= mask_size / 2 + 1, p, "context_px", context_px,
+                ">= mask_size / 2 + 1");
   RequireFinite(v, scale_step > 1.0, p, "scale_step", scale_step, "> 1");
   return v + boost.Validate();
 }
@@ -103,9 +109,18 @@ ImageDetector ImageDetector::Train(const std::vector<ImageRgb8>& positives,
                      " positives and " + std::to_string(negatives.size()) +
                      " negatives: need at least one of each");
   }
-  const int width = positives[0].width, height = positives[0].height;
-  CheckWindows(positives, "positives", width, height);
-  CheckWindows(negatives, "negatives", width, height);
+  const int padded_width = positives[0].width, padded_height = positives[0].height;
+  CheckWindows(positives, "positives", padded_width, padded_height);
+  CheckWindows(negatives, "negatives", padded_width, padded_height);
+  const int m = options.context_px;
+  const int width = padded_width - 2 * m, height = padded_height - 2 * m;
+  if (width < options.min_patch_px || height < options.min_patch_px) {
+    throw InputError("ImageDetector::Train: windows of " + std::to_string(padded_width) + "x" +
+                     std::to_string(padded_height) + " leave " + std::to_string(width) + "x" +
+                     std::to_string(height) + " inside their " + std::to_string(m) +
+                     " px context: expected at least " + std::to_string(options.min_patch_px) +
+                     " px");
+  }
   std::vector<PatchChannels> pos, neg;
   for (const ImageRgb8& w : positives) pos.push_back(MakePatchChannels(w));
   for (const ImageRgb8& w : negatives) neg.push_back(MakePatchChannels(w));
@@ -129,7 +144,7 @@ ImageDetector ImageDetector::Train(const std::vector<ImageRgb8>& positives,
   BoostOptions first = options.boost;
   first.rounds = options.first_stage_rounds;
   const BoostedClassifier stage1 =
-      BoostedClassifier::Train(WindowFeatures(windows, dictionary), labels, first);
+      BoostedClassifier::Train(WindowFeatures(windows, dictionary, m), labels, first);
   // Trim the dictionary to the patches stage 1 used.
   PatchDictionary trimmed = dictionary;
   trimmed.patches.clear();
@@ -147,14 +162,15 @@ ImageDetector ImageDetector::Train(const std::vector<ImageRgb8>& positives,
     labels.push_back(0);
   }
   BoostedClassifier stage2 =
-      BoostedClassifier::Train(WindowFeatures(windows, trimmed), labels, options.boost);
+      BoostedClassifier::Train(WindowFeatures(windows, trimmed, m), labels, options.boost);
   return ImageDetector(std::move(trimmed), std::move(stage2), options);
 }
 
 double ImageDetector::LogOdds(const ImageRgb8& window) const {
   const std::vector<ImageF32> responses = PatchResponses(MakePatchChannels(window), dictionary_);
   std::vector<float> features(responses.size());
-  for (size_t f = 0; f < responses.size(); ++f) features[f] = responses[f].data[0];
+  const int m = options_.context_px;
+  for (size_t f = 0; f < responses.size(); ++f) features[f] = responses[f].at(m, m);
   return classifier_.LogOdds(features.data());
 }
 

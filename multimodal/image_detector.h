@@ -18,6 +18,10 @@ struct ImageDetectorOptions {
   int min_patch_px = 4;           // square patch sides drawn uniformly in [min, max].
   int max_patch_px = 16;
   int mask_size = 7;  // w_f, odd.
+  // Training windows carry this much context on every side (pixels at the window's scale), so
+  // that their responses see what a window inside a larger image sees: the mask reaches
+  // mask_size / 2 past the window and the Sobel gradient one pixel more. >= mask_size / 2 + 1.
+  int context_px = 4;
   // The two stages: boost `first_stage_rounds` rounds on first_stage_negatives of the
   // negatives, trim the dictionary to the patches used, then boost `boost.rounds` rounds on all.
   int first_stage_negatives = 2000;
@@ -36,15 +40,16 @@ struct ImageDetectorOptions {
 // the dictionary's responses in a window of the training size.
 class ImageDetector {
  public:
-  // Trains on windows already cut and scaled to one size (seed 002: 32 px on the smaller side):
-  // positives and negatives, RGB, all of the same width and height. Patches are drawn with
-  // `rng`. Throws InputError for invalid options, no positives or negatives, or windows of
-  // different sizes.
+  // Trains on windows already cut and scaled to one size (seed 002: 32 px on the smaller side)
+  // plus context_px on every side: positives and negatives, RGB, all of the same width and
+  // height (the detector's window is that less 2 context_px). Patches are drawn with `rng` from
+  // the window without its context. Throws InputError for invalid options, no positives or
+  // negatives, windows of different sizes, or windows too small for their context.
   static ImageDetector Train(const std::vector<ImageRgb8>& positives,
                              const std::vector<ImageRgb8>& negatives,
                              const ImageDetectorOptions& options, std::mt19937_64& rng);
 
-  // f^2d (eq. 4) of one window of the training size.
+  // f^2d (eq. 4) of one window of the training size, with its context (as Train's windows).
   double LogOdds(const ImageRgb8& window) const;
   // Every window position at every scale with f^2d >= min_log_odds, as boxes in the image's
   // pixels with score f^2d (image index 0), not suppressed.

@@ -1,7 +1,9 @@
 #include "multimodal/logistic.h"
 
 #include <Eigen/Cholesky>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/error.h"
 #include "core/validation.h"
@@ -95,6 +97,67 @@ LogisticModel FitLogistic(const Eigen::MatrixXd& features, const std::vector<int
   model.theta = (w.head(d).array() / scale.transpose().array()).matrix();
   model.bias = w[d] - model.theta.dot(mean.transpose());
   return model;
+}
+
+double ChooseL2ByCrossValidation(const Eigen::MatrixXd& features, const std::vector<int>& labels,
+                                 const std::vector<int>& fold,
+                                 const std::vector<double>& candidates,
+                                 const LogisticOptions& base) {
+  if (fold.size() != labels.size() || static_cast<Eigen::Index>(labels.size()) != features.rows()) {
+    throw InputError("ChooseL2ByCrossValidation: " + std::to_string(features.rows()) +
+                     " examples, " + std::to_string(labels.size()) + " labels and " +
+                     std::to_string(fold.size()) + " fold ids");
+  }
+  if (candidates.empty()) throw InputError("ChooseL2ByCrossValidation: no candidate weights");
+  for (double c : candidates) {
+    if (!(c >= 0.0)) {
+      throw InputError("ChooseL2ByCrossValidation: candidate l2 = " + std::to_string(c) +
+                       ": must be >= 0");
+    }
+  }
+  const int folds = fold.empty() ? 0 : *std::max_element(fold.begin(), fold.end()) + 1;
+  double best_l2 = candidates.front();
+  double best_likelihood = -std::numeric_limits<double>::infinity();
+  bool any_fold = false;
+  for (double l2 : candidates) {
+    double likelihood = 0.0;
+    for (int k = 0; k < folds; ++k) {
+      std::vector<int> train, test;
+      int positives = 0;
+      for (size_t i = 0; i < fold.size(); ++i) {
+        if (fold[i] == k) {
+          test.push_back(static_cast<int>(i));
+        } else {
+          train.push_back(static_cast<int>(i));
+          positives += labels[i];
+        }
+      }
+      if (test.empty() || positives == 0 || positives == static_cast<int>(train.size())) continue;
+      any_fold = true;
+      Eigen::MatrixXd x(static_cast<Eigen::Index>(train.size()), features.cols());
+      std::vector<int> y;
+      for (size_t r = 0; r < train.size(); ++r) {
+        x.row(static_cast<Eigen::Index>(r)) = features.row(train[r]);
+        y.push_back(labels[train[r]]);
+      }
+      LogisticOptions options = base;
+      options.l2 = l2;
+      const LogisticModel model = FitLogistic(x, y, options);
+      for (int i : test) {
+        const double p =
+            std::clamp(model.Probability(features.row(i).transpose()), 1e-12, 1.0 - 1e-12);
+        likelihood += labels[i] == 1 ? std::log(p) : std::log(1.0 - p);
+      }
+    }
+    if (likelihood > best_likelihood) {
+      best_likelihood = likelihood;
+      best_l2 = l2;
+    }
+  }
+  if (!any_fold) {
+    throw InputError("ChooseL2ByCrossValidation: no fold leaves both labels to train on");
+  }
+  return best_l2;
 }
 
 }  // namespace semloc::multimodal

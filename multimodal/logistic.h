@@ -42,4 +42,15 @@ struct LogisticModel {
 LogisticModel FitLogistic(const Eigen::MatrixXd& features, const std::vector<int>& labels,
                           const LogisticOptions& options = {});
 
+// Seed 002 sec. 5: the l2 weight "chosen by cross-validation on the training set". Of
+// `candidates` (each >= 0), the weight whose models, fitted with `base` on all folds but one,
+// give the highest log-likelihood on the fold left out, summed over folds. fold[i] is example
+// i's fold, in [0, number of folds) (e.g. by scene, not by frame). Folds whose training part
+// lacks a label are skipped. Throws InputError for mismatched sizes, no candidates, a negative
+// candidate, or no usable fold.
+double ChooseL2ByCrossValidation(const Eigen::MatrixXd& features, const std::vector<int>& labels,
+                                 const std::vector<int>& fold,
+                                 const std::vector<double>& candidates,
+                                 const LogisticOptions& base = {});
+
 }  // namespace semloc::multimodal

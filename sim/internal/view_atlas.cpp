@@ -68,6 +68,10 @@ void ViewAtlas::Prepare(const PinholeCamera& camera, const Eigen::Matrix3d& R_ro
   if (pinhole_ && SamePinhole(pinhole_->first, camera) && pinhole_->second == R_robot_optical) {
     return;
   }
+  if (camera.width > 16384 || camera.height > 16384) {
+    throw InputError("camera image of " + std::to_string(camera.width) + " x " +
+                     std::to_string(camera.height) + " px: more than 16384 px a side");
+  }
   Build(MakePinholeLayout(camera, R_robot_optical), options,
         "camera image of " + std::to_string(camera.width) + " x " + std::to_string(camera.height) +
             " px");

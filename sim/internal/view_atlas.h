@@ -35,6 +35,7 @@ class ViewAtlas {
   void Prepare(const PanoramaCamera& camera, const RendererOptions& options);
   // The same for a perspective camera mounted with R_robot_optical (MakePinholeLayout): one
   // view of the image's size, rebuilt when the intrinsics or the mount's rotation change.
+  // Throws InputError if the image exceeds 16384 px or GL's renderbuffer limit.
   void Prepare(const PinholeCamera& camera, const Eigen::Matrix3d& R_robot_optical,
                const RendererOptions& options);
 

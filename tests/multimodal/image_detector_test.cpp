@@ -43,21 +43,22 @@ Trained Train() {
   for (int i = 0; i < 80; ++i) {
     std::uniform_real_distribution<double> jitter(-1.0, 1.0);
     (i < 60 ? positives : held_positives)
-        .push_back(Scene(32, 32, 16 + jitter(rng), 16 + jitter(rng), 11 + jitter(rng), rng));
+        .push_back(Scene(40, 40, 20 + jitter(rng), 20 + jitter(rng), 11 + jitter(rng), rng));
   }
-  // Negatives: background, and rings off the window's centre by 10-20 px (as windows cut at
+  // Windows of 32 px with 4 px of context on every side. Negatives: background, and rings off
+  // the window's centre by 6-20 px (as windows cut at
   // random from views would be), or too small or too large.
-  std::uniform_real_distribution<double> offset(10.0, 20.0), sign(-1.0, 1.0);
+  std::uniform_real_distribution<double> offset(6.0, 20.0), sign(-1.0, 1.0);
   for (int i = 0; i < 400; ++i) {
     ImageRgb8 negative;
     if (i % 3 == 0) {
-      negative = Scene(32, 32, 0, 0, 0, rng);
+      negative = Scene(40, 40, 0, 0, 0, rng);
     } else if (i % 3 == 1) {
       const double dx = offset(rng) * (sign(rng) < 0 ? -1 : 1);
       const double dy = offset(rng) * (sign(rng) < 0 ? -1 : 1) * (i % 2);
-      negative = Scene(32, 32, 16 + dx, 16 + dy, 11, rng);
+      negative = Scene(40, 40, 20 + dx, 20 + dy, 11, rng);
     } else {
-      negative = Scene(32, 32, 16, 16, i % 2 == 0 ? 6 : 20, rng);
+      negative = Scene(40, 40, 20, 20, i % 2 == 0 ? 6 : 20, rng);
     }
     (i < 300 ? negatives : held_negatives).push_back(negative);
   }
@@ -96,10 +97,14 @@ TEST(ImageDetector, FindsTheObjectInALargerImageAtTwoScales) {
 
 TEST(ImageDetector, RefusesWindowsOfMixedSizes) {
   std::mt19937_64 rng(1);
-  const std::vector<ImageRgb8> positives = {ImageRgb8(32, 32, 3), ImageRgb8(30, 32, 3)};
-  EXPECT_THAT([&] { ImageDetector::Train(positives, {ImageRgb8(32, 32, 3)}, {}, rng); },
+  const std::vector<ImageRgb8> positives = {ImageRgb8(40, 40, 3), ImageRgb8(38, 40, 3)};
+  EXPECT_THAT([&] { ImageDetector::Train(positives, {ImageRgb8(40, 40, 3)}, {}, rng); },
               ::testing::ThrowsMessage<InputError>(
-                  ::testing::HasSubstr("positives[1] is 30x32x3; expected 32x32 RGB")));
+                  ::testing::HasSubstr("positives[1] is 38x40x3; expected 40x40 RGB")));
+  const std::vector<ImageRgb8> tiny = {ImageRgb8(10, 10, 3)};
+  EXPECT_THAT([&] { ImageDetector::Train(tiny, tiny, {}, rng); },
+              ::testing::ThrowsMessage<InputError>(
+                  ::testing::HasSubstr("leave 2x2 inside their 4 px context")));
   EXPECT_THAT([&] { ImageDetector::Train(positives, {}, {}, rng); },
               ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("0 negatives")));
 }

@@ -92,5 +92,42 @@ TEST(FitLogistic, RefusesBadLabelsAndOneClassSets) {
       ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("LogisticOptions.l2 = -1")));
 }
 
+TEST(ChooseL2ByCrossValidation, PrefersAStrongPenaltyForFewNoisyExamples) {
+  // 40 examples, one informative feature and 25 of noise: unpenalized fits overfit.
+  std::mt19937_64 rng(8);
+  std::normal_distribution<double> z(0.0, 1.0);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  Eigen::MatrixXd x(40, 26);
+  std::vector<int> labels, fold;
+  for (int i = 0; i < 40; ++i) {
+    for (int j = 0; j < 26; ++j) x(i, j) = z(rng);
+    labels.push_back(u(rng) < 1.0 / (1.0 + std::exp(-x(i, 0))) ? 1 : 0);
+    fold.push_back(i % 4);
+  }
+  EXPECT_GE(ChooseL2ByCrossValidation(x, labels, fold, {1e-4, 1.0, 10.0, 100.0}), 10.0);
+}
+
+TEST(ChooseL2ByCrossValidation, PrefersAWeakPenaltyForPlentifulCleanData) {
+  const Sample s = Draw(4000, Eigen::Vector2d(1.5, -0.08), 0.7, 9);
+  std::vector<int> fold;
+  for (size_t i = 0; i < s.labels.size(); ++i) fold.push_back(static_cast<int>(i % 5));
+  EXPECT_LE(ChooseL2ByCrossValidation(s.features, s.labels, fold, {1e-4, 1.0, 100.0, 3000.0}), 1.0);
+}
+
+TEST(ChooseL2ByCrossValidation, RefusesNegativeCandidatesAndMismatchedFolds) {
+  Eigen::MatrixXd x(4, 1);
+  x << 0, 1, 2, 3;
+  EXPECT_THAT(
+      [&] {
+        ChooseL2ByCrossValidation(x, {0, 1, 0, 1}, {0, 1}, {1.0});
+      },
+      ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("2 fold ids")));
+  EXPECT_THAT(
+      [&] {
+        ChooseL2ByCrossValidation(x, {0, 1, 0, 1}, {0, 1, 0, 1}, {-1.0});
+      },
+      ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("must be >= 0")));
+}
+
 }  // namespace
 }  // namespace semloc::multimodal
