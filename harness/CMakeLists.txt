@@ -16,6 +16,8 @@ add_library(semloc_harness
   internal/sr_pictures.cpp internal/sr_pictures.h
   internal/timing.h
   locate_job.cpp locate_job.h
+  multimodal_views.cpp multimodal_views.h
+  office_clutter.cpp office_clutter.h
   loop_outputs.cpp loop_outputs.h
   render_job.cpp render_job.h
   report.cpp report.h

@@ -5,7 +5,8 @@ semloc_add_test(harness_test
     detector_settings_test.cpp
     floor_plan_builder_test.cpp
     loop_on_fake_frames_test.cpp
-  LIBS semloc::harness semloc::scenes semloc::localization semloc::core)
+    office_clutter_test.cpp
+  LIBS semloc::harness semloc::scenes semloc::sim semloc::localization semloc::core)
 # Rendering jobs: datasets (and `semloc dataset`), detect-eval on the station, the closed loop
 # live and on a replay, kidnapping, the grid localizer, visibility against the renderer.
 semloc_add_test(harness_gl_test
@@ -18,6 +19,7 @@ semloc_add_test(harness_gl_test
     kidnap_test.cpp
     live_replay_test.cpp
     localizer_modes_test.cpp
+    multimodal_views_test.cpp
     sr_eval_test.cpp
     visibility_test.cpp
   LIBS semloc::harness semloc::cli semloc::sim semloc::localization semloc::scenes

@@ -1,0 +1,142 @@
+#include "harness/multimodal_views.h"
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "core/angles.h"
+#include "core/error.h"
+#include "core/random.h"
+#include "core/validation.h"
+#include "depth/registration.h"
+#include "sim/laser.h"
+#include "sim/ray_caster.h"
+#include "sim/settling.h"
+#include "sim/simulator.h"
+
+namespace semloc::harness {
+namespace {
+
+constexpr std::uint64_t kViewStream = 0x5eed002000000000ull;
+
+bool IsSeed002(const std::string& name) {
+  for (const char* c : kSeed002Classes) {
+    if (name == c) return true;
+  }
+  return false;
+}
+
+// No obstacle within `clearance` around the robot at three heights.
+bool Free(const sim::RayCaster& caster, const Pose2& pose, double clearance) {
+  for (double z : {0.1, 0.6, 1.2}) {
+    for (int k = 0; k < 16; ++k) {
+      const double a = kTwoPi * k / 16;
+      sim::Ray ray;
+      ray.origin = Eigen::Vector3f(pose.x, pose.y, z);
+      ray.direction = Eigen::Vector3f(std::cos(a), std::sin(a), 0.0f);
+      ray.max_distance = static_cast<float>(clearance);
+      if (caster.Cast(ray).IsHit()) return false;
+    }
+  }
+  return true;
+}
+
+// The first surface from the camera towards `target` is the target landmark itself.
+bool InSight(const sim::RayCaster& caster, const sim::World& world, const Eigen::Vector3d& from,
+             const Eigen::Vector3d& target, int instance_id) {
+  sim::Ray ray;
+  ray.origin = from.cast<float>();
+  ray.direction = (target - from).normalized().cast<float>();
+  const sim::RayHit hit = caster.Cast(ray);
+  return hit.IsHit() && world.instances()[hit.instance_index].instance_id == instance_id;
+}
+
+}  // namespace
+
+std::string MultimodalViewOptions::Validate() const {
+  std::string v;
+  const std::string p = "MultimodalViewOptions";
+  RequireFinite(v, scenes >= 1, p, "scenes", scenes, ">= 1");
+  RequireFinite(v, views_per_scene >= 1, p, "views_per_scene", views_per_scene, ">= 1");
+  RequireFinite(v, min_distance_m > 0.0 && min_distance_m <= max_distance_m, p, "min_distance_m",
+                min_distance_m, "> 0 and <= max_distance_m");
+  RequireFinite(v, clearance_m > 0.0, p, "clearance_m", clearance_m, "> 0 (metres)");
+  RequireFinite(v, max_attempts >= 1, p, "max_attempts", max_attempts, ">= 1");
+  return v + clutter.Validate();
+}
+
+void GenerateMultimodalViews(const scenes::SceneDescription& office,
+                             const MultimodalViewOptions& options,
+                             const std::function<void(const MultimodalView&)>& consume) {
+  ThrowIfInvalid(options.Validate());
+  if (!office.sensors.camera || !office.sensors.tilting_laser) {
+    throw InputError(
+        Problem{.file = office.source_file.string(),
+                .key = !office.sensors.camera ? "sensors.camera" : "sensors.tilting_laser",
+                .value = "missing",
+                .expected = "expected the camera and the tilting laser of seed 002"});
+  }
+  OfficeClutterOptions clutter = options.clutter;
+  clutter.seed = options.seed;
+  for (int s = 0; s < options.scenes; ++s) {
+    std::mt19937_64 rng(DeriveSeed(options.seed, kViewStream, static_cast<std::uint64_t>(s)));
+    const scenes::SceneDescription scene =
+        sim::SettleClutter(MakeOfficeClutterScene(office, s, clutter), sim::SettlingOptions{}, rng)
+            .scene;
+    sim::SimulatorOptions sim_options;
+    sim::Simulator simulator(scene, sim_options);
+    const sim::RayCaster caster(simulator.world());
+    const sim::LaserScanner scanner(simulator.world());
+    const CameraSensor& sensor = *scene.sensors.camera;
+    std::vector<const scenes::ObjectInstance*> targets;
+    for (const scenes::ObjectInstance& o : scene.objects) {
+      if (IsSeed002(o.class_name)) targets.push_back(&o);
+    }
+    for (int v = 0; v < options.views_per_scene; ++v) {
+      MultimodalView view;
+      view.scene = s;
+      view.view = v;
+      bool found = false;
+      for (int attempt = 0; attempt < options.max_attempts && !found; ++attempt) {
+        const scenes::ObjectInstance& target =
+            *targets[std::uniform_int_distribution<size_t>(0, targets.size() - 1)(rng)];
+        const double distance = std::uniform_real_distribution<double>(options.min_distance_m,
+                                                                       options.max_distance_m)(rng);
+        const double bearing = std::uniform_real_distribution<double>(-kPi, kPi)(rng);
+        const Eigen::Vector3d& at = target.placement.xyz;
+        Pose2 pose{at.x() - distance * std::cos(bearing), at.y() - distance * std::sin(bearing),
+                   bearing};
+        if (pose.x < scene.floor_min.x() + 0.3 || pose.y < scene.floor_min.y() + 0.3 ||
+            pose.x > scene.floor_max.x() - 0.3 || pose.y > scene.floor_max.y() - 0.3 ||
+            !Free(caster, pose, options.clearance_m)) {
+          continue;
+        }
+        const Eigen::Vector3d camera = CameraPoseInWorld(pose, sensor).translation();
+        // Aim at the object's middle: its origin is at its base (or its mount for wall things).
+        const Eigen::Vector3d aim = at + Eigen::Vector3d(0.0, 0.0, 0.05);
+        if (!InSight(caster, simulator.world(), camera, aim, target.instance_id)) continue;
+        view.T_world_robot = pose;
+        found = true;
+      }
+      if (!found) {
+        throw InputError("GenerateMultimodalViews: scene " + std::to_string(s) + " view " +
+                         std::to_string(v) + ": no free pose with an object in sight in " +
+                         std::to_string(options.max_attempts) + " draws");
+      }
+      sim::RenderedCameraFrame frame = simulator.RenderCamera(view.T_world_robot);
+      view.image = std::move(frame.image);
+      view.annotations = std::move(frame.annotations);
+      const LaserScan scan = scanner.Scan(*scene.sensors.tilting_laser, view.T_world_robot, rng);
+      depth::RegistrationGeometry geometry;
+      geometry.camera = sensor.intrinsics;
+      geometry.T_robot_camera = sensor.T_robot_camera();
+      geometry.T_world_robot_at_image = view.T_world_robot;
+      geometry.T_world_scan = view.T_world_robot;
+      geometry.camera_depth_m = DepthFromRange(view.image.camera, view.image.range);
+      view.laser = depth::RegisterScan(scan, geometry).depth;
+      consume(view);
+    }
+  }
+}
+
+}  // namespace semloc::harness

@@ -1,0 +1,51 @@
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "core/camera_annotations.h"
+#include "core/camera_image.h"
+#include "core/pose2.h"
+#include "depth/super_resolution.h"
+#include "harness/office_clutter.h"
+#include "scenes/scene.h"
+
+namespace semloc::harness {
+
+// Options of GenerateMultimodalViews: seed 002's data (sec. 5: 420 static views of cluttered
+// office scenes, each with a camera image and a sparse tilting-laser point cloud).
+struct MultimodalViewOptions {
+  int scenes = 42;               // generated scenes (MakeOfficeClutterScene index 0 ..), >= 1.
+  int views_per_scene = 10;      // >= 1; 42 x 10 = the paper's 420.
+  std::uint64_t seed = 1;        // the scenes', the settling's, the poses' and the lasers' draws.
+  OfficeClutterOptions clutter;  // its seed is replaced by `seed`.
+  // Each view looks at one of the scene's seed-002 objects from this far away (horizontal,
+  // metres), from a pose with no obstacle within clearance_m; the object must be in sight.
+  double min_distance_m = 1.0;
+  double max_distance_m = 3.0;
+  double clearance_m = 0.3;
+  int max_attempts = 200;  // pose draws per view, >= 1.
+
+  // Every violated constraint, one per line, or "".
+  std::string Validate() const;
+};
+
+// One generated view.
+struct MultimodalView {
+  int scene = 0;
+  int view = 0;
+  Pose2 T_world_robot;
+  CameraImage image;              // rendered with ground truth.
+  CameraAnnotations annotations;  // boxes and visible fractions of every landmark.
+  depth::SparseDepth laser;       // the tilting sweep registered into the image.
+};
+
+// Generates the views scene by scene (settling each scene's clutter) and hands each to
+// `consume` in order. Deterministic. Throws InputError for invalid options, an office without
+// camera or tilting laser, or a view without a free pose in max_attempts draws.
+void GenerateMultimodalViews(const scenes::SceneDescription& office,
+                             const MultimodalViewOptions& options,
+                             const std::function<void(const MultimodalView&)>& consume);
+
+}  // namespace semloc::harness
