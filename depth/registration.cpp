@@ -1,6 +1,7 @@
 #include "depth/registration.h"
 
 #include <cmath>
+#include <utility>
 
 #include "core/error.h"
 #include "depth/internal/nearest_depths.h"
@@ -57,6 +58,17 @@ RegisteredDepth RegisterScan(const LaserScan& scan, const RegistrationGeometry& 
   out.depth = nearest.ToSparseDepth(camera.width, camera.height);
   out.stats.kept = static_cast<int>(out.depth.pixels.size());
   return out;
+}
+
+RegistrationGeometry StandingGeometry(const CameraSensor& sensor, const Pose2& T_world_robot,
+                                      Image<float> camera_depth_m) {
+  RegistrationGeometry geometry;
+  geometry.camera = sensor.intrinsics;
+  geometry.T_robot_camera = sensor.T_robot_camera();
+  geometry.T_world_robot_at_image = T_world_robot;
+  geometry.T_world_scan = T_world_robot;
+  if (!camera_depth_m.empty()) geometry.camera_depth_m = std::move(camera_depth_m);
+  return geometry;
 }
 
 }  // namespace semloc::depth

@@ -4,6 +4,7 @@
 #include <optional>
 #include <string>
 
+#include "core/camera_image.h"
 #include "core/image.h"
 #include "core/laser_scan.h"
 #include "core/pinhole_camera.h"
@@ -27,6 +28,11 @@ struct RegistrationGeometry {
   double occlusion_margin_m = 0.02;
   double occlusion_fraction = 0.01;
 };
+
+// The geometry of a robot standing at T_world_robot during the sweep and the image, carrying
+// `sensor`; `camera_depth_m` (the camera's z-depth image, or empty) is the occlusion test's.
+RegistrationGeometry StandingGeometry(const CameraSensor& sensor, const Pose2& T_world_robot,
+                                      Image<float> camera_depth_m = {});
 
 // What became of the scan's points.
 struct RegistrationStats {

@@ -99,13 +99,12 @@ void AddLaserDepth(const DatasetMeta& meta, Frame& frame) {
     ++tilting;
   }
   CameraFrame& camera = *frame.camera;
-  depth::RegistrationGeometry geometry;
-  geometry.camera = meta.camera_sensor->intrinsics;
-  geometry.T_robot_camera = meta.camera_sensor->T_robot_camera();
-  geometry.T_world_robot_at_image = frame.T_world_robot;
-  geometry.T_world_scan = frame.T_world_robot;
-  geometry.camera_depth_m = DepthFromRange(camera.image.camera, camera.image.range);
-  const depth::SparseDepth sparse = depth::RegisterScan(frame.scans.at(tilting), geometry).depth;
+  const depth::SparseDepth sparse =
+      depth::RegisterScan(
+          frame.scans.at(tilting),
+          depth::StandingGeometry(*meta.camera_sensor, frame.T_world_robot,
+                                  DepthFromRange(camera.image.camera, camera.image.range)))
+          .depth;
   camera.laser_depth_m =
       ImageF32(sparse.width, sparse.height, 1, std::numeric_limits<float>::quiet_NaN());
   for (size_t m = 0; m < sparse.pixels.size(); ++m) {

@@ -127,13 +127,11 @@ void GenerateMultimodalViews(const scenes::SceneDescription& office,
       view.image = std::move(frame.image);
       view.annotations = std::move(frame.annotations);
       const LaserScan scan = scanner.Scan(*scene.sensors.tilting_laser, view.T_world_robot, rng);
-      depth::RegistrationGeometry geometry;
-      geometry.camera = sensor.intrinsics;
-      geometry.T_robot_camera = sensor.T_robot_camera();
-      geometry.T_world_robot_at_image = view.T_world_robot;
-      geometry.T_world_scan = view.T_world_robot;
-      geometry.camera_depth_m = DepthFromRange(view.image.camera, view.image.range);
-      view.laser = depth::RegisterScan(scan, geometry).depth;
+      view.laser =
+          depth::RegisterScan(
+              scan, depth::StandingGeometry(sensor, view.T_world_robot,
+                                            DepthFromRange(view.image.camera, view.image.range)))
+              .depth;
       consume(view);
     }
   }

@@ -306,13 +306,7 @@ ViewData MakeView(int frame, const Pose2& pose, const scenes::SceneDescription& 
   data.image = simulator.RenderCamera(pose).image;
   data.truth = DepthFromRange(data.image.camera, data.image.range);
   const LaserScan scan = scanner.Scan(*scene.sensors.tilting_laser, pose, rng);
-  depth::RegistrationGeometry geometry;
-  geometry.camera = sensor.intrinsics;
-  geometry.T_robot_camera = sensor.T_robot_camera();
-  geometry.T_world_robot_at_image = pose;
-  geometry.T_world_scan = pose;
-  geometry.camera_depth_m = data.truth;
-  data.registered = depth::RegisterScan(scan, geometry);
+  data.registered = depth::RegisterScan(scan, depth::StandingGeometry(sensor, pose, data.truth));
   if (data.registered.stats.kept >= options.min_points) {
     Split(data.registered.depth, options.held_out_fraction, rng, data.input, data.held_out);
   }
