@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/dataset.h"
+#include "core/error.h"
 #include "harness/dataset_job.h"
 #include "scenes/scene.h"
 
@@ -55,6 +56,19 @@ TEST(CameraDataset, WritesCameraFramesThatReadBackWithTheirLaserDepth) {
   ASSERT_GT(errors.size(), 5000u);
   std::nth_element(errors.begin(), errors.begin() + errors.size() / 2, errors.end());
   EXPECT_LT(errors[errors.size() / 2], 0.008);
+}
+
+TEST(CameraDataset, AMissingCameraFileIsRejectedNamingIt) {
+  const fs::path out = fs::temp_directory_path() / "semloc_camera_dataset_missing";
+  WriteOffice(out, /*camera=*/true);
+  fs::remove(out / "camera/laser_depth/000001.tiff");
+  try {
+    DatasetReader reader(out);
+    FAIL() << "read a dataset with a missing camera file";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("camera/laser_depth/000001.tiff"), std::string::npos)
+        << error.what();
+  }
 }
 
 TEST(CameraDataset, NoCameraWritesNoCameraFolder) {
