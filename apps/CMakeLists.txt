@@ -9,6 +9,7 @@ add_library(semloc_cli
   features_command.cpp
   flags.cpp flags.h
   locate_command.cpp
+  multimodal_command.cpp
   render_command.cpp
   run_command.cpp
   sr_eval_command.cpp

@@ -116,6 +116,7 @@ int Run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   commands.push_back(MakeLocateCommand());
   commands.push_back(MakeFeaturesCommand());
   commands.push_back(MakeSrEvalCommand());
+  commands.push_back(MakeMultimodalCommand());
   CliSubcommands declared(app);
   std::vector<CLI::App*> subcommands;
   for (const auto& command : commands) {

@@ -79,5 +79,6 @@ std::unique_ptr<Command> MakeRunCommand();
 std::unique_ptr<Command> MakeFeaturesCommand();
 std::unique_ptr<Command> MakeSrEvalCommand();
 std::unique_ptr<Command> MakeLocateCommand();
+std::unique_ptr<Command> MakeMultimodalCommand();
 
 }  // namespace semloc::cli

@@ -12,10 +12,14 @@ add_library(semloc_harness
   internal/detect_eval_picture.cpp internal/detect_eval_picture.h
   internal/locate_picture.cpp internal/locate_picture.h
   internal/loop_localizer.cpp internal/loop_localizer.h
+  internal/multimodal_outputs.cpp internal/multimodal_outputs.h
+  internal/multimodal_pipeline.cpp internal/multimodal_pipeline.h
   internal/sr_metrics.cpp internal/sr_metrics.h
   internal/sr_pictures.cpp internal/sr_pictures.h
   internal/timing.h
   locate_job.cpp locate_job.h
+  multimodal_eval.cpp multimodal_eval.h
+  multimodal_train.cpp multimodal_train.h
   multimodal_views.cpp multimodal_views.h
   office_clutter.cpp office_clutter.h
   loop_outputs.cpp loop_outputs.h
@@ -29,7 +33,7 @@ add_library(semloc_harness
 add_library(semloc::harness ALIAS semloc_harness)
 target_link_libraries(semloc_harness
   PUBLIC semloc::core semloc::scenes semloc::localization semloc::detection semloc::recognition
-         semloc::depth
+         semloc::depth semloc::multimodal
   PRIVATE semloc::sim opencv_core opencv_imgproc opencv_imgcodecs yaml-cpp
           nlohmann_json::nlohmann_json)
 semloc_precompile(semloc_harness)

@@ -57,6 +57,7 @@ std::string MultimodalViewOptions::Validate() const {
   std::string v;
   const std::string p = "MultimodalViewOptions";
   RequireFinite(v, scenes >= 1, p, "scenes", scenes, ">= 1");
+  RequireFinite(v, first_scene >= 0, p, "first_scene", first_scene, ">= 0");
   RequireFinite(v, views_per_scene >= 1, p, "views_per_scene", views_per_scene, ">= 1");
   RequireFinite(v, min_distance_m > 0.0 && min_distance_m <= max_distance_m, p, "min_distance_m",
                 min_distance_m, "> 0 and <= max_distance_m");
@@ -65,20 +66,29 @@ std::string MultimodalViewOptions::Validate() const {
   return v + clutter.Validate();
 }
 
+void CheckMultimodalOffice(const scenes::SceneDescription& office) {
+  std::vector<Problem> problems;
+  for (const auto& [key, present] :
+       {std::pair<const char*, bool>{"sensors.camera", office.sensors.camera.has_value()},
+        {"sensors.tilting_laser", office.sensors.tilting_laser.has_value()}}) {
+    if (!present) {
+      problems.push_back({.file = office.source_file.string(),
+                          .key = key,
+                          .value = "missing",
+                          .expected = "expected the camera and the tilting laser of seed 002"});
+    }
+  }
+  if (!problems.empty()) throw InputError(std::move(problems));
+}
+
 void GenerateMultimodalViews(const scenes::SceneDescription& office,
                              const MultimodalViewOptions& options,
                              const std::function<void(const MultimodalView&)>& consume) {
   ThrowIfInvalid(options.Validate());
-  if (!office.sensors.camera || !office.sensors.tilting_laser) {
-    throw InputError(
-        Problem{.file = office.source_file.string(),
-                .key = !office.sensors.camera ? "sensors.camera" : "sensors.tilting_laser",
-                .value = "missing",
-                .expected = "expected the camera and the tilting laser of seed 002"});
-  }
+  CheckMultimodalOffice(office);
   OfficeClutterOptions clutter = options.clutter;
   clutter.seed = options.seed;
-  for (int s = 0; s < options.scenes; ++s) {
+  for (int s = options.first_scene; s < options.first_scene + options.scenes; ++s) {
     std::mt19937_64 rng(DeriveSeed(options.seed, kViewStream, static_cast<std::uint64_t>(s)));
     const scenes::SceneDescription scene =
         sim::SettleClutter(MakeOfficeClutterScene(office, s, clutter), sim::SettlingOptions{}, rng)

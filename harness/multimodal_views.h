@@ -16,7 +16,8 @@ namespace semloc::harness {
 // Options of GenerateMultimodalViews: seed 002's data (sec. 5: 420 static views of cluttered
 // office scenes, each with a camera image and a sparse tilting-laser point cloud).
 struct MultimodalViewOptions {
-  int scenes = 42;               // generated scenes (MakeOfficeClutterScene index 0 ..), >= 1.
+  int scenes = 42;               // generated scenes (MakeOfficeClutterScene first_scene ..), >= 1.
+  int first_scene = 0;           // >= 0.
   int views_per_scene = 10;      // >= 1; 42 x 10 = the paper's 420.
   std::uint64_t seed = 1;        // the scenes', the settling's, the poses' and the lasers' draws.
   OfficeClutterOptions clutter;  // its seed is replaced by `seed`.
@@ -40,6 +41,10 @@ struct MultimodalView {
   CameraAnnotations annotations;  // boxes and visible fractions of every landmark.
   depth::SparseDepth laser;       // the tilting sweep registered into the image.
 };
+
+// Throws InputError naming the scene file and keys if `office` lacks sensors.camera or
+// sensors.tilting_laser.
+void CheckMultimodalOffice(const scenes::SceneDescription& office);
 
 // Generates the views scene by scene (settling each scene's clutter) and hands each to
 // `consume` in order. Deterministic. Throws InputError for invalid options, an office without

@@ -10,9 +10,46 @@
 
 namespace semloc::multimodal {
 
+// The weak trees read out of OpenCV's model once: its predict() wraps every sample in a Mat and
+// walks generic (categorical, surrogate, missing-value) code, several microseconds a call, which
+// the sliding window pays hundreds of thousands of times per image. A node is a leaf when
+// feature < 0.
+struct FlatNode {
+  int feature = -1;
+  float threshold = 0.0f;
+  bool inversed = false;  // OpenCV's Split::inversed: go right when value <= threshold.
+  int left = -1, right = -1;
+  double value = 0.0;  // the leaf's response.
+};
+
 struct BoostedClassifier::Impl {
   cv::Ptr<cv::ml::Boost> boost;
+  std::vector<FlatNode> nodes;
+  std::vector<int> roots;
 };
+
+namespace {
+
+void Flatten(BoostedClassifier::Impl& impl) {
+  const std::vector<cv::ml::DTrees::Node>& nodes = impl.boost->getNodes();
+  const std::vector<cv::ml::DTrees::Split>& splits = impl.boost->getSplits();
+  impl.nodes.resize(nodes.size());
+  for (size_t i = 0; i < nodes.size(); ++i) {
+    FlatNode& f = impl.nodes[i];
+    f.value = nodes[i].value;
+    f.left = nodes[i].left;
+    f.right = nodes[i].right;
+    if (nodes[i].split >= 0) {
+      const cv::ml::DTrees::Split& split = splits[nodes[i].split];
+      f.feature = split.varIdx;
+      f.threshold = split.c;
+      f.inversed = split.inversed;
+    }
+  }
+  impl.roots = impl.boost->getRoots();
+}
+
+}  // namespace
 
 std::string BoostOptions::Validate() const {
   std::string v;
@@ -69,10 +106,26 @@ BoostedClassifier BoostedClassifier::Train(const Eigen::MatrixXf& features,
   if (!impl->boost->train(cv::ml::TrainData::create(samples, cv::ml::ROW_SAMPLE, responses))) {
     throw std::runtime_error("BoostedClassifier::Train: OpenCV's Boost did not train");
   }
+  Flatten(*impl);
   return BoostedClassifier(std::move(impl), static_cast<int>(features.cols()));
 }
 
 double BoostedClassifier::LogOdds(const float* features) const {
+  // As OpenCV's DTreesImpl::predictTrees for ordered variables without missing values.
+  double sum = 0.0;
+  for (int root : impl_->roots) {
+    int n = root;
+    while (impl_->nodes[n].feature >= 0) {
+      const FlatNode& node = impl_->nodes[n];
+      const bool left = (features[node.feature] <= node.threshold) != node.inversed;
+      n = left ? node.left : node.right;
+    }
+    sum += impl_->nodes[n].value;
+  }
+  return 2.0 * sum;
+}
+
+double BoostedClassifier::ReferenceLogOdds(const float* features) const {
   const cv::Mat sample(1, num_features_, CV_32F, const_cast<float*>(features));
   // RAW_OUTPUT alone still returns the class label; with PREDICT_SUM it is the sum of the weak
   // trees' responses F(x), positive for class 1.
@@ -83,6 +136,32 @@ double BoostedClassifier::LogOdds(const float* features) const {
 
 double BoostedClassifier::Probability(const float* features) const {
   return 1.0 / (1.0 + std::exp(-LogOdds(features)));
+}
+
+std::string BoostedClassifier::Serialize() const {
+  cv::FileStorage fs(".yml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY);
+  impl_->boost->write(fs);
+  return fs.releaseAndGetString();
+}
+
+BoostedClassifier BoostedClassifier::Deserialize(const std::string& text, int num_features,
+                                                 const std::string& source) {
+  auto impl = std::make_unique<Impl>();
+  try {
+    const cv::FileStorage fs(text, cv::FileStorage::READ | cv::FileStorage::MEMORY);
+    impl->boost = cv::ml::Boost::create();
+    impl->boost->read(fs.root());
+  } catch (const cv::Exception& e) {
+    throw InputError(source + ": not a boosted classifier (" + e.msg + ")");
+  }
+  if (impl->boost->getRoots().empty() || impl->boost->getVarCount() != num_features) {
+    throw InputError(source + ": a boosted classifier over " +
+                     std::to_string(impl->boost->getVarCount()) + " features with " +
+                     std::to_string(impl->boost->getRoots().size()) + " trees; expected " +
+                     std::to_string(num_features) + " features and at least one tree");
+  }
+  Flatten(*impl);
+  return BoostedClassifier(std::move(impl), num_features);
 }
 
 std::vector<int> BoostedClassifier::UsedFeatures() const {

@@ -26,6 +26,8 @@ struct BoostOptions {
 // Immutable after training; predicting is thread-safe.
 class BoostedClassifier {
  public:
+  struct Impl;  // the OpenCV model and its trees read out for fast prediction.
+
   // Trains on the rows of `features` (one example per row, float32 responses) with labels 0 or
   // 1. Throws InputError for invalid options, mismatched sizes, labels other than 0/1, or a set
   // without both labels.
@@ -39,13 +41,20 @@ class BoostedClassifier {
   // log(P / (1 - P)) of the example `features` (its length is num_features()).
   double LogOdds(const float* features) const;
   double Probability(const float* features) const;
+  // LogOdds through OpenCV's own predict (slower): the reference LogOdds is checked against.
+  double ReferenceLogOdds(const float* features) const;
   int num_features() const { return num_features_; }
+  // The model as text (OpenCV's YAML of the trees) and back; Deserialize throws InputError
+  // naming `source` if the text is not such a model.
+  std::string Serialize() const;
+  static BoostedClassifier Deserialize(const std::string& text, int num_features,
+                                       const std::string& source);
+
   // The features some split of some weak tree tests, ascending: what the dictionary is trimmed
   // to after the first stage.
   std::vector<int> UsedFeatures() const;
 
  private:
-  struct Impl;
   explicit BoostedClassifier(std::unique_ptr<Impl> impl, int num_features);
   std::unique_ptr<Impl> impl_;
   int num_features_ = 0;

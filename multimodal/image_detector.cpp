@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <opencv2/core/persistence.hpp>
 #include <opencv2/imgproc.hpp>
 #include <utility>
 
@@ -174,36 +175,127 @@ double ImageDetector::LogOdds(const ImageRgb8& window) const {
   return classifier_.LogOdds(features.data());
 }
 
-std::vector<Detection> ImageDetector::Detect(const ImageRgb8& image, double min_log_odds) const {
-  std::vector<Detection> detections;
+void ImageDetector::DetectLevel(const PatchChannels& channels, WindowStatistics& statistics,
+                                double scale, double min_log_odds,
+                                std::vector<Detection>& out) const {
   const int ww = dictionary_.window_width, wh = dictionary_.window_height;
+  const int level_w = channels.intensity.width, level_h = channels.intensity.height;
+  if (level_w < ww || level_h < wh) return;
+  const std::vector<ImageF32> responses = PatchResponses(channels, dictionary_, &statistics);
+  const int out_w = level_w - ww + 1, out_h = level_h - wh + 1;
+  std::vector<float> features(responses.size());
+  for (int y = 0; y < out_h; y += options_.stride_px) {
+    for (int x = 0; x < out_w; x += options_.stride_px) {
+      for (size_t f = 0; f < responses.size(); ++f) features[f] = responses[f].at(x, y);
+      const double score = classifier_.LogOdds(features.data());
+      if (score < min_log_odds) continue;
+      Detection d;
+      d.box = {static_cast<int>(std::lround(x * scale)), static_cast<int>(std::lround(y * scale)),
+               static_cast<int>(std::lround((x + ww) * scale)) - 1,
+               static_cast<int>(std::lround((y + wh) * scale)) - 1};
+      d.score = score;
+      out.push_back(d);
+    }
+  }
+}
+
+std::vector<Detection> ImageDetector::Detect(const ImageRgb8& image, double min_log_odds) const {
+  return DetectMany({this}, image, min_log_odds)[0];
+}
+
+std::vector<std::vector<Detection>> ImageDetector::DetectMany(
+    const std::vector<const ImageDetector*>& detectors, const ImageRgb8& image,
+    double min_log_odds) {
+  std::vector<std::vector<Detection>> detections(detectors.size());
+  if (detectors.empty()) return detections;
+  const double step = detectors[0]->options_.scale_step;
+  int min_w = image.width + 1, min_h = image.height + 1;
+  for (const ImageDetector* d : detectors) {
+    if (d->options_.scale_step != step) {
+      throw InputError("ImageDetector::DetectMany: scale steps " + std::to_string(step) + " and " +
+                       std::to_string(d->options_.scale_step) + "; expected one");
+    }
+    min_w = std::min(min_w, d->dictionary_.window_width);
+    min_h = std::min(min_h, d->dictionary_.window_height);
+  }
   cv::Mat level = cv_bridge::AsMat(image).clone();
   double scale = 1.0;  // image pixels per level pixel.
-  while (level.cols >= ww && level.rows >= wh) {
+  while (level.cols >= min_w && level.rows >= min_h) {
     const PatchChannels channels = MakePatchChannels(cv_bridge::FromMat<std::uint8_t>(level));
-    const std::vector<ImageF32> responses = PatchResponses(channels, dictionary_);
-    const int out_w = level.cols - ww + 1, out_h = level.rows - wh + 1;
-    std::vector<float> features(responses.size());
-    for (int y = 0; y < out_h; y += options_.stride_px) {
-      for (int x = 0; x < out_w; x += options_.stride_px) {
-        for (size_t f = 0; f < responses.size(); ++f) features[f] = responses[f].at(x, y);
-        const double score = classifier_.LogOdds(features.data());
-        if (score < min_log_odds) continue;
-        Detection d;
-        d.box = {static_cast<int>(std::lround(x * scale)), static_cast<int>(std::lround(y * scale)),
-                 static_cast<int>(std::lround((x + ww) * scale)) - 1,
-                 static_cast<int>(std::lround((y + wh) * scale)) - 1};
-        d.score = score;
-        detections.push_back(d);
-      }
+    WindowStatistics statistics(channels);
+    for (size_t i = 0; i < detectors.size(); ++i) {
+      detectors[i]->DetectLevel(channels, statistics, scale, min_log_odds, detections[i]);
     }
-    scale *= options_.scale_step;
+    scale *= step;
     const cv::Size next(static_cast<int>(std::lround(image.width / scale)),
                         static_cast<int>(std::lround(image.height / scale)));
-    if (next.width < ww || next.height < wh) break;
+    if (next.width < min_w || next.height < min_h) break;
     cv::resize(cv_bridge::AsMat(image), level, next, 0, 0, cv::INTER_AREA);
   }
   return detections;
+}
+
+void ImageDetector::Save(const std::string& path) const {
+  cv::FileStorage fs;
+  if (!fs.open(path, cv::FileStorage::WRITE)) throw std::runtime_error("cannot write " + path);
+  fs << "format"
+     << "semloc-image-detector/1";
+  fs << "window_width" << dictionary_.window_width << "window_height" << dictionary_.window_height
+     << "mask_size" << dictionary_.mask_size;
+  fs << "context_px" << options_.context_px << "stride_px" << options_.stride_px << "scale_step"
+     << options_.scale_step;
+  fs << "patches"
+     << "[";
+  for (const PatchFeature& p : dictionary_.patches) {
+    fs << "{"
+       << "gradient" << (p.channel == PatchChannel::kGradient ? 1 : 0) << "x" << p.offset_x << "y"
+       << p.offset_y << "patch" << cv_bridge::AsMat(p.patch) << "}";
+  }
+  fs << "]";
+  fs << "classifier" << classifier_.Serialize();
+  fs.release();
+}
+
+ImageDetector ImageDetector::Load(const std::string& path) {
+  cv::FileStorage fs;
+  try {
+    fs.open(path, cv::FileStorage::READ);
+  } catch (const cv::Exception& e) {
+    throw InputError(path + ": cannot be read as an image detector (" + e.msg + ")");
+  }
+  if (!fs.isOpened()) throw InputError(path + ": cannot be opened");
+  if (static_cast<std::string>(fs["format"]) != "semloc-image-detector/1") {
+    throw InputError(path + ": format = " + static_cast<std::string>(fs["format"]) +
+                     ": expected semloc-image-detector/1");
+  }
+  PatchDictionary dictionary;
+  ImageDetectorOptions options;
+  dictionary.window_width = static_cast<int>(fs["window_width"]);
+  dictionary.window_height = static_cast<int>(fs["window_height"]);
+  dictionary.mask_size = static_cast<int>(fs["mask_size"]);
+  options.mask_size = dictionary.mask_size;
+  options.context_px = static_cast<int>(fs["context_px"]);
+  options.stride_px = static_cast<int>(fs["stride_px"]);
+  options.scale_step = static_cast<double>(fs["scale_step"]);
+  for (const cv::FileNode& node : fs["patches"]) {
+    cv::Mat patch;
+    node["patch"] >> patch;
+    if (patch.type() != CV_32FC1) throw InputError(path + ": a patch is not one float channel");
+    dictionary.patches.push_back({static_cast<int>(node["gradient"]) == 1
+                                      ? PatchChannel::kGradient
+                                      : PatchChannel::kIntensity,
+                                  cv_bridge::FromMat<float>(patch), static_cast<int>(node["x"]),
+                                  static_cast<int>(node["y"])});
+  }
+  const std::string problems = dictionary.Validate() + options.Validate();
+  if (!problems.empty() || dictionary.patches.empty()) {
+    throw InputError(
+        path + ": invalid detector: " + (problems.empty() ? std::string("no patches") : problems));
+  }
+  BoostedClassifier classifier =
+      BoostedClassifier::Deserialize(static_cast<std::string>(fs["classifier"]),
+                                     static_cast<int>(dictionary.patches.size()), path);
+  return ImageDetector(std::move(dictionary), std::move(classifier), options);
 }
 
 }  // namespace semloc::multimodal

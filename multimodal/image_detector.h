@@ -54,12 +54,27 @@ class ImageDetector {
   // Every window position at every scale with f^2d >= min_log_odds, as boxes in the image's
   // pixels with score f^2d (image index 0), not suppressed.
   std::vector<Detection> Detect(const ImageRgb8& image, double min_log_odds) const;
+  // Detect for several detectors on one image, sharing each pyramid level's channels and window
+  // statistics: result[i] is detectors[i]->Detect(image, min_log_odds). The detectors must share
+  // scale_step (throws InputError otherwise).
+  static std::vector<std::vector<Detection>> DetectMany(
+      const std::vector<const ImageDetector*>& detectors, const ImageRgb8& image,
+      double min_log_odds);
 
   const PatchDictionary& dictionary() const { return dictionary_; }
+
+  // Writes the detector (options, dictionary, trees) as an OpenCV FileStorage file (.yml or
+  // .yml.gz). Throws std::runtime_error if it cannot be written.
+  void Save(const std::string& path) const;
+  // Reads a file Save wrote. Throws InputError naming the file if it is missing or malformed.
+  static ImageDetector Load(const std::string& path);
 
  private:
   ImageDetector(PatchDictionary dictionary, BoostedClassifier classifier,
                 ImageDetectorOptions options);
+  // The windows of one pyramid level (image pixels per level pixel: scale) into `out`.
+  void DetectLevel(const PatchChannels& channels, WindowStatistics& statistics, double scale,
+                   double min_log_odds, std::vector<Detection>& out) const;
   PatchDictionary dictionary_;
   BoostedClassifier classifier_;
   ImageDetectorOptions options_;

@@ -82,7 +82,8 @@ std::vector<MultimodalExample> BuildTrainingSet(
       MultimodalExample e{.image = static_cast<int>(i),
                           .box = image.labelled[t],
                           .f2d = score_box(static_cast<int>(i), image.labelled[t]),
-                          .label = 1};
+                          .label = 1,
+                          .added = true};
       e.f3d = ComputeFeatures3d(*image.scene, e.box, image.T_floor_camera, features);
       examples.push_back(e);
     }

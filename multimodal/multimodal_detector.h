@@ -37,6 +37,8 @@ struct MultimodalExample {
   double f2d = 0.0;  // the image-only detector's log-odds (eq. 4).
   Features3d f3d;
   int label = 0;  // 1 if it overlaps a labelled box of the class by > 50 % (IoU).
+  // A labelled box no detection found, added as a positive (training only; not a detection).
+  bool added = false;
 };
 
 // What BuildTrainingSet needs of one image.

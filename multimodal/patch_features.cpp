@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
+#include <utility>
 
 #include "core/error.h"
 #include "core/opencv_bridge.h"
@@ -43,39 +45,113 @@ PatchChannels MakePatchChannels(const ImageRgb8& rgb) {
   return {cv_bridge::FromMat<float>(intensity), cv_bridge::FromMat<float>(magnitude)};
 }
 
+// Sums of every window from the integral images of each channel; per window size the factor
+// 1 / sqrt(sum (I - mean)^2) that normalizes the correlation, 0 where the window is flat.
+struct WindowStatistics::Impl {
+  struct Channel {
+    cv::Mat source, sum, sqsum;
+    std::map<std::pair<int, int>, cv::Mat> inverse_norms;
+  };
+  Channel channels[2];
+
+  const cv::Mat& InverseNorm(PatchChannel which, int w, int h) {
+    Channel& c = channels[which == PatchChannel::kIntensity ? 0 : 1];
+    const auto key = std::make_pair(w, h);
+    auto found = c.inverse_norms.find(key);
+    if (found != c.inverse_norms.end()) return found->second;
+    const int out_w = c.sum.cols - w, out_h = c.sum.rows - h;
+    cv::Mat inverse(out_h, out_w, CV_32F);
+    const double n = static_cast<double>(w) * h;
+    for (int y = 0; y < out_h; ++y) {
+      const double *s0 = c.sum.ptr<double>(y), *s1 = c.sum.ptr<double>(y + h);
+      const double *q0 = c.sqsum.ptr<double>(y), *q1 = c.sqsum.ptr<double>(y + h);
+      float* row = inverse.ptr<float>(y);
+      for (int x = 0; x < out_w; ++x) {
+        const double sum = s1[x + w] - s1[x] - s0[x + w] + s0[x];
+        const double sqsum = q1[x + w] - q1[x] - q0[x + w] + q0[x];
+        const double scatter = sqsum - sum * sum / n;  // sum (I - mean)^2 = n variance.
+        row[x] = scatter < 1e-6 * n ? 0.0f : static_cast<float>(1.0 / std::sqrt(scatter));
+      }
+    }
+    return c.inverse_norms.emplace(key, std::move(inverse)).first->second;
+  }
+};
+
+WindowStatistics::WindowStatistics(const PatchChannels& channels)
+    : impl_(std::make_unique<Impl>()) {
+  const ImageF32* sources[2] = {&channels.intensity, &channels.gradient};
+  for (int i = 0; i < 2; ++i) {
+    Impl::Channel& c = impl_->channels[i];
+    c.source = cv_bridge::AsMat(*sources[i]);
+    cv::integral(c.source, c.sum, c.sqsum, CV_64F, CV_64F);
+  }
+}
+
+WindowStatistics::~WindowStatistics() = default;
+
+namespace {
+
+// filter2D correlates float kernels of fewer than 130 taps directly (SIMD) and larger ones by
+// a DFT, several times slower for one image (OpenCV 4's dftFilter2D threshold); larger patches
+// are correlated as bands of rows under that size and summed.
+constexpr int kMaxDirectTaps = 129;
+
+// sum over the patch of I(x + i, y + j) k(i, j) for every placement, k zero-mean: the NCC's
+// numerator (sum (I - mean_I)(g - mean_g) = sum I (g - mean_g)).
+cv::Mat Correlate(const cv::Mat& source, const cv::Mat& kernel) {
+  const int out_w = source.cols - kernel.cols + 1, out_h = source.rows - kernel.rows + 1;
+  const int band = std::max(1, std::min(kernel.rows, kMaxDirectTaps / kernel.cols));
+  cv::Mat out, part;
+  for (int ty = 0; ty < kernel.rows; ty += band) {
+    const cv::Rect rows(0, ty, kernel.cols, std::min(band, kernel.rows - ty));
+    // The source from the band's offset, large enough for every placement.
+    const cv::Mat shifted = source(cv::Rect(0, ty, source.cols, out_h + rows.height - 1));
+    cv::filter2D(shifted, part, CV_32F, kernel(rows), cv::Point(0, 0), 0.0, cv::BORDER_CONSTANT);
+    if (out.empty()) {
+      out = part(cv::Rect(0, 0, out_w, out_h)).clone();
+    } else {
+      out += part(cv::Rect(0, 0, out_w, out_h));
+    }
+  }
+  return out;
+}
+
+cv::Mat Ncc(PatchChannel channel, const cv::Mat& templ, WindowStatistics::Impl& statistics) {
+  const cv::Mat& source = statistics.channels[channel == PatchChannel::kIntensity ? 0 : 1].source;
+  cv::Mat zero_mean = templ - cv::mean(templ)[0];
+  const double norm = cv::norm(zero_mean);
+  if (norm * norm < 1e-6 * templ.total()) {  // a flat patch matches nothing.
+    return cv::Mat::zeros(source.rows - templ.rows + 1, source.cols - templ.cols + 1, CV_32F);
+  }
+  cv::Mat ncc = Correlate(source, zero_mean);
+  const cv::Mat& inverse = statistics.InverseNorm(channel, templ.cols, templ.rows);
+  const float scale = static_cast<float>(1.0 / norm);
+  for (int y = 0; y < ncc.rows; ++y) {
+    float* row = ncc.ptr<float>(y);
+    const float* inv = inverse.ptr<float>(y);
+    // Rounding can leave |NCC| a hair above 1.
+    for (int x = 0; x < ncc.cols; ++x) row[x] = std::clamp(row[x] * inv[x] * scale, -1.0f, 1.0f);
+  }
+  return ncc;
+}
+
+}  // namespace
+
 ImageF32 NormalizedCrossCorrelation(const ImageF32& image, const ImageF32& patch) {
   if (patch.empty() || patch.width > image.width || patch.height > image.height) {
     throw InputError("NormalizedCrossCorrelation: a " + std::to_string(patch.width) + "x" +
                      std::to_string(patch.height) + " patch on a " + std::to_string(image.width) +
                      "x" + std::to_string(image.height) + " image");
   }
-  const cv::Mat source = cv_bridge::AsMat(image), templ = cv_bridge::AsMat(patch);
-  cv::Mat ncc;
-  cv::matchTemplate(source, templ, ncc, cv::TM_CCOEFF_NORMED);
-  // OpenCV's value where the image window is flat is implementation-defined; ours is 0. The
-  // window variance from box sums of I and I^2 (as matchTemplate itself computes it).
-  cv::Mat mean, mean_sq, squared;
-  cv::multiply(source, source, squared);
-  const cv::Size size(patch.width, patch.height);
-  cv::boxFilter(source, mean, CV_64F, size, cv::Point(0, 0), true, cv::BORDER_CONSTANT);
-  cv::boxFilter(squared, mean_sq, CV_64F, size, cv::Point(0, 0), true, cv::BORDER_CONSTANT);
-  cv::Scalar patch_mean, patch_std;
-  cv::meanStdDev(templ, patch_mean, patch_std);
-  const bool flat_patch = patch_std[0] * patch_std[0] < 1e-6;
-  for (int y = 0; y < ncc.rows; ++y) {
-    float* row = ncc.ptr<float>(y);
-    for (int x = 0; x < ncc.cols; ++x) {
-      const double m = mean.at<double>(y, x);
-      if (flat_patch || mean_sq.at<double>(y, x) - m * m < 1e-6 || !std::isfinite(row[x])) {
-        row[x] = 0.0f;
-      }
-    }
-  }
-  return cv_bridge::FromMat<float>(ncc);
+  const PatchChannels channels{image, image};
+  WindowStatistics statistics(channels);
+  return cv_bridge::FromMat<float>(
+      Ncc(PatchChannel::kIntensity, cv_bridge::AsMat(patch), statistics.impl()));
 }
 
 std::vector<ImageF32> PatchResponses(const PatchChannels& channels,
-                                     const PatchDictionary& dictionary) {
+                                     const PatchDictionary& dictionary,
+                                     WindowStatistics* statistics) {
   ThrowIfInvalid(dictionary.Validate());
   const int width = channels.intensity.width, height = channels.intensity.height;
   if (width < dictionary.window_width || height < dictionary.window_height) {
@@ -87,24 +163,26 @@ std::vector<ImageF32> PatchResponses(const PatchChannels& channels,
   const int out_h = height - dictionary.window_height + 1;
   const cv::Mat kernel = cv::getStructuringElement(
       cv::MORPH_RECT, cv::Size(dictionary.mask_size, dictionary.mask_size));
+  std::unique_ptr<WindowStatistics> own;
+  if (statistics == nullptr) {
+    own = std::make_unique<WindowStatistics>(channels);
+    statistics = own.get();
+  }
   std::vector<ImageF32> responses;
   for (const PatchFeature& f : dictionary.patches) {
-    const ImageF32& image =
-        f.channel == PatchChannel::kIntensity ? channels.intensity : channels.gradient;
-    const ImageF32 ncc = NormalizedCrossCorrelation(image, f.patch);
+    const cv::Mat ncc = Ncc(f.channel, cv_bridge::AsMat(f.patch), statistics->impl());
     // max over the mask = a grey dilation of |NCC| (outside the map counts as 0).
-    cv::Mat magnitude = cv::abs(cv_bridge::AsMat(ncc)), spread;
-    cv::dilate(magnitude, spread, kernel, cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, cv::Scalar(0));
+    cv::Mat spread;
+    cv::dilate(cv::abs(ncc), spread, kernel, cv::Point(-1, -1), 1, cv::BORDER_CONSTANT,
+               cv::Scalar(0));
+    // v^f at window (x, y) is the spread map at the patch's place in that window; where the
+    // window reaches past the map it stays 0.
     ImageF32 response(out_w, out_h, 1, 0.0f);
-    for (int y = 0; y < out_h; ++y) {
-      const int py = y + f.offset_y;
-      if (py >= spread.rows) break;
-      const float* row = spread.ptr<float>(py);
-      for (int x = 0; x < out_w; ++x) {
-        const int px = x + f.offset_x;
-        if (px >= spread.cols) break;
-        response.at(x, y) = row[px];
-      }
+    cv::Mat dst = cv_bridge::AsMat(response);
+    const int w = std::min(out_w, spread.cols - f.offset_x);
+    const int h = std::min(out_h, spread.rows - f.offset_y);
+    if (w > 0 && h > 0) {
+      spread(cv::Rect(f.offset_x, f.offset_y, w, h)).copyTo(dst(cv::Rect(0, 0, w, h)));
     }
     responses.push_back(std::move(response));
   }

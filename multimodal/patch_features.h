@@ -1,5 +1,6 @@
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -40,17 +41,39 @@ struct PatchChannels {
 // Channels of an RGB image (intensity = the luma of OpenCV's RGB-to-grey conversion).
 PatchChannels MakePatchChannels(const ImageRgb8& rgb);
 
+// Every window's intensity statistics of one image's channels, for the normalization of the
+// cross-correlation: computed once per image (integral images) and per patch size on first
+// use, then shared by every patch of that size of every dictionary matched on the image. Not
+// thread-safe; the channels must outlive it.
+class WindowStatistics {
+ public:
+  explicit WindowStatistics(const PatchChannels& channels);
+  ~WindowStatistics();
+  WindowStatistics(const WindowStatistics&) = delete;
+  WindowStatistics& operator=(const WindowStatistics&) = delete;
+
+  struct Impl;
+  Impl& impl() { return *impl_; }
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
 // The normalized cross-correlation of `patch` at every placement in `image` (zero-mean,
-// unit-norm, OpenCV's TM_CCOEFF_NORMED): result(x, y) for the patch's top-left at (x, y), of
-// size (W - w + 1) x (H - h + 1). Placements where the image is flat (variance below 1e-6 per
-// pixel) give 0. Throws InputError if the patch is empty or larger than the image.
+// unit-norm, as OpenCV's TM_CCOEFF_NORMED): result(x, y) for the patch's top-left at (x, y), of
+// size (W - w + 1) x (H - h + 1), in [-1, 1]. Placements where the image is flat (variance below
+// 1e-6 per pixel) give 0, as does a flat patch. Throws InputError if the patch is empty or
+// larger than the image.
 ImageF32 NormalizedCrossCorrelation(const ImageF32& image, const ImageF32& patch);
 
 // Seed 002's feature responses v^f(x, y) = max over w_f |T_f(I) (x) g_f| for every window
 // top-left (x, y) of the image at this scale: one map per dictionary entry, each of size
 // (W - window_width + 1) x (H - window_height + 1). Mask positions outside the correlation map
-// are skipped. Throws InputError if the dictionary is invalid or the image smaller than a window.
+// are skipped. `statistics` (of these channels) may be shared between calls on the same image;
+// null: computed here. Throws InputError if the dictionary is invalid or the image smaller than
+// a window.
 std::vector<ImageF32> PatchResponses(const PatchChannels& channels,
-                                     const PatchDictionary& dictionary);
+                                     const PatchDictionary& dictionary,
+                                     WindowStatistics* statistics = nullptr);
 
 }  // namespace semloc::multimodal

@@ -97,6 +97,20 @@ std::vector<ImageRgb8> CutPositives(const CameraImage& image, const CameraAnnota
   return positives;
 }
 
+ImageRgb8 CutWindow(const CameraImage& image, const PixelBox& box, double aspect,
+                    const WindowCutOptions& options) {
+  ThrowIfInvalid(options.Validate());
+  if (box.u1 < box.u0 || box.v1 < box.v0 || !(aspect > 0.0)) {
+    throw InputError("CutWindow: box [" + std::to_string(box.u0) + ", " + std::to_string(box.v0) +
+                     ", " + std::to_string(box.u1) + ", " + std::to_string(box.v1) +
+                     "] with aspect " + std::to_string(aspect) +
+                     ": expected a non-empty box and an aspect > 0");
+  }
+  int width = 0, height = 0;
+  WindowSize(aspect, options.window_px, width, height);
+  return CutAndScale(image, WithAspect(box, aspect), width, height, options.context_px);
+}
+
 std::vector<ImageRgb8> CutNegatives(const CameraImage& image, const CameraAnnotations& annotations,
                                     const std::string& class_name, double aspect, int count,
                                     const WindowCutOptions& options, std::mt19937_64& rng) {

@@ -42,6 +42,12 @@ std::vector<ImageRgb8> CutPositives(const CameraImage& image, const CameraAnnota
                                     const std::string& class_name, double aspect,
                                     const WindowCutOptions& options);
 
+// The window of `box` as the detector sees it: grown to `aspect` about its centre, with the
+// context, cut (clamped to the image) and resized to the window size plus the context, as
+// CutPositives cuts each positive. Throws InputError for invalid options or an empty box.
+ImageRgb8 CutWindow(const CameraImage& image, const PixelBox& box, double aspect,
+                    const WindowCutOptions& options);
+
 // `count` negatives of `class_name` from one image, drawn with `rng` (at most 50 tries each;
 // fewer are returned if the image has no room). Throws InputError for invalid options.
 std::vector<ImageRgb8> CutNegatives(const CameraImage& image, const CameraAnnotations& annotations,

@@ -62,6 +62,21 @@ TEST(BoostedClassifier, LogOddsAreSignedByClassAndMatchTheProbability) {
   EXPECT_NEAR(classifier.Probability(inside), 1.0 / (1.0 + std::exp(-s)), 1e-12);
 }
 
+TEST(BoostedClassifier, FlattenedTreesGiveOpenCvsSums) {
+  const Toy train = Xor(2000, 5), test = Xor(500, 6);
+  BoostOptions options;
+  options.depth = 3;
+  const BoostedClassifier classifier =
+      BoostedClassifier::Train(train.features, train.labels, options);
+  double worst = 0.0;
+  for (Eigen::Index i = 0; i < test.features.rows(); ++i) {
+    const Eigen::RowVector3f row = test.features.row(i);
+    worst = std::max(
+        worst, std::abs(classifier.LogOdds(row.data()) - classifier.ReferenceLogOdds(row.data())));
+  }
+  EXPECT_LT(worst, 1e-5);
+}
+
 TEST(BoostedClassifier, UsedFeaturesAreThoseTheSplitsTest) {
   const Toy train = Xor(2000, 4);
   const BoostedClassifier classifier = BoostedClassifier::Train(train.features, train.labels);
