@@ -138,19 +138,14 @@ double BoostedClassifier::Probability(const float* features) const {
   return 1.0 / (1.0 + std::exp(-LogOdds(features)));
 }
 
-std::string BoostedClassifier::Serialize() const {
-  cv::FileStorage fs(".yml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY);
-  impl_->boost->write(fs);
-  return fs.releaseAndGetString();
-}
+void BoostedClassifier::Write(cv::FileStorage& fs) const { impl_->boost->write(fs); }
 
-BoostedClassifier BoostedClassifier::Deserialize(const std::string& text, int num_features,
-                                                 const std::string& source) {
+BoostedClassifier BoostedClassifier::Read(const cv::FileNode& node, int num_features,
+                                          const std::string& source) {
   auto impl = std::make_unique<Impl>();
+  impl->boost = cv::ml::Boost::create();
   try {
-    const cv::FileStorage fs(text, cv::FileStorage::READ | cv::FileStorage::MEMORY);
-    impl->boost = cv::ml::Boost::create();
-    impl->boost->read(fs.root());
+    impl->boost->read(node);
   } catch (const cv::Exception& e) {
     throw InputError(source + ": not a boosted classifier (" + e.msg + ")");
   }

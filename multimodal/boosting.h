@@ -5,6 +5,11 @@
 #include <string>
 #include <vector>
 
+namespace cv {
+class FileStorage;
+class FileNode;
+}  // namespace cv
+
 namespace semloc::multimodal {
 
 // Options of the image-only classifier: seed 002's "gentle-boost classifier over two-split
@@ -44,11 +49,11 @@ class BoostedClassifier {
   // LogOdds through OpenCV's own predict (slower): the reference LogOdds is checked against.
   double ReferenceLogOdds(const float* features) const;
   int num_features() const { return num_features_; }
-  // The model as text (OpenCV's YAML of the trees) and back; Deserialize throws InputError
-  // naming `source` if the text is not such a model.
-  std::string Serialize() const;
-  static BoostedClassifier Deserialize(const std::string& text, int num_features,
-                                       const std::string& source);
+  // Writes the trees into the open map node of `fs` (OpenCV's own format); Read takes that
+  // node back and throws InputError naming `source` if it is not a model over num_features.
+  void Write(cv::FileStorage& fs) const;
+  static BoostedClassifier Read(const cv::FileNode& node, int num_features,
+                                const std::string& source);
 
   // The features some split of some weak tree tests, ascending: what the dictionary is trimmed
   // to after the first stage.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <opencv2/core/persistence.hpp>
 #include <opencv2/imgproc.hpp>
 #include <utility>
@@ -252,11 +253,18 @@ void ImageDetector::Save(const std::string& path) const {
        << p.offset_y << "patch" << cv_bridge::AsMat(p.patch) << "}";
   }
   fs << "]";
-  fs << "classifier" << classifier_.Serialize();
+  fs << "classifier"
+     << "{";
+  classifier_.Write(fs);
+  fs << "}";
   fs.release();
 }
 
 ImageDetector ImageDetector::Load(const std::string& path) {
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(path, error)) {
+    throw InputError(path + ": cannot be opened: no such file");
+  }
   cv::FileStorage fs;
   try {
     fs.open(path, cv::FileStorage::READ);
@@ -293,8 +301,7 @@ ImageDetector ImageDetector::Load(const std::string& path) {
         path + ": invalid detector: " + (problems.empty() ? std::string("no patches") : problems));
   }
   BoostedClassifier classifier =
-      BoostedClassifier::Deserialize(static_cast<std::string>(fs["classifier"]),
-                                     static_cast<int>(dictionary.patches.size()), path);
+      BoostedClassifier::Read(fs["classifier"], static_cast<int>(dictionary.patches.size()), path);
   return ImageDetector(std::move(dictionary), std::move(classifier), options);
 }
 

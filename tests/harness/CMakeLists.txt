@@ -19,11 +19,12 @@ semloc_add_test(harness_gl_test
     kidnap_test.cpp
     live_replay_test.cpp
     localizer_modes_test.cpp
+    multimodal_eval_test.cpp
     multimodal_views_test.cpp
     sr_eval_test.cpp
     visibility_test.cpp
   LIBS semloc::harness semloc::cli semloc::sim semloc::localization semloc::scenes
-       semloc::recognition semloc::core
+       semloc::recognition semloc::multimodal semloc::core nlohmann_json::nlohmann_json
   LABELS gl)
 # The "killed part-way" dataset test runs the real binary in a child process.
 target_compile_definitions(harness_gl_test PRIVATE SEMLOC_BINARY="$<TARGET_FILE:semloc>")

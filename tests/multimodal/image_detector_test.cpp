@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <random>
 
 #include "core/error.h"
@@ -92,6 +94,50 @@ TEST(ImageDetector, FindsTheObjectInALargerImageAtTwoScales) {
     const PixelBox truth{static_cast<int>(70 - half), static_cast<int>(40 - half),
                          static_cast<int>(70 + half) - 1, static_cast<int>(40 + half) - 1};
     EXPECT_GT(Overlap(found[0].box, truth), 0.5) << radius;
+  }
+}
+
+TEST(ImageDetector, SavedAndLoadedGivesTheSameLogOdds) {
+  const Trained t = Train();
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "semloc_image_detector_test.yml.gz").string();
+  t.detector.Save(path);
+  const ImageDetector loaded = ImageDetector::Load(path);
+  ASSERT_EQ(loaded.dictionary().patches.size(), t.detector.dictionary().patches.size());
+  double worst = 0.0;
+  for (const ImageRgb8& w : t.held_positives) {
+    worst = std::max(worst, std::abs(loaded.LogOdds(w) - t.detector.LogOdds(w)));
+  }
+  EXPECT_LT(worst, 1e-6);
+  std::filesystem::remove(path);
+}
+
+TEST(ImageDetector, LoadRefusesAFileThatIsNotADetector) {
+  const std::filesystem::path path =
+      std::filesystem::temp_directory_path() / "semloc_not_a_detector.yml";
+  std::ofstream(path) << "%YAML:1.0\nformat: something-else\n";
+  EXPECT_THAT([&] { ImageDetector::Load(path.string()); },
+              ::testing::ThrowsMessage<InputError>(::testing::HasSubstr(
+                  "format = something-else: expected semloc-image-detector/1")));
+  std::filesystem::remove(path);
+  EXPECT_THAT([&] { ImageDetector::Load(path.string()); },
+              ::testing::ThrowsMessage<InputError>(::testing::HasSubstr(path.string())));
+}
+
+TEST(ImageDetector, DetectManyGivesEachDetectorsOwnDetections) {
+  const Trained t = Train();
+  std::mt19937_64 rng(9);
+  const ImageRgb8 image = Scene(120, 90, 50, 45, 12.0, rng);
+  const std::vector<std::vector<Detection>> many =
+      ImageDetector::DetectMany({&t.detector, &t.detector}, image, -2.0);
+  const std::vector<Detection> one = t.detector.Detect(image, -2.0);
+  ASSERT_EQ(many.size(), 2u);
+  ASSERT_EQ(many[1].size(), one.size());
+  ASSERT_FALSE(one.empty());
+  for (size_t i = 0; i < one.size(); ++i) {
+    EXPECT_EQ(many[1][i].score, one[i].score);
+    EXPECT_EQ(many[1][i].box.u0, one[i].box.u0);
+    EXPECT_EQ(many[1][i].box.v1, one[i].box.v1);
   }
 }
 

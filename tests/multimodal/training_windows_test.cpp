@@ -56,6 +56,19 @@ TEST(CutPositives, ScalesEachWellVisibleBoxToTheWindow) {
   EXPECT_TRUE(CutPositives(f.image, f.annotations, "cup", 1.0, {}).empty());
 }
 
+TEST(CutWindow, CutsABoxAsCutPositivesCutsTheSameBox) {
+  const Fixture f;
+  const ImageRgb8 window = CutWindow(f.image, {50, 30, 89, 49}, 2.0, {});
+  const std::vector<ImageRgb8> positives = CutPositives(f.image, f.annotations, "mug", 2.0, {});
+  ASSERT_EQ(positives.size(), 1u);
+  EXPECT_EQ(window.data, positives[0].data);
+  EXPECT_THAT(
+      [&] {
+        CutWindow(f.image, {10, 10, 5, 20}, 1.0, {});
+      },
+      ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("expected a non-empty box")));
+}
+
 TEST(CutNegatives, AvoidTheClassesBoxesAndAreReproducible) {
   const Fixture f;
   std::mt19937_64 a(3), b(3);
