@@ -66,12 +66,15 @@ std::map<int, int> InnerFolds(const std::vector<EvaluatedView>& views, int fold,
   return out;
 }
 
+// The sought objects (or with `ignored`, those not sought) of class c in fold `fold`'s views.
 std::vector<LabelledBox> FoldTruth(const std::vector<EvaluatedView>& views, int fold, int folds,
-                                   int c) {
+                                   int c, bool ignored = false) {
   std::vector<LabelledBox> truth;
   for (size_t i = 0; i < views.size(); ++i) {
     if (views[i].scene % folds != fold) continue;
-    for (const PixelBox& b : views[i].truth[c]) truth.push_back({static_cast<int>(i), b});
+    for (const PixelBox& b : ignored ? views[i].ignored[c] : views[i].truth[c]) {
+      truth.push_back({static_cast<int>(i), b});
+    }
   }
   return truth;
 }
@@ -109,6 +112,7 @@ std::vector<MaxF1Row> CrossValidate(const std::vector<EvaluatedView>& views,
         const bool fit = positives > 0 && positives < static_cast<long>(train.size()) &&
                          std::set<int>(inner.begin(), inner.end()).size() >= 2;
         const std::vector<LabelledBox> truth = FoldTruth(views, f, k, c);
+        const std::vector<LabelledBox> ignored = FoldTruth(views, f, k, c, true);
         for (size_t s = 0; s < sets.size(); ++s) {
           std::unique_ptr<multimodal::MultimodalModel> model;
           if (fit) {
@@ -119,9 +123,9 @@ std::vector<MaxF1Row> CrossValidate(const std::vector<EvaluatedView>& views,
           }
           std::vector<Detection> scored =
               ScoreFold(views, f, k, c, model.get(), options.nms_overlap);
-          fold_f1[s][c].push_back(truth.empty()
-                                      ? std::numeric_limits<double>::quiet_NaN()
-                                      : multimodal::PrecisionRecall(scored, truth).max_f1);
+          fold_f1[s][c].push_back(
+              truth.empty() ? std::numeric_limits<double>::quiet_NaN()
+                            : multimodal::PrecisionRecall(scored, truth, 0.5, ignored).max_f1);
           // The folds' probabilities are pooled as they are: seed 002 reports "the aggregate
           // performance over the hold-out sets".
           pooled[s][c].insert(pooled[s][c].end(), scored.begin(), scored.end());
@@ -135,12 +139,14 @@ std::vector<MaxF1Row> CrossValidate(const std::vector<EvaluatedView>& views,
   std::vector<MaxF1Row> rows;
   for (size_t s = 0; s < sets.size(); ++s) {
     for (int c = 0; c < n_classes; ++c) {
-      std::vector<LabelledBox> truth;
+      std::vector<LabelledBox> truth, ignored;
       for (int f = 0; f < k; ++f) {
         const std::vector<LabelledBox> t = FoldTruth(views, f, k, c);
         truth.insert(truth.end(), t.begin(), t.end());
+        const std::vector<LabelledBox> i = FoldTruth(views, f, k, c, true);
+        ignored.insert(ignored.end(), i.begin(), i.end());
       }
-      curves[s][c] = multimodal::PrecisionRecall(pooled[s][c], truth);
+      curves[s][c] = multimodal::PrecisionRecall(pooled[s][c], truth, 0.5, ignored);
       MaxF1Row row{.features = sets[s].second,
                    .class_name = classes[c].class_name,
                    .max_f1 = curves[s][c].max_f1,
@@ -174,6 +180,7 @@ std::string MultimodalEvalOptions::Validate() const {
                 candidate_overlap, "in (0, 1]");
   RequireFinite(v, nms_overlap > 0.0 && nms_overlap <= 1.0, p, "nms_overlap", nms_overlap,
                 "in (0, 1]");
+  RequireFinite(v, min_object_px >= 1, p, "min_object_px", min_object_px, ">= 1 (pixels)");
   RequireFinite(v, min_visible_fraction >= 0.0 && min_visible_fraction <= 1.0, p,
                 "min_visible_fraction", min_visible_fraction, "in [0, 1]");
   if (l2_candidates.empty()) v += p + ".l2_candidates is empty; expected at least one weight\n";

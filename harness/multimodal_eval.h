@@ -39,9 +39,13 @@ struct MultimodalEvalOptions {
   double min_probability = 0.001;
   double candidate_overlap = 0.5;
   double nms_overlap = 0.3;
-  // A labelled object to find: at least min_visible_fraction of it visible and a box of at
-  // least windows.min_box_px on its smaller side (others are neither sought nor false alarms).
+  // A labelled object is sought when at least min_visible_fraction of it is visible and its
+  // box is at least min_object_px on its smaller side; detections of the class's other visible
+  // objects are neither found nor false alarms (PASCAL VOC's "difficult"). The 32-px window
+  // cannot overlap a box much smaller than itself by more than 50 %; the training set labels
+  // every visible enough box of at least windows.min_box_px.
   double min_visible_fraction = 0.5;
+  int min_object_px = 24;
   multimodal::Features3dOptions features;
   depth::MrfOptions mrf;
   depth::NormalOptions normals;

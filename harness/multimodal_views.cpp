@@ -51,6 +51,16 @@ bool InSight(const sim::RayCaster& caster, const sim::World& world, const Eigen:
   return hit.IsHit() && world.instances()[hit.instance_index].instance_id == instance_id;
 }
 
+// `point` (world) projects inside the camera image, 5 % of its size in from every edge.
+bool InFrame(const CameraSensor& sensor, const Pose2& pose, const Eigen::Vector3d& point) {
+  const Eigen::Vector3d in_camera = CameraPoseInWorld(pose, sensor).inverse() * point;
+  if (in_camera.z() <= 0.0) return false;
+  const Eigen::Vector2d uv = sensor.intrinsics.Project(in_camera);
+  const double mu = 0.05 * sensor.intrinsics.width, mv = 0.05 * sensor.intrinsics.height;
+  return uv.x() >= mu && uv.x() <= sensor.intrinsics.width - mu && uv.y() >= mv &&
+         uv.y() <= sensor.intrinsics.height - mv;
+}
+
 }  // namespace
 
 std::string MultimodalViewOptions::Validate() const {
@@ -124,7 +134,10 @@ void GenerateMultimodalViews(const scenes::SceneDescription& office,
         const Eigen::Vector3d camera = CameraPoseInWorld(pose, sensor).translation();
         // Aim at the object's middle: its origin is at its base (or its mount for wall things).
         const Eigen::Vector3d aim = at + Eigen::Vector3d(0.0, 0.0, 0.05);
-        if (!InSight(caster, simulator.world(), camera, aim, target.instance_id)) continue;
+        if (!InSight(caster, simulator.world(), camera, aim, target.instance_id) ||
+            !InFrame(sensor, pose, aim)) {
+          continue;
+        }
         view.T_world_robot = pose;
         found = true;
       }

@@ -82,6 +82,10 @@ std::string OfficeClutterOptions::Validate() const {
   RequireFinite(v, max_clocks >= 1, p, "max_clocks", max_clocks, ">= 1");
   RequireFinite(v, max_ski_boots >= 0, p, "max_ski_boots", max_ski_boots, ">= 0");
   RequireFinite(v, max_look_alikes >= 0, p, "max_look_alikes", max_look_alikes, ">= 0");
+  RequireFinite(v, max_desk_distractors >= 0, p, "max_desk_distractors", max_desk_distractors,
+                ">= 0");
+  RequireFinite(v, max_floor_distractors >= 0, p, "max_floor_distractors", max_floor_distractors,
+                ">= 0");
   RequireFinite(v, scale_jitter >= 0.0 && scale_jitter < 0.5, p, "scale_jitter", scale_jitter,
                 "in [0, 0.5)");
   return v;
@@ -153,7 +157,7 @@ scenes::SceneDescription MakeOfficeClutterScene(const scenes::SceneDescription& 
     const WallStretch& w = walls[std::uniform_int_distribution<size_t>(0, walls.size() - 1)(rng)];
     const Eigen::Vector2d at = w.a + unit(rng) * (w.b - w.a);
     scene.objects.push_back(
-        Object(scene, "clock", Eigen::Vector3d(at.x(), at.y(), uniform(1.8, 2.4)), w.yaw, scale()));
+        Object(scene, "clock", Eigen::Vector3d(at.x(), at.y(), uniform(1.55, 1.95)), w.yaw, scale()));
   }
   // The door leaf in the west wall (y 1.05..1.95): the handle on its latch side.
   scene.objects.push_back(
@@ -183,6 +187,34 @@ scenes::SceneDescription MakeOfficeClutterScene(const scenes::SceneDescription& 
     item.variation.color_jitter = 0.6;
     item.variation.seed = rng();
     scene.clutter.push_back(item);
+  }
+  // Distractors of similar size and shape, not landmarks: bowls, bottles and small boxes on the
+  // desks, boxes on the floor by the boots.
+  const std::filesystem::path assets = ClassMesh(scene, "mug").path.parent_path();
+  const auto distractor = [&](const char* mesh, const Eigen::Vector2d& min,
+                              const Eigen::Vector2d& max, double drop_z) {
+    scenes::ClutterItem item;
+    item.mesh = scenes::MeshRef{.path = assets / mesh};
+    item.scale = scale();
+    item.region_min = min;
+    item.region_max = max;
+    item.drop_z_m = drop_z;
+    item.upright = true;
+    item.variation.color_jitter = 0.5;
+    item.variation.seed = rng();
+    scene.clutter.push_back(item);
+  };
+  const char* desk_distractors[] = {"bowl.obj", "bottle.obj", "small_box.obj"};
+  const int on_desks = count(options.max_desk_distractors);
+  for (int k = 0; k < on_desks; ++k) {
+    const Desk& desk = desks[std::uniform_int_distribution<size_t>(0, desks.size() - 1)(rng)];
+    const Eigen::Vector2d half(0.27, 0.62);
+    distractor(desk_distractors[k % 3], desk.centre - half, desk.centre + half, 0.9);
+  }
+  const int on_floor = count(options.max_floor_distractors);
+  for (int k = 0; k < on_floor; ++k) {
+    const auto& region = floor[std::uniform_int_distribution<size_t>(0, floor.size() - 1)(rng)];
+    distractor("small_box.obj", region.first, region.second, 0.3);
   }
   for (size_t i = 0; i < scene.objects.size(); ++i) {
     scene.objects[i].instance_id = static_cast<int>(i) + 1;

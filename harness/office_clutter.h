@@ -20,7 +20,11 @@ struct OfficeClutterOptions {
   int max_clocks = 2;                 // 1..max wall clocks; >= 1.
   int max_ski_boots = 3;              // 0..max boots on the floor; >= 0.
   int max_look_alikes = 6;            // 0..max jittered mugs and cups that are not landmarks.
-  double scale_jitter = 0.15;         // sizes vary by up to this share, in [0, 0.5).
+  // 0..max bowls, bottles and small boxes on the desks, and small boxes on the floor; colours
+  // jittered, not landmarks.
+  int max_desk_distractors = 6;
+  int max_floor_distractors = 3;
+  double scale_jitter = 0.15;  // sizes vary by up to this share, in [0, 0.5).
 
   // Every violated constraint, one per line, or "".
   std::string Validate() const;
@@ -30,11 +34,13 @@ struct OfficeClutterOptions {
 // `office` (the shipped office: its room, door, furniture and distractors) with the six classes
 // taken out and placed anew where they belong:
 // - mugs, cups and monitors dropped onto the desks' tops (settled by physics: `clutter:`);
-// - clocks on the walls, 1.8 to 2.4 m up, away from the door and shelves;
+// - clocks on the walls, 1.55 to 1.95 m up (within the camera's view from 1-3 m), away from
+//   the door and shelves;
 // - the door handle on the door leaf, 0.95 to 1.10 m up;
 // - ski boots dropped onto free floor by the walls;
-// with random yaw, sizes (scale_jitter) and texture variants, plus look-alike mugs and cups
-// with jittered colours as distractors. Deterministic in (options.seed, index). The result has
+// with random yaw, sizes (scale_jitter) and texture variants, plus distractors: look-alike
+// mugs and cups with jittered colours, bowls, bottles and small boxes on the desks and boxes on
+// the floor. Deterministic in (options.seed, index). The result has
 // `clutter:` to settle (sim::SettleClutter, as an Episode does). Throws InputError for invalid
 // options, a negative index, or an office without desks, door or the six classes.
 scenes::SceneDescription MakeOfficeClutterScene(const scenes::SceneDescription& office, int index,

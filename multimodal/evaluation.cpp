@@ -39,12 +39,12 @@ std::vector<Detection> NonMaximumSuppression(std::vector<Detection> detections,
 }
 
 PrCurve PrecisionRecall(std::vector<Detection> detections, const std::vector<LabelledBox>& truth,
-                        double min_overlap) {
+                        double min_overlap, const std::vector<LabelledBox>& ignored) {
   SortByScore(detections);
   PrCurve curve;
   curve.labelled = static_cast<int>(truth.size());
   std::vector<bool> matched(truth.size(), false);
-  int true_positives = 0;
+  int true_positives = 0, counted = 0;
   for (size_t k = 0; k < detections.size(); ++k) {
     const Detection& d = detections[k];
     int best = -1;
@@ -60,10 +60,15 @@ PrCurve PrecisionRecall(std::vector<Detection> detections, const std::vector<Lab
     if (best >= 0) {
       matched[best] = true;
       ++true_positives;
+    } else if (std::any_of(ignored.begin(), ignored.end(), [&](const LabelledBox& i) {
+                 return i.image == d.image && Overlap(d.box, i.box) > min_overlap;
+               })) {
+      continue;  // on an object not sought: neither found nor a false alarm.
     }
+    ++counted;
     PrPoint p;
     p.threshold = d.score;
-    p.precision = static_cast<double>(true_positives) / static_cast<double>(k + 1);
+    p.precision = static_cast<double>(true_positives) / static_cast<double>(counted);
     p.recall = truth.empty() ? 0.0 : static_cast<double>(true_positives) / truth.size();
     if (p.precision + p.recall > 0.0) {
       curve.max_f1 = std::max(curve.max_f1, 2 * p.precision * p.recall / (p.precision + p.recall));

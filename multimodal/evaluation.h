@@ -42,8 +42,10 @@ struct PrCurve {
 
 // Precision and recall of `detections` (one class) against `truth`: taking detections in
 // descending score, one is a true positive if it overlaps a not yet matched labelled box of its
-// image by more than `min_overlap` (the best such), else a false positive.
+// image by more than `min_overlap` (the best such), else a false positive, unless it overlaps
+// an `ignored` box (an object not sought, e.g. too small or hidden: PASCAL VOC's "difficult")
+// by more than min_overlap, when it is left out of the curve.
 PrCurve PrecisionRecall(std::vector<Detection> detections, const std::vector<LabelledBox>& truth,
-                        double min_overlap = 0.5);
+                        double min_overlap = 0.5, const std::vector<LabelledBox>& ignored = {});
 
 }  // namespace semloc::multimodal

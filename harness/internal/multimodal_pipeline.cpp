@@ -35,21 +35,20 @@ PixelBox BoxOf(const CameraLandmarkAnnotation& l) {
   return {l.box[0], l.box[1], l.box[2], l.box[3]};
 }
 
-// The labelled objects of a class that count: visible enough and large enough.
-std::vector<PixelBox> Truth(const CameraAnnotations& annotations, const std::string& name,
-                            const MultimodalEvalOptions& options) {
-  std::vector<PixelBox> boxes;
+// The class's objects in a view: `training` (visible enough and at least windows.min_box_px:
+// the labelled boxes of the training set), `sought` (those also at least min_object_px: what
+// the evaluation counts) and `ignored` (every other visible one).
+void Objects(const CameraAnnotations& annotations, const std::string& name,
+             const MultimodalEvalOptions& options, std::vector<PixelBox>& training,
+             std::vector<PixelBox>& sought, std::vector<PixelBox>& ignored) {
   for (const CameraLandmarkAnnotation& l : annotations.landmarks) {
-    if (l.class_name != name || l.visible_pixels == 0 ||
-        l.visible_fraction < options.min_visible_fraction) {
-      continue;
-    }
+    if (l.class_name != name || l.visible_pixels == 0) continue;
     const PixelBox b = BoxOf(l);
-    if (std::min(b.u1 - b.u0 + 1, b.v1 - b.v0 + 1) >= options.windows.min_box_px) {
-      boxes.push_back(b);
-    }
+    const int side = std::min(b.u1 - b.u0 + 1, b.v1 - b.v0 + 1);
+    const bool visible = l.visible_fraction >= options.min_visible_fraction;
+    if (visible && side >= options.windows.min_box_px) training.push_back(b);
+    (visible && side >= options.min_object_px ? sought : ignored).push_back(b);
   }
-  return boxes;
 }
 
 // The median width / height of the class's positive boxes (1 without any), in [0.25, 4].
@@ -133,6 +132,7 @@ EvaluatedView EvaluateView(const MultimodalView& view, const std::vector<ImageDe
   out.scene = view.scene;
   out.examples.resize(n);
   out.truth.resize(n);
+  out.ignored.resize(n);
   std::vector<std::vector<Detection>> detections(n);
   std::vector<double> class_ms(n, 0.0);
   // Classes in parallel; each detector is single-threaded, so each time is its own.
@@ -149,11 +149,13 @@ EvaluatedView EvaluateView(const MultimodalView& view, const std::vector<ImageDe
   }
   start = Clock::now();
   for (int c = 0; c < n; ++c) {
-    out.truth[c] = Truth(view.annotations, classes[c].class_name, options);
+    std::vector<PixelBox> training;
+    Objects(view.annotations, classes[c].class_name, options, training, out.truth[c],
+            out.ignored[c]);
     multimodal::TrainingImage image{.scene = &scene,
                                     .T_floor_camera = T_floor_camera,
                                     .detections = std::move(detections[c]),
-                                    .labelled = out.truth[c]};
+                                    .labelled = training};
     const auto score_box = [&](int, const PixelBox& box) {
       return detectors[c].LogOdds(
           multimodal::CutWindow(view.image, box, classes[c].aspect, options.windows));

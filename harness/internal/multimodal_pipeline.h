@@ -10,11 +10,13 @@
 namespace semloc::harness::internal {
 
 // What an evaluated view contributes, per class: its candidates (and the added missed boxes)
-// with 3D features and labels, and the labelled objects to find.
+// with 3D features and labels, the labelled objects to find and those neither sought nor
+// false alarms (MultimodalEvalOptions::min_object_px).
 struct EvaluatedView {
   int scene = 0;
   std::vector<std::vector<multimodal::MultimodalExample>> examples;  // [class]
   std::vector<std::vector<multimodal::PixelBox>> truth;              // [class]
+  std::vector<std::vector<multimodal::PixelBox>> ignored;            // [class]
 };
 
 // The classes to use: options.classes, or seed 002's six.

@@ -362,6 +362,54 @@ AssetMesh Whiteboard() {
   return m;
 }
 
+// Seed 002's distractors: objects of a mug's or cup's size and shape that are neither. A
+// cereal bowl (15 cm across, 6 cm tall), origin at the base centre.
+AssetMesh Bowl() {
+  AssetMesh m("bowl");
+  m.Material("glaze", Rgb(214, 206, 188));
+  m.Add("body", "glaze",
+        Lathe({{0, 0},
+               {0.035, 0},
+               {0.05, 0.02},
+               {0.072, 0.055},
+               {0.075, 0.06},
+               {0.069, 0.06},
+               {0.045, 0.026},
+               {0.03, 0.008},
+               {0, 0.008}},
+              32, true));
+  return m;
+}
+
+// A plastic drinks bottle (7 cm across, 23 cm tall) with a darker cap, origin at the base centre.
+AssetMesh Bottle() {
+  AssetMesh m("bottle");
+  m.Material("plastic", Rgb(70, 140, 180));
+  m.Material("cap", Rgb(30, 60, 120));
+  m.Add("body", "plastic",
+        Lathe({{0, 0},
+               {0.032, 0},
+               {0.035, 0.006},
+               {0.035, 0.15},
+               {0.03, 0.18},
+               {0.015, 0.205},
+               {0.013, 0.215},
+               {0, 0.215}},
+              24, true));
+  m.Add("cap", "cap", Cylinder(0.015, 0.215, 0.232, 16));
+  return m;
+}
+
+// A small cardboard box (20 x 15 x 12 cm) with a strip of tape, origin at the base centre.
+AssetMesh SmallBox() {
+  AssetMesh m("small_box");
+  m.Material("cardboard", Rgb(176, 138, 92));
+  m.Material("tape", Rgb(200, 180, 130));
+  m.Add("box", "cardboard", BoxSpan(-0.1, 0.1, -0.075, 0.075, 0.0, 0.12));
+  m.Add("tape", "tape", BoxSpan(-0.101, 0.101, -0.02, 0.02, 0.118, 0.1205));
+  return m;
+}
+
 }  // namespace
 
 void AddOfficeAssets(AssetSet& assets) {
@@ -381,6 +429,9 @@ void AddOfficeAssets(AssetSet& assets) {
   assets.meshes.push_back(WallClock());
   assets.meshes.push_back(SkiBoot());
   assets.meshes.push_back(Whiteboard());
+  assets.meshes.push_back(Bowl());
+  assets.meshes.push_back(Bottle());
+  assets.meshes.push_back(SmallBox());
 }
 
 }  // namespace semloc::scenes::generator

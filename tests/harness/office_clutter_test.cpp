@@ -44,8 +44,8 @@ TEST(OfficeClutter, PlacesWallAndDoorObjectsWhereTheyBelongAndKeepsTheFurniture)
     EXPECT_LE(counts.at("clock"), 2);
     for (const scenes::ObjectInstance& o : scene.objects) {
       if (o.class_name == "clock") {
-        EXPECT_GE(o.placement.xyz.z(), 1.8);
-        EXPECT_LE(o.placement.xyz.z(), 2.4);
+        EXPECT_GE(o.placement.xyz.z(), 1.55);
+        EXPECT_LE(o.placement.xyz.z(), 1.95);
       }
       if (o.class_name == "monitor") {
         EXPECT_EQ(o.placement.xyz.z(), 0.74);
@@ -65,22 +65,37 @@ TEST(OfficeClutter, MugsAndCupsSettleOnTheDesksAndBootsOnTheFloor) {
   EXPECT_TRUE(settled.at_rest);
   int on_desks = 0, on_floor = 0;
   for (const sim::SettledItem& item : settled.items) {
-    const std::string& name = scene.clutter[item.clutter_index].class_name;
-    // Boots may tip over, so what each copy rests on is checked, not its origin's height.
-    if (name == "ski_boot") {
+    const scenes::ClutterItem& dropped = scene.clutter[item.clutter_index];
+    const std::string& name = dropped.class_name;
+    // Boots (and the boxes dropped by them) may tip over, so what each copy rests on is
+    // checked, not its origin's height.
+    if (name == "ski_boot" || dropped.drop_z_m < 0.5) {
       EXPECT_EQ(item.support, "the floor");
       ++on_floor;
     } else {
       // Mugs, cups and the look-alikes rest on a desk top (0.74 m), or on each other.
       EXPECT_THAT(item.support, ::testing::AnyOf(::testing::HasSubstr("desk.obj"),
                                                  ::testing::HasSubstr("clutter[")))
-          << (name.empty() ? "look-alike" : name);
+          << (name.empty() ? dropped.mesh->path.filename().string() : name);
       EXPECT_GT(item.placement.xyz.z(), 0.70);
       ++on_desks;
     }
   }
   EXPECT_GT(on_desks, 0);
   EXPECT_EQ(on_desks + on_floor, static_cast<int>(scene.clutter.size()));
+}
+
+TEST(OfficeClutter, AddsBowlsBottlesAndBoxesAsDistractors) {
+  std::map<std::string, int> meshes;
+  for (int index = 0; index < 6; ++index) {
+    for (const scenes::ClutterItem& item : MakeOfficeClutterScene(Office(), index).clutter) {
+      if (item.mesh) ++meshes[item.mesh->path.filename().string()];
+    }
+  }
+  EXPECT_GT(meshes["bowl.obj"], 0);
+  EXPECT_GT(meshes["bottle.obj"], 0);
+  EXPECT_GT(meshes["small_box.obj"], 0);
+  EXPECT_GT(meshes["mug.obj"] + meshes["cup.obj"], 0);  // the look-alikes.
 }
 
 TEST(OfficeClutter, RefusesBadOptionsAndIndices) {

@@ -48,5 +48,20 @@ TEST(PrecisionRecall, FollowsAHandBuiltRankingAndItsMaxF1) {
   EXPECT_EQ(curve.labelled, 3);
 }
 
+TEST(PrecisionRecall, LeavesOutDetectionsOfIgnoredObjects) {
+  // One object sought, one too small to seek: a detection on the small one is neither found
+  // nor a false alarm; one elsewhere is a false alarm.
+  const std::vector<LabelledBox> truth = {{0, {0, 0, 9, 9}}};
+  const std::vector<LabelledBox> ignored = {{0, {50, 50, 57, 57}}};
+  const std::vector<Detection> detections = {
+      {0, {50, 50, 57, 57}, 0.9}, {0, {0, 0, 9, 9}, 0.8}, {0, {30, 30, 39, 39}, 0.7}};
+  const PrCurve curve = PrecisionRecall(detections, truth, 0.5, ignored);
+  ASSERT_EQ(curve.points.size(), 2u);
+  EXPECT_NEAR(curve.points[0].precision, 1.0, 1e-12);
+  EXPECT_NEAR(curve.points[1].precision, 0.5, 1e-12);
+  EXPECT_NEAR(curve.max_f1, 1.0, 1e-12);
+  EXPECT_NEAR(PrecisionRecall(detections, truth).max_f1, 2 * 0.5 / 1.5, 1e-12);
+}
+
 }  // namespace
 }  // namespace semloc::multimodal
