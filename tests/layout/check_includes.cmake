@@ -11,7 +11,7 @@ set(allowed_depth core depth)
 set(allowed_multimodal core multimodal)
 set(allowed_localization core localization)
 set(allowed_sim core scenes sim)
-set(allowed_harness core scenes detection recognition depth localization sim harness)
+set(allowed_harness core scenes detection recognition depth multimodal localization sim harness)
 set(allowed_apps core harness apps)
 
 set(violations "")
