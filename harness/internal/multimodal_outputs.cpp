@@ -95,7 +95,8 @@ void WritePrPicture(const fs::path& path, const MultimodalEvalSummary& summary,
   const int panel = 300, margin = 40, columns = 3;
   const int n = static_cast<int>(summary.classes.size());
   const int rows = (n + columns - 1) / columns;
-  cv::Mat image(rows * (panel + 2 * margin), columns * (panel + 2 * margin), CV_8UC3,
+  // A band of 24 px at the bottom holds the legend.
+  cv::Mat image(rows * (panel + 2 * margin) + 24, columns * (panel + 2 * margin), CV_8UC3,
                 cv::Scalar(255, 255, 255));
   const int multimodal_set = static_cast<int>(curves.size()) - 1;
   for (int c = 0; c < n; ++c) {
@@ -123,11 +124,29 @@ void WritePrPicture(const fs::path& path, const MultimodalEvalSummary& summary,
                               Fixed(curves[multimodal_set][c].max_f1, 2);
     cv::putText(image, title, at(0, 1) + cv::Point(0, -10), cv::FONT_HERSHEY_SIMPLEX, 0.5,
                 cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
-    cv::putText(image, "recall", at(0.42, 0) + cv::Point(0, 25), cv::FONT_HERSHEY_SIMPLEX, 0.45,
-                cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
-    cv::putText(image, "precision", at(0, 0.35) + cv::Point(-36, 0), cv::FONT_HERSHEY_SIMPLEX, 0.35,
-                cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+    const cv::Scalar black(0, 0, 0);
+    cv::putText(image, "recall", at(0.42, 0) + cv::Point(0, 30), cv::FONT_HERSHEY_SIMPLEX, 0.45,
+                black, 1, cv::LINE_AA);
+    cv::putText(image, "precision", at(0, 1) + cv::Point(-36, 14), cv::FONT_HERSHEY_SIMPLEX, 0.3,
+                black, 1, cv::LINE_AA);
+    for (int t = 0; t <= 2; ++t) {
+      const std::string label = t == 0 ? "0" : t == 1 ? "0.5" : "1";
+      cv::putText(image, label, at(0.5 * t, 0) + cv::Point(-6, 14), cv::FONT_HERSHEY_SIMPLEX, 0.35,
+                  black, 1, cv::LINE_AA);
+      if (t > 0) {
+        cv::putText(image, label, at(0, 0.5 * t) + cv::Point(-24, 4), cv::FONT_HERSHEY_SIMPLEX,
+                    0.35, black, 1, cv::LINE_AA);
+      }
+    }
   }
+  const cv::Point legend(margin, image.rows - 12);
+  Polyline(image, {legend, legend + cv::Point(30, 0)}, cv::Scalar(200, 60, 0), true);
+  cv::putText(image, "image only", legend + cv::Point(36, 4), cv::FONT_HERSHEY_SIMPLEX, 0.4,
+              cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+  Polyline(image, {legend + cv::Point(130, 0), legend + cv::Point(160, 0)}, cv::Scalar(0, 0, 210),
+           false);
+  cv::putText(image, "multi-modal", legend + cv::Point(166, 4), cv::FONT_HERSHEY_SIMPLEX, 0.4,
+              cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
   if (!cv::imwrite(path.string(), image)) throw std::runtime_error("cannot write " + path.string());
 }
 
