@@ -73,6 +73,7 @@ add_subdirectory(depth)
 add_subdirectory(multimodal)
 add_subdirectory(localization)
 add_subdirectory(harness)
+add_subdirectory(stress)
 add_subdirectory(apps)
 
 if(SEMLOC_BUILD_TESTS)

@@ -22,7 +22,7 @@ function(semloc_add_test name)
     PROPERTIES LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(module core scenes sim detection recognition depth multimodal localization harness apps)
+foreach(module core scenes sim detection recognition depth multimodal localization harness stress apps)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

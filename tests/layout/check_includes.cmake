@@ -1,5 +1,6 @@
 # Checks that every #include "module/..." in a library module points down the floors
-# (core -> scenes / detection / depth / multimodal / localization -> sim -> harness -> apps, with
+# (core -> scenes / detection / depth / multimodal / localization -> sim -> harness -> stress ->
+# apps, with
 # recognition on detection) and that a module's
 # internal/ headers are included only by that module. Run by ctest as `layout_includes`:
 #   cmake -DROOT=<source dir> -P check_includes.cmake
@@ -12,10 +13,13 @@ set(allowed_multimodal core multimodal)
 set(allowed_localization core localization)
 set(allowed_sim core scenes sim)
 set(allowed_harness core scenes detection recognition depth multimodal localization sim harness)
-set(allowed_apps core harness apps)
+set(allowed_stress core scenes detection recognition depth multimodal localization sim harness
+    stress)
+set(allowed_apps core harness stress apps)
 
 set(violations "")
-foreach(module core scenes detection recognition depth multimodal localization sim harness apps)
+foreach(module core scenes detection recognition depth multimodal localization sim harness stress
+               apps)
   file(GLOB_RECURSE sources "${ROOT}/${module}/*.h" "${ROOT}/${module}/*.cpp")
   foreach(source IN LISTS sources)
     file(STRINGS "${source}" includes REGEX "^#include \"[a-z_]+/")
