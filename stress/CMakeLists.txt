@@ -4,6 +4,7 @@
 add_library(semloc_stress
   ambiguity_oracle.cpp ambiguity_oracle.h
   scene_oracle.cpp scene_oracle.h
+  transforms.cpp transforms.h
 )
 add_library(semloc::stress ALIAS semloc_stress)
 target_link_libraries(semloc_stress
