@@ -17,15 +17,19 @@
 
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <cmath>
 #include <opencv2/core.hpp>
 #include <random>
 
+#include "core/camera_image.h"
 #include "core/process_tuning.h"
 #include "depth/normals.h"
 #include "depth/super_resolution.h"
+#include "multimodal/evaluation.h"
 #include "multimodal/features_3d.h"
 #include "multimodal/image_detector.h"
+#include "multimodal/logistic.h"
 #include "multimodal/multimodal_detector.h"
 
 namespace semloc::multimodal {
@@ -130,6 +134,69 @@ void BM_DetectSixClassesShared(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_DetectSixClassesShared)->Unit(benchmark::kMillisecond);
+
+// The whole per-frame pass on a synthetic frame: a slanted wall and a floor measured on every
+// third row and column (about the tilting laser's density in the camera image), super-resolved
+// by the MRF (default options, cold start) into the scene representation with normals; the
+// six detectors over the image; the 17 3D features and a logistic model for every candidate
+// with P > 0.001 after suppression at IoU 0.5.
+void BM_MultimodalPass(benchmark::State& state) {
+  const Fixture& f = Shared();
+  const PinholeCamera camera = PinholeCamera::FromFieldOfView(kWidth, kHeight, 60.0 * M_PI / 180);
+  depth::SparseDepth sparse;
+  sparse.width = kWidth;
+  sparse.height = kHeight;
+  for (int v = 1; v < kHeight; v += 3) {
+    for (int u = 1; u < kWidth; u += 3) {
+      sparse.pixels.push_back(v * kWidth + u);
+      sparse.depth_m.push_back(v > 300 ? static_cast<float>(1.25 / std::tan((v - 240) / 554.0))
+                                       : static_cast<float>(3.0 + 2.0 * u / kWidth));
+    }
+  }
+  CameraSensor sensor;
+  const Eigen::Isometry3d T_floor_camera = FloorFromCamera(sensor);
+  std::vector<const ImageDetector*> detectors;
+  for (const ImageDetector& d : f.detectors) detectors.push_back(&d);
+  LogisticModel model;
+  model.theta = Eigen::VectorXd::Constant(1 + kNumFeatures3d, 0.1);
+  const double min_log_odds = std::log(0.001 / 0.999);
+  size_t candidates = 0;
+  double sr_ms = 0.0, normals_ms = 0.0, detect_ms = 0.0, features_ms = 0.0;
+  const auto ms_since = [](std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+  };
+  for (auto _ : state) {
+    auto t = std::chrono::steady_clock::now();
+    const depth::SuperResolutionResult dense = depth::SolveMrf(f.image, sparse, {});
+    sr_ms += ms_since(t);
+    t = std::chrono::steady_clock::now();
+    const SceneRepresentation scene =
+        depth::MakeSceneRepresentation(f.image, dense.depth_m, camera);
+    normals_ms += ms_since(t);
+    t = std::chrono::steady_clock::now();
+    std::vector<std::vector<Detection>> found =
+        ImageDetector::DetectMany(detectors, f.image, min_log_odds);
+    detect_ms += ms_since(t);
+    t = std::chrono::steady_clock::now();
+    candidates = 0;
+    for (std::vector<Detection>& one : found) {
+      for (const Detection& d : NonMaximumSuppression(std::move(one), 0.5)) {
+        const Features3d f3d = ComputeFeatures3d(scene, d.box, T_floor_camera);
+        benchmark::DoNotOptimize(
+            model.Probability(FeatureVector(FeatureSet::kMultimodal, d.score, f3d)));
+        ++candidates;
+      }
+    }
+    features_ms += ms_since(t);
+  }
+  const double n = static_cast<double>(state.iterations());
+  state.counters["sr_ms"] = sr_ms / n;
+  state.counters["normals_ms"] = normals_ms / n;
+  state.counters["detect_ms"] = detect_ms / n;
+  state.counters["features_ms"] = features_ms / n;
+  state.counters["candidates"] = static_cast<double>(candidates);
+}
+BENCHMARK(BM_MultimodalPass)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace semloc::multimodal

@@ -53,7 +53,16 @@ Features3d ComputeFeatures3d(const SceneRepresentation& scene, const PixelBox& b
                              const Eigen::Isometry3d& T_floor_camera,
                              const Features3dOptions& options) {
   ThrowIfInvalid(options.Validate());
-  ThrowIfInvalid(scene.Validate(), "scene representation");
+  // Only the layout is checked here: the full Validate walks every pixel, which a detector
+  // computing features for hundreds of windows of one image cannot pay each time.
+  const size_t pixels = static_cast<size_t>(scene.rgb.width) * scene.rgb.height;
+  if (scene.points_m.width != scene.rgb.width || scene.points_m.height != scene.rgb.height ||
+      scene.normals.width != scene.rgb.width || scene.normals.height != scene.rgb.height ||
+      scene.points_m.channels != 3 || scene.normals.channels != 3 ||
+      scene.points_m.data.size() != 3 * pixels || scene.normals.data.size() != 3 * pixels) {
+    throw InputError("ComputeFeatures3d: the scene representation's points and normals must be "
+                     "3-channel images of the colour image's size");
+  }
   const int width = scene.rgb.width, height = scene.rgb.height;
   std::vector<Eigen::Vector3d> points, normals;
   const Eigen::Matrix3d R = T_floor_camera.linear();

@@ -55,7 +55,8 @@ std::vector<int> ShrinkToInner(const std::vector<Eigen::Vector3d>& points, doubl
 
 // f^3d of the window `box` of `scene` (points and normals in the camera's optical frame C),
 // with T_floor_camera from FloorFromCamera. Pixels without a point or normal are skipped; the
-// box is clipped to the image. Throws InputError for invalid options or scene.
+// box is clipped to the image. Throws InputError for invalid options or points and normals
+// not the image's size (the other invariants of SceneRepresentation are assumed).
 Features3d ComputeFeatures3d(const SceneRepresentation& scene, const PixelBox& box,
                              const Eigen::Isometry3d& T_floor_camera,
                              const Features3dOptions& options = {});
