@@ -156,8 +156,8 @@ scenes::SceneDescription MakeOfficeClutterScene(const scenes::SceneDescription& 
   for (int k = 0; k < clocks; ++k) {
     const WallStretch& w = walls[std::uniform_int_distribution<size_t>(0, walls.size() - 1)(rng)];
     const Eigen::Vector2d at = w.a + unit(rng) * (w.b - w.a);
-    scene.objects.push_back(
-        Object(scene, "clock", Eigen::Vector3d(at.x(), at.y(), uniform(1.55, 1.95)), w.yaw, scale()));
+    scene.objects.push_back(Object(
+        scene, "clock", Eigen::Vector3d(at.x(), at.y(), uniform(1.55, 1.95)), w.yaw, scale()));
   }
   // The door leaf in the west wall (y 1.05..1.95): the handle on its latch side.
   scene.objects.push_back(

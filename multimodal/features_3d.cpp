@@ -60,8 +60,9 @@ Features3d ComputeFeatures3d(const SceneRepresentation& scene, const PixelBox& b
       scene.normals.width != scene.rgb.width || scene.normals.height != scene.rgb.height ||
       scene.points_m.channels != 3 || scene.normals.channels != 3 ||
       scene.points_m.data.size() != 3 * pixels || scene.normals.data.size() != 3 * pixels) {
-    throw InputError("ComputeFeatures3d: the scene representation's points and normals must be "
-                     "3-channel images of the colour image's size");
+    throw InputError(
+        "ComputeFeatures3d: the scene representation's points and normals must be "
+        "3-channel images of the colour image's size");
   }
   const int width = scene.rgb.width, height = scene.rgb.height;
   std::vector<Eigen::Vector3d> points, normals;
