@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
+#include "harness/internal/multimodal_outputs.h"
 #include "harness/internal/multimodal_pipeline.h"
 #include "harness/scene_file.h"
 
@@ -15,13 +16,7 @@ MultimodalTrainSummary RunMultimodalTrain(const MultimodalEvalOptions& options) 
   ThrowIfInvalid(options.Validate());
   const SceneFile file = LoadSceneFile(options.scene, options.overrides);
   CheckMultimodalOffice(file.scene);
-  std::error_code error;
-  fs::create_directories(options.out, error);
-  if (error || !fs::is_directory(options.out)) {
-    throw std::runtime_error("cannot create output folder " + options.out.string() + ": " +
-                             (error ? error.message() : "it exists and is not a folder"));
-  }
-  fs::remove(options.out / "model.json", error);  // written last: present only when complete.
+  internal::PrepareMultimodalOutputs(options.out, "model.json");
   MultimodalEvalSummary summary;
   for (const std::string& n : internal::ClassNames(options)) {
     summary.classes.push_back({.class_name = n});

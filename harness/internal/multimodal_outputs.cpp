@@ -202,14 +202,14 @@ std::string SummaryJson(const MultimodalEvalSummary& s) {
 
 }  // namespace
 
-void PrepareMultimodalOutputs(const fs::path& out) {
+void PrepareMultimodalOutputs(const fs::path& out, const std::string& marker) {
   std::error_code error;
   fs::create_directories(out, error);
   if (error || !fs::is_directory(out)) {
     throw std::runtime_error("cannot create output folder " + out.string() + ": " +
                              (error ? error.message() : "it exists and is not a folder"));
   }
-  fs::remove(out / "summary.json", error);
+  fs::remove(out / marker, error);
 }
 
 void WriteMultimodalOutputs(const fs::path& out, const MultimodalEvalSummary& summary,
