@@ -2,6 +2,7 @@
 #include "harness/sr_eval.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -11,6 +12,12 @@
 namespace semloc::harness {
 namespace {
 
+// One folder per test process: ctest runs the tests of this file in parallel processes.
+std::filesystem::path SmallEvalOut() {
+  return std::filesystem::temp_directory_path() /
+         ("semloc_sr_eval_test_" + std::to_string(::getpid()));
+}
+
 const SrEvalSummary& SmallEval() {
   static const SrEvalSummary summary = [] {
     SrEvalOptions options;
@@ -18,7 +25,7 @@ const SrEvalSummary& SmallEval() {
     options.overrides = {"sensors.camera.width=320", "sensors.camera.height=240"};
     options.views = 2;
     options.pictures = 1;
-    options.out = std::filesystem::temp_directory_path() / "semloc_sr_eval_test";
+    options.out = SmallEvalOut();
     std::filesystem::remove_all(options.out);
     return RunSrEval(options);
   }();
@@ -46,7 +53,7 @@ TEST(SrEval, MrfNormalsOnPlanesAreWithinFiveDegrees) {
 }
 
 TEST(SrEval, WritesOneRowPerMethodAndViewWithTheContractColumns) {
-  const std::filesystem::path out = std::filesystem::temp_directory_path() / "semloc_sr_eval_test";
+  const std::filesystem::path out = SmallEvalOut();
   ASSERT_EQ(SmallEval().views, 2);
   std::ifstream csv(out / "sr_eval.csv");
   std::string header, line;
