@@ -30,6 +30,9 @@ const std::map<std::string, std::string> kRunFlags = {
     {"ParticleFilterOptions.likelihood.tempering_exponent", "--tempering"},
     {"ParticleFilterOptions.injection.fraction", "--injection"},
     {"ParticleFilterOptions.sensor_reset.share", "--sensor-reset"},
+    {"OracleDetectorOptions.miss_base", "--oracle-miss"},
+    {"OracleDetectorOptions.hallucinations_per_frame", "--oracle-hallucinations"},
+    {"OracleDetectorOptions.confusion_probability", "--oracle-confusion"},
     {"frames", "--steps"},
     {"first frame", "--first-frame"},
 };
@@ -90,6 +93,18 @@ class RunCommand : public Command {
                     "soft heatmaps into the filter: white top-hat of this width, degrees (keeps "
                     "peaks narrower than it; default 15; 0: off)");
     sub->add_flag("--no-degrade", no_degrade_, "skip the scene's image degradations");
+    sub->add_option("--map-scene", map_scene_,
+                    "localize in this scene's map and floor plan while the frames come from "
+                    "SCENE (a world that differs from the robot's map)");
+    sub->add_option("--oracle-miss", options_.oracle.miss_base,
+                    "oracle: base miss probability of a visible landmark, [0, 1]")
+        ->capture_default_str();
+    sub->add_option("--oracle-hallucinations", options_.oracle.hallucinations_per_frame,
+                    "oracle: mean number of false detections per frame (uniform class, bearing)")
+        ->capture_default_str();
+    sub->add_option("--oracle-confusion", options_.oracle.confusion_probability,
+                    "oracle: probability that a detection reports another class, [0, 1]")
+        ->capture_default_str();
     return sub;
   }
 
@@ -108,6 +123,12 @@ class RunCommand : public Command {
            .value = std::to_string(options_.width ? *options_.width : *options_.height),
            .expected = "a replay's panoramas have the size the dataset recorded; "
                        "expected no --width or --height with --dataset"});
+    }
+    if (dataset_ && map_scene_) {
+      problems.push_back({.key = "--map-scene",
+                          .value = *map_scene_,
+                          .expected = "a replay localizes in its dataset's map; expected no "
+                                      "--map-scene with --dataset"});
     }
     ThrowIfAny(std::move(problems));
     if (dataset_) dataset.emplace(*dataset_);
@@ -132,8 +153,14 @@ class RunCommand : public Command {
     options_.features.progress = ProgressBar(err, "training views");
     harness::ClosedLoopResult result;
     try {
-      result = dataset ? harness::RunClosedLoopOnDataset(*dataset, file.scene, options_)
-                       : harness::RunClosedLoop(file.scene, options_);
+      if (dataset) {
+        result = harness::RunClosedLoopOnDataset(*dataset, file.scene, options_);
+      } else if (map_scene_) {
+        const harness::SceneFile map_file = harness::LoadSceneFile(*map_scene_);
+        result = harness::RunClosedLoopWithMap(file.scene, map_file.scene, options_);
+      } else {
+        result = harness::RunClosedLoop(file.scene, options_);
+      }
     } catch (const InputError& e) {
       RethrowNamingFlags(e, kRunFlags);
     }
@@ -210,6 +237,7 @@ class RunCommand : public Command {
   harness::DetectorKind detector_kind_ = harness::DetectorKind::kSoft;
   std::string localizer_ = "pf";
   std::optional<std::string> dataset_;
+  std::optional<std::string> map_scene_;
   std::optional<std::string> db_;
   std::optional<std::string> extractor_;
   std::optional<std::string> out_;

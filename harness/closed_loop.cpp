@@ -327,6 +327,7 @@ ClosedLoopResult RunLoop(FrameSource& frames, const LoopWorld& world,
       record.localize_ms = MsSince(t_localize);
       record.estimate = located.estimate;
       record.num_modes = located.num_modes;
+      record.modes = located.modes;
       record.error = localization::ComputePoseError(record.estimate, record.truth);
 
       if (std::find(options.snapshot_steps.begin(), options.snapshot_steps.end(), step) !=
@@ -355,9 +356,37 @@ ClosedLoopResult RunLoop(FrameSource& frames, const LoopWorld& world,
   return result;
 }
 
-ClosedLoopResult RunClosedLoop(const scenes::SceneDescription& scene,
-                               const ClosedLoopOptions& options) {
+namespace {
+
+// The map and floor plan the robot localizes in: the episode's own, or `map_scene`'s.
+LoopWorld MakeLoopWorld(const sim::Episode& episode, const scenes::SceneDescription* map_scene,
+                        const FloorPlanBuildOptions& plan_options) {
+  const scenes::SceneDescription& known = map_scene ? *map_scene : episode.scene();
+  LoopWorld world{.scene_name = episode.scene().name,
+                  .map = map_scene ? map_scene->MakeObjectMap() : episode.object_map(),
+                  .floor_plan = BuildFloorPlan(known, plan_options),
+                  .floor_min = known.floor_min,
+                  .floor_max = known.floor_max};
+  if (map_scene && world.map.class_names != episode.object_map().class_names) {
+    throw InputError(Problem{.file = map_scene->source_file.string(),
+                             .key = "classes",
+                             .value = std::to_string(world.map.class_names.size()) + " classes",
+                             .expected = "the same classes, in the same order, as the scene run"});
+  }
+  return world;
+}
+
+ClosedLoopResult RunClosedLoopIn(const scenes::SceneDescription& scene,
+                                 const scenes::SceneDescription* map_scene,
+                                 const ClosedLoopOptions& options) {
   ThrowIfInvalid(options.Validate());
+  if (map_scene && std::any_of(map_scene->clutter.begin(), map_scene->clutter.end(),
+                               [](const auto& c) { return !c.class_name.empty(); })) {
+    throw InputError(Problem{.file = map_scene->source_file.string(),
+                             .key = "clutter",
+                             .value = "clutter of a landmark class",
+                             .expected = "a map scene whose landmarks are all in `objects`"});
+  }
   const bool landmarks =
       !scene.objects.empty() || std::any_of(scene.clutter.begin(), scene.clutter.end(),
                                             [](const auto& c) { return !c.class_name.empty(); });
@@ -369,12 +398,8 @@ ClosedLoopResult RunClosedLoop(const scenes::SceneDescription& scene,
                                                   .seed = options.seed,
                                                   .width = options.width,
                                                   .height = options.height});
-  LoopWorld world{.scene_name = episode.scene().name,
-                  .map = episode.object_map(),
-                  .floor_plan = BuildFloorPlan(episode.scene(), options.floor_plan),
-                  .floor_min = episode.scene().floor_min,
-                  .floor_max = episode.scene().floor_max};
-  ThrowIfNoLandmarks(world.map, scene.source_file.string(), "objects");
+  LoopWorld world = MakeLoopWorld(episode, map_scene, options.floor_plan);
+  ThrowIfNoLandmarks(world.map, (map_scene ? *map_scene : scene).source_file.string(), "objects");
   const ClosedLoopOptions with = WithTemplates(options, scene, episode.camera());
   std::vector<LoopDetector> detectors =
       MakeLoopDetectors(with, world.map, episode.camera(), episode.camera_height_m());
@@ -388,6 +413,19 @@ ClosedLoopResult RunClosedLoop(const scenes::SceneDescription& scene,
   }
   episode.SetOutputs(options.degrade && needs.rgb, needs.laser_scans, needs.visible_fraction);
   return RunLoop(episode, world, std::move(detectors), with);
+}
+
+}  // namespace
+
+ClosedLoopResult RunClosedLoop(const scenes::SceneDescription& scene,
+                               const ClosedLoopOptions& options) {
+  return RunClosedLoopIn(scene, nullptr, options);
+}
+
+ClosedLoopResult RunClosedLoopWithMap(const scenes::SceneDescription& world_scene,
+                                      const scenes::SceneDescription& map_scene,
+                                      const ClosedLoopOptions& options) {
+  return RunClosedLoopIn(world_scene, &map_scene, options);
 }
 
 ClosedLoopResult RunClosedLoopOnDataset(const DatasetReader& dataset,

@@ -24,6 +24,7 @@
 #include "localization/grid_localizer.h"
 #include "localization/metrics.h"
 #include "localization/particle_filter.h"
+#include "localization/pose_modes.h"
 #include "scenes/scene.h"
 
 namespace semloc::harness {
@@ -126,6 +127,9 @@ struct StepRecord {
   Pose2 estimate;          // the localizer's estimate after this step's update.
   localization::PoseError error;
   int num_modes = 0;       // PF: posterior modes; grid: modes within twice the best cost.
+  // PF: the posterior's modes (pose and mass, heaviest first; localization::PoseModeOptions);
+  // empty for the grid localizer.
+  std::vector<localization::PoseMode> modes;
   bool kidnapped = false;  // the teleport happened at this step.
   double detect_ms = 0.0;
   double localize_ms = 0.0;
@@ -207,6 +211,14 @@ std::vector<LoopDetector> MakeLoopDetectors(const ClosedLoopOptions& options, co
 // landmarks, or too few frames; std::runtime_error for rendering failures.
 ClosedLoopResult RunClosedLoop(const scenes::SceneDescription& scene,
                                const ClosedLoopOptions& options);
+
+// The same, but the robot localizes in the map and floor plan of `map_scene` while the frames
+// come from `world_scene`: a world that differs from what the robot knows (landmarks moved,
+// removed or added). The map scene's landmarks must all be `objects` (no clutter of a class)
+// and its classes those of the world scene, in order; otherwise InputError naming the file.
+ClosedLoopResult RunClosedLoopWithMap(const scenes::SceneDescription& world_scene,
+                                      const scenes::SceneDescription& map_scene,
+                                      const ClosedLoopOptions& options);
 
 // The same on a recorded semloc-dataset/1 (images as recorded; no kidnapping, no wrap-around).
 // `scene` is the dataset's scene.yaml (for the floor plan). Throws InputError as above.

@@ -1,7 +1,7 @@
 add_library(semloc_scenes
   mesh.cpp mesh.h
   scene.cpp scene.h
-  internal/field_reader.cpp internal/field_reader.h
+  field_reader.cpp field_reader.h
   internal/scene_emitter.cpp
   internal/scene_parser.cpp internal/scene_parser.h
   internal/scene_parser_appearance.cpp
@@ -9,7 +9,7 @@ add_library(semloc_scenes
   internal/scene_parser_robot.cpp
   internal/scene_parser_camera.cpp
   internal/scene_parser_sensors.cpp
-  internal/yaml_tree.cpp internal/yaml_tree.h
+  yaml_tree.cpp yaml_tree.h
 )
 add_library(semloc::scenes ALIAS semloc_scenes)
 target_link_libraries(semloc_scenes

@@ -9,7 +9,7 @@
 #include "core/angles.h"
 #include "core/error.h"
 #include "scenes/internal/scene_parser.h"
-#include "scenes/internal/yaml_tree.h"
+#include "scenes/yaml_tree.h"
 #include "scenes/mesh.h"
 
 namespace semloc::scenes {
@@ -18,7 +18,6 @@ namespace {
 namespace fs = std::filesystem;
 using internal::FileUse;
 using internal::MeshUse;
-using internal::TreeNode;
 
 // A problem with a file named at `use`: "file:line: key = written: what (path)".
 Problem FileProblem(const FileUse& use, const std::string& what) {
@@ -74,8 +73,8 @@ std::string SourceLocation::ToString() const {
 
 SceneDescription LoadScene(const fs::path& path, const LoadSceneOptions& options) {
   std::vector<Problem> problems;
-  std::optional<TreeNode> tree = internal::LoadSceneTree(path, problems);
-  if (tree) internal::ApplyOverrides(*tree, options.overrides, problems);
+  std::optional<TreeNode> tree = LoadSceneTree(path, problems);
+  if (tree) ApplyOverrides(*tree, options.overrides, problems);
   SceneDescription scene;
   if (tree) {
     internal::SceneParser parser(problems);

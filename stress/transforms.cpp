@@ -1,12 +1,103 @@
 #include "stress/transforms.h"
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <numeric>
+#include <random>
 
 #include "core/angles.h"
 #include "core/error.h"
 #include "core/validation.h"
+#include "harness/floor_plan_builder.h"
 
 namespace semloc::stress {
+namespace {
+
+namespace fs = std::filesystem;
+
+void RenumberObjects(scenes::SceneDescription& scene) {
+  for (size_t i = 0; i < scene.objects.size(); ++i) {
+    scene.objects[i].instance_id = static_cast<int>(i) + 1;
+  }
+}
+
+// The landmarks a mismatch transform touches: the first `count` of a seeded permutation.
+std::vector<int> Chosen(const scenes::SceneDescription& scene, int count, int per_count,
+                        std::mt19937_64& rng, const std::string& what) {
+  const int n = static_cast<int>(scene.objects.size());
+  if (count < 0 || count * per_count > n) {
+    throw InputError(Problem{.key = what + ".count",
+                             .value = std::to_string(count),
+                             .expected = "a count in [0, " + std::to_string(n / per_count) +
+                                         "]: the scene has " + std::to_string(n) + " landmarks"});
+  }
+  std::vector<int> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  // Hand-rolled Fisher-Yates: std::shuffle's draws are implementation-defined, and the same
+  // seed must pick the same landmarks on every standard library.
+  for (int i = n - 1; i > 0; --i) {
+    std::swap(order[i], order[static_cast<int>(rng() % static_cast<std::uint64_t>(i + 1))]);
+  }
+  return order;
+}
+
+double Uniform(std::mt19937_64& rng) {
+  return static_cast<double>(rng() >> 11) * (1.0 / 9007199254740992.0);
+}
+
+// A free floor point within near_path_m of the trajectory's frames and at least 1 m off all of
+// them (so the robot never drives into it).
+class NearPathSampler {
+ public:
+  NearPathSampler(const scenes::SceneDescription& scene, double near_path_m,
+                  const std::string& what)
+      : path_(scene.TrajectoryFramePoses()),
+        plan_(harness::BuildFloorPlan(scene, harness::FloorPlanBuildOptions{})),
+        near_m_(near_path_m),
+        what_(what) {
+    if (path_.empty() || !(near_path_m > 1.0) || !std::isfinite(near_path_m)) {
+      throw InputError(Problem{.key = what + ".near_path_m",
+                               .value = std::to_string(near_path_m),
+                               .expected = path_.empty()
+                                               ? "a scene with a trajectory"
+                                               : "a distance > 1 (metres) from the path"});
+    }
+  }
+
+  Eigen::Vector2d Next(std::mt19937_64& rng) const {
+    for (int attempt = 0; attempt < 2000; ++attempt) {
+      const Pose2& at = path_[rng() % path_.size()];
+      const double r = 1.0 + (near_m_ - 1.0) * Uniform(rng);
+      const double a = 2.0 * kPi * Uniform(rng);
+      const Eigen::Vector2d p(at.x + r * std::cos(a), at.y + r * std::sin(a));
+      if (!plan_.IsFree(p)) continue;
+      const bool clear = std::all_of(path_.begin(), path_.end(), [&](const Pose2& q) {
+        return std::hypot(q.x - p.x(), q.y - p.y()) >= 1.0;
+      });
+      if (clear) return p;
+    }
+    throw InputError(Problem{.key = what_ + ".near_path_m",
+                             .value = std::to_string(near_m_),
+                             .expected = "room for more objects: no free floor within that of "
+                                         "the path and 1 m off it was found in 2000 tries"});
+  }
+
+ private:
+  std::vector<Pose2> path_;
+  localization::FloorPlan plan_;
+  double near_m_;
+  std::string what_;
+};
+
+void RequireCount(int count, const std::string& key) {
+  if (count < 0) {
+    throw InputError(
+        Problem{.key = key, .value = std::to_string(count), .expected = "a count >= 0"});
+  }
+}
+
+}  // namespace
 
 scenes::SceneDescription Symmetrize(const scenes::SceneDescription& scene,
                                     const Eigen::Vector2d& centre) {
@@ -29,9 +120,7 @@ scenes::SceneDescription Symmetrize(const scenes::SceneDescription& scene,
     turned.placement.yaw = WrapAngle(o.placement.yaw + kPi);
     out.objects.push_back(turned);
   }
-  for (size_t i = 0; i < out.objects.size(); ++i) {
-    out.objects[i].instance_id = static_cast<int>(i) + 1;
-  }
+  RenumberObjects(out);
   return out;
 }
 
@@ -64,6 +153,162 @@ scenes::SceneDescription Lattice(const scenes::SceneDescription& scene, const La
           spec.centre.y() + spec.spacing_m.y() * (r - (spec.rows - 1) / 2.0), spec.z_m);
       out.objects.push_back(o);
     }
+  }
+  return out;
+}
+
+scenes::SceneDescription MoveLandmarks(const scenes::SceneDescription& scene, int count,
+                                       double distance_m, std::uint64_t seed) {
+  if (!std::isfinite(distance_m) || distance_m < 0.0) {
+    throw InputError(Problem{.key = "move_landmarks.distance_m",
+                             .value = std::to_string(distance_m),
+                             .expected = "a distance >= 0 (metres)"});
+  }
+  std::mt19937_64 rng(seed);
+  const std::vector<int> order = Chosen(scene, count, 1, rng, "move_landmarks");
+  scenes::SceneDescription out = scene;
+  for (int i = 0; i < count; ++i) {
+    const double a = 2.0 * kPi * Uniform(rng);
+    out.objects[order[i]].placement.xyz.x() += distance_m * std::cos(a);
+    out.objects[order[i]].placement.xyz.y() += distance_m * std::sin(a);
+  }
+  return out;
+}
+
+scenes::SceneDescription RemoveLandmarks(const scenes::SceneDescription& scene, int count,
+                                         std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::vector<int> order = Chosen(scene, count, 1, rng, "remove_landmarks");
+  order.resize(count);
+  std::sort(order.begin(), order.end());
+  scenes::SceneDescription out = scene;
+  for (auto it = order.rbegin(); it != order.rend(); ++it) {
+    out.objects.erase(out.objects.begin() + *it);
+  }
+  RenumberObjects(out);
+  return out;
+}
+
+scenes::SceneDescription SwapLandmarks(const scenes::SceneDescription& scene, int count,
+                                       std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  const std::vector<int> order = Chosen(scene, count, 2, rng, "swap_landmarks");
+  scenes::SceneDescription out = scene;
+  std::vector<bool> used(order.size(), false);
+  int swapped = 0;
+  for (size_t i = 0; i < order.size() && swapped < count; ++i) {
+    if (used[i]) continue;
+    for (size_t j = i + 1; j < order.size(); ++j) {
+      if (used[j] || scene.objects[order[i]].class_id == scene.objects[order[j]].class_id) continue;
+      std::swap(out.objects[order[i]].placement.xyz, out.objects[order[j]].placement.xyz);
+      std::swap(out.objects[order[i]].placement.yaw, out.objects[order[j]].placement.yaw);
+      used[i] = used[j] = true;
+      ++swapped;
+      break;
+    }
+  }
+  if (swapped < count) {
+    throw InputError(Problem{.key = "swap_landmarks.count",
+                             .value = std::to_string(count),
+                             .expected = "at most " + std::to_string(swapped) +
+                                         " pairs: too few landmarks of different classes"});
+  }
+  return out;
+}
+
+scenes::SceneDescription AddObjects(const scenes::SceneDescription& scene, int count,
+                                    double near_path_m, std::uint64_t seed) {
+  RequireCount(count, "add_objects.count");
+  if (count > 0 && scene.objects.empty()) {
+    throw InputError(Problem{.key = "add_objects.count",
+                             .value = std::to_string(count),
+                             .expected = "a scene with landmarks to copy"});
+  }
+  std::mt19937_64 rng(seed);
+  scenes::SceneDescription out = scene;
+  if (count == 0) return out;
+  const NearPathSampler sampler(scene, near_path_m, "add_objects");
+  for (int i = 0; i < count; ++i) {
+    scenes::ObjectInstance copy = scene.objects[rng() % scene.objects.size()];
+    const Eigen::Vector2d p = sampler.Next(rng);
+    copy.placement.xyz.head<2>() = p;
+    copy.placement.yaw = WrapAngle(2.0 * kPi * Uniform(rng));
+    out.objects.push_back(copy);
+  }
+  RenumberObjects(out);
+  return out;
+}
+
+scenes::SceneDescription LookAlikes(const scenes::SceneDescription& scene,
+                                    const std::string& class_name, int count, double near_path_m,
+                                    double color_jitter, std::uint64_t seed) {
+  RequireCount(count, "look_alikes.count");
+  const auto found = std::find_if(scene.classes.begin(), scene.classes.end(),
+                                  [&](const auto& c) { return c.name == class_name; });
+  if (found == scene.classes.end()) {
+    throw InputError(Problem{.key = "look_alikes.class",
+                             .value = class_name,
+                             .expected = "a class of the scene"});
+  }
+  if (!(color_jitter >= 0.0 && color_jitter <= 1.0)) {
+    throw InputError(Problem{.key = "look_alikes.color_jitter",
+                             .value = std::to_string(color_jitter),
+                             .expected = "a number in [0, 1]"});
+  }
+  double z = 0.0;
+  for (const scenes::ObjectInstance& o : scene.objects) {
+    if (o.class_name == class_name) {
+      z = o.placement.xyz.z();
+      break;
+    }
+  }
+  std::mt19937_64 rng(seed);
+  scenes::SceneDescription out = scene;
+  if (count == 0) return out;
+  const NearPathSampler sampler(scene, near_path_m, "look_alikes");
+  for (int i = 0; i < count; ++i) {
+    scenes::Distractor d;
+    d.mesh = found->mesh;
+    const Eigen::Vector2d p = sampler.Next(rng);
+    d.placement.xyz = Eigen::Vector3d(p.x(), p.y(), z);
+    d.placement.yaw = WrapAngle(2.0 * kPi * Uniform(rng));
+    d.variation.color_jitter = color_jitter;
+    d.variation.seed = rng();
+    out.distractors.push_back(d);
+  }
+  return out;
+}
+
+scenes::SceneDescription Crowd(const scenes::SceneDescription& scene, int count,
+                               double near_path_m, std::uint64_t seed) {
+  RequireCount(count, "crowd.count");
+  std::optional<scenes::MeshRef> person;
+  for (const scenes::Distractor& d : scene.distractors) {
+    if (d.mesh.path.filename() == "person.obj") person = d.mesh;
+  }
+  if (!person) {
+    const fs::path path = scene.source_file.parent_path() / "assets" / "person.obj";
+    std::error_code error;
+    if (!fs::exists(path, error)) {
+      throw InputError(Problem{.key = "crowd",
+                               .value = path.string(),
+                               .expected = "a person mesh: the scene has no person distractor "
+                                           "and its folder no assets/person.obj"});
+    }
+    person = scenes::MeshRef{.path = path};
+  }
+  std::mt19937_64 rng(seed);
+  scenes::SceneDescription out = scene;
+  if (count == 0) return out;
+  const NearPathSampler sampler(scene, near_path_m, "crowd");
+  for (int i = 0; i < count; ++i) {
+    scenes::Distractor d;
+    d.mesh = *person;
+    const Eigen::Vector2d p = sampler.Next(rng);
+    d.placement.xyz = Eigen::Vector3d(p.x(), p.y(), 0.0);
+    d.placement.yaw = WrapAngle(2.0 * kPi * Uniform(rng));
+    d.variation.texture_variant = static_cast<int>(rng() % 6);
+    out.distractors.push_back(d);
   }
   return out;
 }

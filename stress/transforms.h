@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <string>
 
 #include "scenes/scene.h"
@@ -33,5 +34,37 @@ struct LatticeSpec {
 // row-major order. Throws InputError naming the field for an unknown class, a count < 1, a
 // spacing <= 0 or a non-finite value.
 scenes::SceneDescription Lattice(const scenes::SceneDescription& scene, const LatticeSpec& spec);
+
+// The map-world mismatch transforms change the world the frames show while the robot keeps the
+// map of the scene they were given. Each draws from a generator seeded with `seed`; the
+// landmarks they touch are the first `count` of one seeded permutation, so a larger count
+// touches a superset (the failure search shrinks counts by that). Throw InputError naming the
+// parameter for a count < 0 or above the landmarks there are, or a non-finite distance.
+
+// `count` landmarks moved `distance_m` in a random horizontal direction (height and yaw kept).
+scenes::SceneDescription MoveLandmarks(const scenes::SceneDescription& scene, int count,
+                                       double distance_m, std::uint64_t seed);
+// `count` landmarks removed from the world.
+scenes::SceneDescription RemoveLandmarks(const scenes::SceneDescription& scene, int count,
+                                         std::uint64_t seed);
+// `count` pairs of landmarks of different classes trade places (2 * count landmarks touched).
+scenes::SceneDescription SwapLandmarks(const scenes::SceneDescription& scene, int count,
+                                       std::uint64_t seed);
+// `count` objects the map does not have: copies of random landmarks (same class and height)
+// placed within `near_path_m` of the trajectory, at least 1 m off it.
+scenes::SceneDescription AddObjects(const scenes::SceneDescription& scene, int count,
+                                    double near_path_m, std::uint64_t seed);
+
+// `count` look-alikes of class `class_name`: distractors with the class's mesh (so the map
+// does not have them) and colour jitter `color_jitter`, at the height of the class's first
+// landmark, within `near_path_m` of the trajectory and at least 1 m off it.
+scenes::SceneDescription LookAlikes(const scenes::SceneDescription& scene,
+                                    const std::string& class_name, int count, double near_path_m,
+                                    double color_jitter, std::uint64_t seed);
+// `count` standing people (the scene folder's assets/person.obj; clothing variants 0..5) within
+// `near_path_m` of the trajectory and at least 1 m off it, where they hide landmarks. They stand
+// still: the renderer has no moving bodies.
+scenes::SceneDescription Crowd(const scenes::SceneDescription& scene, int count,
+                               double near_path_m, std::uint64_t seed);
 
 }  // namespace semloc::stress

@@ -12,7 +12,7 @@ class ParticleFilterLocalizer : public LoopLocalizer {
   LocalizerStep Step(const Frame& frame, const detection::Observation& observation) override {
     if (frame.odometry.size() > 1) filter_.PredictOdometry(frame.odometry);
     const localization::ParticleFilterSummary summary = filter_.Update(observation.heatmaps);
-    return {summary.estimate, summary.num_modes};
+    return {summary.estimate, summary.num_modes, summary.modes};
   }
 
   ParticleSnapshot Snapshot(int step) const override {

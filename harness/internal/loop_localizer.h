@@ -19,6 +19,7 @@ namespace semloc::harness::internal {
 struct LocalizerStep {
   Pose2 estimate;
   int num_modes = 0;
+  std::vector<localization::PoseMode> modes;  // PF: the posterior's, heaviest first; else empty.
 };
 
 // The loop's view of a localizer: one update per frame from the detector's observation.

@@ -3,14 +3,13 @@
 #include <yaml-cpp/yaml.h>
 
 #include "core/angles.h"
-#include "scenes/internal/field_reader.h"
-#include "scenes/internal/yaml_tree.h"
+#include "scenes/field_reader.h"
+#include "scenes/yaml_tree.h"
 #include "scenes/scene.h"
 
 namespace semloc::scenes {
 namespace {
 
-using internal::FormatNumber;
 
 // Numbers go out as the shortest text that reads back exactly; yaml-cpp's own formatting
 // either loses digits or prints 17 of them.
@@ -338,7 +337,7 @@ void EmitDegradations(YAML::Emitter& out, const DegradationModel& degradations) 
 std::string SceneToYaml(const SceneDescription& scene) {
   YAML::Emitter out;
   out << YAML::BeginMap;
-  out << YAML::Key << "format" << YAML::Value << internal::kSceneFormat;
+  out << YAML::Key << "format" << YAML::Value << kSceneFormat;
   out << YAML::Key << "name" << YAML::Value << scene.name;
   EmitGeometry(out, scene);
   EmitRobot(out, scene.robot, scene.robot_start);

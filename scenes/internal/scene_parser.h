@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "core/error.h"
-#include "scenes/internal/field_reader.h"
-#include "scenes/internal/yaml_tree.h"
+#include "scenes/field_reader.h"
+#include "scenes/yaml_tree.h"
 #include "scenes/scene.h"
 
 namespace semloc::scenes::internal {

@@ -1,4 +1,4 @@
-#include "scenes/internal/yaml_tree.h"
+#include "scenes/yaml_tree.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -8,7 +8,7 @@
 #include <system_error>
 #include <utility>
 
-namespace semloc::scenes::internal {
+namespace semloc::scenes {
 namespace fs = std::filesystem;
 namespace {
 
@@ -322,6 +322,51 @@ std::optional<TreeNode> LoadSceneTree(const fs::path& path, std::vector<Problem>
   return SceneTreeLoader(problems).Load(error ? path : absolute, path.string());
 }
 
+std::optional<TreeNode> LoadYamlFile(const fs::path& path, const std::string& format,
+                                     std::vector<Problem>& problems) {
+  const std::string display = path.string();
+  std::ifstream in(path, std::ios::binary);
+  std::error_code error;
+  if (!in || !fs::is_regular_file(path, error)) {
+    problems.push_back(Problem{.file = display, .expected = "cannot read file"});
+    return std::nullopt;
+  }
+  std::stringstream text;
+  text << in.rdbuf();
+  YAML::Node document;
+  try {
+    document = YAML::Load(text.str());
+  } catch (const YAML::Exception& e) {
+    problems.push_back(Problem{.file = display,
+                               .line = e.mark.is_null() ? 0 : e.mark.line + 1,
+                               .expected = "invalid YAML: " + e.msg});
+    return std::nullopt;
+  }
+  if (!document.IsMap()) {
+    problems.push_back(Problem{.file = display,
+                               .line = document.IsDefined() && !document.IsNull() ? LineOf(document)
+                                                                                  : 0,
+                               .expected = "expected a map starting with format: " + format});
+    return std::nullopt;
+  }
+  const fs::path absolute = fs::absolute(path, error).lexically_normal();
+  TreeNode tree = Convert(document, FileContext{display, absolute.parent_path()}, "", problems);
+  std::optional<TreeNode::Entry> declared = TakeEntry(tree, "format");
+  if (!declared) {
+    problems.push_back(Problem{.file = display,
+                               .line = tree.source.line,
+                               .key = "format",
+                               .expected = "missing; expected " + format});
+  } else if (!declared->value.IsScalar() || declared->value.text != format) {
+    problems.push_back(Problem{.file = display,
+                               .line = declared->value.source.line,
+                               .key = "format",
+                               .value = declared->value.FlowText(),
+                               .expected = "expected " + format});
+  }
+  return tree;
+}
+
 void ApplyOverrides(TreeNode& tree, const std::vector<std::string>& overrides,
                     std::vector<Problem>& problems) {
   std::error_code error;
@@ -361,4 +406,4 @@ void ApplyOverrides(TreeNode& tree, const std::vector<std::string>& overrides,
   }
 }
 
-}  // namespace semloc::scenes::internal
+}  // namespace semloc::scenes

@@ -8,7 +8,7 @@
 #include "core/error.h"
 #include "scenes/scene.h"
 
-namespace semloc::scenes::internal {
+namespace semloc::scenes {
 
 // A YAML document copied out of yaml-cpp into plain values that remember, node by node, which
 // file and line they came from. Include merging mixes nodes of several files in one tree, and
@@ -50,6 +50,13 @@ struct TreeNode::Entry {
 std::optional<TreeNode> LoadSceneTree(const std::filesystem::path& path,
                                       std::vector<Problem>& problems);
 
+// Reads one YAML file (no includes) whose top level is a map declaring `format: <format>`, the
+// `format` entry taken out. Problems (unreadable file, YAML syntax, not a map, missing or wrong
+// format) are appended to `problems`; nullopt when no tree could be built. For the other
+// semloc YAML files (suites), so they report errors as scenes do.
+std::optional<TreeNode> LoadYamlFile(const std::filesystem::path& path, const std::string& format,
+                                     std::vector<Problem>& problems);
+
 // Merges each "dotted.key=VALUE" of `overrides` over `tree` with the include rules (the
 // override wins). VALUE is parsed as YAML. Problems (no '=', empty key, YAML syntax) are named
 // "--set" and appended to `problems`.
@@ -59,4 +66,4 @@ void ApplyOverrides(TreeNode& tree, const std::vector<std::string>& overrides,
 // The `format` value every scene file must declare.
 inline constexpr const char* kSceneFormat = "semloc-scene/1";
 
-}  // namespace semloc::scenes::internal
+}  // namespace semloc::scenes

@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "core/error.h"
-#include "scenes/internal/yaml_tree.h"
+#include "scenes/yaml_tree.h"
 
-namespace semloc::scenes::internal {
+namespace semloc::scenes {
 
 // The range a number must lie in.
 enum class Bound {
@@ -90,4 +90,4 @@ std::string FormatNumber(double value);
 // The number a YAML plain scalar denotes (including .inf, -.inf, .nan), or nullopt.
 std::optional<double> ParseYamlNumber(const std::string& text);
 
-}  // namespace semloc::scenes::internal
+}  // namespace semloc::scenes

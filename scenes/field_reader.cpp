@@ -1,4 +1,4 @@
-#include "scenes/internal/field_reader.h"
+#include "scenes/field_reader.h"
 
 #include <algorithm>
 #include <cctype>
@@ -6,7 +6,7 @@
 #include <cmath>
 #include <limits>
 
-namespace semloc::scenes::internal {
+namespace semloc::scenes {
 namespace {
 
 std::string BoundText(Bound bound) {
@@ -235,4 +235,4 @@ std::optional<std::filesystem::path> FieldReader::Path(const TreeNode& node,
   return (path.is_absolute() ? path : node.folder / path).lexically_normal();
 }
 
-}  // namespace semloc::scenes::internal
+}  // namespace semloc::scenes
