@@ -13,13 +13,14 @@ add_library(semloc_cli
   render_command.cpp
   run_command.cpp
   sr_eval_command.cpp
+  stress_command.cpp
   templates_command.cpp
   validate_command.cpp
 )
 add_library(semloc::cli ALIAS semloc_cli)
 target_link_libraries(semloc_cli
   PUBLIC semloc::core
-  PRIVATE semloc::harness CLI11::CLI11)
+  PRIVATE semloc::harness semloc::stress CLI11::CLI11)
 # `semloc run` without a scene runs the shipped station, found in the source tree it was built
 # from.
 target_compile_definitions(semloc_cli PRIVATE SEMLOC_VERSION="${PROJECT_VERSION}"

@@ -72,6 +72,12 @@ class CliFlags : public FlagSet {
     children_.push_back(std::make_unique<CliFlags>(app_->add_subcommand(name, description)));
     return children_.back().get();
   }
+  FlagSet* add_optional_subcommand(const std::string& name,
+                                   const std::string& description) override {
+    app_->require_subcommand(0, 1);
+    children_.push_back(std::make_unique<CliFlags>(app_->add_subcommand(name, description)));
+    return children_.back().get();
+  }
   bool parsed() const override { return app_->parsed(); }
 
  private:
@@ -117,6 +123,7 @@ int Run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   commands.push_back(MakeFeaturesCommand());
   commands.push_back(MakeSrEvalCommand());
   commands.push_back(MakeMultimodalCommand());
+  commands.push_back(MakeStressCommand());
   CliSubcommands declared(app);
   std::vector<CLI::App*> subcommands;
   for (const auto& command : commands) {

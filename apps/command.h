@@ -49,6 +49,10 @@ class FlagSet {
   virtual void add_flag(const std::string& name, bool& value, const std::string& help) = 0;
   // A nested subcommand ("semloc features train"); the parent then requires one.
   virtual FlagSet* add_subcommand(const std::string& name, const std::string& description) = 0;
+  // A nested subcommand the parent may also run without ("semloc stress SUITE" and
+  // "semloc stress merge DIR...").
+  virtual FlagSet* add_optional_subcommand(const std::string& name,
+                                           const std::string& description) = 0;
   // Whether this (sub)command was on the command line (after parsing).
   virtual bool parsed() const = 0;
 };
@@ -78,6 +82,7 @@ std::unique_ptr<Command> MakeDetectEvalCommand();
 std::unique_ptr<Command> MakeRunCommand();
 std::unique_ptr<Command> MakeFeaturesCommand();
 std::unique_ptr<Command> MakeSrEvalCommand();
+std::unique_ptr<Command> MakeStressCommand();
 std::unique_ptr<Command> MakeLocateCommand();
 std::unique_ptr<Command> MakeMultimodalCommand();
 

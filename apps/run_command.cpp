@@ -72,6 +72,9 @@ class RunCommand : public Command {
         ->check_non_negative();
     sub->add_option("--kidnap-step", options_.kidnap_step,
                     "teleport the robot half the trajectory ahead at this step");
+    sub->add_option("--kidnap-jump", options_.kidnap_jump_frames,
+                    "with --kidnap-step: frames to jump ahead instead (0: half the trajectory)")
+        ->check_non_negative();
     sub->add_option("--injection", injection_,
                     "random-particle injection floor per resampling, with augmented MCL and "
                     "sensor resetting (kidnapping recovery; default 0.02; 0: off, seed 000's "

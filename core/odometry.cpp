@@ -15,6 +15,11 @@ std::string OdometryModel::Validate(const std::string& prefix) const {
                 "a finite number >= 0 (m/s)");
   RequireFinite(v, sigma_w_radps >= 0.0, prefix, "sigma_w_radps", sigma_w_radps,
                 "a finite number >= 0 (rad/s)");
+  RequireFinite(v, slip >= 0.0 && slip < 1.0, prefix, "slip", slip, "a number in [0, 1)");
+  RequireFinite(v, std::isfinite(bias_w_radps), prefix, "bias_w_radps", bias_w_radps,
+                "a finite number (rad/s)");
+  RequireFinite(v, dropout >= 0.0 && dropout < 1.0, prefix, "dropout", dropout,
+                "a number in [0, 1)");
   return v;
 }
 

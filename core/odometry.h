@@ -30,6 +30,11 @@ struct OdometryModel {
   double rate_hz = 10.0;
   double sigma_v_mps = 0.02;                // >= 0: error of each reading's forward speed.
   double sigma_w_radps = 0.01745329251994;  // 1 deg/s, >= 0: error of each turn rate.
+  // Faults (all off by default; the stress suites' odometry transform sets them):
+  double slip = 0.0;          // [0, 1): the wheels spin ahead of the body: v * (1 + slip).
+  double bias_w_radps = 0.0;  // finite: a constant error added to every turn rate.
+  double dropout = 0.0;       // [0, 1): share of readings lost, reporting v = w = 0.
+  bool HasFaults() const { return slip != 0.0 || bias_w_radps != 0.0 || dropout != 0.0; }
 
   // Every violated constraint, one per line ("OdometryModel.rate_hz = 0: must be a finite number
   // > 0 (Hz)"), or "" if valid.

@@ -28,6 +28,7 @@ inline constexpr std::uint64_t kOdometry = 0x0d0e7e50d0e70002ull;    // odometry
 inline constexpr std::uint64_t kDetector = 0xde7ec7ed00000000ull;    // per detector of a run.
 inline constexpr std::uint64_t kLocalizer = 0x10ca112e00000000ull;   // per localizer of a run.
 inline constexpr std::uint64_t kDepthViews = 0xde97450000000000ull;  // sr-eval: per view.
+inline constexpr std::uint64_t kTransform = 0x7a5f0e4d00000000ull;   // stress: per transform.
 }  // namespace streams
 
 // The seed of stream `stream`, element `index`, of a run seeded with `seed`:

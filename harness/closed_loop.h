@@ -126,7 +126,7 @@ struct StepRecord {
   Pose2 truth;             // robot in W.
   Pose2 estimate;          // the localizer's estimate after this step's update.
   localization::PoseError error;
-  int num_modes = 0;       // PF: posterior modes; grid: modes within twice the best cost.
+  int num_modes = 0;  // PF: posterior modes; grid: modes within twice the best cost.
   // PF: the posterior's modes (pose and mass, heaviest first; localization::PoseModeOptions);
   // empty for the grid localizer.
   std::vector<localization::PoseMode> modes;

@@ -343,10 +343,10 @@ std::optional<TreeNode> LoadYamlFile(const fs::path& path, const std::string& fo
     return std::nullopt;
   }
   if (!document.IsMap()) {
-    problems.push_back(Problem{.file = display,
-                               .line = document.IsDefined() && !document.IsNull() ? LineOf(document)
-                                                                                  : 0,
-                               .expected = "expected a map starting with format: " + format});
+    problems.push_back(
+        Problem{.file = display,
+                .line = document.IsDefined() && !document.IsNull() ? LineOf(document) : 0,
+                .expected = "expected a map starting with format: " + format});
     return std::nullopt;
   }
   const fs::path absolute = fs::absolute(path, error).lexically_normal();

@@ -18,6 +18,15 @@ std::vector<OdometrySample> MeasureOdometry(const std::vector<OdometrySample>& t
     measured[i].v += model.sigma_v_mps * standard(rng);
     measured[i].w += model.sigma_w_radps * standard(rng);
   }
+  if (!model.HasFaults()) return measured;
+  // Faults draw from their own generator, so switching them on leaves the noise above as it was.
+  std::mt19937_64 faults(rng());
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (std::size_t i = 1; i < measured.size(); ++i) {
+    measured[i].v *= 1.0 + model.slip;
+    measured[i].w += model.bias_w_radps;
+    if (model.dropout > 0.0 && unit(faults) < model.dropout) measured[i].v = measured[i].w = 0.0;
+  }
   return measured;
 }
 

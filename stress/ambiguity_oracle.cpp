@@ -298,16 +298,27 @@ PathAmbiguitySummary AmbiguityOracle::AlongPath(const std::vector<Pose2>& path) 
     const AliasSet set = Aliases(path[k]);
     PathAmbiguity step;
     step.single_frame_far_clusters = set.far_clusters;
+    step.spread_m = set.spread_m;
     for (const Pose2& alias : set.clusters) {
       if (SamePose(alias, path[k], options_)) continue;
+      step.far_aliases.push_back(alias);
       // The rigid motion taking the truth to the alias, applied to the whole path so far.
       const Pose2 motion = alias * path[k].Inverse();
       bool consistent = true;
       for (size_t j = 0; j < k && consistent; ++j) {
         const Pose2 moved = motion * path[j];
-        consistent = on_floor(moved) && Matches(Observe(moved), observed[j]);
+        // The alias's residual heading error swings far-back poses off their exact twins, so a
+        // moved pose near one of step j's own aliases (the same-pose tolerance: closer than a
+        // localizer can tell) counts as matching too.
+        const std::vector<Pose2>& earlier = summary.steps[j].far_aliases;
+        consistent = (on_floor(moved) && Matches(Observe(moved), observed[j])) ||
+                     std::any_of(earlier.begin(), earlier.end(),
+                                 [&](const Pose2& a) { return SamePose(a, moved, options_); });
       }
-      step.history_far_clusters += consistent ? 1 : 0;
+      if (consistent) {
+        ++step.history_far_clusters;
+        step.history_aliases.push_back(alias);
+      }
     }
     summary.steps.push_back(step);
   }

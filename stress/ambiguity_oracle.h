@@ -64,6 +64,9 @@ struct PathAmbiguity {
   // Far aliases whose rigid motion of the whole path so far (A T_k^-1 applied to every earlier
   // true pose) matches every earlier observation too: the world still cannot tell them apart.
   int history_far_clusters = 0;
+  std::vector<Pose2> far_aliases;      // the far clusters' representatives, this frame alone.
+  std::vector<Pose2> history_aliases;  // those of them consistent with the history.
+  double spread_m = 0.0;               // AliasSet::spread_m.
 };
 
 struct PathAmbiguitySummary {

@@ -246,9 +246,8 @@ scenes::SceneDescription LookAlikes(const scenes::SceneDescription& scene,
   const auto found = std::find_if(scene.classes.begin(), scene.classes.end(),
                                   [&](const auto& c) { return c.name == class_name; });
   if (found == scene.classes.end()) {
-    throw InputError(Problem{.key = "look_alikes.class",
-                             .value = class_name,
-                             .expected = "a class of the scene"});
+    throw InputError(Problem{
+        .key = "look_alikes.class", .value = class_name, .expected = "a class of the scene"});
   }
   if (!(color_jitter >= 0.0 && color_jitter <= 1.0)) {
     throw InputError(Problem{.key = "look_alikes.color_jitter",
@@ -279,8 +278,8 @@ scenes::SceneDescription LookAlikes(const scenes::SceneDescription& scene,
   return out;
 }
 
-scenes::SceneDescription Crowd(const scenes::SceneDescription& scene, int count,
-                               double near_path_m, std::uint64_t seed) {
+scenes::SceneDescription Crowd(const scenes::SceneDescription& scene, int count, double near_path_m,
+                               std::uint64_t seed) {
   RequireCount(count, "crowd.count");
   std::optional<scenes::MeshRef> person;
   for (const scenes::Distractor& d : scene.distractors) {

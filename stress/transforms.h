@@ -64,7 +64,7 @@ scenes::SceneDescription LookAlikes(const scenes::SceneDescription& scene,
 // `count` standing people (the scene folder's assets/person.obj; clothing variants 0..5) within
 // `near_path_m` of the trajectory and at least 1 m off it, where they hide landmarks. They stand
 // still: the renderer has no moving bodies.
-scenes::SceneDescription Crowd(const scenes::SceneDescription& scene, int count,
-                               double near_path_m, std::uint64_t seed);
+scenes::SceneDescription Crowd(const scenes::SceneDescription& scene, int count, double near_path_m,
+                               std::uint64_t seed);
 
 }  // namespace semloc::stress

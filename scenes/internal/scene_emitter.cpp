@@ -4,12 +4,11 @@
 
 #include "core/angles.h"
 #include "scenes/field_reader.h"
-#include "scenes/yaml_tree.h"
 #include "scenes/scene.h"
+#include "scenes/yaml_tree.h"
 
 namespace semloc::scenes {
 namespace {
-
 
 // Numbers go out as the shortest text that reads back exactly; yaml-cpp's own formatting
 // either loses digits or prints 17 of them.
@@ -287,6 +286,19 @@ void EmitRobot(YAML::Emitter& out, const RobotModel& robot, const Pose2& start) 
   Number(out, robot.odometry.sigma_v_mps);
   out << YAML::Key << "sigma_w_deg" << YAML::Value;
   Degrees(out, robot.odometry.sigma_w_radps);
+  // Faults only when set, so scenes without them write back as they always did.
+  if (robot.odometry.slip != 0.0) {
+    out << YAML::Key << "slip" << YAML::Value;
+    Number(out, robot.odometry.slip);
+  }
+  if (robot.odometry.bias_w_radps != 0.0) {
+    out << YAML::Key << "bias_w_deg" << YAML::Value;
+    Degrees(out, robot.odometry.bias_w_radps);
+  }
+  if (robot.odometry.dropout != 0.0) {
+    out << YAML::Key << "dropout" << YAML::Value;
+    Number(out, robot.odometry.dropout);
+  }
   out << YAML::EndMap << YAML::EndMap;
 }
 

@@ -9,7 +9,8 @@ namespace {
 
 const std::vector<std::string> kRobotKeys = {"camera_height", "start", "footprint_radius",
                                              "wheel_base", "odometry"};
-const std::vector<std::string> kOdometryKeys = {"rate_hz", "sigma_v", "sigma_w_deg"};
+const std::vector<std::string> kOdometryKeys = {"rate_hz", "sigma_v",    "sigma_w_deg",
+                                                "slip",    "bias_w_deg", "dropout"};
 const std::vector<std::string> kStartKeys = {"xy", "yaw_deg"};
 const std::vector<std::string> kTrajectoryKeys = {"waypoints", "speed", "frame_spacing"};
 
@@ -53,6 +54,11 @@ void SceneParser::ParseOdometry(const TreeNode& odometry) {
   double sigma_w_deg = RadToDeg(model.sigma_w_radps);
   ReadNumber(odometry, "sigma_w_deg", Bound::kNonNegative, "degrees/s", sigma_w_deg);
   model.sigma_w_radps = DegToRad(sigma_w_deg);
+  ReadNumber(odometry, "slip", Bound::kUnit, "", model.slip);
+  double bias_w_deg = RadToDeg(model.bias_w_radps);
+  ReadNumber(odometry, "bias_w_deg", Bound::kAny, "degrees/s", bias_w_deg);
+  model.bias_w_radps = DegToRad(bias_w_deg);
+  ReadNumber(odometry, "dropout", Bound::kUnit, "", model.dropout);
 }
 
 void SceneParser::ParseRobotStart(const TreeNode& start) {
