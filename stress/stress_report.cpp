@@ -167,6 +167,8 @@ StressSummary Summarize(const Suite& suite, const std::vector<ResultRow>& rows) 
     Check(g, "max_lost_rate", e.max_lost_rate, static_cast<double>(g.lost) / g.runs, false);
     Check(g, "max_wrong_choice_rate", e.max_wrong_choice_rate,
           static_cast<double>(g.chose_wrongly) / g.runs, false);
+    Check(g, "max_world_ambiguous_rate", e.max_world_ambiguous_rate,
+          static_cast<double>(g.world_ambiguous) / g.runs, false);
     summary.failed_groups += g.passed() ? 0 : 1;
   }
   summary.groups = std::move(groups);

@@ -30,7 +30,8 @@ const std::vector<std::string> kSweepKeys = {"from", "to", "step"};
 const std::vector<std::string> kOracleKeys = {"cell_m"};
 const std::vector<std::string> kExpectKeys = {"min_success_rate",  "max_median_converged_step",
                                               "min_mode_coverage", "max_overconfidence",
-                                              "max_lost_rate",     "max_wrong_choice_rate"};
+                                              "max_lost_rate",     "max_wrong_choice_rate",
+                                              "max_world_ambiguous_rate"};
 constexpr int kMaxSweep = 10000;
 
 bool IsName(const std::string& text) {
@@ -180,8 +181,12 @@ class SuiteParser {
   static std::string Describe(const ParamSchema& p) {
     std::string range;
     if (std::isfinite(p.min) || std::isfinite(p.max)) {
-      range = " in [" + (std::isfinite(p.min) ? scenes::FormatNumber(p.min) : "-inf") + ", " +
-              (std::isfinite(p.max) ? scenes::FormatNumber(p.max) : "inf") + "]";
+      const auto bound = [&](double v) {
+        if (!std::isfinite(v)) return std::string(v < 0 ? "-inf" : "inf");
+        return p.type == ParamType::kInteger ? std::to_string(static_cast<long long>(v))
+                                             : scenes::FormatNumber(v);
+      };
+      range = " in [" + bound(p.min) + ", " + bound(p.max) + "]";
     }
     const std::string unit = p.unit.empty() ? "" : " (" + p.unit + ")";
     switch (p.type) {
@@ -272,7 +277,7 @@ class SuiteParser {
         if (kind) run.detectors.push_back(*kind);
       }
       if (run.detectors.empty()) {
-        read_.Report(*d, "soft, hard, oracle or features, or a list of them");
+        if (items.empty()) read_.Report(*d, "soft, hard, oracle or features, or a list of them");
         run.detectors = {harness::DetectorKind::kOracle};
       }
     }
@@ -343,6 +348,7 @@ class SuiteParser {
     unit("max_overconfidence", e.max_overconfidence);
     unit("max_lost_rate", e.max_lost_rate);
     unit("max_wrong_choice_rate", e.max_wrong_choice_rate);
+    unit("max_world_ambiguous_rate", e.max_world_ambiguous_rate);
     if (const TreeNode* v = node.Find("max_median_converged_step")) {
       if (auto x = read_.Number(*v, Bound::kPositive, "steps")) e.max_median_converged_step = *x;
     }

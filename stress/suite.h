@@ -65,6 +65,7 @@ struct Expectations {
   std::optional<double> max_overconfidence;         // pooled over the ambiguous steps.
   std::optional<double> max_lost_rate;              // runs classified "lost".
   std::optional<double> max_wrong_choice_rate;      // runs classified "filter chose wrongly".
+  std::optional<double> max_world_ambiguous_rate;   // runs classified "world ambiguous".
   bool any() const;
 };
 
