@@ -100,7 +100,8 @@ class StressCommand : public Command {
     }
     std::vector<Problem> problems;
     if (jobs_ < 1) {
-      problems.push_back({.key = "--jobs", .value = std::to_string(jobs_), .expected = ">= 1"});
+      problems.push_back(
+          {.key = "--jobs", .value = std::to_string(jobs_), .expected = "must be >= 1"});
     }
     std::optional<stress::ShardSpec> shard;
     if (shard_) {
@@ -112,7 +113,7 @@ class StressCommand : public Command {
       if (jobs_ > 1) {
         problems.push_back({.key = "--shard",
                             .value = *shard_,
-                            .expected = "either --shard or --jobs > 1, not both"});
+                            .expected = "expected either --shard or --jobs > 1, not both"});
       }
     }
     ThrowIfAny(problems);
@@ -122,14 +123,16 @@ class StressCommand : public Command {
 
     stress::StressRunOptions options;
     if (shard) options.shard = *shard;
-    if (StderrIsTerminal()) {
-      options.progress = [&err](const stress::StressProgress& p) {
-        err << "\r[" << p.done << "/" << p.total << "] " << p.run->label << " seed " << p.run->seed
-            << ":";
-        for (const stress::ResultRow* r : p.rows) err << " " << r->detector << " " << r->outcome;
-        err << "          " << (p.done == p.total ? "\n" : "") << std::flush;
-      };
-    }
+    // On a terminal one line redrawn; in a log (a shard's log.txt, CI) one line per run.
+    const bool terminal = StderrIsTerminal();
+    options.progress = [&err, &suite, terminal](const stress::StressProgress& p) {
+      err << (terminal ? "\r" : "") << "[" << p.done << "/" << p.total << "] "
+          << suite.cases[p.run->case_index].name << (p.run->label.empty() ? "" : " ")
+          << p.run->label << " seed " << p.run->seed << " frame " << p.run->first_frame << ":";
+      for (const stress::ResultRow* r : p.rows) err << " " << r->detector << " " << r->outcome;
+      err << (terminal ? "          " : "") << (!terminal || p.done == p.total ? "\n" : "")
+          << std::flush;
+    };
     const stress::ShardResult result = stress::RunShard(suite, dir, options);
     if (shard) {
       out << "shard " << shard->ToString() << ": " << result.rows.size() << " rows in "

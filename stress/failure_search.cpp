@@ -164,7 +164,8 @@ Sampler ParseSampler(const std::string& text, const std::string& flag) {
   if (text == "random") return Sampler::kRandom;
   if (text == "halton") return Sampler::kHalton;
   if (text == "cem") return Sampler::kCrossEntropy;
-  throw InputError(Problem{.key = flag, .value = text, .expected = "random, halton or cem"});
+  throw InputError(
+      Problem{.key = flag, .value = text, .expected = "expected random, halton or cem"});
 }
 
 SearchResult SearchFailures(const Suite& suite, const std::string& case_name, const fs::path& out,
@@ -172,12 +173,12 @@ SearchResult SearchFailures(const Suite& suite, const std::string& case_name, co
   std::vector<Problem> problems;
   if (options.budget < 1) {
     problems.push_back(
-        {.key = "--budget", .value = std::to_string(options.budget), .expected = ">= 1"});
+        {.key = "--budget", .value = std::to_string(options.budget), .expected = "must be >= 1"});
   }
   if (options.max_failures < 1) {
     problems.push_back({.key = "SearchOptions.max_failures",
                         .value = std::to_string(options.max_failures),
-                        .expected = ">= 1"});
+                        .expected = "must be >= 1"});
   }
   int case_index = case_name.empty() ? 0 : -1;
   for (size_t c = 0; c < suite.cases.size() && case_index < 0; ++c) {
@@ -189,8 +190,9 @@ SearchResult SearchFailures(const Suite& suite, const std::string& case_name, co
       if (!names.empty()) names += ", ";
       names += c.name;
     }
-    problems.push_back(
-        {.key = "--case", .value = case_name, .expected = "a case of the suite: " + names});
+    problems.push_back({.key = "--case",
+                        .value = case_name,
+                        .expected = "expected a case of the suite: " + names});
   }
   if (!problems.empty()) throw InputError(std::move(problems));
   CaseProbe probe(suite, case_index);
@@ -200,7 +202,7 @@ SearchResult SearchFailures(const Suite& suite, const std::string& case_name, co
     throw InputError(Problem{.file = suite.file.string(),
                              .line = suite.cases[case_index].line,
                              .key = "cases." + result.case_name + ".transforms",
-                             .expected = "a swept numeric parameter to search over"});
+                             .expected = "expected a swept numeric parameter to search over"});
   }
   fs::create_directories(out);
   std::mt19937_64 rng(options.seed);

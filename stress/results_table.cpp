@@ -211,7 +211,7 @@ std::vector<ResultRow> ReadResultsCsv(const fs::path& path) {
     throw InputError(Problem{.file = path.string(),
                              .line = 1,
                              .value = line.substr(0, 60),
-                             .expected = "the results.csv header " + ResultsCsvHeader()});
+                             .expected = "expected the results.csv header " + ResultsCsvHeader()});
   }
   std::vector<ResultRow> rows;
   for (int number = 2; std::getline(in, line); ++number) {

@@ -283,8 +283,8 @@ StressSummary MergeShards(const std::vector<fs::path>& shards, const fs::path& o
     try {
       shard = ordered_json::parse(ReadText(file));
     } catch (const std::exception&) {
-      throw InputError(
-          Problem{.file = file.string(), .expected = "a shard.json written by semloc stress"});
+      throw InputError(Problem{.file = file.string(),
+                               .expected = "expected a shard.json written by semloc stress"});
     }
     const std::string spec = shard.value("shard", "");
     const std::size_t slash = spec.find('/');
@@ -299,12 +299,14 @@ StressSummary MergeShards(const std::vector<fs::path>& shards, const fs::path& o
       throw InputError(Problem{.file = file.string(),
                                .key = "shard",
                                .value = spec,
-                               .expected = "a shard of the same suite, run as one of " +
+                               .expected = "expected a shard of the same suite, run as one of " +
                                            std::to_string(*count) + " shards"});
     }
     if (!seen.insert(index).second) {
-      throw InputError(Problem{
-          .file = file.string(), .key = "shard", .value = spec, .expected = "each shard once"});
+      throw InputError(Problem{.file = file.string(),
+                               .key = "shard",
+                               .value = spec,
+                               .expected = "expected each shard once"});
     }
     for (ResultRow& r : ReadResultsCsv(dir / "results.csv")) rows.push_back(std::move(r));
     wall_s += shard.value("wall_s", 0.0);
@@ -326,11 +328,12 @@ StressSummary MergeShards(const std::vector<fs::path>& shards, const fs::path& o
     }
     throw InputError(Problem{.key = "shards",
                              .value = std::to_string(seen.size()) + " of " + std::to_string(*count),
-                             .expected = "every shard; missing " + missing});
+                             .expected = "expected every shard; missing " + missing});
   }
   if (ReadText(*suite_path) != *suite_text) {
-    throw InputError(Problem{.file = *suite_path,
-                             .expected = "the suite file as the shards ran it (it changed since)"});
+    throw InputError(
+        Problem{.file = *suite_path,
+                .expected = "expected the suite file as the shards ran it (it changed since)"});
   }
   const Suite suite = LoadSuite(*suite_path);
   // A shard holds whole runs with their detectors' rows in suite order: sorting by run alone

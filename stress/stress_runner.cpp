@@ -163,8 +163,9 @@ ShardSpec ShardSpec::Parse(const std::string& text, const std::string& flag) {
   std::istringstream in(text);
   if (!(in >> s.index >> slash >> s.count) || slash != '/' || !in.eof() || s.count < 1 ||
       s.index < 1 || s.index > s.count) {
-    throw InputError(Problem{
-        .key = flag, .value = text, .expected = "I/N with 1 <= I <= N (shard I of N), e.g. 2/4"});
+    throw InputError(Problem{.key = flag,
+                             .value = text,
+                             .expected = "expected I/N with 1 <= I <= N (shard I of N), e.g. 2/4"});
   }
   return s;
 }
@@ -265,9 +266,10 @@ ShardResult RunShard(const Suite& suite, const fs::path& out, const StressRunOpt
   std::error_code error;
   fs::create_directories(out / "aliases", error);
   if (error) {
-    throw InputError(Problem{.key = "--out",
-                             .value = out.string(),
-                             .expected = "a folder that can be created: " + error.message()});
+    throw InputError(
+        Problem{.key = "--out",
+                .value = out.string(),
+                .expected = "expected a folder that can be created: " + error.message()});
   }
   // A previous run's results must not pass for this one's until it has finished.
   fs::remove(out / "results.csv", error);

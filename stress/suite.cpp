@@ -28,10 +28,11 @@ const std::vector<std::string> kRunKeys = {"detectors", "localizer",    "particl
 const std::vector<std::string> kSeedRangeKeys = {"first", "count"};
 const std::vector<std::string> kSweepKeys = {"from", "to", "step"};
 const std::vector<std::string> kOracleKeys = {"cell_m"};
-const std::vector<std::string> kExpectKeys = {"min_success_rate",  "max_median_converged_step",
-                                              "min_mode_coverage", "max_overconfidence",
-                                              "max_lost_rate",     "max_wrong_choice_rate",
-                                              "max_world_ambiguous_rate"};
+const std::vector<std::string> kExpectKeys = {
+    "min_success_rate",        "max_median_converged_step",
+    "min_mode_coverage",       "max_overconfidence",
+    "max_lost_rate",           "max_wrong_choice_rate",
+    "max_world_ambiguous_rate"};
 constexpr int kMaxSweep = 10000;
 
 bool IsName(const std::string& text) {

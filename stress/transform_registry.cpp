@@ -169,8 +169,9 @@ TransformedScene ApplyTransforms(const scenes::SceneDescription& scene,
       out.map = w;
     } else if (schema->moves_landmarks) {
       throw InputError(Problem{.key = c.name,
-                               .expected = "transforms that change the map's landmarks listed "
-                                           "before the world-only ones"});
+                               .expected =
+                                   "expected transforms that change the map's landmarks listed "
+                                   "before the world-only ones"});
     }
   }
   return out;

@@ -29,8 +29,9 @@ std::vector<int> Chosen(const scenes::SceneDescription& scene, int count, int pe
   if (count < 0 || count * per_count > n) {
     throw InputError(Problem{.key = what + ".count",
                              .value = std::to_string(count),
-                             .expected = "a count in [0, " + std::to_string(n / per_count) +
-                                         "]: the scene has " + std::to_string(n) + " landmarks"});
+                             .expected = "expected a count in [0, " +
+                                         std::to_string(n / per_count) + "]: the scene has " +
+                                         std::to_string(n) + " landmarks"});
   }
   std::vector<int> order(n);
   std::iota(order.begin(), order.end(), 0);
@@ -79,8 +80,9 @@ class NearPathSampler {
     }
     throw InputError(Problem{.key = what_ + ".near_path_m",
                              .value = std::to_string(near_m_),
-                             .expected = "room for more objects: no free floor within that of "
-                                         "the path and 1 m off it was found in 2000 tries"});
+                             .expected =
+                                 "expected room for more objects: no free floor within that of "
+                                 "the path and 1 m off it was found in 2000 tries"});
   }
 
  private:
@@ -93,7 +95,7 @@ class NearPathSampler {
 void RequireCount(int count, const std::string& key) {
   if (count < 0) {
     throw InputError(
-        Problem{.key = key, .value = std::to_string(count), .expected = "a count >= 0"});
+        Problem{.key = key, .value = std::to_string(count), .expected = "expected a count >= 0"});
   }
 }
 
@@ -162,7 +164,7 @@ scenes::SceneDescription MoveLandmarks(const scenes::SceneDescription& scene, in
   if (!std::isfinite(distance_m) || distance_m < 0.0) {
     throw InputError(Problem{.key = "move_landmarks.distance_m",
                              .value = std::to_string(distance_m),
-                             .expected = "a distance >= 0 (metres)"});
+                             .expected = "expected a distance >= 0 (metres)"});
   }
   std::mt19937_64 rng(seed);
   const std::vector<int> order = Chosen(scene, count, 1, rng, "move_landmarks");
@@ -210,7 +212,7 @@ scenes::SceneDescription SwapLandmarks(const scenes::SceneDescription& scene, in
   if (swapped < count) {
     throw InputError(Problem{.key = "swap_landmarks.count",
                              .value = std::to_string(count),
-                             .expected = "at most " + std::to_string(swapped) +
+                             .expected = "expected at most " + std::to_string(swapped) +
                                          " pairs: too few landmarks of different classes"});
   }
   return out;
@@ -222,7 +224,7 @@ scenes::SceneDescription AddObjects(const scenes::SceneDescription& scene, int c
   if (count > 0 && scene.objects.empty()) {
     throw InputError(Problem{.key = "add_objects.count",
                              .value = std::to_string(count),
-                             .expected = "a scene with landmarks to copy"});
+                             .expected = "expected a scene with landmarks to copy"});
   }
   std::mt19937_64 rng(seed);
   scenes::SceneDescription out = scene;
@@ -246,13 +248,14 @@ scenes::SceneDescription LookAlikes(const scenes::SceneDescription& scene,
   const auto found = std::find_if(scene.classes.begin(), scene.classes.end(),
                                   [&](const auto& c) { return c.name == class_name; });
   if (found == scene.classes.end()) {
-    throw InputError(Problem{
-        .key = "look_alikes.class", .value = class_name, .expected = "a class of the scene"});
+    throw InputError(Problem{.key = "look_alikes.class",
+                             .value = class_name,
+                             .expected = "expected a class of the scene"});
   }
   if (!(color_jitter >= 0.0 && color_jitter <= 1.0)) {
     throw InputError(Problem{.key = "look_alikes.color_jitter",
                              .value = std::to_string(color_jitter),
-                             .expected = "a number in [0, 1]"});
+                             .expected = "expected a number in [0, 1]"});
   }
   double z = 0.0;
   for (const scenes::ObjectInstance& o : scene.objects) {
@@ -291,8 +294,9 @@ scenes::SceneDescription Crowd(const scenes::SceneDescription& scene, int count,
     if (!fs::exists(path, error)) {
       throw InputError(Problem{.key = "crowd",
                                .value = path.string(),
-                               .expected = "a person mesh: the scene has no person distractor "
-                                           "and its folder no assets/person.obj"});
+                               .expected =
+                                   "expected a person mesh: the scene has no person distractor "
+                                   "and its folder no assets/person.obj"});
     }
     person = scenes::MeshRef{.path = path};
   }

@@ -119,7 +119,7 @@ TEST(MismatchTransforms, RefuseMoreLandmarksThanTheSceneHas) {
     FAIL() << "expected an InputError";
   } catch (const InputError& e) {
     EXPECT_THAT(e.what(), ::testing::HasSubstr("remove_landmarks.count = " + std::to_string(n + 1) +
-                                               ": a count in [0, " + std::to_string(n) + "]"));
+                                               ": expected a count in [0, " + std::to_string(n) + "]"));
   }
 }
 

@@ -1,0 +1,81 @@
+// `semloc stress` refuses bad flags, suites and shard folders with exit status 2, naming the
+// flag, file, line or key, before any run.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "apps/cli.h"
+#include "tests/support/run_cli.h"
+#include "tests/support/scene_files.h"
+
+namespace semloc {
+namespace stress_bad_input {
+
+using test_support::RunSemloc;
+using ::testing::HasSubstr;
+
+const std::string kCiSuite = std::string(SEMLOC_SOURCE_DIR) + "/suites/ci.yaml";
+
+std::filesystem::path OutDir() {
+  return std::filesystem::temp_directory_path() / "semloc_stress_bad_input";
+}
+
+TEST(StressBadInput, NoSuiteExitsTwo) {
+  const auto r = RunSemloc({"stress"});
+  EXPECT_EQ(r.status, cli::kExitBadInput);
+  EXPECT_THAT(r.err, HasSubstr("SUITE: missing; expected a semloc-suite/1 file"));
+}
+
+TEST(StressBadInput, BadShardAndJobsExitTwoNamingBothFlags) {
+  std::filesystem::remove_all(OutDir());
+  const auto r =
+      RunSemloc({"stress", kCiSuite, "--shard", "3/2", "--jobs", "0", "--out", OutDir().string()});
+  EXPECT_EQ(r.status, cli::kExitBadInput);
+  EXPECT_THAT(r.err, HasSubstr("--shard = 3/2: expected I/N with 1 <= I <= N"));
+  EXPECT_THAT(r.err, HasSubstr("--jobs = 0: must be >= 1"));
+  EXPECT_FALSE(std::filesystem::exists(OutDir()));
+}
+
+TEST(StressBadInput, ASuiteWithATypoExitsTwoNamingFileLineAndKey) {
+  const auto suite = test_support::WriteTempFile(
+      "semloc_stress_bad_input_suites", "typo.yaml",
+      "format: semloc-suite/1\nname: t\ncases:\n  - name: a\n    scene: " +
+          std::string(SEMLOC_SOURCE_DIR) + "/scenes/station.yaml\n    run: {particle: 10}\n");
+  const auto r = RunSemloc({"stress", suite.string(), "--out", OutDir().string()});
+  EXPECT_EQ(r.status, cli::kExitBadInput);
+  EXPECT_THAT(r.err, HasSubstr("typo.yaml:6: cases[0].run.particle: unknown key; known keys of "
+                               "run: detectors, localizer, particles"));
+  EXPECT_FALSE(std::filesystem::exists(OutDir()));
+}
+
+TEST(StressBadInput, AMissingSuiteFileExitsTwo) {
+  const auto r = RunSemloc({"stress", "no_such_suite.yaml"});
+  EXPECT_EQ(r.status, cli::kExitBadInput);
+  EXPECT_THAT(r.err, HasSubstr("no_such_suite.yaml: cannot read file"));
+}
+
+TEST(StressBadInput, MergingAFolderThatIsNoShardExitsTwo) {
+  std::filesystem::create_directories(OutDir() / "empty");
+  const auto r = RunSemloc(
+      {"stress", "merge", (OutDir() / "empty").string(), "--out", (OutDir() / "m").string()});
+  EXPECT_EQ(r.status, cli::kExitBadInput);
+  EXPECT_THAT(r.err, HasSubstr("shard.json: expected a shard.json written by semloc stress"));
+}
+
+TEST(StressBadInput, SearchingAnUnknownCaseOrSamplerExitsTwo) {
+  const auto r = RunSemloc({"stress", "search", kCiSuite, "--case", "nope", "--sampler", "grid",
+                            "--out", (OutDir() / "s").string()});
+  EXPECT_EQ(r.status, cli::kExitBadInput);
+  EXPECT_THAT(r.err, HasSubstr("--sampler = grid: expected random, halton or cem"));
+}
+
+TEST(StressBadInput, SearchingACaseWithoutASweepExitsTwo) {
+  const auto r = RunSemloc({"stress", "search", kCiSuite, "--case", "kidnapped", "--budget", "0",
+                            "--out", (OutDir() / "s").string()});
+  EXPECT_EQ(r.status, cli::kExitBadInput);
+  EXPECT_THAT(r.err, HasSubstr("--budget = 0: must be >= 1"));
+}
+
+}  // namespace stress_bad_input
+}  // namespace semloc
