@@ -90,10 +90,19 @@ class CaseProbe {
     return spec;
   }
 
+  // Runs are deterministic, so a point drawn again is looked up rather than rerun (the
+  // cross-entropy rounds draw integer points repeatedly).
   ResultRow Evaluate(const std::vector<double>& point, const fs::path* failures = nullptr) {
+    if (!failures) {
+      for (const auto& [p, row] : memo_) {
+        if (p == point) return row;
+      }
+    }
     const RunSpec spec = Spec(point);
     ++runs_;
-    return runner_.Run(spec, failures).front();
+    const ResultRow row = runner_.Run(spec, failures).front();
+    if (!failures) memo_.emplace_back(point, row);
+    return row;
   }
 
   ResultRow Confirm(const RunSpec& spec, const fs::path& scene, const fs::path* map_scene) {
@@ -108,6 +117,7 @@ class CaseProbe {
   int case_index_;
   SuiteRunner runner_;
   std::vector<SearchDimension> dimensions_;
+  std::vector<std::pair<std::vector<double>, ResultRow>> memo_;
   int runs_ = 0;
 };
 
@@ -268,8 +278,17 @@ SearchResult SearchFailures(const Suite& suite, const std::string& case_name, co
       }
       point[d] = fails;
     }
+    // Failures found apart often shrink to the same point: each is written once.
+    const bool again = std::any_of(result.failures.begin(), result.failures.end(),
+                                   [&](const FoundFailure& x) { return x.shrunk == point; });
+    if (again) {
+      if (options.progress) {
+        options.progress("shrink", static_cast<int>(f) + 1, static_cast<int>(failing.size()));
+      }
+      continue;
+    }
     // The shrunk failure, written with its rerun command, then rerun from the written files.
-    const fs::path dir = out / ("failure_" + std::to_string(f + 1));
+    const fs::path dir = out / ("failure_" + std::to_string(result.failures.size() + 1));
     fs::remove_all(dir);
     FoundFailure found{.found = failing[f]->point, .shrunk = point};
     const RunSpec spec = probe.Spec(point);
@@ -278,7 +297,7 @@ SearchResult SearchFailures(const Suite& suite, const std::string& case_name, co
     found.dir = run_dir;
     std::ifstream script(run_dir / "rerun.sh");
     for (std::string line; std::getline(script, line);) {
-      if (!line.empty() && line[0] != '#') found.rerun = line;
+      if (!line.empty() && line[0] != '#') found.rerun = line.substr(0, line.rfind(" \"$@\""));
     }
     if (!found.row.succeeded) {
       const fs::path map_scene = run_dir / "map_scene.yaml";

@@ -261,11 +261,14 @@ std::vector<ResultRow> ReadResultsCsv(const fs::path& path) {
 }
 
 void WriteResultsCsv(const fs::path& path, const std::vector<ResultRow>& rows) {
-  std::ofstream out(path, std::ios::binary);
+  // Written aside and renamed, so a results.csv on disk is always a whole one.
+  const fs::path partial = path.string() + ".partial";
+  std::ofstream out(partial, std::ios::binary);
   out << ResultsCsvHeader() << "\n";
   for (const ResultRow& r : rows) out << ToCsvLine(r) << "\n";
   out.close();
-  if (!out) throw std::runtime_error("cannot write " + path.string());
+  if (!out) throw std::runtime_error("cannot write " + partial.string());
+  fs::rename(partial, path);
 }
 
 }  // namespace semloc::stress

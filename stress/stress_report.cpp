@@ -91,7 +91,7 @@ std::string RerunOf(const fs::path& out, const ResultRow& row) {
   std::istringstream lines(ReadText(script));
   std::string line, command;
   while (std::getline(lines, line)) {
-    if (!line.empty() && line[0] != '#') command = line;
+    if (!line.empty() && line[0] != '#') command = line.substr(0, line.rfind(" \"$@\""));
   }
   return command.empty() ? "" : command;
 }

@@ -285,8 +285,21 @@ ShardResult RunShard(const Suite& suite, const fs::path& out, const StressRunOpt
     const bool first_of_group =
         run.seed == c.seeds.front() && run.first_frame == c.run.first_frames.front();
     const fs::path aliases = out / "aliases" / (c.name + "_g" + std::to_string(run.group) + ".png");
-    const std::vector<ResultRow> rows =
-        runner.Run(run, &failures, first_of_group ? &aliases : nullptr);
+    std::vector<ResultRow> rows;
+    try {
+      rows = runner.Run(run, &failures, first_of_group ? &aliases : nullptr);
+    } catch (const InputError& e) {
+      // Which run could not be set up, then why.
+      std::vector<Problem> problems = {
+          Problem{.file = suite.file.string(),
+                  .line = c.line,
+                  .key = "cases." + c.name,
+                  .value = (run.label.empty() ? "" : run.label + " ") + "seed " +
+                           std::to_string(run.seed) + " frame " + std::to_string(run.first_frame),
+                  .expected = "a run that can be set up; it could not:"}};
+      problems.insert(problems.end(), e.problems().begin(), e.problems().end());
+      throw InputError(std::move(problems));
+    }
     shard.rows.insert(shard.rows.end(), rows.begin(), rows.end());
     if (options.progress) {
       StressProgress p{

@@ -47,35 +47,40 @@ double Uniform(std::mt19937_64& rng) {
   return static_cast<double>(rng() >> 11) * (1.0 / 9007199254740992.0);
 }
 
-// A free floor point within near_path_m of the trajectory's frames and at least 1 m off all of
-// them (so the robot never drives into it).
+// A free floor point within near_path_m of one of the trajectory's frames and at least
+// kClearance_m off the whole driven path (its waypoint polyline): the robot's radius and the
+// object's half width with room to spare, so the robot never drives into it.
 class NearPathSampler {
  public:
+  static constexpr double kClearance_m = 1.5;
+
   NearPathSampler(const scenes::SceneDescription& scene, double near_path_m,
                   const std::string& what)
       : path_(scene.TrajectoryFramePoses()),
+        waypoints_(scene.trajectory ? scene.trajectory->waypoints : std::vector<Eigen::Vector2d>{}),
         plan_(harness::BuildFloorPlan(scene, harness::FloorPlanBuildOptions{})),
         near_m_(near_path_m),
         what_(what) {
-    if (path_.empty() || !(near_path_m > 1.0) || !std::isfinite(near_path_m)) {
+    if (path_.empty() || !(near_path_m > kClearance_m) || !std::isfinite(near_path_m)) {
       throw InputError(Problem{.key = what + ".near_path_m",
                                .value = std::to_string(near_path_m),
                                .expected = path_.empty()
                                                ? "a scene with a trajectory"
-                                               : "a distance > 1 (metres) from the path"});
+                                               : "a distance > 1.5 (metres) from the path"});
     }
   }
 
   Eigen::Vector2d Next(std::mt19937_64& rng) const {
     for (int attempt = 0; attempt < 2000; ++attempt) {
       const Pose2& at = path_[rng() % path_.size()];
-      const double r = 1.0 + (near_m_ - 1.0) * Uniform(rng);
+      const double r = kClearance_m + (near_m_ - kClearance_m) * Uniform(rng);
       const double a = 2.0 * kPi * Uniform(rng);
       const Eigen::Vector2d p(at.x + r * std::cos(a), at.y + r * std::sin(a));
       if (!plan_.IsFree(p)) continue;
-      const bool clear = std::all_of(path_.begin(), path_.end(), [&](const Pose2& q) {
-        return std::hypot(q.x - p.x(), q.y - p.y()) >= 1.0;
-      });
+      bool clear = true;
+      for (size_t k = 1; k < waypoints_.size() && clear; ++k) {
+        clear = SegmentDistance(p, waypoints_[k - 1], waypoints_[k]) >= kClearance_m;
+      }
       if (clear) return p;
     }
     throw InputError(Problem{.key = what_ + ".near_path_m",
@@ -86,7 +91,16 @@ class NearPathSampler {
   }
 
  private:
+  static double SegmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
+                                const Eigen::Vector2d& b) {
+    const Eigen::Vector2d ab = b - a;
+    const double t =
+        ab.squaredNorm() > 0.0 ? std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
+    return (a + t * ab - p).norm();
+  }
+
   std::vector<Pose2> path_;
+  std::vector<Eigen::Vector2d> waypoints_;
   localization::FloorPlan plan_;
   double near_m_;
   std::string what_;

@@ -51,18 +51,19 @@ scenes::SceneDescription RemoveLandmarks(const scenes::SceneDescription& scene, 
 scenes::SceneDescription SwapLandmarks(const scenes::SceneDescription& scene, int count,
                                        std::uint64_t seed);
 // `count` objects the map does not have: copies of random landmarks (same class and height)
-// placed within `near_path_m` of the trajectory, at least 1 m off it.
+// placed within `near_path_m` of the trajectory, at least 1.5 m off it (its waypoint polyline).
 scenes::SceneDescription AddObjects(const scenes::SceneDescription& scene, int count,
                                     double near_path_m, std::uint64_t seed);
 
 // `count` look-alikes of class `class_name`: distractors with the class's mesh (so the map
 // does not have them) and colour jitter `color_jitter`, at the height of the class's first
-// landmark, within `near_path_m` of the trajectory and at least 1 m off it.
+// landmark, within `near_path_m` of the trajectory and at least 1.5 m off it (its waypoint
+// polyline).
 scenes::SceneDescription LookAlikes(const scenes::SceneDescription& scene,
                                     const std::string& class_name, int count, double near_path_m,
                                     double color_jitter, std::uint64_t seed);
 // `count` standing people (the scene folder's assets/person.obj; clothing variants 0..5) within
-// `near_path_m` of the trajectory and at least 1 m off it, where they hide landmarks. They stand
+// `near_path_m` of the trajectory and at least 1.5 m off it, where they hide landmarks. They stand
 // still: the renderer has no moving bodies.
 scenes::SceneDescription Crowd(const scenes::SceneDescription& scene, int count, double near_path_m,
                                std::uint64_t seed);

@@ -118,8 +118,9 @@ TEST(MismatchTransforms, RefuseMoreLandmarksThanTheSceneHas) {
     RemoveLandmarks(Station(), n + 1, 1);
     FAIL() << "expected an InputError";
   } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), ::testing::HasSubstr("remove_landmarks.count = " + std::to_string(n + 1) +
-                                               ": expected a count in [0, " + std::to_string(n) + "]"));
+    EXPECT_THAT(e.what(),
+                ::testing::HasSubstr("remove_landmarks.count = " + std::to_string(n + 1) +
+                                     ": expected a count in [0, " + std::to_string(n) + "]"));
   }
 }
 
@@ -133,7 +134,7 @@ TEST(AddObjects, PutsCopiesOfLandmarksNearThePathAndOffIt) {
       nearest = std::min(nearest, std::hypot(p.x - added.objects[i].placement.xyz.x(),
                                              p.y - added.objects[i].placement.xyz.y()));
     }
-    EXPECT_GE(nearest, 1.0);
+    EXPECT_GE(nearest, 1.5 - 1e-9);
     EXPECT_LE(nearest, 4.0 + 1e-9);
     EXPECT_EQ(added.objects[i].instance_id, static_cast<int>(i) + 1);
   }
