@@ -23,3 +23,9 @@ add_test(NAME stress_ci_shards
                  ${SEMLOC_SOURCE_DIR}/suites/ci.yaml ${stress_ci_out})
 set_tests_properties(stress_ci_shards PROPERTIES LABELS gl FIXTURES_REQUIRED stress_ci_run
                      TIMEOUT 900)
+
+# The failure search on the ci suite's removal case: it must find a failure, shrink it and
+# confirm it by rerunning the scene it wrote.
+add_test(NAME stress_ci_search
+         COMMAND sh -c "$<TARGET_FILE:semloc> stress search ${SEMLOC_SOURCE_DIR}/suites/ci.yaml --case station_removed --budget 6 --out ${stress_ci_out}/search && /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_search.py ${stress_ci_out}/search")
+set_tests_properties(stress_ci_search PROPERTIES LABELS gl TIMEOUT 900)
