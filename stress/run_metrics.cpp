@@ -74,21 +74,26 @@ RunAmbiguityMetrics ComputeRunMetrics(const harness::DetectorRun& run,
     m.max_alias_spread_m = std::max(m.max_alias_spread_m, world.spread_m);
     far += world.single_frame_far_clusters;
     m.has_modes = m.has_modes || !step.modes.empty();
-    if (world.history_far_clusters == 0) continue;
-    ++m.ambiguous_steps;
-    bool covered = false;
-    double on_aliases = 0.0;
+    StepAmbiguity a{.single_frame_far_clusters = world.single_frame_far_clusters,
+                    .history_far_clusters = world.history_far_clusters};
     for (const localization::PoseMode& mode : step.modes) {
-      covered =
-          covered || (mode.mass >= options.covering_mass && Near(mode.pose, step.truth, options));
-      if (Near(mode.pose, step.truth, options)) continue;
+      if (Near(mode.pose, step.truth, options)) {
+        a.mass_near_truth += mode.mass;
+        a.covered = a.covered || mode.mass >= options.covering_mass;
+        continue;
+      }
       const bool on_alias =
           std::any_of(world.history_aliases.begin(), world.history_aliases.end(),
-                      [&](const Pose2& a) { return Near(mode.pose, a, options); });
-      if (on_alias) on_aliases += mode.mass;
+                      [&](const Pose2& p) { return Near(mode.pose, p, options); });
+      if (on_alias) a.mass_on_aliases += mode.mass;
     }
-    m.covered_steps += covered ? 1 : 0;
-    m.overconfident_steps += on_aliases >= options.overconfident_mass ? 1 : 0;
+    const bool ambiguous = world.history_far_clusters > 0;
+    a.overconfident = ambiguous && a.mass_on_aliases >= options.overconfident_mass;
+    m.steps.push_back(a);
+    if (!ambiguous) continue;
+    ++m.ambiguous_steps;
+    m.covered_steps += a.covered ? 1 : 0;
+    m.overconfident_steps += a.overconfident ? 1 : 0;
   }
   m.mean_far_aliases = far / static_cast<double>(run.steps.size());
   if (run.converged_step) m.time_to_disambiguate = *run.converged_step - oracle.disambiguated_at;

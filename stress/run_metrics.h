@@ -28,6 +28,16 @@ struct FilterMetricOptions {
   double overconfident_mass = 0.9;  // mass on wrong aliases that counts as overconfident.
 };
 
+// One step of a run against the oracle (failures/RUN_DETECTOR/ambiguity.csv).
+struct StepAmbiguity {
+  int single_frame_far_clusters = 0;
+  int history_far_clusters = 0;
+  double mass_near_truth = 0.0;  // posterior modes within near_* of the truth.
+  double mass_on_aliases = 0.0;  // modes within near_* of a history-consistent far alias.
+  bool covered = false;          // a mode of >= covering_mass at the truth.
+  bool overconfident = false;    // mass_on_aliases >= overconfident_mass, while ambiguous.
+};
+
 // One run's ambiguity and filter-side metrics against the oracle.
 struct RunAmbiguityMetrics {
   double ambiguous_fraction = 0.0;  // steps with a far alias in that frame alone.
@@ -47,6 +57,7 @@ struct RunAmbiguityMetrics {
   // filter never converged).
   std::optional<int> time_to_disambiguate;
   Outcome outcome = Outcome::kSucceeded;
+  std::vector<StepAmbiguity> steps;  // one per step.
 };
 
 // Compares a detector's run with the oracle's path summary (one entry per step of the run).

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <fstream>
+#include <iomanip>
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -136,10 +137,28 @@ std::vector<Pose2> TruePath(const harness::DetectorRun& run) {
   return path;
 }
 
+// Per step: the oracle's alias counts and where the posterior's mass was.
+std::string AmbiguityCsv(const harness::DetectorRun& run, const RunAmbiguityMetrics& m) {
+  std::ostringstream out;
+  out << "step,far_aliases,history_aliases,mass_near_truth,mass_on_aliases,covered,"
+         "overconfident,position_error_m\n";
+  out.setf(std::ios::fixed);
+  for (size_t k = 0; k < m.steps.size(); ++k) {
+    const StepAmbiguity& a = m.steps[k];
+    out << k + 1 << "," << a.single_frame_far_clusters << "," << a.history_far_clusters << ","
+        << std::setprecision(3) << a.mass_near_truth << "," << a.mass_on_aliases << ","
+        << (a.covered ? "true" : "false") << "," << (a.overconfident ? "true" : "false") << ","
+        << std::setprecision(3) << run.steps[k].error.position_m << "\n";
+  }
+  return out.str();
+}
+
 void WriteFailure(const fs::path& dir, const SuiteCase& c, const RunSpec& run,
                   const TransformedScene& t, const harness::ClosedLoopResult& result, size_t d,
-                  const ResultRow& row, const PathAmbiguitySummary& oracle) {
+                  const ResultRow& row, const PathAmbiguitySummary& oracle,
+                  const RunAmbiguityMetrics& metrics) {
   fs::create_directories(dir);
+  WriteText(dir / "ambiguity.csv", AmbiguityCsv(result.runs[d], metrics));
   WriteText(dir / "scene.yaml", scenes::SceneToYaml(t.world));
   const fs::path map_file = dir / "map_scene.yaml";
   if (t.mismatch) WriteText(map_file, scenes::SceneToYaml(t.map));
@@ -249,7 +268,7 @@ std::vector<ResultRow> SuiteRunner::RunTransformed(const RunSpec& run, const Tra
     rows.push_back(MakeRow(suite_, c, run, t, result, d, m));
     if (failures && !rows.back().succeeded) {
       WriteFailure(*failures / (std::to_string(run.index) + "_" + rows.back().detector), c, run, t,
-                   result, d, rows.back(), along);
+                   result, d, rows.back(), along, m);
     }
   }
   if (aliases) internal::WriteAliasMap(*aliases, result.floor_plan, result.map, path, along);
