@@ -178,8 +178,11 @@ Sampler ParseSampler(const std::string& text, const std::string& flag) {
       Problem{.key = flag, .value = text, .expected = "expected random, halton or cem"});
 }
 
-SearchResult SearchFailures(const Suite& suite, const std::string& case_name, const fs::path& out,
-                            const SearchOptions& options) {
+namespace {
+
+// The index of case `name` (the first if empty), after checking the options; InputError naming
+// every problem otherwise.
+int CheckedCase(const Suite& suite, const std::string& name, const SearchOptions& options) {
   std::vector<Problem> problems;
   if (options.budget < 1) {
     problems.push_back(
@@ -190,34 +193,27 @@ SearchResult SearchFailures(const Suite& suite, const std::string& case_name, co
                         .value = std::to_string(options.max_failures),
                         .expected = "must be >= 1"});
   }
-  int case_index = case_name.empty() ? 0 : -1;
-  for (size_t c = 0; c < suite.cases.size() && case_index < 0; ++c) {
-    if (suite.cases[c].name == case_name) case_index = static_cast<int>(c);
+  int index = name.empty() ? 0 : -1;
+  for (size_t c = 0; c < suite.cases.size() && index < 0; ++c) {
+    if (suite.cases[c].name == name) index = static_cast<int>(c);
   }
-  if (case_index < 0) {
+  if (index < 0) {
     std::string names;
     for (const SuiteCase& c : suite.cases) {
       if (!names.empty()) names += ", ";
       names += c.name;
     }
-    problems.push_back({.key = "--case",
-                        .value = case_name,
-                        .expected = "expected a case of the suite: " + names});
+    problems.push_back(
+        {.key = "--case", .value = name, .expected = "expected a case of the suite: " + names});
   }
   if (!problems.empty()) throw InputError(std::move(problems));
-  CaseProbe probe(suite, case_index);
-  SearchResult result{.case_name = suite.cases[case_index].name, .dimensions = probe.dimensions()};
+  return index;
+}
+
+void Sample(CaseProbe& probe, const SearchOptions& options, SearchResult& result) {
   const std::vector<SearchDimension>& dims = result.dimensions;
-  if (dims.empty()) {
-    throw InputError(Problem{.file = suite.file.string(),
-                             .line = suite.cases[case_index].line,
-                             .key = "cases." + result.case_name + ".transforms",
-                             .expected = "expected a swept numeric parameter to search over"});
-  }
-  fs::create_directories(out);
   std::mt19937_64 rng(options.seed);
   const std::uint64_t halton_shift = rng() % 997;
-  // Sampling.
   while (static_cast<int>(result.samples.size()) < options.budget) {
     std::vector<std::vector<double>> points;
     const int left = options.budget - static_cast<int>(result.samples.size());
@@ -243,75 +239,62 @@ SearchResult SearchFailures(const Suite& suite, const std::string& case_name, co
       }
     }
   }
-  // Distinct failing points, worst first.
-  std::vector<const SearchSample*> failing;
-  for (const SearchSample& s : result.samples) {
-    if (s.row.succeeded) continue;
-    const bool seen = std::any_of(failing.begin(), failing.end(),
-                                  [&](const SearchSample* f) { return f->point == s.point; });
-    if (!seen) failing.push_back(&s);
-  }
-  if (static_cast<int>(failing.size()) > options.max_failures) failing.resize(options.max_failures);
-  // Shrinking: per dimension, bisection between the range's minimum and the failing value.
-  for (size_t f = 0; f < failing.size(); ++f) {
-    std::vector<double> point = failing[f]->point;
-    for (size_t d = 0; d < dims.size(); ++d) {
-      std::vector<double> at_min = point;
-      at_min[d] = dims[d].min;
-      if (at_min == point) continue;
-      if (!probe.Evaluate(at_min).succeeded) {
-        point = at_min;
-        continue;
-      }
-      double passes = dims[d].min, fails = point[d];
-      const double tolerance = dims[d].integer ? 1.0 : 0.02 * (dims[d].max - dims[d].min);
-      while (fails - passes > tolerance + 1e-12) {
-        std::vector<double> mid = point;
-        mid[d] = 0.5 * (passes + fails);
-        mid = probe.Snap(mid);
-        if (mid[d] == passes || mid[d] == fails) break;
-        if (probe.Evaluate(mid).succeeded) {
-          passes = mid[d];
-        } else {
-          fails = mid[d];
-        }
-      }
-      point[d] = fails;
-    }
-    // Failures found apart often shrink to the same point: each is written once.
-    const bool again = std::any_of(result.failures.begin(), result.failures.end(),
-                                   [&](const FoundFailure& x) { return x.shrunk == point; });
-    if (again) {
-      if (options.progress) {
-        options.progress("shrink", static_cast<int>(f) + 1, static_cast<int>(failing.size()));
-      }
+}
+
+// Per dimension, bisection between the range's minimum and the failing value: the smallest
+// value that still fails (the runs are taken to fail monotonically in each parameter).
+std::vector<double> Shrink(CaseProbe& probe, const std::vector<SearchDimension>& dims,
+                           std::vector<double> point) {
+  for (size_t d = 0; d < dims.size(); ++d) {
+    std::vector<double> at_min = point;
+    at_min[d] = dims[d].min;
+    if (at_min == point) continue;
+    if (!probe.Evaluate(at_min).succeeded) {
+      point = at_min;
       continue;
     }
-    // The shrunk failure, written with its rerun command, then rerun from the written files.
-    const fs::path dir = out / ("failure_" + std::to_string(result.failures.size() + 1));
-    fs::remove_all(dir);
-    FoundFailure found{.found = failing[f]->point, .shrunk = point};
-    const RunSpec spec = probe.Spec(point);
-    found.row = probe.Evaluate(point, &dir);
-    const fs::path run_dir = dir / (std::to_string(spec.index) + "_" + found.row.detector);
-    found.dir = run_dir;
-    std::ifstream script(run_dir / "rerun.sh");
-    for (std::string line; std::getline(script, line);) {
-      if (!line.empty() && line[0] != '#') found.rerun = line.substr(0, line.rfind(" \"$@\""));
+    double passes = dims[d].min, fails = point[d];
+    const double tolerance = dims[d].integer ? 1.0 : 0.02 * (dims[d].max - dims[d].min);
+    while (fails - passes > tolerance + 1e-12) {
+      std::vector<double> mid = point;
+      mid[d] = 0.5 * (passes + fails);
+      mid = probe.Snap(mid);
+      if (mid[d] == passes || mid[d] == fails) break;
+      if (probe.Evaluate(mid).succeeded) {
+        passes = mid[d];
+      } else {
+        fails = mid[d];
+      }
     }
-    if (!found.row.succeeded) {
-      const fs::path map_scene = run_dir / "map_scene.yaml";
-      const bool mismatch = fs::exists(map_scene);
-      found.confirmation =
-          probe.Confirm(spec, run_dir / "scene.yaml", mismatch ? &map_scene : nullptr);
-      found.confirmed = !found.confirmation.succeeded;
-    }
-    result.failures.push_back(found);
-    if (options.progress) {
-      options.progress("shrink", static_cast<int>(f) + 1, static_cast<int>(failing.size()));
-    }
+    point[d] = fails;
   }
-  result.runs = probe.runs();
+  return point;
+}
+
+// The shrunk failure written to `dir` with its rerun command, then rerun from the written files.
+FoundFailure WriteAndConfirm(CaseProbe& probe, const std::vector<double>& found,
+                             const std::vector<double>& shrunk, const fs::path& dir) {
+  fs::remove_all(dir);
+  FoundFailure failure{.found = found, .shrunk = shrunk};
+  const RunSpec spec = probe.Spec(shrunk);
+  failure.row = probe.Evaluate(shrunk, &dir);
+  failure.dir = dir / (std::to_string(spec.index) + "_" + failure.row.detector);
+  std::ifstream script(failure.dir / "rerun.sh");
+  for (std::string line; std::getline(script, line);) {
+    if (!line.empty() && line[0] != '#') failure.rerun = line.substr(0, line.rfind(" \"$@\""));
+  }
+  if (!failure.row.succeeded) {
+    const fs::path map_scene = failure.dir / "map_scene.yaml";
+    const bool mismatch = fs::exists(map_scene);
+    failure.confirmation =
+        probe.Confirm(spec, failure.dir / "scene.yaml", mismatch ? &map_scene : nullptr);
+    failure.confirmed = !failure.confirmation.succeeded;
+  }
+  return failure;
+}
+
+void WriteSearchCsvs(const fs::path& out, const SearchResult& result) {
+  const std::vector<SearchDimension>& dims = result.dimensions;
   std::ofstream samples(out / "samples.csv");
   samples << "sample,params,succeeded,final_position_error_m,outcome\n";
   for (size_t i = 0; i < result.samples.size(); ++i) {
@@ -328,6 +311,48 @@ SearchResult SearchFailures(const Suite& suite, const std::string& case_name, co
              << x.row.outcome << "," << (x.confirmed ? "true" : "false") << "," << x.dir.string()
              << ",\"" << x.rerun << "\"\n";
   }
+  if (!samples || !failures) throw std::runtime_error("cannot write " + out.string());
+}
+
+}  // namespace
+
+SearchResult SearchFailures(const Suite& suite, const std::string& case_name, const fs::path& out,
+                            const SearchOptions& options) {
+  const int case_index = CheckedCase(suite, case_name, options);
+  CaseProbe probe(suite, case_index);
+  SearchResult result{.case_name = suite.cases[case_index].name, .dimensions = probe.dimensions()};
+  if (result.dimensions.empty()) {
+    throw InputError(Problem{.file = suite.file.string(),
+                             .line = suite.cases[case_index].line,
+                             .key = "cases." + result.case_name + ".transforms",
+                             .expected = "expected a swept numeric parameter to search over"});
+  }
+  fs::create_directories(out);
+  Sample(probe, options, result);
+  // Distinct failing points, in the order found.
+  std::vector<const SearchSample*> failing;
+  for (const SearchSample& s : result.samples) {
+    if (s.row.succeeded) continue;
+    const bool seen = std::any_of(failing.begin(), failing.end(),
+                                  [&](const SearchSample* f) { return f->point == s.point; });
+    if (!seen) failing.push_back(&s);
+  }
+  if (static_cast<int>(failing.size()) > options.max_failures) failing.resize(options.max_failures);
+  for (size_t f = 0; f < failing.size(); ++f) {
+    const std::vector<double> shrunk = Shrink(probe, result.dimensions, failing[f]->point);
+    // Failures found apart often shrink to the same point: each is written once.
+    const bool again = std::any_of(result.failures.begin(), result.failures.end(),
+                                   [&](const FoundFailure& x) { return x.shrunk == shrunk; });
+    if (!again) {
+      const fs::path dir = out / ("failure_" + std::to_string(result.failures.size() + 1));
+      result.failures.push_back(WriteAndConfirm(probe, failing[f]->point, shrunk, dir));
+    }
+    if (options.progress) {
+      options.progress("shrink", static_cast<int>(f) + 1, static_cast<int>(failing.size()));
+    }
+  }
+  result.runs = probe.runs();
+  WriteSearchCsvs(out, result);
   return result;
 }
 
