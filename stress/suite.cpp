@@ -1,5 +1,6 @@
 #include "stress/suite.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <fstream>
@@ -197,8 +198,15 @@ class SuiteParser {
         return "a whole number" + range + ", a list of them or {from, to, step}";
       case ParamType::kPoint:
         return "a point [x, y]" + unit + " or a list of points";
-      case ParamType::kText:
-        return "a name";
+      case ParamType::kText: {
+        if (p.choices.empty()) return "a name";
+        std::string names;
+        for (const std::string& c : p.choices) {
+          if (!names.empty()) names += " or ";
+          names += c;
+        }
+        return names;
+      }
     }
     return "";
   }
@@ -206,7 +214,9 @@ class SuiteParser {
   // One value of parameter `p` from a scalar (or a point's [x, y]); reported if it does not fit.
   std::optional<ParamValue> One(const TreeNode& node, const ParamSchema& p) {
     if (p.type == ParamType::kText) {
-      if (node.IsScalar() && !node.text.empty()) return ParamValue{.text = node.text};
+      const bool allowed = p.choices.empty() || std::find(p.choices.begin(), p.choices.end(),
+                                                          node.text) != p.choices.end();
+      if (node.IsScalar() && !node.text.empty() && allowed) return ParamValue{.text = node.text};
       read_.Report(node, Describe(p));
       return std::nullopt;
     }

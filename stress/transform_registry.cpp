@@ -30,6 +30,13 @@ ParamSchema Point(const std::string& name, std::optional<Eigen::Vector2d> fallba
 }
 
 ParamSchema Text(const std::string& name) { return {.name = name, .type = ParamType::kText}; }
+ParamSchema Choice(const std::string& name, const std::string& fallback,
+                   std::vector<std::string> choices) {
+  return {.name = name,
+          .type = ParamType::kText,
+          .fallback = ParamValue{.text = fallback},
+          .choices = std::move(choices)};
+}
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr int kMaxCount = 100000;
@@ -49,7 +56,10 @@ Eigen::Vector2d Pt(const TransformCall& call, const std::string& name) {
 
 const std::vector<TransformSchema>& TransformSchemas() {
   static const std::vector<TransformSchema> kSchemas = {
-      {"symmetrize", false, true, {Point("centre", std::nullopt)}},
+      {"symmetrize",
+       false,
+       true,
+       {Point("centre", std::nullopt), Choice("what", "landmarks", {"landmarks", "all"})}},
       {"lattice",
        false,
        true,
@@ -125,7 +135,10 @@ TransformedScene ApplyTransforms(const scenes::SceneDescription& scene,
     if (schema == nullptr) throw std::logic_error("unknown transform " + c.name);
     scenes::SceneDescription& w = out.world;
     if (c.name == "symmetrize") {
-      w = Symmetrize(w, Pt(c, "centre"));
+      const std::string& what = c.Get("what").text;  // checked by the suite parser.
+      w = Symmetrize(
+          w, Pt(c, "centre"),
+          what == "all" ? SymmetrizeWhat::kLandmarksAndDistractors : SymmetrizeWhat::kLandmarks);
     } else if (c.name == "lattice") {
       w = Lattice(w, LatticeSpec{.class_name = c.Get("class").text,
                                  .rows = Int(c, "rows"),

@@ -21,7 +21,8 @@ struct ParamSchema {
   std::optional<ParamValue> fallback;                     // nullopt: required.
   double min = -std::numeric_limits<double>::infinity();  // numbers and integers.
   double max = std::numeric_limits<double>::infinity();
-  std::string unit;  // "metres", "degrees", "" (named in messages).
+  std::string unit;                  // "metres", "degrees", "" (named in messages).
+  std::vector<std::string> choices;  // text: the values allowed (empty: any name).
 };
 
 // A transform a suite can name (docs/stress.md lists them with their parameters).

@@ -115,28 +115,47 @@ void RequireCount(int count, const std::string& key) {
 
 }  // namespace
 
+namespace {
+
+// West of the centre (x < centre.x, or on its meridian and south of it): the half Symmetrize
+// keeps.
+bool Kept(const Eigen::Vector3d& xyz, const Eigen::Vector2d& centre) {
+  const Eigen::Vector2d d = xyz.head<2>() - centre;
+  return d.x() < 0.0 || (d.x() == 0.0 && d.y() < 0.0);
+}
+
+// The kept half of `items`, then each of them turned half round about `centre`.
+template <typename T>
+std::vector<T> HalfTurned(const std::vector<T>& items, const Eigen::Vector2d& centre) {
+  std::vector<T> out;
+  for (const T& item : items) {
+    if (Kept(item.placement.xyz, centre)) out.push_back(item);
+  }
+  const size_t kept = out.size();
+  for (size_t i = 0; i < kept; ++i) {
+    T turned = out[i];
+    turned.placement.xyz.x() = 2.0 * centre.x() - out[i].placement.xyz.x();
+    turned.placement.xyz.y() = 2.0 * centre.y() - out[i].placement.xyz.y();
+    turned.placement.yaw = WrapAngle(out[i].placement.yaw + kPi);
+    out.push_back(turned);
+  }
+  return out;
+}
+
+}  // namespace
+
 scenes::SceneDescription Symmetrize(const scenes::SceneDescription& scene,
-                                    const Eigen::Vector2d& centre) {
+                                    const Eigen::Vector2d& centre, SymmetrizeWhat what) {
   if (!centre.allFinite()) {
     throw InputError("Symmetrize: centre (" + std::to_string(centre.x()) + ", " +
                      std::to_string(centre.y()) + "): expected finite metres");
   }
   scenes::SceneDescription out = scene;
-  out.objects.clear();
-  std::vector<scenes::ObjectInstance> kept;
-  for (const scenes::ObjectInstance& o : scene.objects) {
-    const Eigen::Vector2d d = o.placement.xyz.head<2>() - centre;
-    if (d.x() < 0.0 || (d.x() == 0.0 && d.y() < 0.0)) kept.push_back(o);
-  }
-  for (const scenes::ObjectInstance& o : kept) out.objects.push_back(o);
-  for (const scenes::ObjectInstance& o : kept) {
-    scenes::ObjectInstance turned = o;
-    turned.placement.xyz.x() = 2.0 * centre.x() - o.placement.xyz.x();
-    turned.placement.xyz.y() = 2.0 * centre.y() - o.placement.xyz.y();
-    turned.placement.yaw = WrapAngle(o.placement.yaw + kPi);
-    out.objects.push_back(turned);
-  }
+  out.objects = HalfTurned(scene.objects, centre);
   RenumberObjects(out);
+  if (what == SymmetrizeWhat::kLandmarksAndDistractors) {
+    out.distractors = HalfTurned(scene.distractors, centre);
+  }
   return out;
 }
 

@@ -11,13 +11,21 @@ namespace semloc::stress {
 // The stress suites' scene transforms (docs/stress.md). Each returns a resolved scene that
 // scenes::SceneToYaml writes out, so a failing case reruns with `semloc run` alone.
 
-// Makes the landmark layout exactly symmetric under a half turn about `centre` (W, metres):
-// the landmarks west of it (x < centre.x, or on its meridian and south of it) are kept and
-// every other landmark is replaced by a kept one turned half round (same class and variation,
-// yaw + 180 degrees). Structure, distractors and clutter stay as they are. Instance ids are
-// renumbered in the new order. Throws InputError for a non-finite centre.
+// What Symmetrize mirrors.
+enum class SymmetrizeWhat {
+  kLandmarks,                // the map's landmarks only (distractors keep breaking symmetry).
+  kLandmarksAndDistractors,  // the distractors too: nothing but structure can tell the halves.
+};
+
+// Makes the layout exactly symmetric under a half turn about `centre` (W, metres): the
+// landmarks (and with kLandmarksAndDistractors the distractors) west of it (x < centre.x, or on
+// its meridian and south of it) are kept and every other one is replaced by a kept one turned
+// half round (same class or mesh and variation, yaw + 180 degrees). Structure and clutter stay
+// as they are. Instance ids are renumbered in the new order. Throws InputError for a non-finite
+// centre.
 scenes::SceneDescription Symmetrize(const scenes::SceneDescription& scene,
-                                    const Eigen::Vector2d& centre);
+                                    const Eigen::Vector2d& centre,
+                                    SymmetrizeWhat what = SymmetrizeWhat::kLandmarks);
 
 // Where Lattice puts its landmarks: rows x cols of them, `spacing_m` apart (x along a row, y
 // between rows), centred on `centre` (W, metres), at height z_m, all at yaw 0.

@@ -3,11 +3,12 @@ format: semloc-suite/1
 # look-alike distractors. docs/stress.md has the measured numbers.
 name: ambiguity
 cases:
-  # The landmarks mirrored by the hall's half turn, as before the symmetry break.
+  # The landmarks and distractors mirrored by the hall's half turn: only the booth's doorway
+  # tells the halves apart.
   - name: symmetric_station
     scene: ../scenes/station.yaml
     transforms:
-      - symmetrize: {centre: [44, 20.5]}
+      - symmetrize: {centre: [44, 20.5], what: all}
     run: {detectors: oracle, particles: 10000, steps: 60}
     seeds: {first: 1, count: 20}
     expect: {min_mode_coverage: 0.95, max_lost_rate: 0, max_wrong_choice_rate: 0}
@@ -15,7 +16,7 @@ cases:
   - name: symmetric_station_images
     scene: ../scenes/station.yaml
     transforms:
-      - symmetrize: {centre: [44, 20.5]}
+      - symmetrize: {centre: [44, 20.5], what: all}
     run: {detectors: [soft, hard], particles: 10000, steps: 60}
     seeds: {first: 1, count: 20}
   # The shipped station for comparison: unambiguous, so no failure may blame the world.
@@ -24,10 +25,12 @@ cases:
     run: {detectors: oracle, particles: 10000, steps: 60}
     seeds: {first: 1, count: 20}
     expect: {min_success_rate: 0.9, max_world_ambiguous_rate: 0}
-  # Six identical trashcans on a 3 x 2 grid off the path: a half turn maps it onto itself.
+  # Six identical trashcans on a 3 x 2 grid off the path, the distractors mirrored too: a half
+  # turn maps the whole layout onto itself.
   - name: lattice
     scene: ../scenes/station.yaml
     transforms:
+      - symmetrize: {centre: [44, 20.5], what: all}
       - lattice: {class: trashcan, rows: 2, cols: 3, spacing_m: [22, 28], centre: [44, 20.5]}
     run: {detectors: oracle, particles: 10000, steps: 60}
     seeds: {first: 1, count: 10}

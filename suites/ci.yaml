@@ -23,7 +23,7 @@ cases:
   - name: symmetric_station
     scene: ../scenes/station.yaml
     transforms:
-      - symmetrize: {centre: [44, 20.5]}
+      - symmetrize: {centre: [44, 20.5], what: all}
     run: {detectors: oracle, particles: 2000, steps: 30}
     seeds: [1, 2]
     expect: {max_lost_rate: 0, max_wrong_choice_rate: 0}

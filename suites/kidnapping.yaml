@@ -12,7 +12,7 @@ cases:
   - name: symmetric_station
     scene: ../scenes/station.yaml
     transforms:
-      - symmetrize: {centre: [44, 20.5]}
+      - symmetrize: {centre: [44, 20.5], what: all}
       - kidnap: {step: 20}
     run: {detectors: oracle, particles: 5000, steps: 60}
     seeds: {first: 1, count: 10}

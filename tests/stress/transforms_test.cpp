@@ -149,7 +149,8 @@ TEST(Crowd, AddsStandingPeopleAsDistractors) {
 
 TEST(ApplyTransforms, WorldOnlyTransformsLeaveTheMapBehind) {
   const TransformCall symmetrize{.name = "symmetrize",
-                                 .params = {{"centre", ParamValue{.numbers = {44.0, 20.5}}}}};
+                                 .params = {{"centre", ParamValue{.numbers = {44.0, 20.5}}},
+                                            {"what", ParamValue{.text = "landmarks"}}}};
   const TransformCall remove{.name = "remove_landmarks",
                              .params = {{"count", ParamValue{.numbers = {2.0}}}}};
   const TransformedScene t = ApplyTransforms(Station(), {symmetrize, remove}, 1);
@@ -164,5 +165,20 @@ TEST(ApplyTransforms, WorldOnlyTransformsLeaveTheMapBehind) {
   EXPECT_EQ(*k.kidnap_step, 12);
   EXPECT_EQ(k.kidnap_jump_frames, 5);
 }
+TEST(Symmetrize, WithDistractorsMirrorsThemToo) {
+  const Eigen::Vector2d centre(44.0, 20.5);
+  const auto all = Symmetrize(Station(), centre, SymmetrizeWhat::kLandmarksAndDistractors);
+  // Every distractor has its half-turn twin with the same mesh.
+  for (const scenes::Distractor& d : all.distractors) {
+    const Eigen::Vector2d twin = 2.0 * centre - d.placement.xyz.head<2>();
+    const bool found = std::any_of(
+        all.distractors.begin(), all.distractors.end(), [&](const scenes::Distractor& e) {
+          return (e.placement.xyz.head<2>() - twin).norm() < 1e-9 && e.mesh.path == d.mesh.path;
+        });
+    EXPECT_TRUE(found) << d.mesh.path << " at " << d.placement.xyz.transpose();
+  }
+  EXPECT_EQ(Symmetrize(Station(), centre).distractors.size(), Station().distractors.size());
+}
+
 }  // namespace
 }  // namespace semloc::stress
