@@ -30,6 +30,7 @@ const std::map<std::string, std::string> kRunFlags = {
     {"ParticleFilterOptions.likelihood.tempering_exponent", "--tempering"},
     {"ParticleFilterOptions.injection.fraction", "--injection"},
     {"ParticleFilterOptions.sensor_reset.share", "--sensor-reset"},
+    {"ParticleFilterOptions.sensor_reset.initial_share", "--initial-reset"},
     {"OracleDetectorOptions.miss_base", "--oracle-miss"},
     {"OracleDetectorOptions.hallucinations_per_frame", "--oracle-hallucinations"},
     {"OracleDetectorOptions.confusion_probability", "--oracle-confusion"},
@@ -82,6 +83,10 @@ class RunCommand : public Command {
     sub->add_option("--sensor-reset", sensor_reset_,
                     "share of injected particles drawn around the grid localizer's modes for the "
                     "current panorama (default 0.8; 0: uniform)");
+    sub->add_option("--initial-reset", options_.particle_filter.sensor_reset.initial_share,
+                    "share of the first cloud drawn around the first panorama's grid modes "
+                    "(global localization from the observation; 0: uniform)")
+        ->capture_default_str();
     sub->add_option("--gain", gain_,
                     "particle filter likelihood gain (default 1 for the oracle, 0.5 for soft and "
                     "hard)");

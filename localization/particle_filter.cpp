@@ -64,7 +64,8 @@ ParticleFilter::ParticleFilter(const ParticleFilterOptions& options, const Objec
   likelihood_ =
       internal::LikelihoodModel(options_.likelihood, static_cast<int>(map_.landmarks.size()));
   mcl_ = internal::AugmentedMcl(options_.injection);
-  if (options_.injection.enabled() && options_.sensor_reset.share > 0.0) {
+  if ((options_.injection.enabled() && options_.sensor_reset.share > 0.0) ||
+      options_.sensor_reset.initial_share > 0.0) {
     sensor_reset_.emplace(options_.sensor_reset, options_.visibility.range_m, map_, sample_min_,
                           sample_max_, floor_plan_);
   }
@@ -87,6 +88,7 @@ void ParticleFilter::InitializeUniform() {
   const int n = options_.num_particles;
   poses_.Resize(n);
   log_w_.assign(n, 0.0);
+  uniform_pending_ = true;
   std::uniform_real_distribution<double> heading(-kPi, kPi);
   for (int i = 0; i < n; ++i) {
     const Eigen::Vector2d p = SamplePosition();
@@ -102,6 +104,7 @@ void ParticleFilter::InitializeGaussian(const Pose2& T_world_robot, double sigma
   const int n = options_.num_particles;
   poses_.Resize(n);
   log_w_.assign(n, 0.0);
+  uniform_pending_ = false;
   std::normal_distribution<double> xy(0.0, std::max(0.0, sigma_xy_m));
   std::normal_distribution<double> turn(0.0, std::max(0.0, sigma_yaw));
   for (int i = 0; i < n; ++i) {
@@ -185,6 +188,18 @@ double ParticleFilter::ReferenceLogLikelihood(
 
 ParticleFilterSummary ParticleFilter::Update(const std::vector<BearingHeatmap>& heatmaps) {
   const Clock::time_point start = Clock::now();
+  if (uniform_pending_ && sensor_reset_ && options_.sensor_reset.initial_share > 0.0) {
+    // The uniform particles are exchangeable, so the last ones give way.
+    const int total = num_particles();
+    const int count = static_cast<int>(std::lround(options_.sensor_reset.initial_share * total));
+    next_.Clear();
+    for (int i = 0; i < total - count; ++i) next_.Append(poses_.x[i], poses_.y[i], poses_.yaw[i]);
+    const int drawn = sensor_reset_->Append(heatmaps, count, floor_plan_ptr(), rng_, next_);
+    AppendUniform(count - drawn);
+    poses_.Swap(next_);
+    log_w_.assign(poses_.size(), 0.0);
+  }
+  uniform_pending_ = false;
   const std::vector<internal::ObservedClass> observed =
       likelihood_.Prepare(heatmaps, static_cast<int>(map_.class_names.size()));
   const int n = num_particles();

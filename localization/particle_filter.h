@@ -135,6 +135,8 @@ class ParticleFilter {
   std::vector<double> scratch_log_likelihood_, scratch_weight_, scratch_cumulative_;
   internal::PoseArrays next_;
   int last_injected_ = 0, last_sensor_reset_ = 0;
+  // The cloud is uniform and awaits its first update (SensorResetOptions::initial_share).
+  bool uniform_pending_ = false;
 };
 
 }  // namespace semloc::localization

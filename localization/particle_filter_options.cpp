@@ -92,6 +92,7 @@ std::string InjectionOptions::Validate(const std::string& prefix) const {
 std::string SensorResetOptions::Validate(const std::string& prefix) const {
   Violations v(prefix);
   v.Fraction("share", share);
+  v.Fraction("initial_share", initial_share, /*open_above=*/true);
   v.Positive("cell_m", cell_m, " (metres)");
   if (!(heading_step > 0.0 && heading_step <= 0.5 * kPi)) {
     v.Add("heading_step", Num(heading_step), "must be in (0, pi/2]", " (radians)");

@@ -117,8 +117,13 @@ struct InjectionOptions {
 // >= 0 apart), spread by N(0, sigma_xy_m^2) per axis and N(0, sigma_yaw^2) (>= 0). Fewer than
 // min_peaks (>= 2) peaks: uniform only. The grid runs only at updates that inject, so with the
 // default injection (none) this does nothing.
+// initial_share, in [0, 1): at the first update after a uniform (re)initialization, this share
+// of the cloud is re-drawn the same way around the first observation's grid modes before it is
+// weighted, so global localization starts at the poses that panorama supports, its aliases
+// included (0: off; independent of the injection).
 struct SensorResetOptions {
   double share = 0.8;
+  double initial_share = 0.0;
   double cell_m = 0.5;
   double heading_step = DegToRad(2.0);
   int num_modes = 10;

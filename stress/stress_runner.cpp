@@ -81,6 +81,7 @@ harness::ClosedLoopOptions LoopOptions(const SuiteCase& c, const RunSpec& run,
   o.localizer = c.run.localizer;
   o.particle_filter.num_particles = c.run.particles;
   if (c.run.injection) harness::SetInjection(o.particle_filter, *c.run.injection);
+  if (c.run.initial_reset) o.particle_filter.sensor_reset.initial_share = *c.run.initial_reset;
   o.num_steps = c.run.steps;
   o.seed = run.seed;
   o.first_frame = run.first_frame;
@@ -201,6 +202,7 @@ std::string RerunCommand(const SuiteCase& c, const ResultRow& row, const fs::pat
       << row.first_frame;
   if (row.localizer == "pf") cmd << " --particles " << c.run.particles;
   if (c.run.injection) cmd << " --injection " << *c.run.injection;
+  if (c.run.initial_reset) cmd << " --initial-reset " << *c.run.initial_reset;
   if (map_scene_file) cmd << " --map-scene '" << map_scene_file->string() << "'";
   for (const TransformCall& call : calls) {
     if (call.name == "kidnap") {

@@ -24,8 +24,8 @@ using scenes::TreeNode;
 const std::vector<std::string> kSuiteKeys = {"name", "cases"};
 const std::vector<std::string> kCaseKeys = {"name",  "scene",  "transforms", "run",
                                             "seeds", "oracle", "expect"};
-const std::vector<std::string> kRunKeys = {"detectors", "localizer",    "particles",
-                                           "steps",     "first_frames", "injection"};
+const std::vector<std::string> kRunKeys = {"detectors",    "localizer", "particles",    "steps",
+                                           "first_frames", "injection", "initial_reset"};
 const std::vector<std::string> kSeedRangeKeys = {"first", "count"};
 const std::vector<std::string> kSweepKeys = {"from", "to", "step"};
 const std::vector<std::string> kOracleKeys = {"cell_m"};
@@ -318,6 +318,14 @@ class SuiteParser {
     }
     if (const TreeNode* i = node.Find("injection")) {
       if (auto v = read_.Number(*i, Bound::kUnit, "")) run.injection = *v;
+    }
+    if (const TreeNode* i = node.Find("initial_reset")) {
+      auto v = read_.Number(*i, Bound::kUnit, "");
+      if (v && *v >= 1.0) {
+        read_.Report(*i, "a share in [0, 1)");
+      } else if (v) {
+        run.initial_reset = *v;
+      }
     }
   }
 

@@ -54,6 +54,9 @@ struct RunSettings {
   std::vector<int> first_frames = {0};
   // The loop's random-particle injection floor (harness::SetInjection); nullopt: the loop's.
   std::optional<double> injection;
+  // The share of the first cloud drawn around the first panorama's grid modes
+  // (localization::SensorResetOptions::initial_share); nullopt: the loop's.
+  std::optional<double> initial_reset;
 };
 
 // What a seed group (one combination of the swept values, one detector, every seed and start

@@ -343,6 +343,33 @@ TEST(ParticleFilterKidnapping, AugmentedMclInjectsAndSensorResettingLandsOnTheTr
   EXPECT_GT(ComputePoseError(uniform.next.estimate, KidnapWorld{}.truth).position_m, 0.5);
 }
 
+// Global localization from the first panorama: with initial_share the first update starts
+// from the poses that observation supports, so one update finds the truth that a uniform cloud
+// of the same size misses.
+ParticleFilterSummary FirstUpdate(double initial_share) {
+  KidnapWorld world;
+  ParticleFilterOptions options;
+  options.num_particles = 1000;
+  options.sensor_reset.initial_share = initial_share;
+  options.likelihood.gain = 3.0;
+  options.likelihood.tempering_exponent = 0.0;
+  ParticleFilter filter(options, world.map, std::mt19937_64{5}, FloorPlan({0, 0}, {10, 10}, 0.1));
+  std::vector<BearingHeatmap> heatmaps;
+  for (int c = 1; c <= 3; ++c) heatmaps.push_back(filter.ExpectedHeatmap(world.truth, c, 360));
+  return filter.Update(heatmaps);
+}
+
+TEST(ParticleFilterInitialReset, TheFirstUpdateStartsAtTheObservationsGridModes) {
+  const ParticleFilterSummary reset = FirstUpdate(0.5);
+  const PoseError error = ComputePoseError(reset.estimate, KidnapWorld{}.truth);
+  EXPECT_LT(error.position_m, 0.5);
+  EXPECT_LT(RadToDeg(error.heading), 5.0);
+  ASSERT_GE(reset.num_modes, 1);
+  EXPECT_GT(reset.modes[0].mass, 0.5);
+  // 1000 uniform particles over 100 m^2 x 360 deg: too sparse to hold the truth at once.
+  EXPECT_GT(ComputePoseError(FirstUpdate(0.0).estimate, KidnapWorld{}.truth).position_m, 0.5);
+}
+
 std::string ErrorOf(const ParticleFilterOptions& options, const ObjectMap& map) {
   try {
     ParticleFilter filter(options, map, std::mt19937_64{1});
