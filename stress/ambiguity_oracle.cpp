@@ -293,9 +293,16 @@ PathAmbiguitySummary AmbiguityOracle::AlongPath(const std::vector<Pose2>& path) 
     }
     return false;
   };
+  // Every far alias of each step (not only the clusters' representatives): an elongated
+  // cluster's representative can lie over a metre from the pose a moved one lands near.
+  std::vector<std::vector<Pose2>> far_poses;
   for (size_t k = 0; k < path.size(); ++k) {
     observed.push_back(Observe(path[k]));
     const AliasSet set = Aliases(path[k]);
+    far_poses.emplace_back();
+    for (const Pose2& a : set.aliases) {
+      if (!SamePose(a, path[k], options_)) far_poses.back().push_back(a);
+    }
     PathAmbiguity step;
     step.single_frame_far_clusters = set.far_clusters;
     step.spread_m = set.spread_m;
@@ -310,7 +317,7 @@ PathAmbiguitySummary AmbiguityOracle::AlongPath(const std::vector<Pose2>& path) 
         // The alias's residual heading error swings far-back poses off their exact twins, so a
         // moved pose near one of step j's own aliases (the same-pose tolerance: closer than a
         // localizer can tell) counts as matching too.
-        const std::vector<Pose2>& earlier = summary.steps[j].far_aliases;
+        const std::vector<Pose2>& earlier = far_poses[j];
         consistent = (on_floor(moved) && Matches(Observe(moved), observed[j])) ||
                      std::any_of(earlier.begin(), earlier.end(),
                                  [&](const Pose2& a) { return SamePose(a, moved, options_); });
