@@ -98,6 +98,7 @@ std::string SensorResetOptions::Validate(const std::string& prefix) const {
     v.Add("heading_step", Num(heading_step), "must be in (0, pi/2]", " (radians)");
   }
   if (num_modes < 1) v.Add("num_modes", std::to_string(num_modes), "must be >= 1");
+  v.NonNegative("separation_m", separation_m, " (metres)");
   v.NonNegative("sigma_xy_m", sigma_xy_m, " (metres)");
   v.NonNegative("sigma_yaw", sigma_yaw, " (radians)");
   v.PositiveFraction("peak_threshold", peak_threshold);

@@ -127,6 +127,7 @@ struct SensorResetOptions {
   double cell_m = 0.5;
   double heading_step = DegToRad(2.0);
   int num_modes = 10;
+  double separation_m = 1.0;  // >= 0: the modes' least distance apart (the grid's runner-ups).
   double sigma_xy_m = 0.3;
   double sigma_yaw = DegToRad(3.0);
   double peak_threshold = 0.5;

@@ -14,6 +14,7 @@ GridLocalizerOptions GridOptions(const SensorResetOptions& options, double range
   grid.heading_step = options.heading_step;
   grid.max_range_m = range_m;
   grid.num_runner_ups = options.num_modes - 1;
+  grid.runner_up_separation_m = options.separation_m;
   grid.num_candidates = std::max(grid.num_candidates, options.num_modes);
   return grid;
 }
