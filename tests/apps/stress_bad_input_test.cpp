@@ -17,8 +17,10 @@ using ::testing::HasSubstr;
 
 const std::string kCiSuite = std::string(SEMLOC_SOURCE_DIR) + "/suites/ci.yaml";
 
+// One folder per test: ctest runs them as separate processes, side by side.
 std::filesystem::path OutDir() {
-  return std::filesystem::temp_directory_path() / "semloc_stress_bad_input";
+  const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
+  return std::filesystem::temp_directory_path() / "semloc_stress_bad_input" / test->name();
 }
 
 TEST(StressBadInput, NoSuiteExitsTwo) {
@@ -42,6 +44,7 @@ TEST(StressBadInput, ASuiteWithATypoExitsTwoNamingFileLineAndKey) {
       "semloc_stress_bad_input_suites", "typo.yaml",
       "format: semloc-suite/1\nname: t\ncases:\n  - name: a\n    scene: " +
           std::string(SEMLOC_SOURCE_DIR) + "/scenes/station.yaml\n    run: {particle: 10}\n");
+  std::filesystem::remove_all(OutDir());
   const auto r = RunSemloc({"stress", suite.string(), "--out", OutDir().string()});
   EXPECT_EQ(r.status, cli::kExitBadInput);
   EXPECT_THAT(r.err, HasSubstr("typo.yaml:6: cases[0].run.particle: unknown key; known keys of "
