@@ -9,8 +9,8 @@
 #include "core/angles.h"
 #include "core/error.h"
 #include "scenes/internal/scene_parser.h"
-#include "scenes/yaml_tree.h"
 #include "scenes/mesh.h"
+#include "scenes/yaml_tree.h"
 
 namespace semloc::scenes {
 namespace {

@@ -8,8 +8,8 @@
 
 #include "core/error.h"
 #include "scenes/field_reader.h"
-#include "scenes/yaml_tree.h"
 #include "scenes/scene.h"
+#include "scenes/yaml_tree.h"
 
 namespace semloc::scenes::internal {
 
