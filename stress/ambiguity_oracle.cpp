@@ -106,6 +106,41 @@ bool SamePose(const Pose2& a, const Pose2& b, const AmbiguityOracleOptions& o) {
          std::abs(WrapAngle(a.yaw - b.yaw)) <= DegToRad(o.same_pose_deg);
 }
 
+// The far aliases of `set` (indices `far`) that a track reaches from `tracked` (the previous
+// step's) moved by `step_motion`: within cluster_m and half of same_pose_deg. Marks their
+// clusters in `cluster_tracked`.
+std::vector<Pose2> Track(const std::vector<Pose2>& tracked, const Pose2& step_motion,
+                         const AliasSet& set, const std::vector<int>& far,
+                         const AmbiguityOracleOptions& options,
+                         std::vector<bool>& cluster_tracked) {
+  std::unordered_map<std::int64_t, std::vector<Pose2>> predicted;
+  for (const Pose2& t : tracked) {
+    const Pose2 p = t * step_motion;
+    predicted[CellKey({p.x, p.y}, options.cluster_m)].push_back(p);
+  }
+  std::vector<Pose2> next;
+  for (int a : far) {
+    const Pose2& pose = set.aliases[a];
+    const std::int64_t ix = std::llround(pose.x / options.cluster_m);
+    const std::int64_t iy = std::llround(pose.y / options.cluster_m);
+    bool reached = false;
+    for (std::int64_t dx = -1; dx <= 1 && !reached; ++dx) {
+      for (std::int64_t dy = -1; dy <= 1 && !reached; ++dy) {
+        const auto found = predicted.find(Key(ix + dx, iy + dy));
+        if (found == predicted.end()) continue;
+        reached = std::any_of(found->second.begin(), found->second.end(), [&](const Pose2& p) {
+          return std::hypot(p.x - pose.x, p.y - pose.y) <= options.cluster_m &&
+                 std::abs(WrapAngle(p.yaw - pose.yaw)) <= DegToRad(0.5 * options.same_pose_deg);
+        });
+      }
+    }
+    if (!reached) continue;
+    next.push_back(pose);
+    cluster_tracked[set.cluster_of[a]] = true;
+  }
+  return next;
+}
+
 }  // namespace
 
 std::string AmbiguityOracleOptions::Validate() const {
@@ -264,9 +299,11 @@ AliasSet AmbiguityOracle::Aliases(const Pose2& truth) const {
       }
     }
     set.clusters.push_back(set.aliases[best]);
+    set.holds_truth.push_back(holds_truth);
     if (!holds_truth) ++set.far_clusters;
     ++clusters;
   }
+  set.cluster_of = std::move(cluster);
   return set;
 }
 
@@ -296,31 +333,51 @@ PathAmbiguitySummary AmbiguityOracle::AlongPath(const std::vector<Pose2>& path) 
   // Every far alias of each step (not only the clusters' representatives): an elongated
   // cluster's representative can lie over a metre from the pose a moved one lands near.
   std::vector<std::vector<Pose2>> far_poses;
+  // Per step, the far aliases a track reaches: a chain of far aliases, one per step from the
+  // first, each within cluster_m and half of same_pose_deg of the previous one moved by the
+  // true motion between them. Unlike the rigid motion of the whole path, a track re-anchors at
+  // every step, so an alias's loose heading does not swing poses far back off their twins.
+  std::vector<Pose2> tracked;
   for (size_t k = 0; k < path.size(); ++k) {
     observed.push_back(Observe(path[k]));
     const AliasSet set = Aliases(path[k]);
-    far_poses.emplace_back();
-    for (const Pose2& a : set.aliases) {
-      if (!SamePose(a, path[k], options_)) far_poses.back().push_back(a);
+    std::vector<int> far;  // indices into set.aliases.
+    for (size_t a = 0; a < set.aliases.size(); ++a) {
+      if (!set.holds_truth[set.cluster_of[a]]) far.push_back(static_cast<int>(a));
     }
+    far_poses.emplace_back();
+    for (int a : far) far_poses.back().push_back(set.aliases[a]);
+    std::vector<bool> cluster_tracked(set.clusters.size(), k == 0);
+    std::vector<Pose2> next;
+    if (k == 0) {
+      next = far_poses.back();
+    } else {
+      next = Track(tracked, path[k - 1].Inverse() * path[k], set, far, options_, cluster_tracked);
+    }
+    tracked = std::move(next);
+
     PathAmbiguity step;
     step.single_frame_far_clusters = set.far_clusters;
     step.spread_m = set.spread_m;
-    for (const Pose2& alias : set.clusters) {
-      if (SamePose(alias, path[k], options_)) continue;
+    for (size_t c = 0; c < set.clusters.size(); ++c) {
+      if (set.holds_truth[c]) continue;
+      const Pose2& alias = set.clusters[c];
       step.far_aliases.push_back(alias);
-      // The rigid motion taking the truth to the alias, applied to the whole path so far.
+      // The rigid motion taking the truth to the alias, applied to the whole path so far; or a
+      // track reaching the cluster.
+      bool consistent = cluster_tracked[c];
       const Pose2 motion = alias * path[k].Inverse();
-      bool consistent = true;
-      for (size_t j = 0; j < k && consistent; ++j) {
+      for (size_t j = 0; j < k && !consistent; ++j) {
         const Pose2 moved = motion * path[j];
-        // The alias's residual heading error swings far-back poses off their exact twins, so a
-        // moved pose near one of step j's own aliases (the same-pose tolerance: closer than a
-        // localizer can tell) counts as matching too.
+        // A moved pose near one of step j's own far aliases (the same-pose tolerance) counts as
+        // matching too: the refinement's residual heading swings far-back poses a little.
         const std::vector<Pose2>& earlier = far_poses[j];
-        consistent = (on_floor(moved) && Matches(Observe(moved), observed[j])) ||
-                     std::any_of(earlier.begin(), earlier.end(),
-                                 [&](const Pose2& a) { return SamePose(a, moved, options_); });
+        const bool matches = (on_floor(moved) && Matches(Observe(moved), observed[j])) ||
+                             std::any_of(earlier.begin(), earlier.end(), [&](const Pose2& a) {
+                               return SamePose(a, moved, options_);
+                             });
+        if (!matches) break;
+        if (j + 1 == k) consistent = true;
       }
       if (consistent) {
         ++step.history_far_clusters;

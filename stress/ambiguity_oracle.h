@@ -50,19 +50,21 @@ struct AliasSet {
   // (the cell centre with its best heading, refined to where the bearings agree).
   std::vector<Pose2> aliases;
   // Clusters of aliases (within cluster_m and same_pose_deg of a cluster member), the one
-  // holding the truth included when it matched; each cluster's first alias is its
-  // representative (grid order).
+  // holding the truth included when it matched; each cluster's representative is its alias of
+  // least bearing residual.
   std::vector<Pose2> clusters;
-  int far_clusters = 0;   // clusters whose representative is not the truth (same_pose_*).
-  double spread_m = 0.0;  // largest distance of an alias from the truth.
+  std::vector<int> cluster_of;    // per alias, its cluster's index.
+  std::vector<bool> holds_truth;  // per cluster: a member within same_pose_* of the truth.
+  int far_clusters = 0;           // clusters that do not hold the truth.
+  double spread_m = 0.0;          // largest distance of an alias from the truth.
   bool ambiguous() const { return far_clusters > 0; }
 };
 
 // One step of a trajectory's ambiguity (AmbiguityOracle::AlongPath).
 struct PathAmbiguity {
   int single_frame_far_clusters = 0;  // this frame alone: AliasSet::far_clusters.
-  // Far aliases whose rigid motion of the whole path so far (A T_k^-1 applied to every earlier
-  // true pose) matches every earlier observation too: the world still cannot tell them apart.
+  // Far clusters the path so far cannot rule out (AmbiguityOracle::AlongPath): the world still
+  // cannot tell them from the truth.
   int history_far_clusters = 0;
   std::vector<Pose2> far_aliases;      // the far clusters' representatives, this frame alone.
   std::vector<Pose2> history_aliases;  // those of them consistent with the history.
