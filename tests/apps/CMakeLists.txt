@@ -5,6 +5,6 @@ semloc_add_test(apps_test
   LIBS semloc::cli semloc::recognition semloc::core)
 # Every subcommand end to end (renders).
 semloc_add_test(apps_gl_test
-  SOURCES cli_test.cpp
+  SOURCES cli_test.cpp stress_cli_test.cpp
   LIBS semloc::cli semloc::core
   LABELS gl)
