@@ -278,6 +278,21 @@ StressSummary MergeShards(const std::vector<fs::path>& shards, const fs::path& o
   std::vector<ResultRow> rows;
   double wall_s = 0.0;
   for (const fs::path& dir : shards) {
+    std::error_code same_error;
+    if (fs::exists(out, same_error) && fs::equivalent(dir, out, same_error)) {
+      throw InputError(Problem{.key = "--out",
+                               .value = out.string(),
+                               .expected = "expected a folder other than the shards'"});
+    }
+  }
+  // A previous report in `out` must not mix with this one (its failures, above all).
+  std::error_code clear_error;
+  for (const char* stale : {"failures", "aliases", "sweeps"})
+    fs::remove_all(out / stale, clear_error);
+  for (const char* stale : {"results.csv", "summary.json", "junit.xml"}) {
+    fs::remove(out / stale, clear_error);
+  }
+  for (const fs::path& dir : shards) {
     const fs::path file = dir / "shard.json";
     ordered_json shard;
     try {
