@@ -208,6 +208,12 @@ std::string DatasetMetaToJson(const DatasetMeta& meta) {
            {"sigma_v", meta.odometry.sigma_v_mps},
            {"sigma_w_deg", Deg6(meta.odometry.sigma_w_radps)}}},
          {"degradation", degradation}};
+  // Odometer faults only when set, so datasets without them keep their bytes.
+  if (meta.odometry.slip != 0.0) j["odometry"]["slip"] = meta.odometry.slip;
+  if (meta.odometry.bias_w_radps != 0.0) {
+    j["odometry"]["bias_w_deg"] = Deg6(meta.odometry.bias_w_radps);
+  }
+  if (meta.odometry.dropout != 0.0) j["odometry"]["dropout"] = meta.odometry.dropout;
   if (meta.camera_sensor) {
     Json camera = internal::CameraSensorToJson(*meta.camera_sensor);
     camera["laser_depth"] = meta.camera_laser_depth;

@@ -118,7 +118,10 @@ DatasetMeta ReadMetaJson(const fs::path& dir) {
     const nlohmann::json& o = j.at("odometry");
     meta.odometry = OdometryModel{.rate_hz = o.at("rate_hz").get<double>(),
                                   .sigma_v_mps = o.at("sigma_v").get<double>(),
-                                  .sigma_w_radps = DegToRad(o.at("sigma_w_deg").get<double>())};
+                                  .sigma_w_radps = DegToRad(o.at("sigma_w_deg").get<double>()),
+                                  .slip = o.value("slip", 0.0),
+                                  .bias_w_radps = DegToRad(o.value("bias_w_deg", 0.0)),
+                                  .dropout = o.value("dropout", 0.0)};
     for (const auto& [name, value] : j.at("degradation").items()) {
       meta.degradation.emplace_back(name, value.get<double>());
     }

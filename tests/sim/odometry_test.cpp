@@ -190,4 +190,34 @@ TEST(Odometry, StationDriftGrowsWithTheNoiseAsTheModelPredicts) {
 }
 
 }  // namespace
+// The faults: slip scales every speed, the bias adds to every turn rate, dropout zeroes that
+// share of the readings, and turning them on leaves the noise of the readings as it was.
+TEST(Odometry, FaultsScaleBiasAndDropReadings) {
+  std::vector<OdometrySample> truth;
+  for (int i = 0; i < 2001; ++i) truth.push_back({.timestamp = 0.1 * i, .v = 1.0, .w = 0.1});
+  std::mt19937_64 clean_rng(3), faulty_rng(3);
+  const OdometryModel clean{.sigma_v_mps = 0.0, .sigma_w_radps = 0.0};
+  OdometryModel faulty = clean;
+  faulty.slip = 0.1;
+  faulty.bias_w_radps = DegToRad(2.0);
+  const std::vector<OdometrySample> scaled = MeasureOdometry(truth, faulty, faulty_rng);
+  for (std::size_t i = 1; i < scaled.size(); ++i) {
+    EXPECT_DOUBLE_EQ(scaled[i].v, 1.1);
+    EXPECT_DOUBLE_EQ(scaled[i].w, 0.1 + DegToRad(2.0));
+  }
+  faulty.dropout = 0.2;
+  std::mt19937_64 drop_rng(3);
+  const std::vector<OdometrySample> dropped = MeasureOdometry(truth, faulty, drop_rng);
+  int lost = 0;
+  for (std::size_t i = 1; i < dropped.size(); ++i) lost += dropped[i].v == 0.0;
+  EXPECT_NEAR(lost / 2000.0, 0.2, 0.03);
+  EXPECT_EQ(MeasureOdometry(truth, clean, clean_rng)[5].v, 1.0);
+  OdometryModel bad;
+  bad.slip = 1.0;
+  bad.dropout = -0.1;
+  EXPECT_THAT(bad.Validate(),
+              ::testing::HasSubstr("OdometryModel.slip = 1: must be a number in [0, 1)"));
+  EXPECT_THAT(bad.Validate(), ::testing::HasSubstr("OdometryModel.dropout = -0.1"));
+}
+
 }  // namespace semloc::sim
