@@ -29,6 +29,7 @@ add_library(semloc_core
   validation.cpp validation.h
   robot_model.cpp robot_model.h
   scene_representation.cpp scene_representation.h
+  text_file.cpp text_file.h
 )
 add_library(semloc::core ALIAS semloc_core)
 target_include_directories(semloc_core PUBLIC ${SEMLOC_SOURCE_DIR})

@@ -16,6 +16,7 @@
 #include "core/internal/camera_json.h"
 #include "core/internal/dataset_json.h"
 #include "core/pcd_io.h"
+#include "core/text_file.h"
 
 namespace semloc {
 namespace {
@@ -25,7 +26,6 @@ using internal::Deg6;
 using internal::Fixed;
 using internal::Json;
 using internal::ModelToJson;
-using internal::WriteText;
 
 std::string Describe(const PanoramaCamera& camera) {
   return std::to_string(camera.width) + "x" + std::to_string(camera.height);
@@ -48,7 +48,7 @@ void WriteCameraFiles(const fs::path& dir, const std::vector<std::string>& files
   WriteRangeTiff(dir / files[first + 1], c.image.range);
   WriteU16Png(dir / files[first + 2], c.image.class_id);
   WriteU16Png(dir / files[first + 3], c.image.instance_id);
-  WriteText(dir / files[first + 4], CameraAnnotationsToJson(c.annotations));
+  WriteTextFile(dir / files[first + 4], CameraAnnotationsToJson(c.annotations));
   if (meta.camera_laser_depth) {
     if (c.laser_depth_m.width != camera.width || c.laser_depth_m.height != camera.height) {
       throw InputError(at + " has no laser depth of the camera's size; meta.json lists one");
@@ -232,10 +232,10 @@ void WriteDatasetCommonFiles(const fs::path& dir, const DatasetMeta& meta,
                      " ground-truth poses for " + std::to_string(meta.num_frames) + " frames");
   }
   fs::create_directories(dir);
-  WriteText(dir / "scene.yaml", scene_yaml);
-  WriteText(dir / "map.json", ObjectMapToJson(map));
-  WriteText(dir / "groundtruth.txt", GroundTruthToTum(ground_truth, meta.camera_height));
-  WriteText(dir / "odometry.txt", OdometryToText(odometry));
+  WriteTextFile(dir / "scene.yaml", scene_yaml);
+  WriteTextFile(dir / "map.json", ObjectMapToJson(map));
+  WriteTextFile(dir / "groundtruth.txt", GroundTruthToTum(ground_truth, meta.camera_height));
+  WriteTextFile(dir / "odometry.txt", OdometryToText(odometry));
 }
 
 void WriteDatasetFrame(const fs::path& dir, const DatasetMeta& meta, const Frame& frame) {
@@ -256,7 +256,7 @@ void WriteDatasetFrame(const fs::path& dir, const DatasetMeta& meta, const Frame
   WriteRangeTiff(dir / files[1], frame.panorama.range);
   WriteU16Png(dir / files[2], frame.panorama.class_id);
   WriteU16Png(dir / files[3], frame.panorama.instance_id);
-  WriteText(dir / files[4], AnnotationsToJson(frame.annotations));
+  WriteTextFile(dir / files[4], AnnotationsToJson(frame.annotations));
   for (size_t i = 0; i < frame.scans.size(); ++i)
     WriteLaserScanPcd(dir / files[5 + i], frame.scans[i]);
   if (meta.camera_sensor) WriteCameraFiles(dir, files, 5 + frame.scans.size(), meta, frame);
@@ -265,7 +265,7 @@ void WriteDatasetFrame(const fs::path& dir, const DatasetMeta& meta, const Frame
 void WriteDatasetMeta(const fs::path& dir, const DatasetMeta& meta) {
   ThrowIfInvalid(meta.Validate());
   fs::create_directories(dir);
-  WriteText(dir / "meta.json", DatasetMetaToJson(meta));
+  WriteTextFile(dir / "meta.json", DatasetMetaToJson(meta));
 }
 
 }  // namespace semloc

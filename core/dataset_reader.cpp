@@ -10,6 +10,7 @@
 #include "core/internal/camera_json.h"
 #include "core/internal/dataset_json.h"
 #include "core/pcd_io.h"
+#include "core/text_file.h"
 
 namespace semloc {
 namespace {
@@ -17,7 +18,6 @@ namespace {
 namespace fs = std::filesystem;
 using internal::CameraSensorFromJson;
 using internal::ModelFromJson;
-using internal::ReadText;
 
 // Parses whitespace-separated numbers of one line; false if the count differs or a token is
 // not a finite number.
@@ -91,7 +91,7 @@ DatasetMeta ReadMetaJson(const fs::path& dir) {
   }
   DatasetMeta meta;
   try {
-    const nlohmann::json j = nlohmann::json::parse(ReadText(meta_file));
+    const nlohmann::json j = nlohmann::json::parse(ReadTextFile(meta_file));
     const std::string format = j.at("format").get<std::string>();
     if (format != kDatasetFormat) {
       throw InputError(Problem{.file = meta_file.string(),
@@ -145,7 +145,7 @@ ObjectMap ReadMapJson(const fs::path& dir) {
   ObjectMap map;
   const fs::path map_file = dir / "map.json";
   try {
-    const nlohmann::json j = nlohmann::json::parse(ReadText(map_file));
+    const nlohmann::json j = nlohmann::json::parse(ReadTextFile(map_file));
     map.class_names = j.at("classes").get<std::vector<std::string>>();
     for (const nlohmann::json& l : j.at("landmarks")) {
       const std::string name = l.at("class").get<std::string>();
@@ -185,7 +185,7 @@ std::vector<StampedPose> ReadGroundTruth(const fs::path& dir, int num_frames) {
   std::vector<StampedPose> ground_truth;
   const fs::path gt_file = dir / "groundtruth.txt";
   std::vector<double> v;
-  for (const auto& [number, line] : DataLines(ReadText(gt_file))) {
+  for (const auto& [number, line] : DataLines(ReadTextFile(gt_file))) {
     if (!ParseNumbers(line, 8, v)) {
       throw InputError(Problem{.file = gt_file.string(),
                                .line = number,
@@ -217,7 +217,7 @@ std::vector<OdometrySample> ReadOdometry(const fs::path& dir) {
   std::vector<OdometrySample> odometry;
   std::vector<double> v;
   const fs::path odo_file = dir / "odometry.txt";
-  for (const auto& [number, line] : DataLines(ReadText(odo_file))) {
+  for (const auto& [number, line] : DataLines(ReadTextFile(odo_file))) {
     if (!ParseNumbers(line, 3, v)) {
       throw InputError(Problem{.file = odo_file.string(),
                                .line = number,
@@ -314,7 +314,8 @@ Frame DatasetReader::ReadFrame(int index) const {
   CheckImageSize(frame.panorama.class_id, meta_.camera, dir_ / files[2]);
   frame.panorama.instance_id = ReadU16Png(dir_ / files[3]);
   CheckImageSize(frame.panorama.instance_id, meta_.camera, dir_ / files[3]);
-  frame.annotations = AnnotationsFromJson(ReadText(dir_ / files[4]), (dir_ / files[4]).string());
+  frame.annotations =
+      AnnotationsFromJson(ReadTextFile(dir_ / files[4]), (dir_ / files[4]).string());
   for (size_t i = 0; i < meta_.lasers.size(); ++i) {
     frame.scans.push_back(ReadLaserScanPcd(dir_ / files[5 + i]));
   }
@@ -332,7 +333,7 @@ Frame DatasetReader::ReadFrame(int index) const {
     c.image.instance_id = ReadU16Png(dir_ / files[first + 3]);
     CheckCameraImageSize(c.image.instance_id, camera, dir_ / files[first + 3]);
     const fs::path annotations = dir_ / files[first + 4];
-    c.annotations = CameraAnnotationsFromJson(ReadText(annotations), annotations.string());
+    c.annotations = CameraAnnotationsFromJson(ReadTextFile(annotations), annotations.string());
     c.image.T_world_camera = CameraPoseInWorld(frame.T_world_robot, *meta_.camera_sensor);
     if (meta_.camera_laser_depth) {
       c.laser_depth_m = ReadRangeTiff(dir_ / files[first + 5]);

@@ -9,6 +9,7 @@
 #include "core/angles.h"
 #include "core/dataset.h"
 #include "core/error.h"
+#include "core/text_file.h"
 #include "harness/report.h"
 
 namespace semloc::harness {
@@ -30,12 +31,6 @@ std::string JsonString(const std::string& text) {
     out += c;
   }
   return out + "\"";
-}
-
-void WriteTextFile(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  if (!out) throw std::runtime_error("cannot write " + path.string());
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include "core/annotations.h"
 #include "core/error.h"
 #include "core/image_io.h"
+#include "core/text_file.h"
 #include "harness/scene_file.h"
 #include "sim/simulator.h"
 
@@ -36,12 +37,6 @@ void WriteAtomically(const fs::path& path, WriteFn write) {
   const fs::path temporary = path.parent_path() / (".tmp." + path.filename().string());
   write(temporary);
   fs::rename(temporary, path);
-}
-
-void WriteText(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  if (!out) throw std::runtime_error("cannot write " + path.string());
 }
 
 }  // namespace
@@ -90,8 +85,9 @@ RenderJobSummary RunRenderJob(const RenderJobOptions& options) {
                   [&](const fs::path& p) { WriteU16Png(p, frame.panorama.class_id); });
   WriteAtomically(dir / "instance.png",
                   [&](const fs::path& p) { WriteU16Png(p, frame.panorama.instance_id); });
-  WriteAtomically(dir / "annotations.json",
-                  [&](const fs::path& p) { WriteText(p, AnnotationsToJson(frame.annotations)); });
+  WriteAtomically(dir / "annotations.json", [&](const fs::path& p) {
+    WriteTextFile(p, AnnotationsToJson(frame.annotations));
+  });
 
   summary.landmarks = static_cast<int>(frame.annotations.landmarks.size());
   for (const auto& l : frame.annotations.landmarks) {

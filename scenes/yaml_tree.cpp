@@ -158,42 +158,71 @@ fs::path Identity(const fs::path& path) {
   return error ? path.lexically_normal() : canonical;
 }
 
+// The YAML map in `path` (shown as `display`), or nullopt with a problem: `unreadable` when the
+// file cannot be read, the parser's message for bad YAML, `not_a_map` for another top level.
+std::optional<YAML::Node> ReadYamlMap(const fs::path& path, const std::string& display,
+                                      const std::string& unreadable, const std::string& not_a_map,
+                                      std::vector<Problem>& problems) {
+  std::ifstream in(path, std::ios::binary);
+  std::error_code error;
+  if (!in || !fs::is_regular_file(path, error)) {
+    problems.push_back(Problem{.file = display, .expected = unreadable});
+    return std::nullopt;
+  }
+  std::stringstream text;
+  text << in.rdbuf();
+  YAML::Node document;
+  try {
+    document = YAML::Load(text.str());
+  } catch (const YAML::Exception& e) {
+    problems.push_back(Problem{.file = display,
+                               .line = e.mark.is_null() ? 0 : e.mark.line + 1,
+                               .expected = "invalid YAML: " + e.msg});
+    return std::nullopt;
+  }
+  if (!document.IsMap()) {
+    problems.push_back(
+        Problem{.file = display,
+                .line = document.IsDefined() && !document.IsNull() ? LineOf(document) : 0,
+                .expected = not_a_map});
+    return std::nullopt;
+  }
+  return document;
+}
+
+// Takes the `format` entry out of `tree`, reporting it missing or other than `format`.
+void CheckFormat(TreeNode& tree, const std::string& display, const std::string& format,
+                 std::vector<Problem>& problems) {
+  std::optional<TreeNode::Entry> declared = TakeEntry(tree, "format");
+  if (!declared) {
+    problems.push_back(Problem{.file = display,
+                               .line = tree.source.line,
+                               .key = "format",
+                               .expected = "missing; expected " + format});
+  } else if (!declared->value.IsScalar() || declared->value.text != format) {
+    problems.push_back(Problem{.file = display,
+                               .line = declared->value.source.line,
+                               .key = "format",
+                               .value = declared->value.FlowText(),
+                               .expected = "expected " + format});
+  }
+}
+
 class SceneTreeLoader {
  public:
   explicit SceneTreeLoader(std::vector<Problem>& problems) : problems_(problems) {}
 
   // Loads `absolute` (shown as `display`) with its includes; nullopt if nothing usable.
   std::optional<TreeNode> Load(const fs::path& absolute, const std::string& display) {
-    std::ifstream in(absolute, std::ios::binary);
-    std::error_code error;
-    if (!in || !fs::is_regular_file(absolute, error)) {
-      problems_.push_back(Problem{.file = display, .expected = "cannot read scene file"});
-      return std::nullopt;
-    }
-    std::stringstream text;
-    text << in.rdbuf();
-
-    YAML::Node document;
-    try {
-      document = YAML::Load(text.str());
-    } catch (const YAML::Exception& e) {
-      problems_.push_back(Problem{.file = display,
-                                  .line = e.mark.is_null() ? 0 : e.mark.line + 1,
-                                  .expected = "invalid YAML: " + e.msg});
-      return std::nullopt;
-    }
-    if (!document.IsMap()) {
-      problems_.push_back(Problem{
-          .file = display,
-          .line = document.IsDefined() && !document.IsNull() ? LineOf(document) : 0,
-          .expected =
-              std::string("expected a map of scene keys starting with format: ") + kSceneFormat});
-      return std::nullopt;
-    }
+    const std::optional<YAML::Node> document = ReadYamlMap(
+        absolute, display, "cannot read scene file",
+        std::string("expected a map of scene keys starting with format: ") + kSceneFormat,
+        problems_);
+    if (!document) return std::nullopt;
 
     const FileContext file{display, absolute.parent_path()};
-    TreeNode own = Convert(document, file, "", problems_);
-    CheckFormat(own, display);
+    TreeNode own = Convert(*document, file, "", problems_);
+    CheckFormat(own, display, kSceneFormat, problems_);
 
     chain_.push_back({Identity(absolute), display});
     std::optional<TreeNode> merged;
@@ -220,22 +249,6 @@ class SceneTreeLoader {
     fs::path identity;
     std::string display;
   };
-
-  void CheckFormat(TreeNode& own, const std::string& display) {
-    std::optional<TreeNode::Entry> format = TakeEntry(own, "format");
-    if (!format) {
-      problems_.push_back(Problem{.file = display,
-                                  .line = own.source.line,
-                                  .key = "format",
-                                  .expected = std::string("missing; expected ") + kSceneFormat});
-    } else if (!format->value.IsScalar() || format->value.text != kSceneFormat) {
-      problems_.push_back(Problem{.file = display,
-                                  .line = format->value.source.line,
-                                  .key = "format",
-                                  .value = format->value.FlowText(),
-                                  .expected = std::string("expected ") + kSceneFormat});
-    }
-  }
 
   // The file names of an `include` value (one name or a list of names); reports other shapes.
   std::vector<const TreeNode*> IncludeItems(const TreeNode& value) {
@@ -325,45 +338,14 @@ std::optional<TreeNode> LoadSceneTree(const fs::path& path, std::vector<Problem>
 std::optional<TreeNode> LoadYamlFile(const fs::path& path, const std::string& format,
                                      std::vector<Problem>& problems) {
   const std::string display = path.string();
-  std::ifstream in(path, std::ios::binary);
+  const std::optional<YAML::Node> document =
+      ReadYamlMap(path, display, "cannot read file",
+                  "expected a map starting with format: " + format, problems);
+  if (!document) return std::nullopt;
   std::error_code error;
-  if (!in || !fs::is_regular_file(path, error)) {
-    problems.push_back(Problem{.file = display, .expected = "cannot read file"});
-    return std::nullopt;
-  }
-  std::stringstream text;
-  text << in.rdbuf();
-  YAML::Node document;
-  try {
-    document = YAML::Load(text.str());
-  } catch (const YAML::Exception& e) {
-    problems.push_back(Problem{.file = display,
-                               .line = e.mark.is_null() ? 0 : e.mark.line + 1,
-                               .expected = "invalid YAML: " + e.msg});
-    return std::nullopt;
-  }
-  if (!document.IsMap()) {
-    problems.push_back(
-        Problem{.file = display,
-                .line = document.IsDefined() && !document.IsNull() ? LineOf(document) : 0,
-                .expected = "expected a map starting with format: " + format});
-    return std::nullopt;
-  }
   const fs::path absolute = fs::absolute(path, error).lexically_normal();
-  TreeNode tree = Convert(document, FileContext{display, absolute.parent_path()}, "", problems);
-  std::optional<TreeNode::Entry> declared = TakeEntry(tree, "format");
-  if (!declared) {
-    problems.push_back(Problem{.file = display,
-                               .line = tree.source.line,
-                               .key = "format",
-                               .expected = "missing; expected " + format});
-  } else if (!declared->value.IsScalar() || declared->value.text != format) {
-    problems.push_back(Problem{.file = display,
-                               .line = declared->value.source.line,
-                               .key = "format",
-                               .value = declared->value.FlowText(),
-                               .expected = "expected " + format});
-  }
+  TreeNode tree = Convert(*document, FileContext{display, absolute.parent_path()}, "", problems);
+  CheckFormat(tree, display, format, problems);
   return tree;
 }
 

@@ -278,11 +278,8 @@ FoundFailure WriteAndConfirm(CaseProbe& probe, const std::vector<double>& found,
   FoundFailure failure{.found = found, .shrunk = shrunk};
   const RunSpec spec = probe.Spec(shrunk);
   failure.row = probe.Evaluate(shrunk, &dir);
-  failure.dir = dir / (std::to_string(spec.index) + "_" + failure.row.detector);
-  std::ifstream script(failure.dir / "rerun.sh");
-  for (std::string line; std::getline(script, line);) {
-    if (!line.empty() && line[0] != '#') failure.rerun = line.substr(0, line.rfind(" \"$@\""));
-  }
+  failure.dir = FailureDir(dir, spec.index, failure.row.detector);
+  failure.rerun = ReadRerunCommand(failure.dir);
   if (!failure.row.succeeded) {
     const fs::path map_scene = failure.dir / "map_scene.yaml";
     const bool mismatch = fs::exists(map_scene);

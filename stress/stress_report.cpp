@@ -9,8 +9,10 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/text_file.h"
 #include "stress/internal/pictures.h"
 #include "stress/run_metrics.h"
+#include "stress/stress_runner.h"
 
 namespace semloc::stress {
 namespace {
@@ -49,18 +51,6 @@ std::string XmlEscape(const std::string& text) {
   return out;
 }
 
-void WriteText(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  out.close();
-  if (!out) throw std::runtime_error("cannot write " + path.string());
-}
-
-std::string ReadText(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
 ordered_json Maybe(const std::optional<double>& v) {
   return v ? ordered_json(std::round(*v * 1e4) / 1e4) : ordered_json(nullptr);
 }
@@ -83,17 +73,6 @@ std::vector<std::string> SweptNames(const SuiteCase& c) {
     }
   }
   return names;
-}
-
-std::string RerunOf(const fs::path& out, const ResultRow& row) {
-  const fs::path script =
-      out / "failures" / (std::to_string(row.run) + "_" + row.detector) / "rerun.sh";
-  std::istringstream lines(ReadText(script));
-  std::string line, command;
-  while (std::getline(lines, line)) {
-    if (!line.empty() && line[0] != '#') command = line.substr(0, line.rfind(" \"$@\""));
-  }
-  return command.empty() ? "" : command;
 }
 
 }  // namespace
@@ -228,7 +207,7 @@ StressSummary WriteStressReport(const Suite& suite, const std::vector<ResultRow>
             r.succeeded) {
           continue;
         }
-        const std::string rerun = RerunOf(out, r);
+        const std::string rerun = ReadRerunCommand(FailureDir(out / "failures", r.run, r.detector));
         if (!rerun.empty()) detail += "rerun (" + r.outcome + "): " + rerun + "\n";
       }
       std::string first_line = measured.substr(0, measured.find('\n'));
@@ -244,7 +223,7 @@ StressSummary WriteStressReport(const Suite& suite, const std::vector<ResultRow>
         << "  <testsuite name=\"" << XmlEscape(suite.name) << "\" tests=\"" << summary.groups.size()
         << "\" failures=\"" << failures << "\" errors=\"0\">\n"
         << cases_xml.str() << "  </testsuite>\n</testsuites>\n";
-  WriteText(out / "junit.xml", junit.str());
+  WriteTextFile(out / "junit.xml", junit.str());
 
   // Pictures against every swept parameter.
   for (const SuiteCase& c : suite.cases) {
@@ -265,7 +244,7 @@ StressSummary WriteStressReport(const Suite& suite, const std::vector<ResultRow>
                        {"passed", summary.passed()},
                        {"wall_s", std::round(wall_s * 10.0) / 10.0},
                        {"seed_groups", groups}};
-  WriteText(out / "summary.json", json.dump(1) + "\n");
+  WriteTextFile(out / "summary.json", json.dump(1) + "\n");
   return summary;
 }
 
@@ -296,7 +275,7 @@ StressSummary MergeShards(const std::vector<fs::path>& shards, const fs::path& o
     const fs::path file = dir / "shard.json";
     ordered_json shard;
     try {
-      shard = ordered_json::parse(ReadText(file));
+      shard = ordered_json::parse(ReadTextFile(file));
     } catch (const std::exception&) {
       throw InputError(Problem{.file = file.string(),
                                .expected = "expected a shard.json written by semloc stress"});
@@ -345,7 +324,7 @@ StressSummary MergeShards(const std::vector<fs::path>& shards, const fs::path& o
                              .value = std::to_string(seen.size()) + " of " + std::to_string(*count),
                              .expected = "expected every shard; missing " + missing});
   }
-  if (ReadText(*suite_path) != *suite_text) {
+  if (ReadTextFile(*suite_path) != *suite_text) {
     throw InputError(
         Problem{.file = *suite_path,
                 .expected = "expected the suite file as the shards ran it (it changed since)"});

@@ -10,6 +10,7 @@
 
 #include "core/angles.h"
 #include "core/error.h"
+#include "core/text_file.h"
 #include "harness/closed_loop.h"
 #include "harness/floor_plan_builder.h"
 #include "harness/report.h"
@@ -24,13 +25,6 @@ namespace semloc::stress {
 namespace {
 
 namespace fs = std::filesystem;
-
-void WriteText(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  out.close();
-  if (!out) throw std::runtime_error("cannot write " + path.string());
-}
 
 // Oracles by the map scene they were built for: the runs of a case and its seeds share them.
 class OracleCache {
@@ -159,15 +153,15 @@ void WriteFailure(const fs::path& dir, const SuiteCase& c, const RunSpec& run,
                   const ResultRow& row, const PathAmbiguitySummary& oracle,
                   const RunAmbiguityMetrics& metrics) {
   fs::create_directories(dir);
-  WriteText(dir / "ambiguity.csv", AmbiguityCsv(result.runs[d], metrics));
-  WriteText(dir / "scene.yaml", scenes::SceneToYaml(t.world));
+  WriteTextFile(dir / "ambiguity.csv", AmbiguityCsv(result.runs[d], metrics));
+  WriteTextFile(dir / "scene.yaml", scenes::SceneToYaml(t.world));
   const fs::path map_file = dir / "map_scene.yaml";
-  if (t.mismatch) WriteText(map_file, scenes::SceneToYaml(t.map));
+  if (t.mismatch) WriteTextFile(map_file, scenes::SceneToYaml(t.map));
   const std::string command =
       RerunCommand(c, row, dir / "scene.yaml", t.mismatch ? &map_file : nullptr, run.calls);
-  WriteText(dir / "rerun.sh", "#!/bin/sh\n# " + row.case_name + " " + row.params + " seed " +
-                                  std::to_string(row.seed) + ": " + row.outcome + "\n" + command +
-                                  " \"$@\"\n");
+  WriteTextFile(dir / "rerun.sh", "#!/bin/sh\n# " + row.case_name + " " + row.params + " seed " +
+                                      std::to_string(row.seed) + ": " + row.outcome + "\n" +
+                                      command + " \"$@\"\n");
   fs::permissions(dir / "rerun.sh", fs::perms::owner_exec | fs::perms::group_exec,
                   fs::perm_options::add);
   harness::WriteReport(result, static_cast<int>(d), dir / "report");
@@ -192,6 +186,22 @@ ShardSpec ShardSpec::Parse(const std::string& text, const std::string& flag) {
 
 std::string ShardSpec::ToString() const {
   return std::to_string(index) + "/" + std::to_string(count);
+}
+
+fs::path FailureDir(const fs::path& failures, int run, const std::string& detector) {
+  return failures / (std::to_string(run) + "_" + detector);
+}
+
+std::string ReadRerunCommand(const fs::path& failure_dir) {
+  std::error_code error;
+  if (!fs::exists(failure_dir / "rerun.sh", error)) return "";
+  std::istringstream lines(ReadTextFile(failure_dir / "rerun.sh"));
+  std::string line, command;
+  while (std::getline(lines, line)) {
+    // The command line, without the "$@" that passes the script's own arguments on.
+    if (!line.empty() && line[0] != '#') command = line.substr(0, line.rfind(" \"$@\""));
+  }
+  return command;
 }
 
 std::string RerunCommand(const SuiteCase& c, const ResultRow& row, const fs::path& scene_file,
@@ -269,8 +279,8 @@ std::vector<ResultRow> SuiteRunner::RunTransformed(const RunSpec& run, const Tra
     const RunAmbiguityMetrics m = ComputeRunMetrics(result.runs[d], along);
     rows.push_back(MakeRow(suite_, c, run, t, result, d, m));
     if (failures && !rows.back().succeeded) {
-      WriteFailure(*failures / (std::to_string(run.index) + "_" + rows.back().detector), c, run, t,
-                   result, d, rows.back(), along, m);
+      WriteFailure(FailureDir(*failures, run.index, rows.back().detector), c, run, t, result, d,
+                   rows.back(), along, m);
     }
   }
   if (aliases) internal::WriteAliasMap(*aliases, result.floor_plan, result.map, path, along);
@@ -340,7 +350,7 @@ ShardResult RunShard(const Suite& suite, const fs::path& out, const StressRunOpt
       {"shard", options.shard.ToString()}, {"runs", mine.size()},
       {"suite_runs", all.size()},          {"wall_s", shard.wall_s},
       {"suite_text", suite.text}};
-  WriteText(out / "shard.json", json.dump(1) + "\n");
+  WriteTextFile(out / "shard.json", json.dump(1) + "\n");
   return shard;
 }
 

@@ -83,6 +83,12 @@ class SuiteRunner {
 ShardResult RunShard(const Suite& suite, const std::filesystem::path& out,
                      const StressRunOptions& options = {});
 
+// The folder of a failed row under `failures`: failures/RUN_DETECTOR.
+std::filesystem::path FailureDir(const std::filesystem::path& failures, int run,
+                                 const std::string& detector);
+// The `semloc run` command a failure folder's rerun.sh holds, or "" without one.
+std::string ReadRerunCommand(const std::filesystem::path& failure_dir);
+
 // The `semloc run` command line that repeats one run on written scene files (paths as given).
 std::string RerunCommand(const SuiteCase& c, const ResultRow& row,
                          const std::filesystem::path& scene_file,

@@ -106,6 +106,18 @@ class NearPathSampler {
   std::string what_;
 };
 
+// A distractor of `mesh` at a point of `sampler`, `z_m` up, turned at random (position drawn
+// first, then the yaw).
+scenes::Distractor PlacedNearPath(const scenes::MeshRef& mesh, const NearPathSampler& sampler,
+                                  double z_m, std::mt19937_64& rng) {
+  scenes::Distractor d;
+  d.mesh = mesh;
+  const Eigen::Vector2d p = sampler.Next(rng);
+  d.placement.xyz = Eigen::Vector3d(p.x(), p.y(), z_m);
+  d.placement.yaw = WrapAngle(2.0 * kPi * Uniform(rng));
+  return d;
+}
+
 void RequireCount(int count, const std::string& key) {
   if (count < 0) {
     throw InputError(
@@ -302,11 +314,7 @@ scenes::SceneDescription LookAlikes(const scenes::SceneDescription& scene,
   if (count == 0) return out;
   const NearPathSampler sampler(scene, near_path_m, "look_alikes");
   for (int i = 0; i < count; ++i) {
-    scenes::Distractor d;
-    d.mesh = found->mesh;
-    const Eigen::Vector2d p = sampler.Next(rng);
-    d.placement.xyz = Eigen::Vector3d(p.x(), p.y(), z);
-    d.placement.yaw = WrapAngle(2.0 * kPi * Uniform(rng));
+    scenes::Distractor d = PlacedNearPath(found->mesh, sampler, z, rng);
     d.variation.color_jitter = color_jitter;
     d.variation.seed = rng();
     out.distractors.push_back(d);
@@ -338,11 +346,7 @@ scenes::SceneDescription Crowd(const scenes::SceneDescription& scene, int count,
   if (count == 0) return out;
   const NearPathSampler sampler(scene, near_path_m, "crowd");
   for (int i = 0; i < count; ++i) {
-    scenes::Distractor d;
-    d.mesh = *person;
-    const Eigen::Vector2d p = sampler.Next(rng);
-    d.placement.xyz = Eigen::Vector3d(p.x(), p.y(), 0.0);
-    d.placement.yaw = WrapAngle(2.0 * kPi * Uniform(rng));
+    scenes::Distractor d = PlacedNearPath(*person, sampler, 0.0, rng);
     d.variation.texture_variant = static_cast<int>(rng() % 6);
     out.distractors.push_back(d);
   }

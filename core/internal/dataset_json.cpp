@@ -48,19 +48,6 @@ std::string Fixed(double value, int decimals) {
 
 double Deg6(double radians) { return std::round(RadToDeg(radians) * 1e6) / 1e6; }
 
-void WriteText(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  out.close();
-  if (!out) throw std::runtime_error("cannot write " + path.string());
-}
-
-std::string ReadText(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(Problem{.file = path.string(), .expected = "file not found"});
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
 Json ModelToJson(const PlanarLaserModel& m) {
   return Json{{"fov_deg", Deg6(m.fov)},           {"resolution_deg", Deg6(m.angular_resolution)},
               {"mount_height", m.mount_height_m}, {"scan_rate_hz", m.scan_rate_hz},

@@ -20,11 +20,6 @@ std::string Fixed(double value, int decimals);
 // -30 then reads back as the same double, and files carry no float noise.
 double Deg6(double radians);
 
-// Throws std::runtime_error if the file cannot be written.
-void WriteText(const std::filesystem::path& path, const std::string& text);
-// Throws InputError naming the file if it cannot be read.
-std::string ReadText(const std::filesystem::path& path);
-
 // Sensor models as JSON: the scene's keys (scenes/README.md), degrees where a person reads.
 Json ModelToJson(const PlanarLaserModel& m);
 Json ModelToJson(const SpinningLaserModel& m);

@@ -8,6 +8,8 @@
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
+#include "core/text_file.h"
+
 namespace semloc::harness::internal {
 namespace fs = std::filesystem;
 namespace {
@@ -17,12 +19,6 @@ std::string Fixed(double value, int digits = 4) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.*f", digits, value);
   return buffer;
-}
-
-void WriteText(const fs::path& path, const std::string& text) {
-  std::ofstream file(path, std::ios::binary);
-  file << text;
-  if (!file) throw std::runtime_error("cannot write " + path.string());
 }
 
 std::string MaxF1Csv(const MultimodalEvalSummary& summary) {
@@ -214,12 +210,12 @@ void PrepareMultimodalOutputs(const fs::path& out, const std::string& marker) {
 
 void WriteMultimodalOutputs(const fs::path& out, const MultimodalEvalSummary& summary,
                             const std::vector<std::vector<multimodal::PrCurve>>& curves) {
-  WriteText(out / "max_f1.csv", MaxF1Csv(summary));
-  WriteText(out / "max_f1_folds.csv", FoldsCsv(summary));
-  WriteText(out / "max_f1.md", MaxF1Markdown(summary));
-  WriteText(out / "pr.csv", PrCsv(summary, curves));
+  WriteTextFile(out / "max_f1.csv", MaxF1Csv(summary));
+  WriteTextFile(out / "max_f1_folds.csv", FoldsCsv(summary));
+  WriteTextFile(out / "max_f1.md", MaxF1Markdown(summary));
+  WriteTextFile(out / "pr.csv", PrCsv(summary, curves));
   WritePrPicture(out / "pr_curves.png", summary, curves);
-  WriteText(out / "summary.json", SummaryJson(summary));
+  WriteTextFile(out / "summary.json", SummaryJson(summary));
 }
 
 }  // namespace semloc::harness::internal

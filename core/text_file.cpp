@@ -1,0 +1,24 @@
+#include "core/text_file.h"
+
+#include <fstream>
+#include <iterator>
+#include <stdexcept>
+
+#include "core/error.h"
+
+namespace semloc {
+
+void WriteTextFile(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  out.close();
+  if (!out) throw std::runtime_error("cannot write " + path.string());
+}
+
+std::string ReadTextFile(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(Problem{.file = path.string(), .expected = "file not found"});
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+}  // namespace semloc
