@@ -327,7 +327,7 @@ ShardResult RunShard(const Suite& suite, const fs::path& out, const StressRunOpt
                   .key = "cases." + c.name,
                   .value = (run.label.empty() ? "" : run.label + " ") + "seed " +
                            std::to_string(run.seed) + " frame " + std::to_string(run.first_frame),
-                  .expected = "a run that can be set up; it could not:"}};
+                  .expected = "expected a run that can be set up; it could not:"}};
       problems.insert(problems.end(), e.problems().begin(), e.problems().end());
       throw InputError(std::move(problems));
     }

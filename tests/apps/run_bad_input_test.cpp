@@ -45,6 +45,24 @@ TEST(SemlocRunBadInput, APanoramaSizeWithADatasetExitsTwo) {
   EXPECT_THAT(r.err, HasSubstr("--width = 512: a replay's panoramas have the size"));
 }
 
+TEST(SemlocRunBadInput, AMapSceneWithADatasetAndAFullInitialResetExitTwo) {
+  const Result r = RunSemloc(
+      {"run", "--dataset", "/nonexistent", "--map-scene", kStation, "--initial-reset", "1"});
+  EXPECT_EQ(r.status, kExitBadInput);
+  EXPECT_THAT(r.err, HasSubstr("--map-scene = " + kStation +
+                               ": a replay localizes in its "
+                               "dataset's map"));
+  EXPECT_THAT(r.err, HasSubstr("--initial-reset = 1: must be in [0, 1)"));
+}
+
+TEST(SemlocRunBadInput, OracleFaultsOutOfRangeExitTwoNamingTheFlags) {
+  const Result r = RunSemloc({"run", kStation, "--detector", "oracle", "--oracle-miss", "1.5",
+                              "--oracle-confusion", "-1"});
+  EXPECT_EQ(r.status, kExitBadInput);
+  EXPECT_THAT(r.err, HasSubstr("--oracle-miss = 1.5"));
+  EXPECT_THAT(r.err, HasSubstr("--oracle-confusion = -1"));
+}
+
 TEST(SemlocRunBadInput, NegativeParticlesExitsTwo) {
   const Result r = RunSemloc({"run", "--detector", "oracle", "--particles=-5"});
   EXPECT_EQ(r.status, kExitBadInput);

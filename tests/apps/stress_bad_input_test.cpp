@@ -4,8 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "apps/cli.h"
+#include "stress/results_table.h"
 #include "tests/support/run_cli.h"
 #include "tests/support/scene_files.h"
 
@@ -73,11 +76,73 @@ TEST(StressBadInput, SearchingAnUnknownCaseOrSamplerExitsTwo) {
   EXPECT_THAT(r.err, HasSubstr("--sampler = grid: expected random, halton or cem"));
 }
 
-TEST(StressBadInput, SearchingACaseWithoutASweepExitsTwo) {
-  const auto r = RunSemloc({"stress", "search", kCiSuite, "--case", "kidnapped", "--budget", "0",
-                            "--out", (OutDir() / "s").string()});
+TEST(StressBadInput, SearchingWithAZeroBudgetExitsTwo) {
+  const auto r = RunSemloc({"stress", "search", kCiSuite, "--case", "station_removed", "--budget",
+                            "0", "--out", (OutDir() / "s").string()});
   EXPECT_EQ(r.status, cli::kExitBadInput);
   EXPECT_THAT(r.err, HasSubstr("--budget = 0: must be >= 1"));
+}
+
+TEST(StressBadInput, SearchingACaseWithoutASweepExitsTwo) {
+  const auto r = RunSemloc(
+      {"stress", "search", kCiSuite, "--case", "kidnapped", "--out", (OutDir() / "s").string()});
+  EXPECT_EQ(r.status, cli::kExitBadInput);
+  EXPECT_THAT(r.err, HasSubstr("cases.kidnapped.transforms: expected a swept numeric parameter"));
+}
+
+// A shard folder as RunShard leaves it, with no rows.
+void FakeShard(const std::filesystem::path& dir, const std::string& spec) {
+  std::filesystem::create_directories(dir);
+  std::ifstream suite(kCiSuite, std::ios::binary);
+  std::stringstream text;
+  text << suite.rdbuf();
+  std::string escaped;
+  for (char c : text.str()) {
+    if (c == '\n') {
+      escaped += "\\n";
+    } else if (c == '"' || c == '\\') {
+      escaped += std::string("\\") + c;
+    } else {
+      escaped += c;
+    }
+  }
+  std::ofstream(dir / "shard.json")
+      << "{\"format\": \"semloc-stress-shard/1\", \"suite\": \"" << kCiSuite << "\", \"shard\": \""
+      << spec << "\", \"wall_s\": 0, \"suite_text\": \"" << escaped << "\"}\n";
+  std::ofstream(dir / "results.csv") << stress::ResultsCsvHeader() << "\n";
+}
+
+TEST(StressBadInput, MergingWithAShardMissingExitsTwoNamingIt) {
+  FakeShard(OutDir() / "a", "1/2");
+  const auto r =
+      RunSemloc({"stress", "merge", (OutDir() / "a").string(), "--out", (OutDir() / "m").string()});
+  EXPECT_EQ(r.status, cli::kExitBadInput);
+  EXPECT_THAT(r.err, HasSubstr("shards = 1 of 2: expected every shard; missing 2"));
+  EXPECT_FALSE(std::filesystem::exists(OutDir() / "m" / "results.csv"));
+}
+
+TEST(StressBadInput, MergingIntoAShardsOwnFolderExitsTwoAndKeepsIt) {
+  FakeShard(OutDir() / "a", "1/1");
+  const auto r =
+      RunSemloc({"stress", "merge", (OutDir() / "a").string(), "--out", (OutDir() / "a").string()});
+  EXPECT_EQ(r.status, cli::kExitBadInput);
+  EXPECT_THAT(r.err, HasSubstr("expected a folder other than the shards'"));
+  EXPECT_TRUE(std::filesystem::exists(OutDir() / "a" / "shard.json"));
+}
+
+TEST(StressBadInput, ARunThatCannotBeSetUpExitsTwoNamingTheCaseAndLeavesNoResults) {
+  const auto suite = test_support::WriteTempFile(
+      "semloc_stress_bad_input_suites", "too_many.yaml",
+      "format: semloc-suite/1\nname: t\ncases:\n  - name: gone\n    scene: " +
+          std::string(SEMLOC_SOURCE_DIR) +
+          "/scenes/station.yaml\n    transforms:\n      - remove_landmarks: {count: 1000}\n");
+  std::filesystem::remove_all(OutDir());
+  const auto r = RunSemloc({"stress", suite.string(), "--out", OutDir().string()});
+  EXPECT_EQ(r.status, cli::kExitBadInput);
+  EXPECT_THAT(r.err, HasSubstr("cases.gone = seed 1 frame 0: expected a run that can be set up"));
+  EXPECT_THAT(r.err, HasSubstr("remove_landmarks.count = 1000: expected a count in [0, 26]"));
+  EXPECT_FALSE(std::filesystem::exists(OutDir() / "results.csv"));
+  EXPECT_FALSE(std::filesystem::exists(OutDir() / "junit.xml"));
 }
 
 }  // namespace stress_bad_input
