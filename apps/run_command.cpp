@@ -18,6 +18,7 @@ namespace fs = std::filesystem;
 // The options the flags set, by the names their Validate() uses.
 const std::map<std::string, std::string> kRunFlags = {
     {"ParticleFilterOptions.num_particles", "--particles"},
+    {"ParticleFilterOptions.initial_particles", "--initial-particles"},
     {"ClosedLoopOptions.num_steps", "--steps"},
     {"EpisodeOptions.num_steps", "--steps"},
     {"ClosedLoopOptions.first_frame", "--first-frame"},
@@ -56,6 +57,10 @@ class RunCommand : public Command {
     sub->add_option("--extractor", extractor_, "features: grif | sift, when training");
     sub->add_option("--localizer", localizer_, "pf | grid")->capture_default_str();
     sub->add_option("--particles", options_.particle_filter.num_particles, "particle filter size")
+        ->capture_default_str();
+    sub->add_option("--initial-particles", options_.particle_filter.initial_particles,
+                    "global localization's first cloud, resampled to --particles at the first "
+                    "update (0: --particles)")
         ->capture_default_str();
     sub->add_option("--steps", options_.num_steps, "perception updates (one per frame)")
         ->capture_default_str();

@@ -24,11 +24,6 @@ struct Desk {
   double yaw = 0.0;
 };
 
-bool IsSeed002Class(const std::string& name) {
-  return std::any_of(std::begin(kSeed002Classes), std::end(kSeed002Classes),
-                     [&](const char* c) { return name == c; });
-}
-
 int ClassId(const scenes::SceneDescription& scene, const std::string& name) {
   for (size_t c = 0; c < scene.classes.size(); ++c) {
     if (scene.classes[c].name == name) return static_cast<int>(c) + 1;
@@ -220,6 +215,11 @@ scenes::SceneDescription MakeOfficeClutterScene(const scenes::SceneDescription& 
     scene.objects[i].instance_id = static_cast<int>(i) + 1;
   }
   return scene;
+}
+
+bool IsSeed002Class(const std::string& class_name) {
+  return std::any_of(std::begin(kSeed002Classes), std::end(kSeed002Classes),
+                     [&](const char* c) { return class_name == c; });
 }
 
 }  // namespace semloc::harness

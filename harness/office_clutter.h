@@ -10,6 +10,8 @@ namespace semloc::harness {
 // Seed 002's six object classes, the ones the office clutter scenes place anew.
 inline constexpr const char* kSeed002Classes[] = {"mug",   "cup",         "monitor",
                                                   "clock", "door_handle", "ski_boot"};
+// Whether `class_name` is one of kSeed002Classes.
+bool IsSeed002Class(const std::string& class_name);
 
 // Options of MakeOfficeClutterScene.
 struct OfficeClutterOptions {

@@ -85,7 +85,7 @@ Eigen::Vector2d ParticleFilter::SamplePosition() {
 }
 
 void ParticleFilter::InitializeUniform() {
-  const int n = options_.num_particles;
+  const int n = std::max(options_.num_particles, options_.initial_particles);
   poses_.Resize(n);
   log_w_.assign(n, 0.0);
   uniform_pending_ = true;
@@ -249,8 +249,10 @@ ParticleFilterSummary ParticleFilter::Update(const std::vector<BearingHeatmap>& 
   summary.estimate = modes.estimate;
   summary.num_modes = modes.num_modes;
   summary.modes = std::move(modes.modes);
+  // A cloud larger than num_particles (ParticleFilterOptions::initial_particles) always comes
+  // down to it at its first update.
   if (summary.effective_sample_size < options_.resampling.ess_fraction * n ||
-      mcl_.WantsInjection(options_.num_particles)) {
+      mcl_.WantsInjection(options_.num_particles) || n > options_.num_particles) {
     ResampleWeights(w, sum, options_.num_particles, &heatmaps);
     summary.resampled = true;
     summary.num_injected = last_injected_;

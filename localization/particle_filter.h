@@ -50,14 +50,15 @@ struct ParticleFilterSummary {
 // Not thread-safe; every random draw comes from the generator passed in.
 class ParticleFilter {
  public:
-  // Starts with num_particles poses uniform over the free floor (the FloorPlan's free cells,
-  // else the bounding rectangle of the map's landmarks grown by 1 m) and uniform headings.
+  // Starts with InitializeUniform's cloud: poses uniform over the free floor (the FloorPlan's free
+  // cells, else the bounding rectangle of the map's landmarks grown by 1 m) and uniform headings.
   // Throws semloc::InputError listing every violation of options.Validate(), of
   // map.Validate(), or "ObjectMap: no landmarks: the particle filter needs at least one".
   ParticleFilter(const ParticleFilterOptions& options, const ObjectMap& map, std::mt19937_64 rng,
                  std::optional<FloorPlan> floor_plan = std::nullopt);
 
-  // Re-draws all particles uniformly (global localization), equal weights.
+  // Re-draws the cloud uniformly (global localization), equal weights: initial_particles of
+  // them when set (the next Update resamples them to num_particles), else num_particles.
   void InitializeUniform();
   // Re-draws all particles from N(pose, diag(sigma_xy_m^2, sigma_xy_m^2, sigma_yaw^2)).
   void InitializeGaussian(const Pose2& T_world_robot, double sigma_xy_m, double sigma_yaw);

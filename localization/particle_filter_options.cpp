@@ -133,6 +133,11 @@ std::string ParticleFilterOptions::Validate() const {
   if (num_particles <= 0) {
     out += p + ".num_particles = " + std::to_string(num_particles) + ": must be > 0\n";
   }
+  if (initial_particles != 0 && initial_particles < num_particles) {
+    out += p + ".initial_particles = " + std::to_string(initial_particles) +
+           ": must be 0 (num_particles) or >= num_particles (" + std::to_string(num_particles) +
+           ")\n";
+  }
   out += motion.Validate(p + ".motion");
   out += likelihood.Validate(p + ".likelihood");
   out += visibility.Validate(p + ".visibility");

@@ -168,6 +168,12 @@ struct PoseModeOptions {
 // Options for ParticleFilter.
 struct ParticleFilterOptions {
   int num_particles = 10000;  // seed 000 V-B; > 0. With KLD-sampling, the maximum.
+  // Global localization's cloud (beyond the paper): a uniform (re)initialization draws this
+  // many particles, which the first update weights and resamples down to num_particles, so the
+  // first observation is integrated over a denser cover of the floor (10,000 particles over the
+  // station's 3,600 m2 and 360 degrees leave about one within 1 m and 10 degrees of any pose).
+  // 0: num_particles; otherwise >= num_particles.
+  int initial_particles = 0;
   MotionNoiseOptions motion;
   LikelihoodOptions likelihood;
   VisibilityOptions visibility;

@@ -76,6 +76,12 @@ harness::ClosedLoopOptions LoopOptions(const SuiteCase& c, const RunSpec& run,
   o.particle_filter.num_particles = c.run.particles;
   if (c.run.injection) harness::SetInjection(o.particle_filter, *c.run.injection);
   if (c.run.initial_reset) o.particle_filter.sensor_reset.initial_share = *c.run.initial_reset;
+  if (c.run.initial_particles) o.particle_filter.initial_particles = *c.run.initial_particles;
+  if (c.run.gain) {
+    o.particle_filter.likelihood.gain = *c.run.gain;
+    o.image_likelihood_gain = *c.run.gain;
+  }
+  if (c.run.tempering) o.particle_filter.likelihood.tempering_exponent = *c.run.tempering;
   o.num_steps = c.run.steps;
   o.seed = run.seed;
   o.first_frame = run.first_frame;
@@ -213,6 +219,9 @@ std::string RerunCommand(const SuiteCase& c, const ResultRow& row, const fs::pat
   if (row.localizer == "pf") cmd << " --particles " << c.run.particles;
   if (c.run.injection) cmd << " --injection " << *c.run.injection;
   if (c.run.initial_reset) cmd << " --initial-reset " << *c.run.initial_reset;
+  if (c.run.initial_particles) cmd << " --initial-particles " << *c.run.initial_particles;
+  if (c.run.gain) cmd << " --gain " << *c.run.gain;
+  if (c.run.tempering) cmd << " --tempering " << *c.run.tempering;
   if (map_scene_file) cmd << " --map-scene '" << map_scene_file->string() << "'";
   for (const TransformCall& call : calls) {
     if (call.name == "kidnap") {

@@ -24,8 +24,9 @@ using scenes::TreeNode;
 const std::vector<std::string> kSuiteKeys = {"name", "cases"};
 const std::vector<std::string> kCaseKeys = {"name",  "scene",  "transforms", "run",
                                             "seeds", "oracle", "expect"};
-const std::vector<std::string> kRunKeys = {"detectors",    "localizer", "particles",    "steps",
-                                           "first_frames", "injection", "initial_reset"};
+const std::vector<std::string> kRunKeys = {
+    "detectors", "localizer",     "particles",         "steps", "first_frames",
+    "injection", "initial_reset", "initial_particles", "gain",  "tempering"};
 const std::vector<std::string> kSeedRangeKeys = {"first", "count"};
 const std::vector<std::string> kSweepKeys = {"from", "to", "step"};
 const std::vector<std::string> kOracleKeys = {"cell_m"};
@@ -72,7 +73,8 @@ class SuiteParser {
     for (const TreeNode& item : cases->items) {
       SuiteCase c;
       if (ParseCase(item, c)) {
-        if (!names.insert(c.name).second) {
+        // An invalid name was reported already and is left empty.
+        if (!c.name.empty() && !names.insert(c.name).second) {
           read_.Report(*item.Find("name"), "a case name not used before in the suite");
         }
         suite.cases.push_back(std::move(c));
@@ -326,6 +328,22 @@ class SuiteParser {
       } else if (v) {
         run.initial_reset = *v;
       }
+    }
+    if (const TreeNode* i = node.Find("initial_particles")) {
+      auto v = read_.Integer(*i, 1);
+      if (v && *v < run.particles) {
+        read_.Report(*i, "a particle count >= particles (" + std::to_string(run.particles) + ")");
+      } else if (v) {
+        run.initial_particles = static_cast<int>(*v);
+      }
+    }
+    if (const TreeNode* g = node.Find("gain")) {
+      auto v = read_.Number(*g, Bound::kPositive, "");
+      if (v) run.gain = *v;
+    }
+    if (const TreeNode* t = node.Find("tempering")) {
+      auto v = read_.Number(*t, Bound::kNonNegative, "");
+      if (v) run.tempering = *v;
     }
   }
 

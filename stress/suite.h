@@ -57,6 +57,14 @@ struct RunSettings {
   // The share of the first cloud drawn around the first panorama's grid modes
   // (localization::SensorResetOptions::initial_share); nullopt: the loop's.
   std::optional<double> initial_reset;
+  // Global localization's first cloud (localization::ParticleFilterOptions::initial_particles),
+  // >= particles; nullopt: the loop's.
+  std::optional<int> initial_particles;
+  // The particle filter's likelihood gain for every detector (semloc run --gain), > 0;
+  // nullopt: the loop's (1 for the oracle, 0.5 for the image detectors).
+  std::optional<double> gain;
+  // The likelihood's tempering exponent (semloc run --tempering), >= 0; nullopt: the loop's.
+  std::optional<double> tempering;
 };
 
 // What a seed group (one combination of the swept values, one detector, every seed and start

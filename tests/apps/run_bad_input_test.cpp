@@ -55,6 +55,14 @@ TEST(SemlocRunBadInput, AMapSceneWithADatasetAndAFullInitialResetExitTwo) {
   EXPECT_THAT(r.err, HasSubstr("--initial-reset = 1: must be in [0, 1)"));
 }
 
+TEST(SemlocRunBadInput, AFirstCloudSmallerThanTheFilterExitsTwo) {
+  const Result r = RunSemloc({"run", kStation, "--detector", "oracle", "--particles", "100",
+                              "--initial-particles", "5", "--steps", "1"});
+  EXPECT_EQ(r.status, kExitBadInput);
+  EXPECT_THAT(r.err, HasSubstr("--initial-particles = 5: must be 0 (num_particles) or >= "
+                               "num_particles (100)"));
+}
+
 TEST(SemlocRunBadInput, OracleFaultsOutOfRangeExitTwoNamingTheFlags) {
   const Result r = RunSemloc({"run", kStation, "--detector", "oracle", "--oracle-miss", "1.5",
                               "--oracle-confusion", "-1"});

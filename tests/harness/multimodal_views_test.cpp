@@ -6,6 +6,8 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <map>
+#include <string>
 
 namespace semloc::harness {
 namespace {
@@ -44,6 +46,45 @@ TEST(MultimodalViews, EachViewSeesASeed002ObjectWithLaserPoints) {
   GenerateMultimodalViews(office, options,
                           [&](const MultimodalView& view) { again = view.image.rgb.data; });
   EXPECT_EQ(again, first_rgb);
+}
+
+// Views are aimed class first, so every class a scene has is looked at, and the door handle
+// from close enough to span the 24 px the evaluation seeks.
+TEST(MultimodalViews, EveryClassIsAimedAtAndTheHandleFromClose) {
+  scenes::SceneDescription office =
+      scenes::LoadScene(std::filesystem::path(SEMLOC_SOURCE_DIR) / "scenes/office.yaml");
+  MultimodalViewOptions options;
+  options.scenes = 1;
+  options.views_per_scene = 18;
+  std::map<std::string, int> aimed;
+  int handle_views = 0, handle_boxes_24px = 0;
+  GenerateMultimodalViews(office, options, [&](const MultimodalView& view) {
+    ++aimed[view.target_class];
+    if (view.target_class != "door_handle") return;
+    ++handle_views;
+    for (const CameraLandmarkAnnotation& l : view.annotations.landmarks) {
+      if (l.instance_id != view.target_instance_id) continue;
+      const int smaller_side = std::min(l.box[2] - l.box[0], l.box[3] - l.box[1]) + 1;
+      handle_boxes_24px += smaller_side >= 24;
+    }
+  });
+  EXPECT_GE(aimed.size(), 5u);  // ski boots are 0..3 per scene; the other five always there.
+  for (const auto& [name, count] : aimed) EXPECT_GE(count, 1) << name;
+  ASSERT_GE(handle_views, 1);
+  EXPECT_EQ(handle_boxes_24px, handle_views);
+}
+
+TEST(MultimodalViews, RejectsAClassDistanceForAnUnknownClass) {
+  MultimodalViewOptions options;
+  options.class_distance_m["sofa"] = {1.0, 0.5};
+  const std::string v = options.Validate();
+  EXPECT_NE(v.find("MultimodalViewOptions.class_distance_m: key 'sofa': must be one of mug"),
+            std::string::npos)
+      << v;
+  EXPECT_NE(v.find("MultimodalViewOptions.class_distance_m.sofa.min_m = 1: must be > 0 and <= "
+                   "max_m (metres)"),
+            std::string::npos)
+      << v;
 }
 
 }  // namespace

@@ -370,6 +370,32 @@ TEST(ParticleFilterInitialReset, TheFirstUpdateStartsAtTheObservationsGridModes)
   EXPECT_GT(ComputePoseError(FirstUpdate(0.0).estimate, KidnapWorld{}.truth).position_m, 0.5);
 }
 
+// Global localization over a denser first cloud: 50,000 particles weighted by the first
+// observation, then resampled to the 1,000 the filter keeps, hold the truth that 1,000 uniform
+// particles miss (TheFirstUpdateStartsAtTheObservationsGridModes).
+TEST(ParticleFilterInitialParticles, TheFirstUpdateWeighsTheLargerCloudThenKeepsNumParticles) {
+  KidnapWorld world;
+  ParticleFilterOptions options;
+  options.num_particles = 1000;
+  options.initial_particles = 50000;
+  options.likelihood.gain = 3.0;
+  options.likelihood.tempering_exponent = 0.0;
+  ParticleFilter filter(options, world.map, std::mt19937_64{5}, FloorPlan({0, 0}, {10, 10}, 0.1));
+  EXPECT_EQ(filter.num_particles(), 50000);
+  std::vector<BearingHeatmap> heatmaps;
+  for (int c = 1; c <= 3; ++c) heatmaps.push_back(filter.ExpectedHeatmap(world.truth, c, 360));
+  const ParticleFilterSummary first = filter.Update(heatmaps);
+  EXPECT_TRUE(first.resampled);
+  EXPECT_EQ(first.num_particles, 1000);
+  EXPECT_EQ(filter.num_particles(), 1000);
+  const PoseError error = ComputePoseError(first.estimate, world.truth);
+  EXPECT_LT(error.position_m, 0.5);
+  EXPECT_LT(RadToDeg(error.heading), 5.0);
+  // A re-initialization draws the larger cloud again.
+  filter.InitializeUniform();
+  EXPECT_EQ(filter.num_particles(), 50000);
+}
+
 std::string ErrorOf(const ParticleFilterOptions& options, const ObjectMap& map) {
   try {
     ParticleFilter filter(options, map, std::mt19937_64{1});
@@ -387,6 +413,16 @@ TEST(ParticleFilterInput, RejectsZeroOrNegativeParticlesWithExactMessages) {
   EXPECT_EQ(ErrorOf(options, map), "ParticleFilterOptions.num_particles = 0: must be > 0");
   options.num_particles = -5;
   EXPECT_EQ(ErrorOf(options, map), "ParticleFilterOptions.num_particles = -5: must be > 0");
+}
+
+TEST(ParticleFilterInput, RejectsAFirstCloudSmallerThanNumParticles) {
+  const ObjectMap map = MapOf(1, {{1, {0, 0}}});
+  ParticleFilterOptions options;
+  options.num_particles = 1000;
+  options.initial_particles = 10;
+  EXPECT_EQ(ErrorOf(options, map),
+            "ParticleFilterOptions.initial_particles = 10: must be 0 (num_particles) or >= "
+            "num_particles (1000)");
 }
 
 TEST(ParticleFilterInput, RejectsNonPositiveSigmaAndListsEveryViolation) {

@@ -11,6 +11,7 @@ namespace semloc::stress {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 const std::string kStation = std::string(SEMLOC_SOURCE_DIR) + "/scenes/station.yaml";
 
@@ -134,6 +135,40 @@ TEST(Suite, RefusesRepeatedCaseNames) {
                                                 "  - {name: a, scene: " +
                                                 kStation + "}\n"));
   EXPECT_THAT(error, HasSubstr("twice.yaml:5: cases[1].name = a: expected a case name not used"));
+}
+
+TEST(Suite, ReportsAnInvalidCaseNameOnceNotAsARepeat) {
+  const std::string error = LoadError(Write("names.yaml",
+                                            "format: semloc-suite/1\nname: t\ncases:\n"
+                                            "  - {name: g0.3, scene: " +
+                                                kStation +
+                                                "}\n"
+                                                "  - {name: G1, scene: " +
+                                                kStation + "}\n"));
+  EXPECT_THAT(error, HasSubstr("cases[0].name = g0.3: expected a name of lower-case letters"));
+  EXPECT_THAT(error, HasSubstr("cases[1].name = G1: expected a name of lower-case letters"));
+  EXPECT_THAT(error, Not(HasSubstr("not used before")));
+}
+
+TEST(Suite, ReadsTheFilterSettingsAndRefusesASmallerFirstCloud) {
+  const Suite suite = LoadSuite(Write("filter.yaml",
+                                      "format: semloc-suite/1\nname: t\ncases:\n"
+                                      "  - name: a\n    scene: " +
+                                          kStation +
+                                          "\n    run: {particles: 1000, initial_particles: "
+                                          "50000, gain: 2, tempering: 0}\n"));
+  ASSERT_EQ(suite.cases.size(), 1u);
+  EXPECT_EQ(*suite.cases[0].run.initial_particles, 50000);
+  EXPECT_EQ(*suite.cases[0].run.gain, 2.0);
+  EXPECT_EQ(*suite.cases[0].run.tempering, 0.0);
+  const std::string error = LoadError(
+      Write("small.yaml",
+            "format: semloc-suite/1\nname: t\ncases:\n"
+            "  - name: a\n    scene: " +
+                kStation + "\n    run: {particles: 1000, initial_particles: 10, gain: 0}\n"));
+  EXPECT_THAT(error,
+              HasSubstr("initial_particles = 10: expected a particle count >= particles (1000)"));
+  EXPECT_THAT(error, HasSubstr("gain = 0: expected a number > 0"));
 }
 
 }  // namespace
