@@ -58,6 +58,9 @@ class RunCommand : public Command {
     sub->add_option("--localizer", localizer_, "pf | grid")->capture_default_str();
     sub->add_option("--particles", options_.particle_filter.num_particles, "particle filter size")
         ->capture_default_str();
+    sub->add_option("--initial-modes", initial_modes_,
+                    "with --initial-reset: grid (seed 001's grid localizer on the heatmaps' "
+                    "peaks) | likelihood (the filter's own weights on the same grid)");
     sub->add_option("--initial-particles", options_.particle_filter.initial_particles,
                     "global localization's first cloud, resampled to --particles at the first "
                     "update (0: --particles)")
@@ -207,6 +210,10 @@ class RunCommand : public Command {
       detection::ContrastStretch stretch;
       parse(detection::ParseContrastStretch, *soft_stretch_, "--soft-stretch", stretch);
     }
+    if (initial_modes_) {
+      parse(localization::ParseResetModes, *initial_modes_, "--initial-modes",
+            options_.particle_filter.sensor_reset.initial_modes);
+    }
     if (sigma_deg_) {
       if (!(*sigma_deg_ > 0.0 && std::isfinite(*sigma_deg_))) {
         problems.push_back({.key = "--sigma",
@@ -261,6 +268,7 @@ class RunCommand : public Command {
   std::optional<double> tempering_;
   std::optional<std::string> templates_;
   std::optional<std::string> soft_stretch_;
+  std::optional<std::string> initial_modes_;
   std::optional<double> soft_tophat_deg_;
   bool no_degrade_ = false;
   harness::ClosedLoopOptions options_;

@@ -9,6 +9,7 @@ add_library(semloc_localization
   internal/format.h
   internal/landmarks_by_class.h
   internal/likelihood.cpp internal/likelihood.h
+  internal/likelihood_modes.cpp internal/likelihood_modes.h
   internal/pose_arrays.h
   internal/resampling.cpp internal/resampling.h
   internal/sensor_reset.cpp internal/sensor_reset.h
@@ -30,6 +31,7 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
     internal/assignment.cpp
     internal/fast_likelihood.cpp
     internal/likelihood.cpp
+    internal/likelihood_modes.cpp
     internal/resampling.cpp
     internal/sensor_reset.cpp
     internal/visibility.cpp

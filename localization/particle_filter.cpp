@@ -8,6 +8,7 @@
 #include "core/angles.h"
 #include "core/error.h"
 #include "localization/internal/format.h"
+#include "localization/internal/likelihood_modes.h"
 
 namespace semloc::localization {
 namespace {
@@ -188,20 +189,28 @@ double ParticleFilter::ReferenceLogLikelihood(
 
 ParticleFilterSummary ParticleFilter::Update(const std::vector<BearingHeatmap>& heatmaps) {
   const Clock::time_point start = Clock::now();
+  const std::vector<internal::ObservedClass> observed =
+      likelihood_.Prepare(heatmaps, static_cast<int>(map_.class_names.size()));
   if (uniform_pending_ && sensor_reset_ && options_.sensor_reset.initial_share > 0.0) {
     // The uniform particles are exchangeable, so the last ones give way.
     const int total = num_particles();
     const int count = static_cast<int>(std::lround(options_.sensor_reset.initial_share * total));
     next_.Clear();
     for (int i = 0; i < total - count; ++i) next_.Append(poses_.x[i], poses_.y[i], poses_.yaw[i]);
-    const int drawn = sensor_reset_->Append(heatmaps, count, floor_plan_ptr(), rng_, next_);
+    int drawn = 0;
+    if (options_.sensor_reset.initial_modes == ResetModes::kLikelihood) {
+      const std::vector<Pose2> modes =
+          internal::LikelihoodModes(likelihood_, heatmaps, observed, visibility_, floor_plan_ptr(),
+                                    sample_min_, sample_max_, options_.sensor_reset);
+      drawn = sensor_reset_->AppendAround(modes, count, floor_plan_ptr(), rng_, next_);
+    } else {
+      drawn = sensor_reset_->Append(heatmaps, count, floor_plan_ptr(), rng_, next_);
+    }
     AppendUniform(count - drawn);
     poses_.Swap(next_);
     log_w_.assign(poses_.size(), 0.0);
   }
   uniform_pending_ = false;
-  const std::vector<internal::ObservedClass> observed =
-      likelihood_.Prepare(heatmaps, static_cast<int>(map_.class_names.size()));
   const int n = num_particles();
   std::vector<double>& log_likelihood = scratch_log_likelihood_;
   log_likelihood.resize(n);

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/error.h"
 #include "localization/internal/format.h"
 
 namespace semloc::localization {
@@ -125,6 +126,12 @@ std::string PoseModeOptions::Validate(const std::string& prefix) const {
   v.PositiveFraction("min_mass", min_mass);
   v.NonNegative("separation_m", separation_m, " (metres)");
   return v.str();
+}
+
+ResetModes ParseResetModes(const std::string& text, const std::string& key) {
+  if (text == "grid") return ResetModes::kGridLocalizer;
+  if (text == "likelihood") return ResetModes::kLikelihood;
+  throw InputError(Problem{.key = key, .value = text, .expected = "expected grid or likelihood"});
 }
 
 std::string ParticleFilterOptions::Validate() const {

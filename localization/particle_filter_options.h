@@ -121,9 +121,24 @@ struct InjectionOptions {
 // of the cloud is re-drawn the same way around the first observation's grid modes before it is
 // weighted, so global localization starts at the poses that panorama supports, its aliases
 // included (0: off; independent of the injection).
+// initial_modes: where the initial reset's modes come from (the injection's always come from
+// the seed 001 grid).
+enum class ResetModes {
+  // Seed 001's grid localizer on the heatmaps' peaks, as for the injection.
+  kGridLocalizer,
+  // The filter's own weights (eq. 6-7) on the same grid of cells and headings, the num_modes
+  // best separation_m apart: unlike seed 001's cost, they penalise landmarks a pose expects but
+  // the observation lacks.
+  kLikelihood,
+};
+
+// "grid" or "likelihood"; throws semloc::InputError naming `key` otherwise.
+ResetModes ParseResetModes(const std::string& text, const std::string& key);
+
 struct SensorResetOptions {
   double share = 0.8;
   double initial_share = 0.0;
+  ResetModes initial_modes = ResetModes::kGridLocalizer;
   double cell_m = 0.5;
   double heading_step = DegToRad(2.0);
   int num_modes = 10;

@@ -77,6 +77,7 @@ harness::ClosedLoopOptions LoopOptions(const SuiteCase& c, const RunSpec& run,
   if (c.run.injection) harness::SetInjection(o.particle_filter, *c.run.injection);
   if (c.run.initial_reset) o.particle_filter.sensor_reset.initial_share = *c.run.initial_reset;
   if (c.run.initial_particles) o.particle_filter.initial_particles = *c.run.initial_particles;
+  if (c.run.initial_modes) o.particle_filter.sensor_reset.initial_modes = *c.run.initial_modes;
   if (c.run.gain) {
     o.particle_filter.likelihood.gain = *c.run.gain;
     o.image_likelihood_gain = *c.run.gain;
@@ -220,6 +221,10 @@ std::string RerunCommand(const SuiteCase& c, const ResultRow& row, const fs::pat
   if (c.run.injection) cmd << " --injection " << *c.run.injection;
   if (c.run.initial_reset) cmd << " --initial-reset " << *c.run.initial_reset;
   if (c.run.initial_particles) cmd << " --initial-particles " << *c.run.initial_particles;
+  if (c.run.initial_modes) {
+    cmd << " --initial-modes "
+        << (*c.run.initial_modes == localization::ResetModes::kLikelihood ? "likelihood" : "grid");
+  }
   if (c.run.gain) cmd << " --gain " << *c.run.gain;
   if (c.run.tempering) cmd << " --tempering " << *c.run.tempering;
   if (map_scene_file) cmd << " --map-scene '" << map_scene_file->string() << "'";

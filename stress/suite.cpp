@@ -25,8 +25,8 @@ const std::vector<std::string> kSuiteKeys = {"name", "cases"};
 const std::vector<std::string> kCaseKeys = {"name",  "scene",  "transforms", "run",
                                             "seeds", "oracle", "expect"};
 const std::vector<std::string> kRunKeys = {
-    "detectors", "localizer",     "particles",         "steps", "first_frames",
-    "injection", "initial_reset", "initial_particles", "gain",  "tempering"};
+    "detectors",     "localizer",         "particles", "steps",     "first_frames", "injection",
+    "initial_reset", "initial_particles", "gain",      "tempering", "initial_modes"};
 const std::vector<std::string> kSeedRangeKeys = {"first", "count"};
 const std::vector<std::string> kSweepKeys = {"from", "to", "step"};
 const std::vector<std::string> kOracleKeys = {"cell_m"};
@@ -335,6 +335,13 @@ class SuiteParser {
         read_.Report(*i, "a particle count >= particles (" + std::to_string(run.particles) + ")");
       } else if (v) {
         run.initial_particles = static_cast<int>(*v);
+      }
+    }
+    if (const TreeNode* m = node.Find("initial_modes")) {
+      if (m->IsScalar() && (m->text == "grid" || m->text == "likelihood")) {
+        run.initial_modes = localization::ParseResetModes(m->text, "initial_modes");
+      } else {
+        read_.Report(*m, "grid or likelihood");
       }
     }
     if (const TreeNode* g = node.Find("gain")) {

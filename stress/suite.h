@@ -57,6 +57,9 @@ struct RunSettings {
   // The share of the first cloud drawn around the first panorama's grid modes
   // (localization::SensorResetOptions::initial_share); nullopt: the loop's.
   std::optional<double> initial_reset;
+  // Where that share's modes come from (localization::SensorResetOptions::initial_modes,
+  // `grid` or `likelihood`); nullopt: the loop's.
+  std::optional<localization::ResetModes> initial_modes;
   // Global localization's first cloud (localization::ParticleFilterOptions::initial_particles),
   // >= particles; nullopt: the loop's.
   std::optional<int> initial_particles;

@@ -38,6 +38,13 @@ int SensorReset::Append(const std::vector<BearingHeatmap>& heatmaps, int count,
   const GridLocalizerResult located = grid_.Locate(peaks);
   std::vector<Pose2> modes = {located.best.pose};
   for (const GridPose& g : located.runner_ups) modes.push_back(g.pose);
+  return AppendAround(modes, count, floor_plan, rng, out);
+}
+
+int SensorReset::AppendAround(const std::vector<Pose2>& modes, int count,
+                              const FloorPlan* floor_plan, std::mt19937_64& rng,
+                              PoseArrays& out) const {
+  if (modes.empty()) return 0;
   std::normal_distribution<double> xy(0.0, 1.0);
   for (int m = 0; m < count; ++m) {
     const Pose2& mode = modes[m % modes.size()];

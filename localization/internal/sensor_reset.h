@@ -29,6 +29,10 @@ class SensorReset {
   // appended (0 if the peaks are too few).
   int Append(const std::vector<BearingHeatmap>& heatmaps, int count, const FloorPlan* floor_plan,
              std::mt19937_64& rng, PoseArrays& out) const;
+  // Appends `count` poses around `modes` (each equally often, spread by sigma_xy_m and
+  // sigma_yaw) as Append does; returns how many (0 if `modes` is empty).
+  int AppendAround(const std::vector<Pose2>& modes, int count, const FloorPlan* floor_plan,
+                   std::mt19937_64& rng, PoseArrays& out) const;
 
  private:
   SensorResetOptions options_;

@@ -63,6 +63,12 @@ TEST(SemlocRunBadInput, AFirstCloudSmallerThanTheFilterExitsTwo) {
                                "num_particles (100)"));
 }
 
+TEST(SemlocRunBadInput, UnknownInitialModesExitTwo) {
+  const Result r = RunSemloc({"run", kStation, "--initial-modes", "best", "--steps", "1"});
+  EXPECT_EQ(r.status, kExitBadInput);
+  EXPECT_THAT(r.err, HasSubstr("--initial-modes = best: expected grid or likelihood"));
+}
+
 TEST(SemlocRunBadInput, OracleFaultsOutOfRangeExitTwoNamingTheFlags) {
   const Result r = RunSemloc({"run", kStation, "--detector", "oracle", "--oracle-miss", "1.5",
                               "--oracle-confusion", "-1"});

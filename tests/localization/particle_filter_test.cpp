@@ -373,6 +373,31 @@ TEST(ParticleFilterInitialReset, TheFirstUpdateStartsAtTheObservationsGridModes)
 // Global localization over a denser first cloud: 50,000 particles weighted by the first
 // observation, then resampled to the 1,000 the filter keeps, hold the truth that 1,000 uniform
 // particles miss (TheFirstUpdateStartsAtTheObservationsGridModes).
+// With the filter's own weights on the grid, the first update of a half-turn symmetric world
+// holds both the truth and its twin, each as a mode with a fair share of the mass.
+TEST(ParticleFilterInitialReset, LikelihoodModesHoldTheTruthAndItsTwin) {
+  const ObjectMap map = MapOf(2, {{1, {2, 2}}, {1, {8, 8}}, {2, {2, 8}}, {2, {8, 2}}});
+  const Pose2 truth{3.0, 4.0, 0.3};
+  const Pose2 twin{7.0, 6.0, WrapAngle(0.3 + kPi)};
+  ParticleFilterOptions options;
+  options.num_particles = 1000;
+  options.sensor_reset.initial_share = 0.5;
+  options.sensor_reset.initial_modes = ResetModes::kLikelihood;
+  ParticleFilter filter(options, map, std::mt19937_64{3}, FloorPlan({0, 0}, {10, 10}, 0.1));
+  std::vector<BearingHeatmap> heatmaps;
+  for (int c = 1; c <= 2; ++c) heatmaps.push_back(filter.ExpectedHeatmap(truth, c, 360));
+  const ParticleFilterSummary first = filter.Update(heatmaps);
+  double truth_mass = 0.0, twin_mass = 0.0;
+  for (const PoseMode& m : first.modes) {
+    const PoseError to_truth = ComputePoseError(m.pose, truth);
+    const PoseError to_twin = ComputePoseError(m.pose, twin);
+    if (to_truth.position_m < 0.5 && RadToDeg(to_truth.heading) < 5.0) truth_mass += m.mass;
+    if (to_twin.position_m < 0.5 && RadToDeg(to_twin.heading) < 5.0) twin_mass += m.mass;
+  }
+  EXPECT_GT(truth_mass, 0.2);
+  EXPECT_GT(twin_mass, 0.2);
+}
+
 TEST(ParticleFilterInitialParticles, TheFirstUpdateWeighsTheLargerCloudThenKeepsNumParticles) {
   KidnapWorld world;
   ParticleFilterOptions options;

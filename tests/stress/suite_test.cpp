@@ -151,24 +151,29 @@ TEST(Suite, ReportsAnInvalidCaseNameOnceNotAsARepeat) {
 }
 
 TEST(Suite, ReadsTheFilterSettingsAndRefusesASmallerFirstCloud) {
-  const Suite suite = LoadSuite(Write("filter.yaml",
-                                      "format: semloc-suite/1\nname: t\ncases:\n"
-                                      "  - name: a\n    scene: " +
-                                          kStation +
-                                          "\n    run: {particles: 1000, initial_particles: "
-                                          "50000, gain: 2, tempering: 0}\n"));
+  const Suite suite =
+      LoadSuite(Write("filter.yaml",
+                      "format: semloc-suite/1\nname: t\ncases:\n"
+                      "  - name: a\n    scene: " +
+                          kStation +
+                          "\n    run: {particles: 1000, initial_particles: "
+                          "50000, gain: 2, tempering: 0, initial_modes: likelihood}\n"));
   ASSERT_EQ(suite.cases.size(), 1u);
   EXPECT_EQ(*suite.cases[0].run.initial_particles, 50000);
   EXPECT_EQ(*suite.cases[0].run.gain, 2.0);
   EXPECT_EQ(*suite.cases[0].run.tempering, 0.0);
-  const std::string error = LoadError(
-      Write("small.yaml",
-            "format: semloc-suite/1\nname: t\ncases:\n"
-            "  - name: a\n    scene: " +
-                kStation + "\n    run: {particles: 1000, initial_particles: 10, gain: 0}\n"));
+  EXPECT_EQ(*suite.cases[0].run.initial_modes, localization::ResetModes::kLikelihood);
+  const std::string error =
+      LoadError(Write("small.yaml",
+                      "format: semloc-suite/1\nname: t\ncases:\n"
+                      "  - name: a\n    scene: " +
+                          kStation +
+                          "\n    run: {particles: 1000, initial_particles: 10, gain: 0, "
+                          "initial_modes: best}\n"));
   EXPECT_THAT(error,
               HasSubstr("initial_particles = 10: expected a particle count >= particles (1000)"));
   EXPECT_THAT(error, HasSubstr("gain = 0: expected a number > 0"));
+  EXPECT_THAT(error, HasSubstr("initial_modes = best: expected grid or likelihood"));
 }
 
 }  // namespace
