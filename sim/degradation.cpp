@@ -6,7 +6,10 @@
 #include <cstdint>
 #include <limits>
 #include <numbers>
+#include <opencv2/core.hpp>
+#include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 #include <vector>
 
 #include "core/error.h"
@@ -27,31 +30,12 @@ double Uniform01(std::mt19937_64& rng) {
   return static_cast<double>(rng() >> 11) * 0x1.0p-53;  // [0, 1), 53 random bits.
 }
 
-// Standard normal pairs by Marsaglia's polar method (no trigonometry: a third faster than
-// Box-Muller, which matters at three draws per pixel).
-class StandardNormal {
- public:
-  double operator()(std::mt19937_64& rng) {
-    if (has_spare_) {
-      has_spare_ = false;
-      return spare_;
-    }
-    double x = 0.0, y = 0.0, r2 = 0.0;
-    do {
-      x = 2.0 * Uniform01(rng) - 1.0;
-      y = 2.0 * Uniform01(rng) - 1.0;
-      r2 = x * x + y * y;
-    } while (r2 >= 1.0 || r2 == 0.0);
-    const double scale = std::sqrt(-2.0 * std::log(r2) / r2);
-    spare_ = y * scale;
-    has_spare_ = true;
-    return x * scale;
-  }
-
- private:
-  double spare_ = 0.0;
-  bool has_spare_ = false;
-};
+// SplitMix64's finaliser (Steele et al. 2014): decorrelates the row seeds drawn from one seed.
+std::uint64_t Mix(std::uint64_t z) {
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+  return z ^ (z >> 31);
+}
 
 // The shift of MotionBlurShiftPx from its parts: px_per_rad_s = width / (2 pi) * exposure,
 // sin_relative = sin(bearing - motion_bearing), cos_elevation of the row.
@@ -88,75 +72,147 @@ class ToneCurve {
 };
 
 // Floating-point planar copy of an interleaved 8-bit RGB image: channel[c] holds colour c.
-// Planes make the per-row prefix sums of the blur contiguous.
+// Holds the image between the row passes when lowering the resolution mixes rows.
 struct Planes {
   int width = 0;
   int height = 0;
   std::array<ImageF32, kChannels> channel;
 
   float* plane(int c) { return channel[c].data.data(); }
-  float& at(int c, int u, int v) { return channel[c].at(u, v); }
+  float* row(int c, int v) { return plane(c) + static_cast<std::size_t>(v) * width; }
 };
 
-Planes ToPlanes(const ImageRgb8& rgb) {
-  Planes planes{rgb.width, rgb.height, {}};
-  for (ImageF32& plane : planes.channel) plane = ImageF32(rgb.width, rgb.height, 1);
-  for (int v = 0; v < rgb.height; ++v) {
-    for (int u = 0; u < rgb.width; ++u) {
-      for (int c = 0; c < kChannels; ++c) planes.at(c, u, v) = rgb.at(u, v, c);
-    }
-  }
-  return planes;
-}
-
-// Step 2. Each pixel becomes the mean of its row over [x - L/2, x + L/2] (x its centre, L its
-// signed shift), the row taken as piecewise constant and periodic (the seam wraps). Integrated
-// exactly with per-row prefix sums, so the cost does not grow with the blur length and a
-// one-pixel line spreads over exactly the columns its window touches.
-void MotionBlur(const PanoramaCamera& camera, const CameraMotion& motion,
-                const DegradationModel& model, const ImageF32& range, Planes& planes) {
-  const int width = planes.width;
-  const double px_per_rad_s = width / (2.0 * std::numbers::pi) * model.exposure_time_s;
-  std::vector<double> sin_relative(width);
-  for (int u = 0; u < width; ++u) {
-    sin_relative[u] = std::sin(camera.BearingOfColumn(u) - motion.motion_bearing);
-  }
-  std::vector<double> shift(width);
-  std::vector<double> prefix(width + 1);
-  std::vector<float> row_out(width);
-  for (int v = 0; v < planes.height; ++v) {
-    const double cos_elevation = std::cos(camera.ElevationOfRow(v));
-    for (int u = 0; u < width; ++u) {
-      const float range_m = range.empty() ? std::numeric_limits<float>::infinity() : range.at(u, v);
-      const double s = Shift(px_per_rad_s, motion, sin_relative[u], cos_elevation, range_m);
-      shift[u] = std::clamp(s, -model.max_motion_blur_px, model.max_motion_blur_px);
-    }
-    for (int c = 0; c < kChannels; ++c) {
-      float* row = planes.plane(c) + static_cast<std::size_t>(v) * width;
-      prefix[0] = 0.0;
-      for (int u = 0; u < width; ++u) prefix[u + 1] = prefix[u] + row[u];
-      const double total = prefix[width];
-      // Integral of the periodic row from 0 to x (any real x).
-      const auto integral = [&](double x) {
-        const double turns = std::floor(x / width);
-        const double local = x - turns * width;  // [0, width]
-        const int column = std::min(static_cast<int>(local), width - 1);
-        return turns * total + prefix[column] + (local - column) * row[column];
-      };
+// Step 1's field as a sum of separable harmonics, evaluated a row at a time:
+// f(u, v) = sum_k a_k cos(2 pi ku_k x / W + phi_k) cos(2 pi kv_k y / H + psi_k) / sum_k a_k, in
+// [-1, 1], and G = 1 + lighting_variation * f. Integer horizontal frequencies keep the field
+// periodic across the seam.
+class LightingField {
+ public:
+  LightingField(int width, int height, const DegradationModel& model, std::mt19937_64& rng)
+      : width_(width),
+        across_(kLightingHarmonics * static_cast<std::size_t>(width)),
+        down_(kLightingHarmonics * static_cast<std::size_t>(height)) {
+    std::array<double, kLightingHarmonics> amplitude{};
+    double amplitude_sum = 0.0;
+    const int cycles = model.lighting_cycles;
+    for (int k = 0; k < kLightingHarmonics; ++k) {
+      const int cycles_u = std::min(cycles, static_cast<int>(Uniform01(rng) * (cycles + 1)));
+      const double cycles_v = Uniform01(rng) * cycles;
+      const double phase_u = 2.0 * std::numbers::pi * Uniform01(rng);
+      const double phase_v = 2.0 * std::numbers::pi * Uniform01(rng);
+      amplitude[k] = 1.0 - Uniform01(rng);  // (0, 1].
+      amplitude_sum += amplitude[k];
       for (int u = 0; u < width; ++u) {
-        const double length = std::abs(shift[u]);
+        across_[k * width + u] = static_cast<float>(
+            std::cos(2.0 * std::numbers::pi * cycles_u * (u + 0.5) / width + phase_u));
+      }
+      for (int v = 0; v < height; ++v) {
+        down_[k * height + v] =
+            std::cos(2.0 * std::numbers::pi * cycles_v * (v + 0.5) / height + phase_v);
+      }
+    }
+    height_ = height;
+    for (int k = 0; k < kLightingHarmonics; ++k) {
+      weight_[k] = model.lighting_variation * amplitude[k] / amplitude_sum;
+    }
+  }
+
+  // G(u, v) for u = 0 .. width - 1 into `gain`.
+  void Row(int v, float* gain) const {
+    std::fill(gain, gain + width_, 1.0f);
+    for (int k = 0; k < kLightingHarmonics; ++k) {
+      const float c = static_cast<float>(weight_[k] * down_[k * height_ + v]);
+      const float* across = across_.data() + static_cast<std::size_t>(k) * width_;
+      for (int u = 0; u < width_; ++u) gain[u] += c * across[u];
+    }
+  }
+
+ private:
+  int width_ = 0, height_ = 0;
+  std::vector<float> across_;  // cos(2 pi ku_k x / W + phi_k), harmonic-major.
+  std::vector<double> down_;   // cos(2 pi kv_k y / H + psi_k), harmonic-major.
+  std::array<double, kLightingHarmonics> weight_{};  // lighting_variation * a_k / sum a.
+};
+
+// Step 2 on one row. Each pixel becomes the mean of its row over [x - L/2, x + L/2] (x its
+// centre, L its signed shift), the row taken as piecewise constant and periodic (the seam
+// wraps). Integrated exactly over the row padded by `pad` columns of wrap on either side
+// (pad > max_motion_blur_px / 2 + 1); a one-pixel line spreads over exactly the columns its
+// window touches.
+class RowBlur {
+ public:
+  RowBlur(const PanoramaCamera& camera, const CameraMotion& motion, const DegradationModel& model)
+      : camera_(camera),
+        motion_(motion),
+        model_(model),
+        width_(camera.width),
+        pad_(static_cast<int>(std::ceil(model.max_motion_blur_px / 2.0)) + 2),
+        px_per_rad_s_(camera.width / (2.0 * std::numbers::pi) * model.exposure_time_s),
+        sin_relative_(camera.width) {
+    for (int u = 0; u < width_; ++u) {
+      sin_relative_[u] = std::sin(camera.BearingOfColumn(u) - motion.motion_bearing);
+    }
+  }
+
+  // Scratch of one thread.
+  struct Scratch {
+    std::vector<double> shift;
+    std::vector<float> ext, out;
+  };
+
+  void Apply(int v, const float* range_row, std::array<float*, kChannels> rows,
+             Scratch& scratch) const {
+    const int width = width_;
+    scratch.shift.resize(width);
+    scratch.out.resize(width);
+    const double cos_elevation = std::cos(camera_.ElevationOfRow(v));
+    for (int u = 0; u < width; ++u) {
+      const float range_m = range_row ? range_row[u] : std::numeric_limits<float>::infinity();
+      const double s = Shift(px_per_rad_s_, motion_, sin_relative_[u], cos_elevation, range_m);
+      scratch.shift[u] = std::clamp(s, -model_.max_motion_blur_px, model_.max_motion_blur_px);
+    }
+    const int padded = width + 2 * pad_;
+    scratch.ext.resize(padded);
+    for (float* row : rows) {
+      // ext[i] = the periodic row at column i - pad.
+      float* ext = scratch.ext.data();
+      std::copy(row + width - pad_, row + width, ext);
+      std::copy(row, row + width, ext + pad_);
+      std::copy(row, row + pad_, ext + pad_ + width);
+      for (int u = 0; u < width; ++u) {
+        const double length = std::abs(scratch.shift[u]);
         if (length < 1e-9) {
-          row_out[u] = row[u];
+          scratch.out[u] = row[u];
           continue;
         }
-        const double centre = u + 0.5;
-        row_out[u] = static_cast<float>(
-            (integral(centre + 0.5 * length) - integral(centre - 0.5 * length)) / length);
+        // The window [a, b) in ext's columns: the partial columns at its ends and the whole
+        // ones between. Summed directly, as a blur is a few pixels long (at most
+        // max_motion_blur_px), rather than from a prefix sum whose float rounding would grow
+        // with the row.
+        const double a = u + 0.5 - 0.5 * length + pad_, b = a + length;
+        const int ia = static_cast<int>(a), ib = static_cast<int>(b);
+        double sum;
+        if (ia == ib) {
+          sum = length * ext[ia];
+        } else {
+          sum = (ia + 1 - a) * ext[ia] + (b - ib) * ext[ib];
+          for (int i = ia + 1; i < ib; ++i) sum += ext[i];
+        }
+        scratch.out[u] = static_cast<float>(sum / length);
       }
-      std::copy(row_out.begin(), row_out.end(), row);
+      std::copy(scratch.out.begin(), scratch.out.end(), row);
     }
   }
-}
+
+ private:
+  const PanoramaCamera& camera_;
+  const CameraMotion& motion_;
+  const DegradationModel& model_;
+  int width_;
+  int pad_;
+  double px_per_rad_s_;
+  std::vector<double> sin_relative_;
+};
 
 // Step 4: area average down to round(size / factor), bilinear back up (periodic in u,
 // clamped in v), sampling the small image at the same continuous positions.
@@ -201,6 +257,19 @@ void LowerResolution(double factor, Planes& planes) {
   }
 }
 
+// One thread's scratch for degrading rows.
+struct RowScratch {
+  std::vector<float> rows;  // three planar rows when the image is not held in planes.
+  std::vector<float> gain;
+  RowBlur::Scratch blur;
+  cv::Mat noise;
+};
+
+// Step 7: the nearest level, clamped to [0, 255] (NaN-free inputs).
+std::uint8_t RoundToLevel(float value) {
+  return static_cast<std::uint8_t>(std::clamp(std::floor(value + 0.5f), 0.0f, 255.0f));
+}
+
 void CheckInputs(const DegradationModel& model, const Panorama& panorama) {
   ThrowIfInvalid(model.Validate());
   const PanoramaCamera& camera = panorama.camera;
@@ -236,34 +305,9 @@ ImageF32 LightingGainField(int width, int height, const DegradationModel& model,
   ThrowIfInvalid(model.Validate());
   ImageF32 field(width, height, 1, 1.0f);
   if (model.lighting_variation == 0.0 || width <= 0 || height <= 0) return field;
-  // f(u, v) = sum_k a_k cos(2 pi ku_k x / W + phi_k) cos(2 pi kv_k y / H + psi_k) / sum_k a_k,
-  // in [-1, 1]. Integer horizontal frequencies keep the field periodic across the seam.
-  std::vector<std::vector<double>> across(kLightingHarmonics, std::vector<double>(width));
-  std::vector<std::vector<double>> down(kLightingHarmonics, std::vector<double>(height));
-  std::vector<double> amplitude(kLightingHarmonics);
-  double amplitude_sum = 0.0;
-  const int cycles = model.lighting_cycles;
-  for (int k = 0; k < kLightingHarmonics; ++k) {
-    const int cycles_u = std::min(cycles, static_cast<int>(Uniform01(rng) * (cycles + 1)));
-    const double cycles_v = Uniform01(rng) * cycles;
-    const double phase_u = 2.0 * std::numbers::pi * Uniform01(rng);
-    const double phase_v = 2.0 * std::numbers::pi * Uniform01(rng);
-    amplitude[k] = 1.0 - Uniform01(rng);  // (0, 1].
-    amplitude_sum += amplitude[k];
-    for (int u = 0; u < width; ++u) {
-      across[k][u] = std::cos(2.0 * std::numbers::pi * cycles_u * (u + 0.5) / width + phase_u);
-    }
-    for (int v = 0; v < height; ++v) {
-      down[k][v] = std::cos(2.0 * std::numbers::pi * cycles_v * (v + 0.5) / height + phase_v);
-    }
-  }
-  const double scale = model.lighting_variation / amplitude_sum;
+  const LightingField lighting(width, height, model, rng);
   for (int v = 0; v < height; ++v) {
-    for (int u = 0; u < width; ++u) {
-      double f = 0.0;
-      for (int k = 0; k < kLightingHarmonics; ++k) f += amplitude[k] * across[k][u] * down[k][v];
-      field.at(u, v) = static_cast<float>(1.0 + scale * f);
-    }
+    lighting.Row(v, field.data.data() + static_cast<std::size_t>(v) * width);
   }
   return field;
 }
@@ -275,48 +319,102 @@ void ApplyDegradations(const DegradationModel& model, const CameraMotion& motion
   ImageRgb8& rgb = panorama.rgb;
   const int width = rgb.width;
   const int height = rgb.height;
-  Planes planes = ToPlanes(rgb);
-
-  if (model.lighting_variation > 0.0) {
-    const ImageF32 gain = LightingGainField(width, height, model, rng);
-    for (int c = 0; c < kChannels; ++c) {
-      float* plane = planes.plane(c);
-      for (std::size_t i = 0; i < gain.data.size(); ++i) plane[i] *= gain.data[i];
-    }
-  }
-  if (model.exposure_time_s > 0.0) {
-    MotionBlur(panorama.camera, motion, model, panorama.range, planes);
-  }
-  if (const double factor = model.ExposureFactor(); factor != 1.0) {
-    for (ImageF32& plane : planes.channel) {
-      for (float& value : plane.data) value = static_cast<float>(std::min(value * factor, 255.0));
-    }
-  }
-  if (model.downsample_factor > 1.0) LowerResolution(model.downsample_factor, planes);
-  if (model.gamma != 1.0) {
-    const ToneCurve tone(model.gamma);
-    for (ImageF32& plane : planes.channel) {
-      for (float& value : plane.data) value = tone(value);
-    }
-  }
-
-  // Noise and rounding, interleaved in pixel order so the draws follow the image's layout.
+  // The draws, in a fixed order: the lighting field's harmonics, then one seed from which
+  // every row's noise is seeded, so rows can be degraded in any order and on any thread.
+  std::optional<LightingField> lighting;
+  if (model.lighting_variation > 0.0) lighting.emplace(width, height, model, rng);
   const bool noisy = model.gaussian_sigma > 0.0 || model.shot_noise_scale > 0.0;
-  const double read_variance = model.gaussian_sigma * model.gaussian_sigma;
-  StandardNormal normal;
-  for (int v = 0; v < height; ++v) {
+  const std::uint64_t noise_seed = noisy ? rng() : 0;
+  std::optional<RowBlur> blur;
+  if (model.exposure_time_s > 0.0) blur.emplace(panorama.camera, motion, model);
+  const double factor = model.ExposureFactor();
+  const bool lower = model.downsample_factor > 1.0;
+  std::optional<ToneCurve> tone;
+  if (model.gamma != 1.0) tone.emplace(model.gamma);
+  const float read_variance = static_cast<float>(model.gaussian_sigma * model.gaussian_sigma);
+  const float shot = static_cast<float>(model.shot_noise_scale);
+
+  // Steps 1-3 of row v, from the 8-bit image into rows[c].
+  const auto before_resize = [&](int v, std::array<float*, kChannels> rows, RowScratch& scratch) {
+    const std::uint8_t* in = rgb.data.data() + static_cast<std::size_t>(v) * width * kChannels;
     for (int u = 0; u < width; ++u) {
-      for (int c = 0; c < kChannels; ++c) {
-        double value = planes.at(c, u, v);
-        if (noisy) {
-          const double variance = read_variance + model.shot_noise_scale * std::max(value, 0.0);
-          value += std::sqrt(variance) * normal(rng);
-        }
-        rgb.at(u, v, c) =
-            static_cast<std::uint8_t>(std::clamp(std::floor(value + 0.5), 0.0, 255.0));
+      for (int c = 0; c < kChannels; ++c) rows[c][u] = in[u * kChannels + c];
+    }
+    if (lighting) {
+      scratch.gain.resize(width);
+      lighting->Row(v, scratch.gain.data());
+      for (float* row : rows) {
+        for (int u = 0; u < width; ++u) row[u] *= scratch.gain[u];
       }
     }
+    if (blur) {
+      const float* range_row =
+          panorama.range.empty() ? nullptr
+                                 : panorama.range.data.data() + static_cast<std::size_t>(v) * width;
+      blur->Apply(v, range_row, rows, scratch.blur);
+    }
+    if (factor != 1.0) {
+      const float f = static_cast<float>(factor);
+      for (float* row : rows) {
+        for (int u = 0; u < width; ++u) row[u] = std::min(row[u] * f, 255.0f);
+      }
+    }
+  };
+  // Steps 5-7 of row v, from rows[c] into the 8-bit image. Noise is drawn in pixel order.
+  const auto after_resize = [&](int v, std::array<float*, kChannels> rows, RowScratch& scratch) {
+    if (tone) {
+      for (float* row : rows) {
+        for (int u = 0; u < width; ++u) row[u] = (*tone)(row[u]);
+      }
+    }
+    std::uint8_t* out = rgb.data.data() + static_cast<std::size_t>(v) * width * kChannels;
+    if (noisy) {
+      scratch.noise.create(1, width * kChannels, CV_32F);
+      cv::RNG row_rng(Mix(noise_seed + static_cast<std::uint64_t>(v) * 0x9e3779b97f4a7c15ull));
+      row_rng.fill(scratch.noise, cv::RNG::NORMAL, 0.0, 1.0);
+      const float* normal = scratch.noise.ptr<float>();
+      for (int u = 0; u < width; ++u) {
+        for (int c = 0; c < kChannels; ++c) {
+          const float value = rows[c][u];
+          const float sigma = std::sqrt(read_variance + shot * std::max(value, 0.0f));
+          out[u * kChannels + c] = RoundToLevel(value + sigma * normal[u * kChannels + c]);
+        }
+      }
+    } else {
+      for (int u = 0; u < width; ++u) {
+        for (int c = 0; c < kChannels; ++c) out[u * kChannels + c] = RoundToLevel(rows[c][u]);
+      }
+    }
+  };
+
+  if (!lower) {
+    // One pass over the rows, each in its thread's scratch: nothing crosses rows.
+    cv::parallel_for_(cv::Range(0, height), [&](const cv::Range& range) {
+      RowScratch scratch;
+      scratch.rows.resize(static_cast<std::size_t>(width) * kChannels);
+      const std::array<float*, kChannels> rows = {scratch.rows.data(), scratch.rows.data() + width,
+                                                  scratch.rows.data() + 2 * width};
+      for (int v = range.start; v < range.end; ++v) {
+        before_resize(v, rows, scratch);
+        after_resize(v, rows, scratch);
+      }
+    });
+    return;
   }
+  // Lower resolution mixes rows: the image is held in planes between the two passes.
+  Planes planes{width, height, {}};
+  for (ImageF32& plane : planes.channel) plane = ImageF32(width, height, 1);
+  const auto each_row = [&](const auto& stage) {
+    cv::parallel_for_(cv::Range(0, height), [&](const cv::Range& range) {
+      RowScratch scratch;
+      for (int v = range.start; v < range.end; ++v) {
+        stage(v, {planes.row(0, v), planes.row(1, v), planes.row(2, v)}, scratch);
+      }
+    });
+  };
+  each_row(before_resize);
+  LowerResolution(model.downsample_factor, planes);
+  each_row(after_resize);
 }
 
 Panorama Degraded(const Panorama& panorama, const DegradationModel& model,

@@ -13,7 +13,7 @@ semloc_add_test(sim_test
     robot_keys_test.cpp
     robot_test.cpp
     settling_test.cpp
-  LIBS semloc::sim PkgConfig::BULLET pcl_common pcl_io)
+  LIBS semloc::sim PkgConfig::BULLET pcl_common pcl_io opencv_core)
 # The renderer, ground truth, episodes and the camera against the lasers (OSMesa).
 semloc_add_test(sim_gl_test
   SOURCES

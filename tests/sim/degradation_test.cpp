@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <opencv2/core/utility.hpp>
 #include <random>
 
 #include "core/error.h"
@@ -398,6 +399,26 @@ TEST(Degradations, SameSeedGivesIdenticalBytesAndAnotherSeedDiffers) {
     differing += first.rgb.data[i] != other.rgb.data[i];
   }
   EXPECT_GT(differing, first.rgb.data.size() / 4);
+}
+
+// Rows are degraded on OpenCV's threads, each row's noise seeded from one draw: the bytes do
+// not depend on how many threads share the work, with and without the resolution stage.
+TEST(Degradations, TheBytesDoNotDependOnTheThreadCount) {
+  const Panorama input = NoisePanorama(512, 128, 0, 255, 23);
+  const CameraMotion motion{.linear_speed = 1.0, .angular_speed = 0.3};
+  for (const double downsample : {1.0, 2.0}) {
+    DegradationModel model = EveryStage();
+    model.downsample_factor = downsample;
+    std::vector<Panorama> out;
+    for (const int threads : {1, 2, 4}) {
+      cv::setNumThreads(threads);
+      std::mt19937_64 rng(5);
+      out.push_back(Degraded(input, model, motion, rng));
+    }
+    cv::setNumThreads(-1);
+    EXPECT_EQ(out[0].rgb, out[1].rgb) << "downsample " << downsample;
+    EXPECT_EQ(out[0].rgb, out[2].rgb) << "downsample " << downsample;
+  }
 }
 
 TEST(DegradationModel, ValidateReportsEveryViolation) {
