@@ -113,6 +113,27 @@ void BM_PfUpdate(benchmark::State& state) {
 }
 BENCHMARK(BM_PfUpdate)->Name("pf_update")->Unit(benchmark::kMillisecond);
 
+// Eq. 5 for one frame's odometry (20 readings of 50 ms) on 10,000 particles: composed at once
+// (the default) or once per reading.
+void BM_PfPredictFrame(benchmark::State& state, bool compose) {
+  ParticleFilterOptions options;
+  options.num_particles = 10000;
+  options.motion.compose_readings = compose;
+  ObjectMap map;
+  map.class_names = {"c"};
+  map.landmarks.push_back({1, 1, Eigen::Vector3d(0.0, 0.0, 1.0), 0.0});
+  ParticleFilter filter(options, map, std::mt19937_64{1});
+  std::vector<OdometrySample> readings;
+  for (int k = 0; k <= 20; ++k) readings.push_back({0.05 * k, 1.2, 0.3});
+  for (auto _ : state) filter.PredictOdometry(readings);
+}
+BENCHMARK_CAPTURE(BM_PfPredictFrame, composed, true)
+    ->Name("pf_predict_frame_composed")
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_PfPredictFrame, per_reading, false)
+    ->Name("pf_predict_frame_per_reading")
+    ->Unit(benchmark::kMillisecond);
+
 void BM_PfWeights(benchmark::State& state, LikelihoodImplementation implementation) {
   PfSetup& pf = Pf();
   pf.filter.SetParticles(pf.poses, pf.weights);

@@ -10,6 +10,7 @@ add_library(semloc_localization
   internal/landmarks_by_class.h
   internal/likelihood.cpp internal/likelihood.h
   internal/likelihood_modes.cpp internal/likelihood_modes.h
+  internal/motion.cpp internal/motion.h
   internal/pose_arrays.h
   internal/resampling.cpp internal/resampling.h
   internal/sensor_reset.cpp internal/sensor_reset.h

@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "localization/internal/format.h"
 #include "localization/internal/likelihood_modes.h"
+#include "localization/internal/motion.h"
 
 namespace semloc::localization {
 namespace {
@@ -137,7 +138,32 @@ void ParticleFilter::Predict(double v, double w, double dt) {
 
 void ParticleFilter::PredictOdometry(const std::vector<OdometrySample>& readings) {
   for (std::size_t i = 1; i < readings.size(); ++i) {
-    Predict(readings[i].v, readings[i].w, readings[i].timestamp - readings[i - 1].timestamp);
+    const double v = readings[i].v, w = readings[i].w;
+    const double dt = readings[i].timestamp - readings[i - 1].timestamp;
+    if (!std::isfinite(v) || !std::isfinite(w) || !std::isfinite(dt) || dt < 0.0) {
+      throw InputError("ParticleFilter::PredictOdometry: reading " + std::to_string(i) + " (v " +
+                       Num(v) + ", w " + Num(w) + ", dt " + Num(dt) +
+                       "): expected finite values and dt >= 0");
+    }
+  }
+  if (!options_.motion.compose_readings) {
+    for (std::size_t i = 1; i < readings.size(); ++i) {
+      Predict(readings[i].v, readings[i].w, readings[i].timestamp - readings[i - 1].timestamp);
+    }
+    return;
+  }
+  if (readings.size() < 2) return;
+  const internal::ComposedMotion motion = internal::ComposeReadings(
+      readings, options_.motion.sigma_v_mps, options_.motion.sigma_w_radps);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  std::vector<double>&x = poses_.x, &y = poses_.y, &yaw = poses_.yaw;
+  for (int i = 0; i < num_particles(); ++i) {
+    const Eigen::Vector3d z(noise(rng_), noise(rng_), noise(rng_));
+    const Eigen::Vector3d d = motion.mean + motion.sqrt_covariance * z;
+    const double c = std::cos(yaw[i]), s = std::sin(yaw[i]);
+    x[i] += c * d.x() - s * d.y();
+    y[i] += s * d.x() + c * d.y();
+    yaw[i] = WrapAngle(yaw[i] + d.z());
   }
 }
 

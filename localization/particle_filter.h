@@ -67,7 +67,9 @@ class ParticleFilter {
   // held for dt seconds, each particle with its own noise. Throws semloc::InputError on
   // non-finite values or dt < 0.
   void Predict(double v, double w, double dt);
-  // Predict for every reading of `readings` after the first (see OdometrySample).
+  // Predict for every reading of `readings` after the first (see OdometrySample), or all of
+  // them at once (MotionNoiseOptions::compose_readings). Throws semloc::InputError as Predict
+  // does, naming the reading, before moving any particle.
   void PredictOdometry(const std::vector<OdometrySample>& readings);
 
   // Perception update (eq. 6-7) and resampling. `heatmaps` holds at most one heatmap per class

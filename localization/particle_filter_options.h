@@ -29,9 +29,16 @@ enum class WeightModel {
 // dOmega ~ N(0, sigma_w_radps^2) on its turn rate; both >= 0. Seed 000 gives no values; these
 // are wider than sim's default odometry noise (0.02 m/s, 1 deg/s) so the cloud keeps its
 // diversity after resampling.
+// compose_readings: PredictOdometry applies a frame's readings at once, drawing each
+// particle's displacement from the Gaussian that eq. 5's per-reading noise gives to first order
+// (its covariance propagated reading by reading, the same for every particle in its own frame):
+// three normals per particle per frame instead of two per reading. The neglected terms are of
+// the order of the heading noise squared (1e-4 rad^2 over a second at these sigmas). false:
+// eq. 5 once per reading, as seed 000 writes it.
 struct MotionNoiseOptions {
   double sigma_v_mps = 0.1;
   double sigma_w_radps = DegToRad(3.0);
+  bool compose_readings = true;
 
   std::string Validate(const std::string& prefix = "MotionNoiseOptions") const;
 };

@@ -26,6 +26,71 @@ ObjectMap MapOf(int num_classes, const std::vector<std::pair<int, Eigen::Vector2
   return map;
 }
 
+// A frame's odometry composed at once (MotionNoiseOptions::compose_readings) against eq. 5 once
+// per reading: 20 readings of 50 ms along a curve, the loop's sigmas; the moments of the two
+// clouds agree within five standard errors.
+struct CloudMoments {
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+};
+
+CloudMoments PredictFrame(bool compose, std::uint64_t seed) {
+  ParticleFilterOptions options;
+  options.num_particles = 200000;
+  options.motion.compose_readings = compose;
+  ParticleFilter filter(options, MapOf(1, {{1, {0, 0}}}), std::mt19937_64{seed});
+  filter.InitializeGaussian({1.0, 2.0, 0.3}, 0.0, 0.0);
+  std::vector<OdometrySample> readings;
+  for (int k = 0; k <= 20; ++k) readings.push_back({0.05 * k, 1.2, 0.4 + 0.02 * k});
+  filter.PredictOdometry(readings);
+  CloudMoments m;
+  const std::vector<Pose2> poses = filter.Poses();
+  for (const Pose2& p : poses) m.mean += Eigen::Vector3d(p.x, p.y, p.yaw);
+  m.mean /= poses.size();
+  for (const Pose2& p : poses) {
+    const Eigen::Vector3d d = Eigen::Vector3d(p.x, p.y, p.yaw) - m.mean;
+    m.cov += d * d.transpose();
+  }
+  m.cov /= poses.size() - 1.0;
+  return m;
+}
+
+TEST(ParticleFilterMotion, ComposedReadingsMatchOneReadingAtATimeInDistribution) {
+  const CloudMoments composed = PredictFrame(true, 3);
+  const CloudMoments stepwise = PredictFrame(false, 4);
+  const double n = 200000.0;
+  for (int i = 0; i < 3; ++i) {
+    // Two independent samples: the difference of means has twice the variance of one.
+    EXPECT_NEAR(composed.mean(i), stepwise.mean(i), 5.0 * std::sqrt(2.0 * stepwise.cov(i, i) / n))
+        << "mean " << i;
+    for (int j = 0; j < 3; ++j) {
+      const double se = std::sqrt(
+          2.0 *
+          (stepwise.cov(i, i) * stepwise.cov(j, j) + stepwise.cov(i, j) * stepwise.cov(i, j)) / n);
+      EXPECT_NEAR(composed.cov(i, j), stepwise.cov(i, j), 5.0 * se) << "cov " << i << "," << j;
+    }
+  }
+  // Not a degenerate agreement: the frame moves the cloud and spreads it.
+  EXPECT_GT(composed.mean.x() - 1.0, 0.5);
+  EXPECT_GT(composed.cov(2, 2), 1e-5);
+}
+
+TEST(ParticleFilterMotion, PredictOdometryRefusesABadReadingBeforeMovingAnything) {
+  ParticleFilterOptions options;
+  options.num_particles = 10;
+  ParticleFilter filter(options, MapOf(1, {{1, {0, 0}}}), std::mt19937_64{1});
+  filter.InitializeGaussian({1.0, 2.0, 0.3}, 0.0, 0.0);
+  const std::vector<OdometrySample> readings = {{0.0, 1.0, 0.0}, {0.1, 1.0, 0.0}, {0.05, 1.0, 0.0}};
+  try {
+    filter.PredictOdometry(readings);
+    FAIL() << "no exception";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("PredictOdometry: reading 2 (v 1, w 0, dt -0.05): expected "
+                                    "finite values and dt >= 0"));
+  }
+  EXPECT_EQ(filter.Poses()[0].x, 1.0);
+}
+
 // Seed 000 eq. 5 with Gaussian dV, dOmega from a known pose: with a = yaw + w dt / 2,
 // b = sigma_w dt / 2 and Z ~ N(0, 1), x = x0 + V cos(a + b Z), yaw = yaw0 + w dt + 2 b Z, so the
 // moments follow from E cos(a + bZ) = cos(a) exp(-b^2 / 2) and its relatives.
