@@ -109,6 +109,9 @@ class RunCommand : public Command {
                     "soft heatmaps into the filter: white top-hat of this width, degrees (keeps "
                     "peaks narrower than it; default 15; 0: off)");
     sub->add_flag("--no-degrade", no_degrade_, "skip the scene's image degradations");
+    sub->add_flag("--no-prefetch", no_prefetch_,
+                  "make each frame after the previous one is localized (one thread for the "
+                  "loop; the results are the same)");
     sub->add_option("--map-scene", map_scene_,
                     "localize in this scene's map and floor plan while the frames come from "
                     "SCENE (a world that differs from the robot's map)");
@@ -244,6 +247,7 @@ class RunCommand : public Command {
     }
     options_.features.cache_dir = harness::DefaultFeatureCacheDir();
     options_.degrade = !no_degrade_;
+    options_.prefetch_frames = !no_prefetch_;
     options_.snapshot_steps = {1, 10, 20, 40};
     if (options_.num_steps < 40) options_.snapshot_steps.back() = options_.num_steps;
     for (Problem& p : ProblemsNamingFlags(options_.Validate(), kRunFlags)) {
@@ -271,6 +275,7 @@ class RunCommand : public Command {
   std::optional<std::string> initial_modes_;
   std::optional<double> soft_tophat_deg_;
   bool no_degrade_ = false;
+  bool no_prefetch_ = false;
   harness::ClosedLoopOptions options_;
 };
 

@@ -10,6 +10,7 @@ add_library(semloc_harness
   features_eval.cpp features_eval.h
   floor_plan_builder.cpp floor_plan_builder.h
   internal/detect_eval_picture.cpp internal/detect_eval_picture.h
+  internal/frame_prefetcher.cpp internal/frame_prefetcher.h
   internal/locate_picture.cpp internal/locate_picture.h
   internal/loop_localizer.cpp internal/loop_localizer.h
   internal/multimodal_outputs.cpp internal/multimodal_outputs.h

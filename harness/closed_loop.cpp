@@ -12,6 +12,7 @@
 #include "detection/bearing_detectors.h"
 #include "detection/class_bands.h"
 #include "detection/templates.h"
+#include "harness/internal/frame_prefetcher.h"
 #include "harness/internal/loop_localizer.h"
 #include "harness/internal/timing.h"
 #include "harness/templates.h"
@@ -303,10 +304,11 @@ ClosedLoopResult RunLoop(FrameSource& frames, const LoopWorld& world,
   }
 
   double start_time = 0.0;
+  internal::FramePrefetcher prefetcher(frames, options.prefetch_frames);
   for (int step = 1; step <= num_steps; ++step) {
-    const auto t_frame = Clock::now();
-    std::optional<Frame> frame = frames.Next();
-    const double render_ms = MsSince(t_frame);
+    internal::FramePrefetcher::Produced produced = prefetcher.Next();
+    std::optional<Frame>& frame = produced.frame;
+    const double render_ms = produced.produce_ms;
     if (!frame) throw std::runtime_error("RunLoop: the frame source ended before its frames");
     if (step == 1) start_time = frame->timestamp;
     if (frame->teleported && !result.kidnap_step) result.kidnap_step = step;

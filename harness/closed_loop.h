@@ -78,6 +78,11 @@ struct ClosedLoopOptions {
   std::optional<int> width;  // panorama size overrides (pixels, > 0); live simulation only.
   std::optional<int> height;
   bool degrade = true;  // apply the scene's degradations (live simulation, image detectors).
+  // Make frame k + 1 (render, degrade, lasers) on a second thread while frame k is detected
+  // and localized; the results are the same bit for bit, the step takes about the longer of the
+  // two instead of their sum. metrics.json's render time is then the frame's own time, of which
+  // only part delays the loop.
+  bool prefetch_frames = true;
   // Kidnapping (live simulation): at this step (>= 2) the robot is carried kidnap_jump_frames
   // frames further along the trajectory (0: half of it) while the odometry reports an ordinary
   // step.

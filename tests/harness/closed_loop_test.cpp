@@ -65,6 +65,29 @@ TEST(ClosedLoop, SameSeedGivesTheSameEstimates) {
   }
 }
 
+// Frames made a step ahead on a second thread are the serial loop's frames: the soft
+// detector's estimates (which read the degraded pixels) agree bit for bit.
+TEST(ClosedLoop, PrefetchedFramesGiveTheSerialLoopsEstimates) {
+  ClosedLoopOptions options = CiOptions();
+  options.detectors = {DetectorKind::kSoft};
+  options.num_steps = 4;
+  options.width = 1024;  // the templates need at least 4 x 4 px.
+  options.height = 256;
+  const scenes::SceneDescription scene = scenes::LoadScene(kClosedLoopStation);
+  options.prefetch_frames = false;
+  const ClosedLoopResult serial = RunClosedLoop(scene, options);
+  options.prefetch_frames = true;
+  const ClosedLoopResult prefetched = RunClosedLoop(scene, options);
+  ASSERT_EQ(prefetched.runs[0].steps.size(), 4u);
+  for (int i = 0; i < 4; ++i) {
+    const Pose2& a = serial.runs[0].steps[i].estimate;
+    const Pose2& b = prefetched.runs[0].steps[i].estimate;
+    EXPECT_EQ(a.x, b.x) << "step " << i + 1;
+    EXPECT_EQ(a.y, b.y) << "step " << i + 1;
+    EXPECT_EQ(a.yaw, b.yaw) << "step " << i + 1;
+  }
+}
+
 std::string ReadText(const fs::path& path) {
   std::ifstream in(path);
   std::stringstream text;
