@@ -1,11 +1,12 @@
 # Each bench links semloc::sim unless bench_libs_<name> names what it needs.
 set(bench_libs_localization_bench semloc::localization semloc::scenes)
 set(bench_libs_detection_bench semloc::detection semloc::detection_reference opencv_core)
+set(bench_libs_closed_loop_bench semloc::harness semloc::scenes opencv_core)
 set(bench_libs_degradation_bench semloc::sim opencv_core)
 set(bench_libs_depth_bench semloc::depth opencv_core)
 set(bench_libs_multimodal_bench semloc::multimodal semloc::depth opencv_core)
 set(bench_libs_recognition_bench semloc::harness semloc::recognition semloc::sim opencv_core)
-foreach(bench_file IN ITEMS degradation_bench.cpp depth_bench.cpp detection_bench.cpp laser_bench.cpp localization_bench.cpp
+foreach(bench_file IN ITEMS closed_loop_bench.cpp degradation_bench.cpp depth_bench.cpp detection_bench.cpp laser_bench.cpp localization_bench.cpp
                             multimodal_bench.cpp recognition_bench.cpp render_bench.cpp)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${bench_file})
     get_filename_component(name ${bench_file} NAME_WE)
