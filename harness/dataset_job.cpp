@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <future>
 #include <limits>
 #include <sstream>
 #include <system_error>
@@ -207,13 +208,24 @@ DatasetJobSummary RunDatasetJob(const scenes::SceneDescription& scene, const fs:
 
   int to_write = 0;
   for (int i = options.shard_index; i < num_frames; i += options.shard_count) ++to_write;
+  // Frame k is encoded and written on a second thread while frame k + 1 renders on this one
+  // (where the simulator's OpenGL context lives). One write in flight bounds the memory, and
+  // waiting for it before the next keeps the files' order and passes on its errors.
+  std::future<void> writing;
+  const auto written = [&] {
+    writing.get();
+    ++summary.frames_written;
+    if (options.progress) options.progress(summary.frames_written, to_write);
+  };
   for (int i = options.shard_index; i < num_frames; i += options.shard_count) {
     Frame frame = episode.FrameAt(i + 1);
     if (meta.camera_laser_depth) AddLaserDepth(meta, frame);
-    WriteDatasetFrame(partial.path(), meta, frame);
-    ++summary.frames_written;
-    if (options.progress) options.progress(summary.frames_written, to_write);
+    if (writing.valid()) written();
+    writing = std::async(std::launch::async, [&partial, &meta, f = std::move(frame)] {
+      WriteDatasetFrame(partial.path(), meta, f);
+    });
   }
+  if (writing.valid()) written();
 
   // meta.json last, then the rename: until both happened there is no dataset at `dir`.
   WriteDatasetMeta(partial.path(), meta);
