@@ -261,6 +261,7 @@ void LowerResolution(double factor, Planes& planes) {
 struct RowScratch {
   std::vector<float> rows;  // three planar rows when the image is not held in planes.
   std::vector<float> gain;
+  std::vector<float> interleaved;
   RowBlur::Scratch blur;
   cv::Mat noise;
 };
@@ -368,23 +369,24 @@ void ApplyDegradations(const DegradationModel& model, const CameraMotion& motion
       }
     }
     std::uint8_t* out = rgb.data.data() + static_cast<std::size_t>(v) * width * kChannels;
+    // Interleaved first, so the noise and rounding run as one flat (vectorised) loop.
+    const int n = width * kChannels;
+    scratch.interleaved.resize(n);
+    float* values = scratch.interleaved.data();
+    for (int u = 0; u < width; ++u) {
+      for (int c = 0; c < kChannels; ++c) values[u * kChannels + c] = rows[c][u];
+    }
     if (noisy) {
-      scratch.noise.create(1, width * kChannels, CV_32F);
+      scratch.noise.create(1, n, CV_32F);
       cv::RNG row_rng(Mix(noise_seed + static_cast<std::uint64_t>(v) * 0x9e3779b97f4a7c15ull));
       row_rng.fill(scratch.noise, cv::RNG::NORMAL, 0.0, 1.0);
       const float* normal = scratch.noise.ptr<float>();
-      for (int u = 0; u < width; ++u) {
-        for (int c = 0; c < kChannels; ++c) {
-          const float value = rows[c][u];
-          const float sigma = std::sqrt(read_variance + shot * std::max(value, 0.0f));
-          out[u * kChannels + c] = RoundToLevel(value + sigma * normal[u * kChannels + c]);
-        }
-      }
-    } else {
-      for (int u = 0; u < width; ++u) {
-        for (int c = 0; c < kChannels; ++c) out[u * kChannels + c] = RoundToLevel(rows[c][u]);
+      for (int i = 0; i < n; ++i) {
+        const float sigma = std::sqrt(read_variance + shot * std::max(values[i], 0.0f));
+        values[i] += sigma * normal[i];
       }
     }
+    for (int i = 0; i < n; ++i) out[i] = RoundToLevel(values[i]);
   };
 
   if (!lower) {
