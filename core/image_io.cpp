@@ -39,16 +39,23 @@ cv::Mat Read(const std::filesystem::path& path, int flags, int expected_type,
   return mat;
 }
 
+// zlib level 1 with run-length matching: measured on station and office panoramas (2048 x 512,
+// clean and degraded) against OpenCV's default level 3 it is smaller (934 against 977 KB
+// clean, 1,961 against 2,148 KB degraded; class images 3 against 10 KB) and a third faster to
+// encode (44 against 68 ms; 52 against 83 ms degraded). Table: docs/formats.md.
+const std::vector<int> kPngParams = {cv::IMWRITE_PNG_COMPRESSION, 1, cv::IMWRITE_PNG_STRATEGY,
+                                     cv::IMWRITE_PNG_STRATEGY_RLE};
+
 }  // namespace
 
 void WriteRgbPng(const std::filesystem::path& path, const ImageRgb8& rgb) {
   cv::Mat bgr;
   cv::cvtColor(cv_bridge::AsMat(rgb), bgr, cv::COLOR_RGB2BGR);
-  Write(path, bgr, {cv::IMWRITE_PNG_COMPRESSION, 3});
+  Write(path, bgr, kPngParams);
 }
 
 void WriteU16Png(const std::filesystem::path& path, const ImageU16& ids) {
-  Write(path, cv_bridge::AsMat(ids), {cv::IMWRITE_PNG_COMPRESSION, 3});
+  Write(path, cv_bridge::AsMat(ids), kPngParams);
 }
 
 void WriteRangeTiff(const std::filesystem::path& path, const ImageF32& range) {
