@@ -94,7 +94,16 @@ void ThrowIfAny(std::vector<Problem> problems) {
 bool StderrIsTerminal() { return ::isatty(STDERR_FILENO) == 1; }
 
 std::function<void(int, int)> ProgressBar(std::ostream& err, const std::string& unit) {
-  if (!StderrIsTerminal()) return {};
+  if (!StderrIsTerminal()) {
+    // A log gets a line at each tenth of the work, so a long job shows it is moving without
+    // filling the log.
+    return [&err, unit, last_tenth = -1](int done, int total) mutable {
+      const int tenth = total > 0 ? done * 10 / total : 10;
+      if (tenth == last_tenth && done != total) return;
+      last_tenth = tenth;
+      err << done << "/" << total << " " << unit << "\n" << std::flush;
+    };
+  }
   return [&err, unit](int done, int total) {
     constexpr int kWidth = 30;
     const int filled = total > 0 ? done * kWidth / total : kWidth;

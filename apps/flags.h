@@ -32,8 +32,8 @@ std::vector<Problem> ProblemsNamingFlags(const std::string& violations,
 // Throws InputError with every problem, if there is any.
 void ThrowIfAny(std::vector<Problem> problems);
 
-// A progress callback (done, total) drawing a bar on `err` when it is a terminal, else empty:
-// logs and pipes stay quiet.
+// A progress callback (done, total) drawing a bar on `err` when it is a terminal, else writing a
+// line "done/total unit" at each tenth of the work (logs and pipes see a long job move).
 std::function<void(int, int)> ProgressBar(std::ostream& err, const std::string& unit);
 
 // The shipped station, found through the source tree the binary was built from (compile

@@ -113,7 +113,6 @@ class MultimodalCommand : public Command {
 
  private:
   static std::function<void(const std::string&, int, int)> Progress(std::ostream& err) {
-    if (!StderrIsTerminal()) return {};
     return [&err, bars = std::map<std::string, std::function<void(int, int)>>()](
                const std::string& stage, int done, int total) mutable {
       auto bar = bars.find(stage);
