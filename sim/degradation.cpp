@@ -156,7 +156,8 @@ class RowBlur {
 
   // Scratch of one thread.
   struct Scratch {
-    std::vector<double> shift;
+    std::vector<double> shift, first_weight, last_weight, inverse_length;
+    std::vector<int> first, last;
     std::vector<float> ext, out;
   };
 
@@ -173,32 +174,45 @@ class RowBlur {
     }
     const int padded = width + 2 * pad_;
     scratch.ext.resize(padded);
+    // Each pixel's window [a, b) in ext's columns (ext[i] = the periodic row at column
+    // i - pad), shared by the three channels: the partial columns at its ends, weighted, and the
+    // whole ones between. Summed directly, as a blur is a few pixels long (at most
+    // max_motion_blur_px), rather than from a prefix sum whose float rounding would grow with
+    // the row. first < 0 marks a pixel that does not move.
+    scratch.first.resize(width);
+    scratch.last.resize(width);
+    scratch.first_weight.resize(width);
+    scratch.last_weight.resize(width);
+    scratch.inverse_length.resize(width);
+    for (int u = 0; u < width; ++u) {
+      const double length = std::abs(scratch.shift[u]);
+      if (length < 1e-9) {
+        scratch.first[u] = -1;
+        continue;
+      }
+      const double a = u + 0.5 - 0.5 * length + pad_, b = a + length;
+      scratch.first[u] = static_cast<int>(a);
+      scratch.last[u] = static_cast<int>(b);
+      scratch.first_weight[u] = scratch.first[u] + 1 - a;
+      scratch.last_weight[u] = b - scratch.last[u];
+      scratch.inverse_length[u] = 1.0 / length;
+    }
     for (float* row : rows) {
-      // ext[i] = the periodic row at column i - pad.
       float* ext = scratch.ext.data();
       std::copy(row + width - pad_, row + width, ext);
       std::copy(row, row + width, ext + pad_);
       std::copy(row, row + pad_, ext + pad_ + width);
       for (int u = 0; u < width; ++u) {
-        const double length = std::abs(scratch.shift[u]);
-        if (length < 1e-9) {
+        const int ia = scratch.first[u], ib = scratch.last[u];
+        if (ia < 0) {
           scratch.out[u] = row[u];
-          continue;
-        }
-        // The window [a, b) in ext's columns: the partial columns at its ends and the whole
-        // ones between. Summed directly, as a blur is a few pixels long (at most
-        // max_motion_blur_px), rather than from a prefix sum whose float rounding would grow
-        // with the row.
-        const double a = u + 0.5 - 0.5 * length + pad_, b = a + length;
-        const int ia = static_cast<int>(a), ib = static_cast<int>(b);
-        double sum;
-        if (ia == ib) {
-          sum = length * ext[ia];
+        } else if (ia == ib) {
+          scratch.out[u] = ext[ia];
         } else {
-          sum = (ia + 1 - a) * ext[ia] + (b - ib) * ext[ib];
+          double sum = scratch.first_weight[u] * ext[ia] + scratch.last_weight[u] * ext[ib];
           for (int i = ia + 1; i < ib; ++i) sum += ext[i];
+          scratch.out[u] = static_cast<float>(sum * scratch.inverse_length[u]);
         }
-        scratch.out[u] = static_cast<float>(sum / length);
       }
       std::copy(scratch.out.begin(), scratch.out.end(), row);
     }
