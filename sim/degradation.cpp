@@ -327,83 +327,103 @@ ImageF32 LightingGainField(int width, int height, const DegradationModel& model,
   return field;
 }
 
-void ApplyDegradations(const DegradationModel& model, const CameraMotion& motion,
-                       std::mt19937_64& rng, Panorama& panorama) {
-  CheckInputs(model, panorama);
-  if (model.IsIdentity()) return;
-  ImageRgb8& rgb = panorama.rgb;
-  const int width = rgb.width;
-  const int height = rgb.height;
-  // The draws, in a fixed order: the lighting field's harmonics, then one seed from which
-  // every row's noise is seeded, so rows can be degraded in any order and on any thread.
-  std::optional<LightingField> lighting;
-  if (model.lighting_variation > 0.0) lighting.emplace(width, height, model, rng);
-  const bool noisy = model.gaussian_sigma > 0.0 || model.shot_noise_scale > 0.0;
-  const std::uint64_t noise_seed = noisy ? rng() : 0;
-  std::optional<RowBlur> blur;
-  if (model.exposure_time_s > 0.0) blur.emplace(panorama.camera, motion, model);
-  const double factor = model.ExposureFactor();
-  const bool lower = model.downsample_factor > 1.0;
-  std::optional<ToneCurve> tone;
-  if (model.gamma != 1.0) tone.emplace(model.gamma);
-  const float read_variance = static_cast<float>(model.gaussian_sigma * model.gaussian_sigma);
-  const float shot = static_cast<float>(model.shot_noise_scale);
+namespace {
+
+// The stages of one frame, set up once (the frame's draws made, in a fixed order: the lighting
+// field's harmonics, then one seed from which every row's noise is seeded) and then applied a
+// row at a time, in any order and on any thread.
+class RowStages {
+ public:
+  RowStages(const DegradationModel& model, const CameraMotion& motion, std::mt19937_64& rng,
+            Panorama& panorama)
+      : panorama_(panorama),
+        width_(panorama.rgb.width),
+        noisy_(model.gaussian_sigma > 0.0 || model.shot_noise_scale > 0.0),
+        factor_(static_cast<float>(model.ExposureFactor())),
+        read_variance_(static_cast<float>(model.gaussian_sigma * model.gaussian_sigma)),
+        shot_(static_cast<float>(model.shot_noise_scale)) {
+    if (model.lighting_variation > 0.0) lighting_.emplace(width_, panorama.rgb.height, model, rng);
+    noise_seed_ = noisy_ ? rng() : 0;
+    if (model.exposure_time_s > 0.0) blur_.emplace(panorama.camera, motion, model);
+    if (model.gamma != 1.0) tone_.emplace(model.gamma);
+  }
 
   // Steps 1-3 of row v, from the 8-bit image into rows[c].
-  const auto before_resize = [&](int v, std::array<float*, kChannels> rows, RowScratch& scratch) {
-    const std::uint8_t* in = rgb.data.data() + static_cast<std::size_t>(v) * width * kChannels;
+  void BeforeResize(int v, std::array<float*, kChannels> rows, RowScratch& scratch) const {
+    const int width = width_;
+    const std::uint8_t* in = panorama_.rgb.data.data() + std::size_t(v) * width * kChannels;
     for (int u = 0; u < width; ++u) {
       for (int c = 0; c < kChannels; ++c) rows[c][u] = in[u * kChannels + c];
     }
-    if (lighting) {
+    if (lighting_) {
       scratch.gain.resize(width);
-      lighting->Row(v, scratch.gain.data());
+      lighting_->Row(v, scratch.gain.data());
       for (float* row : rows) {
         for (int u = 0; u < width; ++u) row[u] *= scratch.gain[u];
       }
     }
-    if (blur) {
-      const float* range_row =
-          panorama.range.empty() ? nullptr
-                                 : panorama.range.data.data() + static_cast<std::size_t>(v) * width;
-      blur->Apply(v, range_row, rows, scratch.blur);
+    if (blur_) {
+      const ImageF32& range = panorama_.range;
+      const float* range_row = range.empty() ? nullptr : range.data.data() + std::size_t(v) * width;
+      blur_->Apply(v, range_row, rows, scratch.blur);
     }
-    if (factor != 1.0) {
-      const float f = static_cast<float>(factor);
+    if (factor_ != 1.0f) {
       for (float* row : rows) {
-        for (int u = 0; u < width; ++u) row[u] = std::min(row[u] * f, 255.0f);
+        for (int u = 0; u < width; ++u) row[u] = std::min(row[u] * factor_, 255.0f);
       }
     }
-  };
+  }
+
   // Steps 5-7 of row v, from rows[c] into the 8-bit image. Noise is drawn in pixel order.
-  const auto after_resize = [&](int v, std::array<float*, kChannels> rows, RowScratch& scratch) {
-    if (tone) {
+  void AfterResize(int v, std::array<float*, kChannels> rows, RowScratch& scratch) const {
+    const int width = width_;
+    if (tone_) {
       for (float* row : rows) {
-        for (int u = 0; u < width; ++u) row[u] = (*tone)(row[u]);
+        for (int u = 0; u < width; ++u) row[u] = (*tone_)(row[u]);
       }
     }
-    std::uint8_t* out = rgb.data.data() + static_cast<std::size_t>(v) * width * kChannels;
-    // Interleaved first, so the noise and rounding run as one flat (vectorised) loop.
+    // Interleaved first, so the noise and rounding run as one flat loop.
     const int n = width * kChannels;
     scratch.interleaved.resize(n);
     float* values = scratch.interleaved.data();
     for (int u = 0; u < width; ++u) {
       for (int c = 0; c < kChannels; ++c) values[u * kChannels + c] = rows[c][u];
     }
-    if (noisy) {
+    if (noisy_) {
       scratch.noise.create(1, n, CV_32F);
-      cv::RNG row_rng(Mix(noise_seed + static_cast<std::uint64_t>(v) * 0x9e3779b97f4a7c15ull));
+      cv::RNG row_rng(Mix(noise_seed_ + static_cast<std::uint64_t>(v) * 0x9e3779b97f4a7c15ull));
       row_rng.fill(scratch.noise, cv::RNG::NORMAL, 0.0, 1.0);
       const float* normal = scratch.noise.ptr<float>();
       for (int i = 0; i < n; ++i) {
-        const float sigma = std::sqrt(read_variance + shot * std::max(values[i], 0.0f));
+        const float sigma = std::sqrt(read_variance_ + shot_ * std::max(values[i], 0.0f));
         values[i] += sigma * normal[i];
       }
     }
+    std::uint8_t* out = panorama_.rgb.data.data() + std::size_t(v) * width * kChannels;
     for (int i = 0; i < n; ++i) out[i] = RoundToLevel(values[i]);
-  };
+  }
 
-  if (!lower) {
+ private:
+  Panorama& panorama_;
+  int width_;
+  bool noisy_;
+  float factor_, read_variance_, shot_;
+  std::uint64_t noise_seed_ = 0;
+  std::optional<LightingField> lighting_;
+  std::optional<RowBlur> blur_;
+  std::optional<ToneCurve> tone_;
+};
+
+}  // namespace
+
+void ApplyDegradations(const DegradationModel& model, const CameraMotion& motion,
+                       std::mt19937_64& rng, Panorama& panorama) {
+  CheckInputs(model, panorama);
+  if (model.IsIdentity()) return;
+  const int width = panorama.rgb.width;
+  const int height = panorama.rgb.height;
+  const RowStages stages(model, motion, rng, panorama);
+  if (model.downsample_factor <= 1.0) {
     // One pass over the rows, each in its thread's scratch: nothing crosses rows.
     cv::parallel_for_(cv::Range(0, height), [&](const cv::Range& range) {
       RowScratch scratch;
@@ -411,8 +431,8 @@ void ApplyDegradations(const DegradationModel& model, const CameraMotion& motion
       const std::array<float*, kChannels> rows = {scratch.rows.data(), scratch.rows.data() + width,
                                                   scratch.rows.data() + 2 * width};
       for (int v = range.start; v < range.end; ++v) {
-        before_resize(v, rows, scratch);
-        after_resize(v, rows, scratch);
+        stages.BeforeResize(v, rows, scratch);
+        stages.AfterResize(v, rows, scratch);
       }
     });
     return;
@@ -420,17 +440,17 @@ void ApplyDegradations(const DegradationModel& model, const CameraMotion& motion
   // Lower resolution mixes rows: the image is held in planes between the two passes.
   Planes planes{width, height, {}};
   for (ImageF32& plane : planes.channel) plane = ImageF32(width, height, 1);
-  const auto each_row = [&](const auto& stage) {
+  const auto each_row = [&](auto stage) {
     cv::parallel_for_(cv::Range(0, height), [&](const cv::Range& range) {
       RowScratch scratch;
       for (int v = range.start; v < range.end; ++v) {
-        stage(v, {planes.row(0, v), planes.row(1, v), planes.row(2, v)}, scratch);
+        (stages.*stage)(v, {planes.row(0, v), planes.row(1, v), planes.row(2, v)}, scratch);
       }
     });
   };
-  each_row(before_resize);
+  each_row(&RowStages::BeforeResize);
   LowerResolution(model.downsample_factor, planes);
-  each_row(after_resize);
+  each_row(&RowStages::AfterResize);
 }
 
 Panorama Degraded(const Panorama& panorama, const DegradationModel& model,
