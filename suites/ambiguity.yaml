@@ -11,8 +11,9 @@ cases:
       - symmetrize: {centre: [44, 20.5], what: all}
     run: {detectors: oracle, particles: 10000, steps: 60}
     seeds: {first: 1, count: 20}
-    # 0.95 is the goal; the loop's filter reaches 0.68 (docs/stress.md), so this suite exits 1
-    # until the filter finds both twins sooner.
+    # 0.95 is the goal; the loop's filter reaches 0.67, 0.84 with `initial_reset: 0.5,
+    # initial_modes: likelihood` (docs/stress.md), so this suite exits 1 until the filter
+    # finds both twins sooner.
     expect: {min_mode_coverage: 0.95, max_lost_rate: 0, max_wrong_choice_rate: 0}
   # Seed 000's claim under real ambiguity: the soft detector against the hard one.
   - name: symmetric_station_images
