@@ -4,6 +4,7 @@ add_library(semloc_sim
   episode.cpp episode.h
   ground_truth.cpp ground_truth.h
   internal/atlas_resampling.cpp internal/atlas_resampling.h
+  internal/counter_normals.cpp internal/counter_normals.h
   internal/frustum.cpp internal/frustum.h
   internal/gl.h
   internal/gl_context.cpp internal/gl_context.h

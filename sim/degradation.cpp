@@ -14,6 +14,7 @@
 
 #include "core/error.h"
 #include "core/opencv_bridge.h"
+#include "sim/internal/counter_normals.h"
 
 namespace semloc::sim {
 namespace {
@@ -277,7 +278,7 @@ struct RowScratch {
   std::vector<float> gain;
   std::vector<float> interleaved;
   RowBlur::Scratch blur;
-  cv::Mat noise;
+  std::vector<float> noise;
 };
 
 // Step 7: the nearest level, clamped to [0, 255] (NaN-free inputs).
@@ -390,10 +391,11 @@ class RowStages {
       for (int c = 0; c < kChannels; ++c) values[u * kChannels + c] = rows[c][u];
     }
     if (noisy_) {
-      scratch.noise.create(1, n, CV_32F);
-      cv::RNG row_rng(Mix(noise_seed_ + static_cast<std::uint64_t>(v) * 0x9e3779b97f4a7c15ull));
-      row_rng.fill(scratch.noise, cv::RNG::NORMAL, 0.0, 1.0);
-      const float* normal = scratch.noise.ptr<float>();
+      scratch.noise.resize(n);
+      internal::FillCounterNormals(
+          Mix(noise_seed_ + static_cast<std::uint64_t>(v) * 0x9e3779b97f4a7c15ull), n,
+          scratch.noise.data());
+      const float* normal = scratch.noise.data();
       for (int i = 0; i < n; ++i) {
         const float sigma = std::sqrt(read_variance_ + shot_ * std::max(values[i], 0.0f));
         values[i] += sigma * normal[i];

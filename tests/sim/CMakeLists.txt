@@ -4,6 +4,7 @@ semloc_add_test(sim_test
   SOURCES
     ../support/box_room.cpp ../support/box_room.h ../support/scene_files.h
     collision_world_test.cpp
+    counter_normals_test.cpp
     degradation_keys_test.cpp
     degradation_test.cpp
     laser_scanner_test.cpp
