@@ -14,6 +14,7 @@
 
 #include "core/error.h"
 #include "core/opencv_bridge.h"
+#include "core/random.h"
 #include "sim/internal/counter_normals.h"
 
 namespace semloc::sim {
@@ -29,13 +30,6 @@ constexpr int kLightingHarmonics = 8;
 // same seed gives the same image with any standard library.
 double Uniform01(std::mt19937_64& rng) {
   return static_cast<double>(rng() >> 11) * 0x1.0p-53;  // [0, 1), 53 random bits.
-}
-
-// SplitMix64's finaliser (Steele et al. 2014): decorrelates the row seeds drawn from one seed.
-std::uint64_t Mix(std::uint64_t z) {
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-  return z ^ (z >> 31);
 }
 
 // The shift of MotionBlurShiftPx from its parts: px_per_rad_s = width / (2 pi) * exposure,
@@ -392,9 +386,8 @@ class RowStages {
     }
     if (noisy_) {
       scratch.noise.resize(n);
-      internal::FillCounterNormals(
-          Mix(noise_seed_ + static_cast<std::uint64_t>(v) * 0x9e3779b97f4a7c15ull), n,
-          scratch.noise.data());
+      internal::FillCounterNormals(SplitMix64(noise_seed_ + static_cast<std::uint64_t>(v)), n,
+                                   scratch.noise.data());
       const float* normal = scratch.noise.data();
       for (int i = 0; i < n; ++i) {
         const float sigma = std::sqrt(read_variance_ + shot_ * std::max(values[i], 0.0f));

@@ -3,18 +3,14 @@
 #include <cmath>
 #include <vector>
 
+#include "core/random.h"
+
 namespace semloc::sim::internal {
 namespace {
 
 constexpr int kTableBits = 16;
 constexpr int kCells = 1 << kTableBits;
 constexpr double kUnit = 0x1.0p-32;  // 32 random bits to (0, 1): (bits + 0.5) * 2^-32.
-
-std::uint64_t SplitMix(std::uint64_t z) {
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-  return z ^ (z >> 31);
-}
 
 // Phi^-1 at p = j / 2^16 for j = 1 .. 2^16 - 1 (the ends are unused: the outer cells are exact).
 const std::vector<float>& QuantileTable() {
@@ -51,8 +47,7 @@ double NormalQuantile(double p) {
 void FillCounterNormals(std::uint64_t key, int count, float* out) {
   const float* table = QuantileTable().data();
   for (int i = 0; i < count; i += 2) {
-    const std::uint64_t h =
-        SplitMix(key + static_cast<std::uint64_t>(i / 2 + 1) * 0x9e3779b97f4a7c15ull);
+    const std::uint64_t h = SplitMix64(key + static_cast<std::uint64_t>(i / 2));
     out[i] = Normal(static_cast<std::uint32_t>(h), table);
     if (i + 1 < count) out[i + 1] = Normal(static_cast<std::uint32_t>(h >> 32), table);
   }
