@@ -26,6 +26,7 @@ add_library(semloc_core
   pose2.cpp pose2.h
   process_tuning.cpp process_tuning.h
   random.h
+  simd_clones.h
   validation.cpp validation.h
   robot_model.cpp robot_model.h
   scene_representation.cpp scene_representation.h

@@ -16,6 +16,7 @@
 #include "core/opencv_bridge.h"
 #include "core/random.h"
 #include "sim/internal/counter_normals.h"
+#include "sim/internal/degradation_rows.h"
 
 namespace semloc::sim {
 namespace {
@@ -117,8 +118,8 @@ class LightingField {
     std::fill(gain, gain + width_, 1.0f);
     for (int k = 0; k < kLightingHarmonics; ++k) {
       const float c = static_cast<float>(weight_[k] * down_[k * height_ + v]);
-      const float* across = across_.data() + static_cast<std::size_t>(k) * width_;
-      for (int u = 0; u < width_; ++u) gain[u] += c * across[u];
+      internal::AddScaledRow(c, across_.data() + static_cast<std::size_t>(k) * width_, width_,
+                             gain);
     }
   }
 
@@ -153,64 +154,35 @@ class RowBlur {
   struct Scratch {
     std::vector<double> shift, first_weight, last_weight, inverse_length;
     std::vector<int> first, last;
-    std::vector<float> ext, out;
+    std::vector<float> ext;
   };
 
   void Apply(int v, const float* range_row, std::array<float*, kChannels> rows,
              Scratch& scratch) const {
     const int width = width_;
     scratch.shift.resize(width);
-    scratch.out.resize(width);
-    const double cos_elevation = std::cos(camera_.ElevationOfRow(v));
-    for (int u = 0; u < width; ++u) {
-      const float range_m = range_row ? range_row[u] : std::numeric_limits<float>::infinity();
-      const double s = Shift(px_per_rad_s_, motion_, sin_relative_[u], cos_elevation, range_m);
-      scratch.shift[u] = std::clamp(s, -model_.max_motion_blur_px, model_.max_motion_blur_px);
+    const internal::ShiftRow shift{.px_per_rad_s = px_per_rad_s_,
+                                   .angular_speed = motion_.angular_speed,
+                                   .linear_speed = motion_.linear_speed,
+                                   .cos_elevation = std::cos(camera_.ElevationOfRow(v)),
+                                   .max_shift_px = model_.max_motion_blur_px};
+    internal::BlurShiftRow(shift, sin_relative_.data(), range_row, width, scratch.shift.data());
+    // Each pixel's window in ext's columns (ext's column i = the periodic row at column
+    // i - pad): the partial columns at its ends, weighted, and the whole ones between. Summed
+    // directly, as a blur is a few pixels long (at most max_motion_blur_px), rather than from a
+    // prefix sum whose float rounding would grow with the row.
+    for (auto* buffer : {&scratch.first_weight, &scratch.last_weight, &scratch.inverse_length}) {
+      buffer->resize(width);
     }
-    const int padded = width + 2 * pad_;
-    scratch.ext.resize(padded);
-    // Each pixel's window [a, b) in ext's columns (ext[i] = the periodic row at column
-    // i - pad), shared by the three channels: the partial columns at its ends, weighted, and the
-    // whole ones between. Summed directly, as a blur is a few pixels long (at most
-    // max_motion_blur_px), rather than from a prefix sum whose float rounding would grow with
-    // the row. first < 0 marks a pixel that does not move.
     scratch.first.resize(width);
     scratch.last.resize(width);
-    scratch.first_weight.resize(width);
-    scratch.last_weight.resize(width);
-    scratch.inverse_length.resize(width);
-    for (int u = 0; u < width; ++u) {
-      const double length = std::abs(scratch.shift[u]);
-      if (length < 1e-9) {
-        scratch.first[u] = -1;
-        continue;
-      }
-      const double a = u + 0.5 - 0.5 * length + pad_, b = a + length;
-      scratch.first[u] = static_cast<int>(a);
-      scratch.last[u] = static_cast<int>(b);
-      scratch.first_weight[u] = scratch.first[u] + 1 - a;
-      scratch.last_weight[u] = b - scratch.last[u];
-      scratch.inverse_length[u] = 1.0 / length;
-    }
-    for (float* row : rows) {
-      float* ext = scratch.ext.data();
-      std::copy(row + width - pad_, row + width, ext);
-      std::copy(row, row + width, ext + pad_);
-      std::copy(row, row + pad_, ext + pad_ + width);
-      for (int u = 0; u < width; ++u) {
-        const int ia = scratch.first[u], ib = scratch.last[u];
-        if (ia < 0) {
-          scratch.out[u] = row[u];
-        } else if (ia == ib) {
-          scratch.out[u] = ext[ia];
-        } else {
-          double sum = scratch.first_weight[u] * ext[ia] + scratch.last_weight[u] * ext[ib];
-          for (int i = ia + 1; i < ib; ++i) sum += ext[i];
-          scratch.out[u] = static_cast<float>(sum * scratch.inverse_length[u]);
-        }
-      }
-      std::copy(scratch.out.begin(), scratch.out.end(), row);
-    }
+    const internal::BlurWindows windows{scratch.first.data(), scratch.last.data(),
+                                        scratch.first_weight.data(), scratch.last_weight.data(),
+                                        scratch.inverse_length.data()};
+    internal::BlurWindowRow(scratch.shift.data(), width, pad_, windows);
+    scratch.ext.resize(static_cast<std::size_t>(width + 2 * pad_) * kChannels);
+    internal::InterleavePadded(rows[0], rows[1], rows[2], width, pad_, scratch.ext.data());
+    internal::BlurRow(scratch.ext.data(), windows, width, rows[0], rows[1], rows[2]);
   }
 
  private:
@@ -274,11 +246,6 @@ struct RowScratch {
   RowBlur::Scratch blur;
   std::vector<float> noise;
 };
-
-// Step 7: the nearest level, clamped to [0, 255] (NaN-free inputs).
-std::uint8_t RoundToLevel(float value) {
-  return static_cast<std::uint8_t>(std::clamp(std::floor(value + 0.5f), 0.0f, 255.0f));
-}
 
 void CheckInputs(const DegradationModel& model, const Panorama& panorama) {
   ThrowIfInvalid(model.Validate());
@@ -347,15 +314,11 @@ class RowStages {
   void BeforeResize(int v, std::array<float*, kChannels> rows, RowScratch& scratch) const {
     const int width = width_;
     const std::uint8_t* in = panorama_.rgb.data.data() + std::size_t(v) * width * kChannels;
-    for (int u = 0; u < width; ++u) {
-      for (int c = 0; c < kChannels; ++c) rows[c][u] = in[u * kChannels + c];
-    }
+    internal::SplitRgbRow(in, width, rows[0], rows[1], rows[2]);
     if (lighting_) {
       scratch.gain.resize(width);
       lighting_->Row(v, scratch.gain.data());
-      for (float* row : rows) {
-        for (int u = 0; u < width; ++u) row[u] *= scratch.gain[u];
-      }
+      for (float* row : rows) internal::MultiplyRow(scratch.gain.data(), width, row);
     }
     if (blur_) {
       const ImageF32& range = panorama_.range;
@@ -363,9 +326,7 @@ class RowStages {
       blur_->Apply(v, range_row, rows, scratch.blur);
     }
     if (factor_ != 1.0f) {
-      for (float* row : rows) {
-        for (int u = 0; u < width; ++u) row[u] = std::min(row[u] * factor_, 255.0f);
-      }
+      for (float* row : rows) internal::ExposeRow(factor_, width, row);
     }
   }
 
@@ -380,22 +341,16 @@ class RowStages {
     // Interleaved first, so the noise and rounding run as one flat loop.
     const int n = width * kChannels;
     scratch.interleaved.resize(n);
-    float* values = scratch.interleaved.data();
-    for (int u = 0; u < width; ++u) {
-      for (int c = 0; c < kChannels; ++c) values[u * kChannels + c] = rows[c][u];
-    }
+    internal::InterleaveRow(rows[0], rows[1], rows[2], width, scratch.interleaved.data());
+    const float* normal = nullptr;
     if (noisy_) {
       scratch.noise.resize(n);
       internal::FillCounterNormals(SplitMix64(noise_seed_ + static_cast<std::uint64_t>(v)), n,
                                    scratch.noise.data());
-      const float* normal = scratch.noise.data();
-      for (int i = 0; i < n; ++i) {
-        const float sigma = std::sqrt(read_variance_ + shot_ * std::max(values[i], 0.0f));
-        values[i] += sigma * normal[i];
-      }
+      normal = scratch.noise.data();
     }
     std::uint8_t* out = panorama_.rgb.data.data() + std::size_t(v) * width * kChannels;
-    for (int i = 0; i < n; ++i) out[i] = RoundToLevel(values[i]);
+    internal::NoisyLevelsRow(scratch.interleaved.data(), normal, read_variance_, shot_, n, out);
   }
 
  private:

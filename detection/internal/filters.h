@@ -3,26 +3,16 @@
 // Filter taps, small formulas and the row-streaming kernels of HOGE and HQC (seed 000 Sec. III-A,
 // III-B), for detection/*.cpp only.
 
-// Hot loops are compiled for AVX-512, AVX2+FMA and baseline x86-64 and picked at load time (GCC
-// function multi-versioning). detection/ is compiled without FMA contraction
-// (-ffp-contract=off), so every version rounds each lane as the baseline does: the same bits on
-// every CPU (tests/detection/isa_bits_main.cpp).
-// A build may define SEMLOC_SIMD_CLONES itself (tests/detection/isa_bits: one ISA per binary).
-#ifndef SEMLOC_SIMD_CLONES
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
-#define SEMLOC_SIMD_CLONES \
-  __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
-#else
-#define SEMLOC_SIMD_CLONES
-#endif
-#endif
-
+// Hot loops are compiled per instruction set and picked at load time (core/simd_clones.h);
+// detection/ is compiled without FMA contraction, so a panorama gives the same bits on every CPU
+// (tests/detection/isa_bits_main.cpp).
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
 #include <vector>
 
+#include "core/simd_clones.h"
 #include "detection/features.h"
 
 namespace semloc::detection::internal {

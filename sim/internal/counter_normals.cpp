@@ -1,9 +1,11 @@
 #include "sim/internal/counter_normals.h"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
 #include "core/random.h"
+#include "core/simd_clones.h"
 
 namespace semloc::sim::internal {
 namespace {
@@ -22,6 +24,8 @@ const std::vector<float>& QuantileTable() {
   return table;
 }
 
+// Phi^-1 of (bits + 0.5) 2^-32: the exact quantile in the outer cells, else the table
+// interpolated.
 float Normal(std::uint32_t bits, const float* table) {
   const std::uint32_t cell = bits >> (32 - kTableBits);
   if (cell == 0 || cell == kCells - 1) {
@@ -30,6 +34,32 @@ float Normal(std::uint32_t bits, const float* table) {
   const float fraction = static_cast<float>(bits & ((1u << (32 - kTableBits)) - 1)) *
                          (1.0f / (1u << (32 - kTableBits)));
   return table[cell] + fraction * (table[cell + 1] - table[cell]);
+}
+
+// bits[2j], bits[2j + 1] = the low and high halves of SplitMix64(key + first_pair + j).
+SEMLOC_SIMD_CLONES
+void HashPairs(std::uint64_t key, int pairs, std::uint32_t* bits) {
+  for (int j = 0; j < pairs; ++j) {
+    const std::uint64_t h = SplitMix64(key + static_cast<std::uint64_t>(j));
+    bits[2 * j] = static_cast<std::uint32_t>(h);
+    bits[2 * j + 1] = static_cast<std::uint32_t>(h >> 32);
+  }
+}
+
+// Normal() for every cell, the outer two interpolated from the table's unused ends, and whether
+// any draw fell in those (2 in 2^16 do): FillCounterNormals then replaces them with the exact
+// values. Branch-free, so it vectorises.
+SEMLOC_SIMD_CLONES
+bool TableNormals(const std::uint32_t* bits, int count, const float* table, float* out) {
+  int outer = 0;
+  for (int i = 0; i < count; ++i) {
+    const std::uint32_t cell = bits[i] >> (32 - kTableBits);
+    const float fraction = static_cast<float>(bits[i] & ((1u << (32 - kTableBits)) - 1)) *
+                           (1.0f / (1u << (32 - kTableBits)));
+    out[i] = table[cell] + fraction * (table[cell + 1] - table[cell]);
+    outer |= static_cast<int>(cell == 0) | static_cast<int>(cell == kCells - 1);
+  }
+  return outer != 0;
 }
 
 }  // namespace
@@ -46,10 +76,17 @@ double NormalQuantile(double p) {
 
 void FillCounterNormals(std::uint64_t key, int count, float* out) {
   const float* table = QuantileTable().data();
-  for (int i = 0; i < count; i += 2) {
-    const std::uint64_t h = SplitMix64(key + static_cast<std::uint64_t>(i / 2));
-    out[i] = Normal(static_cast<std::uint32_t>(h), table);
-    if (i + 1 < count) out[i + 1] = Normal(static_cast<std::uint32_t>(h >> 32), table);
+  // In chunks through a buffer on the stack: the hash pass and the table pass each vectorise.
+  constexpr int kChunk = 512;
+  std::uint32_t bits[kChunk];
+  for (int start = 0; start < count; start += kChunk) {
+    const int n = std::min(kChunk, count - start);
+    HashPairs(key + static_cast<std::uint64_t>(start / 2), (n + 1) / 2, bits);
+    if (!TableNormals(bits, n, table, out + start)) continue;
+    for (int i = 0; i < n; ++i) {
+      const std::uint32_t cell = bits[i] >> (32 - kTableBits);
+      if (cell == 0 || cell == kCells - 1) out[start + i] = Normal(bits[i], table);
+    }
   }
 }
 

@@ -1,5 +1,9 @@
-# cmake -DBINARIES="name=path;..." -P isa_bits_compare.cmake: runs each isa_bits binary and fails
-# unless every one that runs (exit 0; 77 = CPU lacks its instruction set) prints the same hash.
+# cmake -DBINARIES="name=path;..." [-DWHAT=...] -P isa_bits_compare.cmake: runs each isa_bits
+# binary and fails unless every one that runs (exit 0; 77 = CPU lacks its instruction set) prints
+# the same hash. WHAT names the bits in the failure message.
+if(NOT DEFINED WHAT)
+  set(WHAT "the soft detector's bits")
+endif()
 set(reference "")
 set(failures "")
 foreach(entry IN LISTS BINARIES)
@@ -23,5 +27,5 @@ foreach(entry IN LISTS BINARIES)
   endif()
 endforeach()
 if(failures)
-  message(FATAL_ERROR "the soft detector's bits differ between instruction sets: ${failures}")
+  message(FATAL_ERROR "${WHAT} differ between instruction sets: ${failures}")
 endif()
