@@ -55,13 +55,24 @@ void Loop(const semloc::scenes::SceneDescription& scene, int steps, int threads)
   };
   const ClosedLoopResult result = semloc::harness::RunClosedLoop(scene, options);
   const double seconds = std::chrono::duration<double>(last_step - first_step).count();
+  // Per-stage means over the same steps.
   const auto& run = result.runs[0];
-  const double sum_ms = run.render_ms + run.detect_ms + run.localize_ms;
+  double render_ms = 0.0, detect_ms = 0.0, localize_ms = 0.0;
+  for (size_t i = 1; i < run.steps.size(); ++i) {
+    render_ms += run.steps[i].render_ms;
+    detect_ms += run.steps[i].detect_ms;
+    localize_ms += run.steps[i].localize_ms;
+  }
+  const double n = static_cast<double>(std::max<size_t>(run.steps.size(), 2) - 1);
+  render_ms /= n;
+  detect_ms /= n;
+  localize_ms /= n;
+  const double sum_ms = render_ms + detect_ms + localize_ms;
   std::printf(
       "loop, %d thread%s: %.1f steps/s (steps 2-%d in %.1f s); per step render %.1f + detect "
       "%.1f + localize %.1f = %.1f ms, %.1f steps/s if run one after another\n",
-      threads, threads > 1 ? "s" : "", (steps - 1) / seconds, steps, seconds, run.render_ms,
-      run.detect_ms, run.localize_ms, sum_ms, 1000.0 / sum_ms);
+      threads, threads > 1 ? "s" : "", (steps - 1) / seconds, steps, seconds, render_ms, detect_ms,
+      localize_ms, sum_ms, 1000.0 / sum_ms);
 }
 
 void Dataset(const semloc::scenes::SceneDescription& scene, int frames, int threads) {
@@ -69,13 +80,22 @@ void Dataset(const semloc::scenes::SceneDescription& scene, int frames, int thre
   semloc::harness::DatasetJobOptions options;
   options.num_frames = frames;
   options.force = true;
+  // Steady state as for the loop: from the first frame written to the last.
+  Clock::time_point first_written, last_written;
+  options.progress = [&](int written, int) {
+    (written == 1 ? first_written : last_written) = Clock::now();
+  };
   const fs::path out = fs::temp_directory_path() / "semloc_closed_loop_bench_dataset";
   const semloc::harness::DatasetJobSummary summary =
       semloc::harness::RunDatasetJob(scene, out, options);
-  std::printf("dataset, %d thread%s: %.2f frames/s (%d frames in %.1f s, %.1f MB a frame)\n",
-              threads, threads > 1 ? "s" : "", summary.frames_written / summary.seconds,
-              summary.frames_written, summary.seconds,
-              summary.bytes / 1e6 / std::max(1, summary.frames_written));
+  const double steady_s = std::chrono::duration<double>(last_written - first_written).count();
+  std::printf(
+      "dataset, %d thread%s: %.2f frames/s steady (frames 2-%d in %.2f s); the whole command "
+      "%.2f frames/s (%d frames in %.1f s, %.1f MB a frame)\n",
+      threads, threads > 1 ? "s" : "", (summary.frames_written - 1) / steady_s,
+      summary.frames_written, steady_s, summary.frames_written / summary.seconds,
+      summary.frames_written, summary.seconds,
+      summary.bytes / 1e6 / std::max(1, summary.frames_written));
   fs::remove_all(out);
 }
 
@@ -85,8 +105,8 @@ int main(int argc, char** argv) {
   const std::string scene_file = Flag(argc, argv, "scene", "scenes/station.yaml");
   const int steps = std::atoi(Flag(argc, argv, "steps", "20").c_str());
   const int frames = std::atoi(Flag(argc, argv, "frames", "20").c_str());
-  if (steps < 2 || frames < 1) {
-    std::fprintf(stderr, "closed_loop_bench: --steps = %d, --frames = %d: need >= 2 and >= 1\n",
+  if (steps < 2 || frames < 2) {
+    std::fprintf(stderr, "closed_loop_bench: --steps = %d, --frames = %d: need >= 2 and >= 2\n",
                  steps, frames);
     return 2;
   }

@@ -134,6 +134,26 @@ BENCHMARK_CAPTURE(BM_PfPredictFrame, per_reading, false)
     ->Name("pf_predict_frame_per_reading")
     ->Unit(benchmark::kMillisecond);
 
+// One whole step of the filter on the station, as the loop runs it: eq. 5 for a frame's odometry
+// (20 readings of 50 ms, composed) and the update with its resampling, for state.range(0)
+// particles spread over the hall. The filter is single-threaded; the goal is >= 10 steps/s at
+// 100,000 particles.
+void BM_PfStep(benchmark::State& state) {
+  PfSetup& pf = Pf();
+  ParticleFilterOptions options;
+  options.num_particles = static_cast<int>(state.range(0));
+  ParticleFilter filter(options, pf.map, std::mt19937_64{4});
+  std::vector<OdometrySample> readings;
+  for (int k = 0; k <= 20; ++k) readings.push_back({0.05 * k, 1.2, 0.3});
+  for (auto _ : state) {
+    filter.PredictOdometry(readings);
+    benchmark::DoNotOptimize(filter.Update(pf.heatmaps));
+  }
+  state.counters["steps_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_PfStep)->Name("pf_step")->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
+
 void BM_PfWeights(benchmark::State& state, LikelihoodImplementation implementation) {
   PfSetup& pf = Pf();
   pf.filter.SetParticles(pf.poses, pf.weights);

@@ -39,12 +39,12 @@ cv::Mat Read(const std::filesystem::path& path, int flags, int expected_type,
   return mat;
 }
 
-// zlib level 1 with run-length matching: measured on station and office panoramas (2048 x 512,
-// clean and degraded) against OpenCV's default level 3 it is smaller (934 against 977 KB
-// clean, 1,961 against 2,148 KB degraded; class images 3 against 10 KB) and a third faster to
-// encode (44 against 68 ms; 52 against 83 ms degraded). Table: docs/formats.md.
-const std::vector<int> kPngParams = {cv::IMWRITE_PNG_COMPRESSION, 1, cv::IMWRITE_PNG_STRATEGY,
-                                     cv::IMWRITE_PNG_STRATEGY_RLE};
+// OpenCV's fast PNG setting: with no compression level given it writes zlib level 1 with
+// run-length matching and one row filter (Sub) for every row. Giving any level turns on
+// libpng's adaptive filtering, which tries all five filters per row and took half of the
+// encoding time: on the station's degraded panorama 26 against 52 ms for 2,049 against
+// 1,969 KB, on a class image 3 against 13 ms. Table: docs/formats.md.
+const std::vector<int> kPngParams = {cv::IMWRITE_PNG_STRATEGY, cv::IMWRITE_PNG_STRATEGY_RLE};
 
 }  // namespace
 

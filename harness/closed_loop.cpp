@@ -319,7 +319,8 @@ ClosedLoopResult RunLoop(FrameSource& frames, const LoopWorld& world,
                         .frame = frame->index,
                         .timestamp = frame->timestamp - start_time,
                         .truth = frame->T_world_robot,
-                        .kidnapped = frame->teleported};
+                        .kidnapped = frame->teleported,
+                        .render_ms = render_ms};
       const auto t_detect = Clock::now();
       const detection::Observation observation = detectors[d].detector->Detect(*frame);
       record.detect_ms = MsSince(t_detect);

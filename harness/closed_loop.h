@@ -136,6 +136,9 @@ struct StepRecord {
   // empty for the grid localizer.
   std::vector<localization::PoseMode> modes;
   bool kidnapped = false;  // the teleport happened at this step.
+  // Making the frame (render, degrade, lasers; on the prefetching thread, while the step before
+  // ran, unless ClosedLoopOptions.prefetch_frames is off), detecting and localizing it.
+  double render_ms = 0.0;
   double detect_ms = 0.0;
   double localize_ms = 0.0;
 };

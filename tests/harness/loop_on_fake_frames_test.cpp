@@ -3,7 +3,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
+#include <thread>
 
 #include "core/angles.h"
 #include "core/error.h"
@@ -115,6 +117,33 @@ TEST(LoopOnFakeFrames, OracleParticleFilterConvergesAlongTheCorridor) {
   ASSERT_EQ(run.snapshots.size(), 2u);
   EXPECT_EQ(run.snapshots[1].poses.size(), 3000u);
   EXPECT_EQ(run.expected_heatmaps.size(), 2u);
+}
+
+// Frames that each take 30 ms to make.
+class SlowCorridorFrames : public CorridorFrames {
+ public:
+  using CorridorFrames::CorridorFrames;
+  std::optional<Frame> Next() override {
+    std::this_thread::sleep_for(std::chrono::milliseconds(30));
+    return CorridorFrames::Next();
+  }
+};
+
+TEST(LoopOnFakeFrames, EachStepRecordsTheTimeItsFrameTookToMake) {
+  for (const bool prefetch : {false, true}) {
+    SlowCorridorFrames frames(Corridor(), 4);
+    ClosedLoopOptions options = CorridorOptions();
+    options.prefetch_frames = prefetch;
+    const ClosedLoopResult result =
+        RunLoop(frames, CorridorWorld(), Oracle(Corridor(), 1), options);
+    const DetectorRun& run = result.runs[0];
+    ASSERT_EQ(run.steps.size(), 4u);
+    for (const StepRecord& step : run.steps) {
+      EXPECT_GE(step.render_ms, 29.0) << "step " << step.step << ", prefetch " << prefetch;
+      EXPECT_LT(step.render_ms, 1000.0) << "step " << step.step << ", prefetch " << prefetch;
+    }
+    EXPECT_GE(run.render_ms, 29.0);
+  }
 }
 
 TEST(LoopOnFakeFrames, SameSeedSameEstimatesOtherSeedOtherParticles) {
