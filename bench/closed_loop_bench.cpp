@@ -1,7 +1,7 @@
 // The whole loop's speed (not run in CI): `semloc run --detector soft` on the station at
 // 2048 x 512 with its degradations and 10,000 particles, as steps/s and per-stage milliseconds,
-// beside the sum of its stages; and the dataset writer's frames/s. Each at 1 and 2 threads
-// (OpenCV's and llvmpipe's pools, and the loop's frame prefetching off or on).
+// beside each stage run alone in the same process; and the dataset writer's frames/s. Each at 1 and
+// 2 threads (OpenCV's and llvmpipe's pools, and the loop's frame prefetching off or on).
 //
 //   build/bench/closed_loop_bench [--scene=scenes/station.yaml] [--steps=20] [--frames=20]
 //                                 [--threads=1|2]
@@ -17,11 +17,17 @@
 #include <cstdlib>
 #include <filesystem>
 #include <opencv2/core/utility.hpp>
+#include <optional>
+#include <random>
 #include <string>
 
 #include "harness/closed_loop.h"
 #include "harness/dataset_job.h"
+#include "harness/floor_plan_builder.h"
+#include "harness/templates.h"
+#include "localization/particle_filter.h"
 #include "scenes/scene.h"
+#include "sim/episode.h"
 
 namespace {
 
@@ -75,6 +81,52 @@ void Loop(const semloc::scenes::SceneDescription& scene, int steps, int threads)
       localize_ms, sum_ms, 1000.0 / sum_ms);
 }
 
+// Each stage alone, one after another on this thread, on the loop's own frames: making a frame
+// (sim::Episode set up as the loop sets it up for the soft detector), the soft detector, and the
+// particle filter's step (eq. 5 for the frame's odometry, then the update), built as the loop
+// builds them. Means over steps 2..steps, as for the loop.
+void Stages(const semloc::scenes::SceneDescription& scene, int steps, int threads) {
+  cv::setNumThreads(threads);
+  semloc::sim::Episode episode(scene, {.num_steps = steps, .seed = 2});
+  episode.SetOutputs(/*degrade=*/true, /*cast_lasers=*/false, /*visible_fraction=*/false);
+  ClosedLoopOptions options;
+  options.detectors = {semloc::harness::DetectorKind::kSoft};
+  options.seed = 2;
+  options.templates =
+      semloc::harness::CutTemplates(scene, episode.camera(), options.detector_settings.cut);
+  std::vector<semloc::harness::LoopDetector> detectors = semloc::harness::MakeLoopDetectors(
+      options, episode.object_map(), episode.camera(), episode.camera_height_m());
+  semloc::localization::ParticleFilterOptions filter_options = options.particle_filter;
+  filter_options.num_particles = 10000;
+  filter_options.visibility.camera_height_m = episode.camera_height_m();
+  if (detectors[0].likelihood_gain) filter_options.likelihood.gain = *detectors[0].likelihood_gain;
+  semloc::localization::ParticleFilter filter(filter_options, episode.object_map(),
+                                              std::mt19937_64(2),
+                                              semloc::harness::BuildFloorPlan(scene));
+  double make_ms = 0.0, detect_ms = 0.0, localize_ms = 0.0;
+  for (int step = 1; step <= steps; ++step) {
+    const Clock::time_point t0 = Clock::now();
+    const std::optional<semloc::Frame> frame = episode.Next();
+    const Clock::time_point t1 = Clock::now();
+    const semloc::detection::Observation observation = detectors[0].detector->Detect(*frame);
+    const Clock::time_point t2 = Clock::now();
+    if (frame->odometry.size() > 1) filter.PredictOdometry(frame->odometry);
+    filter.Update(observation.heatmaps);
+    const Clock::time_point t3 = Clock::now();
+    if (step == 1) continue;
+    make_ms += std::chrono::duration<double, std::milli>(t1 - t0).count();
+    detect_ms += std::chrono::duration<double, std::milli>(t2 - t1).count();
+    localize_ms += std::chrono::duration<double, std::milli>(t3 - t2).count();
+  }
+  const double n = steps - 1;
+  const double sum_ms = (make_ms + detect_ms + localize_ms) / n;
+  std::printf(
+      "stages alone, %d thread%s: make a frame %.1f + detect %.1f + localize %.1f = %.1f ms, "
+      "%.1f steps/s one after another\n",
+      threads, threads > 1 ? "s" : "", make_ms / n, detect_ms / n, localize_ms / n, sum_ms,
+      1000.0 / sum_ms);
+}
+
 void Dataset(const semloc::scenes::SceneDescription& scene, int frames, int threads) {
   cv::setNumThreads(threads);
   semloc::harness::DatasetJobOptions options;
@@ -126,6 +178,7 @@ int main(int argc, char** argv) {
   try {
     const semloc::scenes::SceneDescription scene = semloc::scenes::LoadScene(scene_file);
     Loop(scene, steps, threads);
+    Stages(scene, steps, threads);
     Dataset(scene, frames, threads);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "closed_loop_bench: %s\n", e.what());
