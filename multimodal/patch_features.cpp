@@ -9,6 +9,7 @@
 
 #include "core/error.h"
 #include "core/opencv_bridge.h"
+#include "multimodal/internal/correlation.h"
 
 namespace semloc::multimodal {
 
@@ -91,46 +92,44 @@ WindowStatistics::~WindowStatistics() = default;
 
 namespace {
 
-// filter2D correlates float kernels of fewer than 130 taps directly (SIMD) and larger ones by
-// a DFT, several times slower for one image (OpenCV 4's dftFilter2D threshold); larger patches
-// are correlated as bands of rows under that size and summed.
-constexpr int kMaxDirectTaps = 129;
-
 // sum over the patch of I(x + i, y + j) k(i, j) for every placement, k zero-mean: the NCC's
 // numerator (sum (I - mean_I)(g - mean_g) = sum I (g - mean_g)).
 cv::Mat Correlate(const cv::Mat& source, const cv::Mat& kernel) {
-  const int out_w = source.cols - kernel.cols + 1, out_h = source.rows - kernel.rows + 1;
-  const int band = std::max(1, std::min(kernel.rows, kMaxDirectTaps / kernel.cols));
-  cv::Mat out, part;
-  for (int ty = 0; ty < kernel.rows; ty += band) {
-    const cv::Rect rows(0, ty, kernel.cols, std::min(band, kernel.rows - ty));
-    // The source from the band's offset, large enough for every placement.
-    const cv::Mat shifted = source(cv::Rect(0, ty, source.cols, out_h + rows.height - 1));
-    cv::filter2D(shifted, part, CV_32F, kernel(rows), cv::Point(0, 0), 0.0, cv::BORDER_CONSTANT);
-    if (out.empty()) {
-      out = part(cv::Rect(0, 0, out_w, out_h)).clone();
-    } else {
-      out += part(cv::Rect(0, 0, out_w, out_h));
-    }
-  }
+  CV_Assert(source.type() == CV_32F && kernel.type() == CV_32F && kernel.isContinuous());
+  cv::Mat out(source.rows - kernel.rows + 1, source.cols - kernel.cols + 1, CV_32F);
+  internal::Correlate(source.ptr<float>(), static_cast<int>(source.step1()), kernel.ptr<float>(),
+                      kernel.cols, kernel.rows, out.cols, out.rows, out.ptr<float>(),
+                      static_cast<int>(out.step1()));
   return out;
 }
 
-cv::Mat Ncc(PatchChannel channel, const cv::Mat& templ, WindowStatistics::Impl& statistics) {
-  const cv::Mat& source = statistics.channels[channel == PatchChannel::kIntensity ? 0 : 1].source;
+// The NCC map of `templ` over the placements in `placements` (the whole map when empty), or its
+// absolute value.
+cv::Mat Ncc(PatchChannel channel, const cv::Mat& templ, WindowStatistics::Impl& statistics,
+            cv::Rect placements = {}, bool absolute = false) {
+  const cv::Mat& whole = statistics.channels[channel == PatchChannel::kIntensity ? 0 : 1].source;
+  if (placements.empty()) {
+    placements = cv::Rect(0, 0, whole.cols - templ.cols + 1, whole.rows - templ.rows + 1);
+  }
   cv::Mat zero_mean = templ - cv::mean(templ)[0];
   const double norm = cv::norm(zero_mean);
   if (norm * norm < 1e-6 * templ.total()) {  // a flat patch matches nothing.
-    return cv::Mat::zeros(source.rows - templ.rows + 1, source.cols - templ.cols + 1, CV_32F);
+    return cv::Mat::zeros(placements.size(), CV_32F);
   }
+  const cv::Mat source =
+      whole(cv::Rect(placements.x, placements.y, placements.width + templ.cols - 1,
+                     placements.height + templ.rows - 1));
   cv::Mat ncc = Correlate(source, zero_mean);
-  const cv::Mat& inverse = statistics.InverseNorm(channel, templ.cols, templ.rows);
+  const cv::Mat inverse = statistics.InverseNorm(channel, templ.cols, templ.rows)(placements);
   const float scale = static_cast<float>(1.0 / norm);
   for (int y = 0; y < ncc.rows; ++y) {
     float* row = ncc.ptr<float>(y);
     const float* inv = inverse.ptr<float>(y);
     // Rounding can leave |NCC| a hair above 1.
     for (int x = 0; x < ncc.cols; ++x) row[x] = std::clamp(row[x] * inv[x] * scale, -1.0f, 1.0f);
+    if (absolute) {
+      for (int x = 0; x < ncc.cols; ++x) row[x] = std::abs(row[x]);
+    }
   }
   return ncc;
 }
@@ -169,21 +168,33 @@ std::vector<ImageF32> PatchResponses(const PatchChannels& channels,
     statistics = own.get();
   }
   std::vector<ImageF32> responses;
+  const int reach = dictionary.mask_size / 2;
   for (const PatchFeature& f : dictionary.patches) {
-    const cv::Mat ncc = Ncc(f.channel, cv_bridge::AsMat(f.patch), statistics->impl());
-    // max over the mask = a grey dilation of |NCC| (outside the map counts as 0).
-    cv::Mat spread;
-    cv::dilate(cv::abs(ncc), spread, kernel, cv::Point(-1, -1), 1, cv::BORDER_CONSTANT,
-               cv::Scalar(0));
-    // v^f at window (x, y) is the spread map at the patch's place in that window; where the
-    // window reaches past the map it stays 0.
+    // v^f at window (x, y) is the max of |NCC| over the mask around the patch's place in that
+    // window, (x + offset_x, y + offset_y); outside the map NCC counts as 0. Only the placements
+    // within the mask's reach of those places are computed: the rest of the map is never read.
+    const int map_w = width - f.patch.width + 1, map_h = height - f.patch.height + 1;
+    const cv::Rect needed =
+        cv::Rect(f.offset_x - reach, f.offset_y - reach, out_w + 2 * reach, out_h + 2 * reach) &
+        cv::Rect(0, 0, map_w, map_h);
     ImageF32 response(out_w, out_h, 1, 0.0f);
-    cv::Mat dst = cv_bridge::AsMat(response);
-    const int w = std::min(out_w, spread.cols - f.offset_x);
-    const int h = std::min(out_h, spread.rows - f.offset_y);
-    if (w > 0 && h > 0) {
-      spread(cv::Rect(f.offset_x, f.offset_y, w, h)).copyTo(dst(cv::Rect(0, 0, w, h)));
+    if (needed.empty()) {
+      responses.push_back(std::move(response));
+      continue;
     }
+    const cv::Mat ncc =
+        Ncc(f.channel, cv_bridge::AsMat(f.patch), statistics->impl(), needed, /*absolute=*/true);
+    // max over the mask = a grey dilation of |NCC|. Where the crop ends inside the map, no
+    // window reads within the mask's reach of its edge; where it is the map's edge, the
+    // border's 0 is the map's outside.
+    cv::Mat spread;
+    cv::dilate(ncc, spread, kernel, cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, cv::Scalar(0));
+    // Windows whose place is past the map stay 0.
+    cv::Mat dst = cv_bridge::AsMat(response);
+    const int x0 = f.offset_x - needed.x, y0 = f.offset_y - needed.y;
+    const int w = std::min(out_w, spread.cols - x0);
+    const int h = std::min(out_h, spread.rows - y0);
+    if (w > 0 && h > 0) spread(cv::Rect(x0, y0, w, h)).copyTo(dst(cv::Rect(0, 0, w, h)));
     responses.push_back(std::move(response));
   }
   return responses;
