@@ -1,5 +1,6 @@
 #include "sim/internal/atlas_resampling.h"
 
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <opencv2/imgproc.hpp>
@@ -21,6 +22,9 @@ inline float HalfToFloat(std::uint16_t half) {
   std::memcpy(&value, &bits, sizeof(value));
   return value;
 }
+
+// Largest first-order range correction kept, as a share of the range (see ResampleAtlas).
+constexpr float kMaxRelativeCorrection = 0.1f;
 
 }  // namespace
 
@@ -60,8 +64,13 @@ void ResampleAtlas(const ViewLayout& layout, const AtlasImages& atlas, const Pan
       for (int u = 0; u < width; ++u) {
         classes[u] = ids[u][0];
         instances[u] = ids[u][1];
-        ranges[u] +=
+        const float correction =
             offsets[u][0] * HalfToFloat(ids[u][2]) + offsets[u][1] * HalfToFloat(ids[u][3]);
+        // The first-order move is kept only within a tenth of the range. Larger ones come from
+        // surfaces seen almost edge-on (the range changing by a fifth of itself or more per
+        // atlas pixel), where the linear model overshoots: it made ranges negative. There the
+        // sample's own range, on the same surface within half an atlas pixel, is kept.
+        if (std::abs(correction) <= kMaxRelativeCorrection * ranges[u]) ranges[u] += correction;
       }
     }
   });

@@ -24,6 +24,7 @@ semloc_add_test(sim_gl_test
     episode_test.cpp
     ground_truth_test.cpp
     perspective_camera_test.cpp
+    range_validity_test.cpp
     renderer_test.cpp
     station_test.cpp
     view_layout_test.cpp
