@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <fstream>
 #include <sstream>
 #include <system_error>
@@ -54,6 +55,74 @@ struct FileContext {
 };
 
 int LineOf(const YAML::Node& node) { return node.Mark().is_null() ? 0 : node.Mark().line + 1; }
+
+// What one file may expand to. yaml-cpp shares an aliased node; copying it into the tree copies
+// it at every use, so nine levels of nine aliases each would be 9^9 nodes. The nodes are counted
+// first, without copying, and a file past the limits gets one problem and no tree.
+class NodeBudget {
+ public:
+  // True when `document` expands to at most kMaxYamlNodes nodes, kMaxYamlDepth deep; otherwise
+  // false with a problem naming where the limit was passed.
+  bool Check(const YAML::Node& document, const FileContext& file, std::vector<Problem>& problems) {
+    if (Count(document, 0)) return true;
+    std::string key_path;
+    for (const Step& step : path_) {
+      if (step.key != nullptr) {
+        if (!key_path.empty()) key_path += '.';
+        key_path += *step.key;
+      } else {
+        key_path += '[';
+        key_path += std::to_string(step.index);
+        key_path += ']';
+      }
+    }
+    const bool too_deep = static_cast<int>(path_.size()) > kMaxYamlDepth;
+    problems.push_back(Problem{
+        .file = file.display,
+        .line = LineOf(failed_at_),
+        .key = key_path,
+        .value = too_deep ? "nested " + std::to_string(path_.size()) + " deep"
+                          : "more than " + std::to_string(kMaxYamlNodes) + " nodes",
+        .expected = too_deep ? "at most " + std::to_string(kMaxYamlDepth) + " levels of nesting"
+                             : "at most " + std::to_string(kMaxYamlNodes) +
+                                   " nodes in one file (each use of an alias counts its nodes "
+                                   "again)"});
+    return false;
+  }
+
+ private:
+  struct Step {
+    const std::string* key = nullptr;  // map entry, or
+    int index = 0;                     // sequence item.
+  };
+
+  // Depth-first; on failure path_ holds the way to the node where the count ran out.
+  bool Count(const YAML::Node& node, int depth) {
+    if (--nodes_left_ < 0 || depth > kMaxYamlDepth) {
+      failed_at_ = node;
+      return false;
+    }
+    if (node.IsSequence()) {
+      int index = 0;
+      for (const YAML::Node& item : node) {
+        path_.push_back({nullptr, index++});
+        if (!Count(item, depth + 1)) return false;
+        path_.pop_back();
+      }
+    } else if (node.IsMap()) {
+      for (const auto& key_value : node) {
+        path_.push_back({key_value.first.IsScalar() ? &key_value.first.Scalar() : nullptr, 0});
+        if (!Count(key_value.second, depth + 1)) return false;
+        path_.pop_back();
+      }
+    }
+    return true;
+  }
+
+  long nodes_left_ = kMaxYamlNodes;
+  std::vector<Step> path_;
+  YAML::Node failed_at_;
+};
 
 TreeNode Convert(const YAML::Node& node, const FileContext& file, const std::string& key_path,
                  std::vector<Problem>& problems) {
@@ -169,6 +238,14 @@ std::optional<YAML::Node> ReadYamlMap(const fs::path& path, const std::string& d
     problems.push_back(Problem{.file = display, .expected = unreadable});
     return std::nullopt;
   }
+  const auto bytes = fs::file_size(path, error);
+  if (!error && bytes > static_cast<std::uintmax_t>(kMaxYamlFileBytes)) {
+    problems.push_back(Problem{
+        .file = display,
+        .value = std::to_string(bytes) + " bytes",
+        .expected = "at most " + std::to_string(kMaxYamlFileBytes) + " bytes for a YAML file"});
+    return std::nullopt;
+  }
   std::stringstream text;
   text << in.rdbuf();
   YAML::Node document;
@@ -221,6 +298,7 @@ class SceneTreeLoader {
     if (!document) return std::nullopt;
 
     const FileContext file{display, absolute.parent_path()};
+    if (!NodeBudget().Check(*document, file, problems_)) return std::nullopt;
     TreeNode own = Convert(*document, file, "", problems_);
     CheckFormat(own, display, kSceneFormat, problems_);
 
@@ -344,7 +422,9 @@ std::optional<TreeNode> LoadYamlFile(const fs::path& path, const std::string& fo
   if (!document) return std::nullopt;
   std::error_code error;
   const fs::path absolute = fs::absolute(path, error).lexically_normal();
-  TreeNode tree = Convert(*document, FileContext{display, absolute.parent_path()}, "", problems);
+  const FileContext file{display, absolute.parent_path()};
+  if (!NodeBudget().Check(*document, file, problems)) return std::nullopt;
+  TreeNode tree = Convert(*document, file, "", problems);
   CheckFormat(tree, display, format, problems);
   return tree;
 }
@@ -384,6 +464,7 @@ void ApplyOverrides(TreeNode& tree, const std::vector<std::string>& overrides,
       map[*it] = nested;
       nested = map;
     }
+    if (!NodeBudget().Check(nested, context, problems)) continue;
     MergeInto(tree, Convert(nested, context, "", problems), /*top=*/true);
   }
 }

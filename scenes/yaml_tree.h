@@ -63,6 +63,15 @@ std::optional<TreeNode> LoadYamlFile(const std::filesystem::path& path, const st
 void ApplyOverrides(TreeNode& tree, const std::vector<std::string>& overrides,
                     std::vector<Problem>& problems);
 
+// Limits on one YAML file, checked before its contents are copied or parsed: its size, the nodes
+// it expands to (each use of an alias counts the aliased nodes again, so a file of a few lines
+// cannot expand to billions) and its nesting depth. Beyond them the loaders report a problem
+// naming the file, the line and the limit. The shipped scenes are under 20 KB and a few thousand
+// nodes; generated clutter scenes stay far below too.
+inline constexpr long kMaxYamlFileBytes = 64L << 20;
+inline constexpr long kMaxYamlNodes = 200'000;
+inline constexpr int kMaxYamlDepth = 64;
+
 // The `format` value every scene file must declare.
 inline constexpr const char* kSceneFormat = "semloc-scene/1";
 

@@ -27,6 +27,18 @@ TEST(SceneErrors, ReportsUnknownTopLevelKeyWithFileAndLine) {
                         "format, name, include, floor"));
 }
 
+TEST(SceneErrors, StopsCountingAnAliasBombAtTheNodeLimit) {
+  EXPECT_THAT(LoadError("errors/alias_bomb.yaml"),
+              HasSubstr("alias_bomb.yaml:4: x5[1][7][8][6][5][6] = more than 200000 nodes: at "
+                        "most 200000 nodes in one file (each use of an alias counts its nodes "
+                        "again)"));
+}
+
+TEST(SceneErrors, ReportsNestingPastTheDepthLimit) {
+  EXPECT_THAT(LoadError("errors/deep_nesting.yaml"),
+              HasSubstr("= nested 65 deep: at most 64 levels of nesting"));
+}
+
 TEST(SceneErrors, ReportsUnknownNestedKeyWithItsPath) {
   EXPECT_THAT(LoadError("errors/unknown_key.yaml"),
               HasSubstr("unknown_key.yaml:6: robot.strat: unknown key; known keys of robot: "
