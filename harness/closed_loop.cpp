@@ -162,6 +162,10 @@ std::string ClosedLoopOptions::Validate() const {
   std::ostringstream errors;
   if (detectors.empty()) errors << "ClosedLoopOptions.detectors: empty: expected at least one\n";
   if (num_steps < 1) errors << "ClosedLoopOptions.num_steps = " << num_steps << ": must be >= 1\n";
+  if (num_steps > sim::kMaxEpisodeSteps) {
+    errors << "ClosedLoopOptions.num_steps = " << num_steps
+           << ": must be <= " << sim::kMaxEpisodeSteps << "\n";
+  }
   if (first_frame < 0) {
     errors << "ClosedLoopOptions.first_frame = " << first_frame << ": must be >= 0\n";
   }

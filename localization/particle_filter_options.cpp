@@ -139,8 +139,14 @@ std::string ParticleFilterOptions::Validate() const {
   std::string out;
   if (num_particles <= 0) {
     out += p + ".num_particles = " + std::to_string(num_particles) + ": must be > 0\n";
+  } else if (num_particles > kMaxParticles) {
+    out += p + ".num_particles = " + std::to_string(num_particles) +
+           ": must be <= " + std::to_string(kMaxParticles) + " (about 150 bytes each)\n";
   }
-  if (initial_particles != 0 && initial_particles < num_particles) {
+  if (initial_particles > kMaxParticles) {
+    out += p + ".initial_particles = " + std::to_string(initial_particles) +
+           ": must be <= " + std::to_string(kMaxParticles) + "\n";
+  } else if (initial_particles != 0 && initial_particles < num_particles) {
     out += p + ".initial_particles = " + std::to_string(initial_particles) +
            ": must be 0 (num_particles) or >= num_particles (" + std::to_string(num_particles) +
            ")\n";

@@ -187,6 +187,10 @@ struct PoseModeOptions {
   std::string Validate(const std::string& prefix = "PoseModeOptions") const;
 };
 
+// The most particles a filter may have (num_particles, initial_particles): about 150 bytes each
+// in the loop, so 1.5 GB. Larger requests are refused by Validate before anything is allocated.
+inline constexpr int kMaxParticles = 10'000'000;
+
 // Options for ParticleFilter.
 struct ParticleFilterOptions {
   int num_particles = 10000;  // seed 000 V-B; > 0. With KLD-sampling, the maximum.

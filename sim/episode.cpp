@@ -57,6 +57,10 @@ std::string EpisodeOptions::Validate() const {
   if (num_steps < 0) {
     out << "EpisodeOptions.num_steps = " << num_steps << ": must be >= 0 (0 = to the end)\n";
   }
+  if (num_steps > kMaxEpisodeSteps) {
+    out << "EpisodeOptions.num_steps = " << num_steps << ": must be <= " << kMaxEpisodeSteps
+        << "\n";
+  }
   if (kidnap_step && (*kidnap_step < 2 || (num_steps > 0 && *kidnap_step > num_steps))) {
     out << "EpisodeOptions.kidnap_step = " << *kidnap_step << ": must be in [2, " << num_steps
         << "] (the number of steps)\n";

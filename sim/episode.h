@@ -13,6 +13,11 @@
 
 namespace semloc::sim {
 
+// The most steps an episode may have: its schedule and odometry are made up front, and the loop
+// keeps a record per step; a million steps is 15 hours of the loop at 18 steps/s. Larger
+// requests are refused by Validate.
+inline constexpr int kMaxEpisodeSteps = 1'000'000;
+
 // Options of Episode.
 struct EpisodeOptions {
   // Step 1 is trajectory frame `first_frame` (>= 0). On a closed trajectory (last waypoint on

@@ -28,6 +28,15 @@ TEST(SemlocRunBadInput, ZeroParticlesExitsTwoNamingTheFlag) {
   EXPECT_THAT(r.err, HasSubstr("--particles = 0: must be > 0"));
 }
 
+TEST(SemlocRunBadInput, TooManyParticlesOrStepsExitTwoBeforeAllocating) {
+  const Result r = RunSemloc({"run", kStation, "--detector", "oracle", "--particles", "20000000",
+                              "--initial-particles", "30000000", "--steps", "100000000"});
+  EXPECT_EQ(r.status, kExitBadInput);
+  EXPECT_THAT(r.err, HasSubstr("--particles = 20000000: must be <= 10000000"));
+  EXPECT_THAT(r.err, HasSubstr("--initial-particles = 30000000: must be <= 10000000"));
+  EXPECT_THAT(r.err, HasSubstr("--steps = 100000000: must be <= 1000000"));
+}
+
 TEST(SemlocRunBadInput, ReportsEveryBadFlagAtOnce) {
   const Result r =
       RunSemloc({"run", "--detector", "hard", "--localizer", "ekf", "--particles", "0", "--steps",
