@@ -38,6 +38,9 @@ class DatasetCommand : public Command {
                   "skip the scene's image degradations (rgb/ as rendered)");
     sub->add_flag("--no-camera", no_camera_,
                   "skip the perspective camera's frames (camera/) of a scene with sensors.camera");
+    sub->add_flag("--coco", options_.coco,
+                  "also write annotations/coco.json: boxes and RLE masks of every image in COCO's "
+                  "format (not with --shard)");
     sub->add_option("--set", overrides_,
                     "KEY=VALUE: override a scene key for this run (repeatable), e.g. "
                     "sensors.laser_2d.noise.range_sigma=0.02");
@@ -63,6 +66,9 @@ class DatasetCommand : public Command {
       out << (i ? ", " : "") << s.laser_folders[i];
     }
     out << (s.camera ? "; camera frames" : "") << (s.settled_clutter ? "; clutter settled" : "")
+        << (s.coco_images > 0 ? "; COCO: " + std::to_string(s.coco_objects) + " objects in " +
+                                    std::to_string(s.coco_images) + " images"
+                              : std::string())
         << (s.degraded ? "; images degraded" : "; images not degraded") << "\n";
     return kExitOk;
   }

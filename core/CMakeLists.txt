@@ -5,6 +5,7 @@ add_library(semloc_core
   bearings.cpp bearings.h
   camera_annotations.cpp camera_annotations.h
   camera_image.cpp camera_image.h
+  coco.cpp coco.h
   dataset.cpp dataset.h dataset_reader.cpp
   degradation_model.cpp degradation_model.h
   error.cpp error.h

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <system_error>
 
+#include "core/coco.h"
 #include "core/dataset.h"
 #include "core/error.h"
 #include "depth/registration.h"
@@ -131,6 +132,10 @@ std::string DatasetJobOptions::Validate() const {
   if (height && *height <= 0) {
     errors << "DatasetJobOptions.height = " << *height << ": must be > 0\n";
   }
+  if (coco && shard_count > 1) {
+    errors << "DatasetJobOptions.coco (--coco) with shard_count = " << shard_count
+           << " (--shard): the COCO file covers the whole dataset; write it without shards\n";
+  }
   std::string text = errors.str();
   if (!text.empty()) text.pop_back();
   return text;
@@ -211,6 +216,9 @@ DatasetJobSummary RunDatasetJob(const scenes::SceneDescription& scene, const fs:
   // Frame k is encoded and written on a second thread while frame k + 1 renders on this one
   // (where the simulator's OpenGL context lives). One write in flight bounds the memory, and
   // waiting for it before the next keeps the files' order and passes on its errors.
+  std::optional<CocoWriter> coco;
+  if (options.coco)
+    coco.emplace("semloc dataset of " + meta.scene_name, episode.object_map().class_names);
   std::future<void> writing;
   const auto written = [&] {
     writing.get();
@@ -221,12 +229,27 @@ DatasetJobSummary RunDatasetJob(const scenes::SceneDescription& scene, const fs:
     Frame frame = episode.FrameAt(i + 1);
     if (meta.camera_laser_depth) AddLaserDepth(meta, frame);
     if (writing.valid()) written();
-    writing = std::async(std::launch::async, [&partial, &meta, f = std::move(frame)] {
+    // The COCO objects are collected on the writing thread too, in frame order (one write is
+    // in flight at a time).
+    writing = std::async(std::launch::async, [&partial, &meta, &coco, f = std::move(frame)] {
       WriteDatasetFrame(partial.path(), meta, f);
+      if (!coco) return;
+      const std::string stem = DatasetFrameStem(f.index);
+      coco->AddImage("rgb/" + stem + ".png", "panorama", f.index, f.panorama.instance_id,
+                     f.panorama.class_id, /*wraps=*/true);
+      if (f.camera && meta.camera_sensor) {
+        coco->AddImage("camera/rgb/" + stem + ".png", "camera", f.index,
+                       f.camera->image.instance_id, f.camera->image.class_id, /*wraps=*/false);
+      }
     });
   }
   if (writing.valid()) written();
 
+  if (coco) {
+    coco->Write(partial.path() / "annotations" / "coco.json");
+    summary.coco_images = coco->num_images();
+    summary.coco_objects = coco->num_objects();
+  }
   // meta.json last, then the rename: until both happened there is no dataset at `dir`.
   WriteDatasetMeta(partial.path(), meta);
   summary.bytes = FolderBytes(partial.path());

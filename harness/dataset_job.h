@@ -36,6 +36,9 @@ struct DatasetJobOptions {
   // Write the perspective camera's frames to camera/ when the scene has sensors.camera, with
   // the tilting laser registered into them (camera/laser_depth/) when it has one too.
   bool camera = true;
+  // Also write annotations/coco.json: the panoramas' (and camera frames') objects in COCO's
+  // format (core/coco.h, docs/formats.md). Covers the whole dataset, so not with shards.
+  bool coco = false;
   // Written to meta.json.
   std::string semloc_version = "unknown";
   // Called after each frame this shard writes with (frames written, frames this shard
@@ -59,6 +62,8 @@ struct DatasetJobSummary {
   bool settled_clutter = false;
   bool degraded = false;  // image degradations were applied to rgb/.
   bool camera = false;    // camera/ holds the perspective camera's frames.
+  int coco_images = 0;    // images and objects in annotations/coco.json (0 without --coco).
+  int coco_objects = 0;
 };
 
 // Generates a `semloc-dataset/1` dataset (core/dataset.h) of `scene` into `out`: settles the

@@ -4,6 +4,7 @@ semloc_add_test(core_test
     annotations_test.cpp
     bearing_heatmap_test.cpp
     bearings_test.cpp
+    coco_test.cpp
     dataset_meta_test.cpp
     error_test.cpp
     image_io_test.cpp

@@ -14,6 +14,7 @@ semloc_add_test(harness_gl_test
   SOURCES
     camera_dataset_test.cpp
     closed_loop_test.cpp
+    coco_dataset_test.cpp
     dataset_test.cpp
     detect_eval_test.cpp
     feature_training_test.cpp
