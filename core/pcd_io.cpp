@@ -8,6 +8,10 @@
 #include <pcl/point_types.h>
 
 #include <algorithm>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -93,12 +97,72 @@ void WriteLaserScanPcd(const std::filesystem::path& path, const LaserScan& scan)
   if (result != 0) throw std::runtime_error("cannot write " + path.string());
 }
 
+namespace {
+
+// Refuses a PCD whose header claims more than kMaxPcdPoints points, or more than the file's
+// size can hold, before PCL allocates for them. Parsed here because PCL's own readHeader already
+// sizes the cloud's data to the claimed count (it threw std::bad_alloc for two billion points).
+// A header that cannot be parsed is left to PCL's reader and its message.
+void CheckPcdHeaderSize(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return;
+  std::uintmax_t width = 1, height = 1, points = 0, point_step = 0;
+  std::vector<std::uintmax_t> sizes, counts;
+  std::string data, line;
+  std::uintmax_t header_bytes = 0;
+  for (int lines = 0; lines < 64 && std::getline(in, line); ++lines) {
+    header_bytes += line.size() + 1;
+    std::istringstream words(line);
+    std::string key;
+    words >> key;
+    std::uintmax_t value = 0;
+    if (key == "WIDTH") words >> width;
+    if (key == "HEIGHT") words >> height;
+    if (key == "POINTS") words >> points;
+    if (key == "SIZE") {
+      while (words >> value) sizes.push_back(value);
+    }
+    if (key == "COUNT") {
+      while (words >> value) counts.push_back(value);
+    }
+    if (key == "DATA") {
+      words >> data;
+      break;
+    }
+  }
+  if (data.empty()) return;
+  for (size_t i = 0; i < sizes.size(); ++i)
+    point_step += sizes[i] * (i < counts.size() ? counts[i] : 1);
+  points = std::max(points, width * height);
+  std::error_code ec;
+  const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
+  if (ec) return;
+  const std::uintmax_t body = bytes - std::min(bytes, header_bytes);
+  // Binary data holds point_step bytes a point, ASCII at least two characters a point;
+  // compressed data is bounded by the point limit alone.
+  const bool too_many = points > static_cast<std::uintmax_t>(kMaxPcdPoints) ||
+                        (data == "binary" && points * point_step > body) ||
+                        (data == "ascii" && points > body / 2);
+  if (too_many) {
+    throw InputError(FileProblem(path, "at most " + std::to_string(kMaxPcdPoints) +
+                                           " points, and no more than the file holds: its header "
+                                           "says " +
+                                           std::to_string(points) + " in " + std::to_string(bytes) +
+                                           " bytes"));
+  }
+}
+
+}  // namespace
+
 LaserScan ReadLaserScanPcd(const std::filesystem::path& path) {
   pcl::PCLPointCloud2 blob;
   pcl::PCDReader reader;
   int result = -1;
   try {
+    CheckPcdHeaderSize(path);
     result = reader.read(path.string(), blob);
+  } catch (const InputError&) {
+    throw;
   } catch (const std::exception& error) {
     throw InputError(FileProblem(path, std::string("a readable PCD file (") + error.what() + ")"));
   }

@@ -23,8 +23,12 @@ namespace semloc {
 // (LaserScan::Validate()), std::runtime_error if the file cannot be written.
 void WriteLaserScanPcd(const std::filesystem::path& path, const LaserScan& scan);
 
+// The most points ReadLaserScanPcd reads from one file (a 64-beam 3D sweep has about 130,000).
+inline constexpr long kMaxPcdPoints = 10'000'000;
+
 // Reads a file written by WriteLaserScanPcd. Throws InputError naming the file if it cannot be
-// read or lacks one of the fields above.
+// read, lacks one of the fields above, or its header claims more than kMaxPcdPoints points or
+// more than the file holds (checked before anything is allocated for them).
 LaserScan ReadLaserScanPcd(const std::filesystem::path& path);
 
 }  // namespace semloc

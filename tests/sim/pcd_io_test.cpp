@@ -9,7 +9,9 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <iterator>
 #include <random>
+#include <string>
 
 #include "core/error.h"
 #include "sim/laser.h"
@@ -129,6 +131,32 @@ TEST(LaserScanPcd, RejectsAFileWithoutTheLaserFields) {
     EXPECT_THAT(error.what(), HasSubstr("a PCD field `label`"));
   }
   EXPECT_THROW(ReadLaserScanPcd(path.parent_path() / "missing.pcd"), InputError);
+}
+
+// A header claiming two billion points is refused from the header, before PCL allocates for
+// them (it threw std::bad_alloc after trying).
+TEST(LaserScanPcd, RefusesAHeaderClaimingMorePointsThanTheFileHolds) {
+  const std::filesystem::path path = TempDir("liar") / "liar.pcd";
+  WriteLaserScanPcd(path, MixedScan());
+  std::string text;
+  {
+    std::ifstream in(path, std::ios::binary);
+    text.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  const std::size_t width = text.find("WIDTH "), points = text.find("POINTS ");
+  ASSERT_NE(width, std::string::npos);
+  ASSERT_NE(points, std::string::npos);
+  text.replace(points, text.find('\n', points) - points, "POINTS 2000000000");
+  text.replace(width, text.find('\n', width) - width, "WIDTH 2000000000");
+  std::ofstream(path, std::ios::binary) << text;
+  try {
+    ReadLaserScanPcd(path);
+    FAIL() << "expected InputError";
+  } catch (const InputError& error) {
+    EXPECT_THAT(error.what(), HasSubstr("liar.pcd"));
+    EXPECT_THAT(error.what(), HasSubstr("at most 10000000 points, and no more than the file "
+                                        "holds: its header says"));
+  }
 }
 
 TEST(LaserScanPcd, RefusesAnInconsistentScan) {
