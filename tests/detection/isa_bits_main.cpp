@@ -1,19 +1,16 @@
 // Prints a 64-bit FNV-1a hash of every bit the soft detector returns (2D heatmaps, HOGE and HQC
 // maps, 1D heatmaps) for fixed random panoramas and templates. tests/detection/CMakeLists.txt
 // builds it once against the shipped library (hot loops picked at load time) and once per
-// instruction set with the loops compiled for that set only; isa_bits_compare.cmake checks that
-// all give the same hash. Exits 77 (skipped) when the CPU lacks the binary's instruction set.
+// instruction set with the loops compiled for that set only; tests/support/isa_bits_compare.cmake
+// checks that all give the same hash. Exits 77 (skipped) when the CPU lacks the binary's
+// instruction set.
 #include <cstdint>
 #include <cstdio>
-#include <cstring>
 #include <vector>
 
 #include "detection/reference/random_images.h"
 #include "detection/soft_detector.h"
-
-#ifndef SEMLOC_ISA_BITS_LEVEL
-#define SEMLOC_ISA_BITS_LEVEL ""
-#endif
+#include "tests/support/isa_level.h"
 
 namespace semloc::detection {
 namespace {
@@ -35,17 +32,7 @@ void AddDetection(const SoftDetection& d, Fnv& fnv) {
 }
 
 int Main() {
-  const char* level = SEMLOC_ISA_BITS_LEVEL;
-  if (level[0] != '\0') {
-    __builtin_cpu_init();
-    const bool supported = std::strcmp(level, "x86-64-v4") == 0
-                               ? __builtin_cpu_supports("x86-64-v4")
-                               : __builtin_cpu_supports("x86-64-v3");
-    if (!supported) {
-      std::printf("CPU lacks %s\n", level);
-      return 77;
-    }
-  }
+  if (!test_support::CpuRunsIsaLevel()) return 77;
   PanoramaCamera camera;
   camera.width = 512;
   camera.height = 128;

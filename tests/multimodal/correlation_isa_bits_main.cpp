@@ -2,19 +2,15 @@
 // correlation.h) gives for fixed random images and kernels of the dictionary's sizes, on rows
 // wide enough for its 64-column blocks, its 8-column blocks and its scalar path.
 // tests/multimodal/CMakeLists.txt builds it once against the shipped library and once per
-// instruction set; tests/detection/isa_bits_compare.cmake checks that all give the same hash.
+// instruction set; tests/support/isa_bits_compare.cmake checks that all give the same hash.
 // Exits 77 (skipped) when the CPU lacks the binary's instruction set.
 #include <cstdint>
 #include <cstdio>
-#include <cstring>
 #include <random>
 #include <vector>
 
 #include "multimodal/internal/correlation.h"
-
-#ifndef SEMLOC_ISA_BITS_LEVEL
-#define SEMLOC_ISA_BITS_LEVEL ""
-#endif
+#include "tests/support/isa_level.h"
 
 namespace {
 
@@ -27,17 +23,7 @@ std::vector<float> Random(std::size_t n, std::mt19937_64& rng, float scale) {
 }
 
 int Main() {
-  const char* level = SEMLOC_ISA_BITS_LEVEL;
-  if (level[0] != '\0') {
-    __builtin_cpu_init();
-    const bool supported = std::strcmp(level, "x86-64-v4") == 0
-                               ? __builtin_cpu_supports("x86-64-v4")
-                               : __builtin_cpu_supports("x86-64-v3");
-    if (!supported) {
-      std::printf("CPU lacks %s\n", level);
-      return 77;
-    }
-  }
+  if (!semloc::test_support::CpuRunsIsaLevel()) return 77;
   std::mt19937_64 rng(5);
   std::uint64_t hash = 14695981039346656037ull;
   const int sizes[][2] = {{4, 4}, {7, 12}, {16, 16}, {11, 5}};

@@ -1,21 +1,17 @@
 // Prints a 64-bit FNV-1a hash of the bytes the image degradations (sim/degradation.h) make of
 // fixed random panoramas under models that use every stage. tests/sim/CMakeLists.txt builds it
 // once against the shipped library (loops picked at load time) and once per instruction set with
-// the loops compiled for that set only; tests/detection/isa_bits_compare.cmake checks that all
+// the loops compiled for that set only; tests/support/isa_bits_compare.cmake checks that all
 // give the same hash. Exits 77 (skipped) when the CPU lacks the binary's instruction set.
 #include <cstdint>
 #include <cstdio>
-#include <cstring>
 #include <random>
 #include <vector>
 
 #include "core/degradation_model.h"
 #include "core/panorama.h"
 #include "sim/degradation.h"
-
-#ifndef SEMLOC_ISA_BITS_LEVEL
-#define SEMLOC_ISA_BITS_LEVEL ""
-#endif
+#include "tests/support/isa_level.h"
 
 namespace semloc::sim {
 namespace {
@@ -64,17 +60,7 @@ struct Fnv {
 };
 
 int Main() {
-  const char* level = SEMLOC_ISA_BITS_LEVEL;
-  if (level[0] != '\0') {
-    __builtin_cpu_init();
-    const bool supported = std::strcmp(level, "x86-64-v4") == 0
-                               ? __builtin_cpu_supports("x86-64-v4")
-                               : __builtin_cpu_supports("x86-64-v3");
-    if (!supported) {
-      std::printf("CPU lacks %s\n", level);
-      return 77;
-    }
-  }
+  if (!test_support::CpuRunsIsaLevel()) return 77;
   Fnv fnv;
   std::mt19937_64 rng(11);
   // Odd sizes exercise the vector loops' remainders; the motions cover turning alone, driving
