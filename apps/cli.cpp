@@ -1,6 +1,7 @@
 #include "apps/cli.h"
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <map>
 #include <vector>
 
@@ -10,14 +11,37 @@
 namespace semloc::cli {
 namespace {
 
+// A number above zero (or at least zero). CLI11's PositiveNumber and NonNegativeNumber say the
+// same but name their range as 0 to the largest double written out in full (over 300 digits).
+CLI::Validator NumberAbove(bool or_zero) {
+  return CLI::Validator(
+      [or_zero](std::string& text) -> std::string {
+        double value = 0.0;
+        const bool number = CLI::detail::lexical_cast(text, value);
+        if (number && (or_zero ? value >= 0.0 : value > 0.0)) return std::string();
+        return std::string("expected a number ") + (or_zero ? ">= 0" : "> 0") + ", got " + text;
+      },
+      or_zero ? "NUMBER >= 0" : "NUMBER > 0");
+}
+
+// Digits only: CLI11 reads "-1" into an unsigned value as 2^64 - 1.
+const CLI::Validator kWholeNumber(
+    [](std::string& text) -> std::string {
+      const bool digits = !text.empty() && std::all_of(text.begin(), text.end(),
+                                                       [](char c) { return c >= '0' && c <= '9'; });
+      return digits ? std::string() : "expected a whole number >= 0, got " + text;
+    },
+    "UINT");
+
 class CliOption : public FlagSet::Option {
  public:
   explicit CliOption(CLI::Option* option) : option_(option) {}
   Option* required() override { return Apply(option_->required()); }
-  Option* check_positive() override { return Apply(option_->check(CLI::PositiveNumber)); }
-  Option* check_non_negative() override { return Apply(option_->check(CLI::NonNegativeNumber)); }
+  Option* check_positive() override { return Apply(option_->check(NumberAbove(false))); }
+  Option* check_non_negative() override { return Apply(option_->check(NumberAbove(true))); }
   Option* capture_default_str() override { return Apply(option_->capture_default_str()); }
   Option* delimiter(char separator) override { return Apply(option_->delimiter(separator)); }
+  CLI::Option* cli() const { return option_; }
 
  private:
   Option* Apply(CLI::Option*) { return this; }
@@ -47,7 +71,9 @@ class CliFlags : public FlagSet {
   }
   Option* add_option(const std::string& name, std::uint64_t& value,
                      const std::string& help) override {
-    return Add(name, value, help);
+    Option* option = Add(name, value, help);
+    options_.back()->cli()->check(kWholeNumber);
+    return option;
   }
   Option* add_option(const std::string& name, double& value, const std::string& help) override {
     return Add(name, value, help);

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "apps/cli.h"
@@ -35,6 +36,27 @@ TEST(SemlocRunBadInput, TooManyParticlesOrStepsExitTwoBeforeAllocating) {
   EXPECT_THAT(r.err, HasSubstr("--particles = 20000000: must be <= 10000000"));
   EXPECT_THAT(r.err, HasSubstr("--initial-particles = 30000000: must be <= 10000000"));
   EXPECT_THAT(r.err, HasSubstr("--steps = 100000000: must be <= 1000000"));
+}
+
+// Malformed numbers in the flags of several subcommands: each exits 2 naming the flag and what
+// it expects, in words (CLI11's own range checks printed the largest double in 300 digits, and
+// an unsigned flag took "-1" as 2^64 - 1).
+TEST(SemlocBadNumbers, EachExitsTwoNamingTheFlagAndWhatItExpects) {
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{"render", kStation, "--width", "abc", "--out", "/nonexistent/x"},
+       "--width: expected a number > 0, got abc"},
+      {{"dataset", kStation, "--frames", "-3", "--out", "/nonexistent/x"},
+       "--frames: expected a number > 0, got -3"},
+      {{"dataset", kStation, "--seed", "-1", "--out", "/nonexistent/x"},
+       "--seed: expected a whole number >= 0, got -1"},
+      {{"run", kStation, "--seed", "1x"}, "--seed: expected a whole number >= 0, got 1x"},
+      {{"detect-eval", kStation, "--stride", "0"}, "--stride: expected a number > 0, got 0"},
+  };
+  for (const auto& [args, message] : cases) {
+    const Result r = RunSemloc(args);
+    EXPECT_EQ(r.status, kExitBadInput) << args[0] << " " << args[2];
+    EXPECT_THAT(r.err, HasSubstr(message)) << args[0] << " " << args[2];
+  }
 }
 
 TEST(SemlocRunBadInput, ReportsEveryBadFlagAtOnce) {
