@@ -1,7 +1,9 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/panorama_camera.h"
@@ -36,5 +38,10 @@ struct FrameAnnotations {
 std::string AnnotationsToJson(const FrameAnnotations& annotations);
 // Throws InputError naming `source` (a file name for messages) on malformed input.
 FrameAnnotations AnnotationsFromJson(const std::string& json_text, const std::string& source);
+
+// The smallest circular interval [u0, u1] of columns that holds every column with
+// occupied[u]; u1 < u0 when the interval wraps from the last column to the first. nullopt if
+// no column is occupied; [0, n - 1] if all are.
+std::optional<std::pair<int, int>> CircularColumnSpan(const std::vector<bool>& occupied);
 
 }  // namespace semloc

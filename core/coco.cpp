@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "core/annotations.h"
 #include "core/error.h"
 
 namespace semloc {
@@ -16,10 +17,17 @@ struct Columns {
   int first = 0, last = 0;
 };
 
-// The spans an instance's occupied columns give: plain [min, max] in an image; around the
-// cylinder, the complement of the longest cyclic run of empty columns, split at the seam.
+// The column intervals an instance's occupied columns give: [min, max] in an image; in a
+// panorama CircularColumnSpan (the span the per-frame annotations' boxes use), split in two
+// where it wraps across the seam.
 std::vector<Columns> SpansOf(const std::vector<bool>& occupied, bool wraps) {
   const int width = static_cast<int>(occupied.size());
+  if (wraps) {
+    const auto span = CircularColumnSpan(occupied);
+    if (!span) return {};
+    if (span->first <= span->second) return {{span->first, span->second}};
+    return {{span->first, width - 1}, {0, span->second}};
+  }
   int min = width, max = -1;
   for (int u = 0; u < width; ++u) {
     if (occupied[u]) {
@@ -28,51 +36,37 @@ std::vector<Columns> SpansOf(const std::vector<bool>& occupied, bool wraps) {
     }
   }
   if (max < 0) return {};
-  if (!wraps) return {{min, max}};
-  // The longest run of empty columns, cyclically: the outside of [min, max] (across the seam)
-  // is one run, any other lies inside. Ties keep the outside, so a span crosses the seam only
-  // when that is strictly shorter.
-  int best_start = max + 1, best_length = width - (max - min + 1);
-  int run_start = -1;
-  for (int u = min; u <= max; ++u) {
-    if (!occupied[u]) {
-      if (run_start < 0) run_start = u;
-      const int length = u - run_start + 1;
-      if (length > best_length) {
-        best_length = length;
-        best_start = run_start;
-      }
-    } else {
-      run_start = -1;
-    }
-  }
-  if (best_start == max + 1) return {{min, max}};  // the outside gap is the longest.
-  // The span runs from the gap's end around the seam to the gap's start.
-  const int span_first = best_start + best_length;  // <= max.
-  const int span_last = best_start - 1;             // >= min.
-  return {{span_first, width - 1}, {0, span_last}};
+  return {{min, max}};
 }
 
-// COCO's uncompressed RLE of the pixels of `id` within `columns`, column-major.
-std::vector<long> Rle(const ImageU16& ids, int id, const Columns& columns, long& area) {
-  std::vector<long> counts;
+// The mask of the pixels of `id` within `columns` as COCO's uncompressed RLE (column-major),
+// with its area and bounding box, in one pass.
+void MaskOf(const ImageU16& ids, int id, const Columns& columns, CocoObject& o) {
   bool current = false;
   long run = 0;
-  area = 0;
+  int x0 = ids.width, x1 = -1, y0 = ids.height, y1 = -1;
   for (int u = 0; u < ids.width; ++u) {
     for (int v = 0; v < ids.height; ++v) {
       const bool in = u >= columns.first && u <= columns.last && ids.at(u, v) == id;
       if (in != current) {
-        counts.push_back(run);
+        o.rle_counts.push_back(run);
         run = 0;
         current = in;
       }
       ++run;
-      area += in;
+      if (!in) continue;
+      ++o.area;
+      x0 = std::min(x0, u);
+      x1 = std::max(x1, u);
+      y0 = std::min(y0, v);
+      y1 = std::max(y1, v);
     }
   }
-  counts.push_back(run);
-  return counts;
+  o.rle_counts.push_back(run);
+  o.x = x0;
+  o.y = y0;
+  o.width = x1 - x0 + 1;
+  o.height = y1 - y0 + 1;
 }
 
 }  // namespace
@@ -114,22 +108,8 @@ std::vector<CocoObject> CocoObjectsOf(const ImageU16& instance_id, const ImageU1
       o.instance_id = id;
       o.class_id = s.class_id;
       o.seam_part = spans.size() == 2;
-      o.rle_counts = Rle(instance_id, id, span, o.area);
+      MaskOf(instance_id, id, span, o);
       if (o.area == 0) continue;
-      int x0 = instance_id.width, x1 = -1, y0 = instance_id.height, y1 = -1;
-      for (int v = 0; v < instance_id.height; ++v) {
-        for (int u = span.first; u <= span.last; ++u) {
-          if (instance_id.at(u, v) != id) continue;
-          x0 = std::min(x0, u);
-          x1 = std::max(x1, u);
-          y0 = std::min(y0, v);
-          y1 = std::max(y1, v);
-        }
-      }
-      o.x = x0;
-      o.y = y0;
-      o.width = x1 - x0 + 1;
-      o.height = y1 - y0 + 1;
       objects.push_back(std::move(o));
     }
   }

@@ -18,39 +18,6 @@ double VisibleFraction(long visible, const std::map<int, long>& unoccluded_pixel
 
 }  // namespace
 
-std::optional<std::pair<int, int>> CircularColumnSpan(const std::vector<bool>& occupied) {
-  const int n = static_cast<int>(occupied.size());
-  int first = -1;
-  for (int u = 0; u < n; ++u) {
-    if (occupied[u]) {
-      first = u;
-      break;
-    }
-  }
-  if (first < 0) return std::nullopt;
-  // The complement of the longest circular run of empty columns. Walk once around the circle
-  // starting just after an occupied column so every empty run is seen whole.
-  int best_gap = 0, best_gap_start = -1;
-  int gap = 0, gap_start = -1;
-  for (int step = 1; step <= n; ++step) {
-    const int u = (first + step) % n;
-    if (!occupied[u]) {
-      if (gap == 0) gap_start = u;
-      ++gap;
-    } else {
-      if (gap > best_gap) {
-        best_gap = gap;
-        best_gap_start = gap_start;
-      }
-      gap = 0;
-    }
-  }
-  if (best_gap == 0) return std::make_pair(0, n - 1);
-  const int u0 = (best_gap_start + best_gap) % n;
-  const int u1 = (best_gap_start + n - 1) % n;
-  return std::make_pair(u0, u1);
-}
-
 FrameAnnotations ComputeAnnotations(const ObjectMap& map, const Panorama& panorama,
                                     const Pose2& T_world_robot, double camera_height,
                                     const std::map<int, long>& unoccluded_pixels) {

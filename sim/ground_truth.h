@@ -34,9 +34,4 @@ CameraAnnotations ComputeCameraAnnotations(const ObjectMap& map, const CameraIma
                                            const Pose2& T_world_robot, const CameraSensor& sensor,
                                            const std::map<int, long>& unoccluded_pixels);
 
-// The smallest circular interval [u0, u1] of columns that holds every column with
-// occupied[u]; u1 < u0 when the interval wraps from the last column to the first. nullopt if
-// no column is occupied; [0, n - 1] if all are.
-std::optional<std::pair<int, int>> CircularColumnSpan(const std::vector<bool>& occupied);
-
 }  // namespace semloc::sim
