@@ -5,12 +5,17 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# Position-independent code everywhere: the static libraries also go into the shared libsemloc
+# and the Python module. Without semantic interposition the compiler may still inline and
+# assume local binding as it does for the executable's default -fPIE.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
 option(SEMLOC_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(SEMLOC_BUILD_BENCH "Build the benchmarks in bench/" ON)
+option(SEMLOC_BUILD_PYTHON "Build the Python module (pybind11)" ON)
 option(SEMLOC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 # Precompiled headers (the standard library and Eigen) for every library target. ccache caches
@@ -44,6 +49,7 @@ if(SEMLOC_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
+add_compile_options(-fno-semantic-interposition)
 add_compile_options(-Wall -Wextra -Wno-unused-parameter -Wno-missing-field-initializers)
 
 find_package(Threads REQUIRED)
@@ -75,6 +81,10 @@ add_subdirectory(localization)
 add_subdirectory(harness)
 add_subdirectory(stress)
 add_subdirectory(apps)
+if(SEMLOC_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
+include(cmake/install.cmake)
 
 if(SEMLOC_BUILD_TESTS)
   enable_testing()

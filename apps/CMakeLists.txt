@@ -21,10 +21,7 @@ add_library(semloc::cli ALIAS semloc_cli)
 target_link_libraries(semloc_cli
   PUBLIC semloc::core
   PRIVATE semloc::harness semloc::stress CLI11::CLI11)
-# `semloc run` without a scene runs the shipped station, found in the source tree it was built
-# from.
-target_compile_definitions(semloc_cli PRIVATE SEMLOC_VERSION="${PROJECT_VERSION}"
-  SEMLOC_SOURCE_DIR="${SEMLOC_SOURCE_DIR}")
+target_compile_definitions(semloc_cli PRIVATE SEMLOC_VERSION="${PROJECT_VERSION}")
 
 add_executable(semloc main.cpp)
 target_link_libraries(semloc PRIVATE semloc::cli)

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/angles.h"
+#include "harness/shipped_data.h"
 
 namespace semloc::cli {
 namespace {
@@ -112,8 +113,6 @@ std::function<void(int, int)> ProgressBar(std::ostream& err, const std::string& 
   };
 }
 
-std::filesystem::path DefaultScene() {
-  return std::filesystem::path(SEMLOC_SOURCE_DIR) / "scenes" / "station.yaml";
-}
+std::filesystem::path DefaultScene() { return harness::ShippedStation(); }
 
 }  // namespace semloc::cli

@@ -36,8 +36,7 @@ void ThrowIfAny(std::vector<Problem> problems);
 // line "done/total unit" at each tenth of the work (logs and pipes see a long job move).
 std::function<void(int, int)> ProgressBar(std::ostream& err, const std::string& unit);
 
-// The shipped station, found through the source tree the binary was built from (compile
-// definition SEMLOC_SOURCE_DIR; an installed binary would need an install-time data path).
+// The shipped station (harness::ShippedStation: installed data, else the source tree).
 std::filesystem::path DefaultScene();
 
 // Whether standard error is a terminal (progress output is drawn only then).

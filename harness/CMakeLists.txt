@@ -27,6 +27,7 @@ add_library(semloc_harness
   render_job.cpp render_job.h
   report.cpp report.h
   scene_file.cpp scene_file.h
+  shipped_data.cpp shipped_data.h
   sr_eval.cpp sr_eval.h
   templates.cpp templates.h
   validate_job.cpp validate_job.h
@@ -37,4 +38,7 @@ target_link_libraries(semloc_harness
          semloc::depth semloc::multimodal
   PRIVATE semloc::sim opencv_core opencv_imgproc opencv_imgcodecs yaml-cpp
           nlohmann_json::nlohmann_json)
+# The shipped scenes are looked for in the source tree after an installed tree.
+target_compile_definitions(semloc_harness PRIVATE SEMLOC_SOURCE_DIR="${SEMLOC_SOURCE_DIR}")
+target_link_libraries(semloc_harness PRIVATE ${CMAKE_DL_LIBS})
 semloc_precompile(semloc_harness)
