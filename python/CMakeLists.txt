@@ -9,6 +9,8 @@ endif()
 set(PYTHON_EXECUTABLE "${Python3_EXECUTABLE}")
 find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
 find_package(pybind11 CONFIG REQUIRED)
+# tests/python runs pytest with this interpreter.
+set(SEMLOC_PYTHON_EXECUTABLE "${Python3_EXECUTABLE}" CACHE INTERNAL "")
 
 # NO_EXTRAS: no link-time optimisation (it doubles the module's link time on 2 cores).
 pybind11_add_module(semloc_python MODULE NO_EXTRAS

@@ -64,7 +64,8 @@ function(semloc_add_isa_bits_test name)
                    -P ${SEMLOC_SOURCE_DIR}/tests/support/isa_bits_compare.cmake)
 endfunction()
 
-foreach(module core scenes sim detection recognition depth multimodal localization harness stress apps)
+foreach(module core scenes sim detection recognition depth multimodal localization harness stress apps
+               python)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

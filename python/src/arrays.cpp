@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/angles.h"
+#include "core/dataset.h"
 #include "core/error.h"
 
 namespace semloc::python {
@@ -75,18 +76,7 @@ py::object CameraAnnotationsToPython(const CameraAnnotations& annotations) {
 }
 
 py::list LandmarksToPython(const ObjectMap& map) {
-  py::list landmarks;
-  for (const Landmark& l : map.landmarks) {
-    py::dict d;
-    d["instance_id"] = l.instance_id;
-    d["class"] = map.ClassName(l.class_id);
-    d["x"] = l.xyz_world.x();
-    d["y"] = l.xyz_world.y();
-    d["z"] = l.xyz_world.z();
-    d["yaw_deg"] = RadToDeg(l.yaw);
-    landmarks.append(std::move(d));
-  }
-  return landmarks;
+  return JsonToPython(ObjectMapToJson(map))["landmarks"];
 }
 
 py::array ScanToArray(const LaserScan& scan) {

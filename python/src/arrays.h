@@ -56,7 +56,7 @@ py::object JsonToPython(const std::string& json_text);
 py::object AnnotationsToPython(const FrameAnnotations& annotations);
 py::object CameraAnnotationsToPython(const CameraAnnotations& annotations);
 
-// The landmarks of a map: one dict per landmark (instance_id, class, x, y, z, yaw_deg).
+// The landmarks of a map as map.json spells them: dicts of id, class, x, y, z, yaw_deg.
 py::list LandmarksToPython(const ObjectMap& map);
 
 // A scan as a float32 array of shape (height * width, 9), row-major beams, kScanColumns.

@@ -87,7 +87,7 @@ void BindScene(py::module_& m) {
           "landmarks",
           [](const SceneHandle& s) { return LandmarksToPython(s.file->scene.MakeObjectMap()); },
           "The map's landmarks as placed by the file (clutter is added when a Simulator settles "
-          "it): dicts of instance_id, class, x, y, z (metres, world frame) and yaw_deg.")
+          "it): dicts of id, class, x, y, z (metres, world frame) and yaw_deg, as map.json.")
       .def_property_readonly(
           "trajectory", [](const SceneHandle& s) { return TrajectoryToPython(s.file->scene); },
           "The trajectory's frame poses, (x, y, yaw_deg) each; [] without a trajectory.")
