@@ -65,7 +65,10 @@ function(semloc_add_isa_bits_test name)
 endfunction()
 
 foreach(module core scenes sim detection recognition depth multimodal localization harness stress apps
-               python)
+               python install)
+  if(module STREQUAL "python" AND NOT SEMLOC_BUILD_PYTHON)
+    continue()
+  endif()
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()
