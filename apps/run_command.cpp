@@ -46,7 +46,7 @@ class RunCommand : public Command {
         "run",
         "Closed loop: drive the scene's trajectory (or replay --dataset), detect, localize; "
         "print metrics.json and with --out write it with errors.csv, TUM trajectories and "
-        "report/");
+        "report/ and report.html");
     sub->add_option("SCENE", scene_,
                     "semloc-scene/1 YAML file (default: the shipped scenes/station.yaml)");
     sub->add_option("--detector", detector_, "soft | hard | oracle | features")
@@ -187,7 +187,7 @@ class RunCommand : public Command {
     if (out_) {
       harness::WriteClosedLoopOutputs(result, 0, *out_);
       out << "wrote " << (fs::path(*out_) / "metrics.json").string()
-          << ", errors.csv, trajectory_gt.txt, trajectory_est.txt, report/\n";
+          << ", errors.csv, trajectory_gt.txt, trajectory_est.txt, report/, report.html\n";
     }
     // A run that never localized is a result, not a failure: the exit status stays 0 and
     // metrics.json says so.

@@ -9,6 +9,7 @@ add_library(semloc_harness
   feature_training.cpp feature_training.h
   features_eval.cpp features_eval.h
   floor_plan_builder.cpp floor_plan_builder.h
+  html_report.cpp html_report.h
   internal/detect_eval_picture.cpp internal/detect_eval_picture.h
   internal/frame_prefetcher.cpp internal/frame_prefetcher.h
   internal/locate_picture.cpp internal/locate_picture.h

@@ -10,6 +10,7 @@
 #include "core/dataset.h"
 #include "core/error.h"
 #include "core/text_file.h"
+#include "harness/html_report.h"
 #include "harness/report.h"
 
 namespace semloc::harness {
@@ -101,6 +102,7 @@ void WriteClosedLoopOutputs(const ClosedLoopResult& result, int run_index, const
   WriteTextFile(dir / "trajectory_gt.txt", GroundTruthToTum(truth, result.camera_height));
   WriteTextFile(dir / "trajectory_est.txt", GroundTruthToTum(estimate, result.camera_height));
   WriteReport(result, run_index, dir / "report");
+  WriteTextFile(dir / "report.html", RunReportHtml(result, run_index, dir / "report"));
 }
 
 }  // namespace semloc::harness

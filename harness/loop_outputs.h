@@ -15,8 +15,9 @@ std::string MetricsJson(const ClosedLoopResult& result, int run_index);
 std::string ErrorsCsv(const DetectorRun& run);
 
 // Writes metrics.json, errors.csv, trajectory_gt.txt, trajectory_est.txt (TUM, camera
-// centre) and report/ (harness/report.h) of run `run_index` into `dir` (created). Throws
-// InputError if `dir` cannot be created, std::runtime_error if a file cannot be written.
+// centre), report/ (harness/report.h) and report.html (harness/html_report.h) of run
+// `run_index` into `dir` (created). Throws InputError if `dir` cannot be created,
+// std::runtime_error if a file cannot be written.
 void WriteClosedLoopOutputs(const ClosedLoopResult& result, int run_index,
                             const std::filesystem::path& dir);
 

@@ -5,6 +5,7 @@ semloc_add_test(harness_test
     detector_settings_test.cpp
     floor_plan_builder_test.cpp
     frame_prefetcher_test.cpp
+    html_report_test.cpp
     loop_on_fake_frames_test.cpp
     office_clutter_test.cpp
   LIBS semloc::harness semloc::scenes semloc::sim semloc::localization semloc::core)

@@ -1,6 +1,6 @@
 # The Python module's tests (pytest, Debian's python3-pytest), one CTest test per file. They
 # import the module from the build tree and render, so they carry the "gl" label.
-set(semloc_pytest_files test_dataset.py test_loop.py test_scene.py)
+set(semloc_pytest_files test_dataset.py test_loop.py test_report.py test_scene.py)
 foreach(file IN LISTS semloc_pytest_files)
   get_filename_component(stem ${file} NAME_WE)
   add_test(NAME python.${stem}
