@@ -159,9 +159,16 @@ std::string ErrorPlotSvg(const DetectorRun& run) {
   constexpr double kWidth = 900, kHeight = 300, kLeft = 55, kRight = 55, kTop = 15, kBottom = 35;
   const double plot_w = kWidth - kLeft - kRight, plot_h = kHeight - kTop - kBottom;
   const localization::ConvergenceCriteria limits;
-  double max_m = limits.max_position_m * 2.0;
-  for (const StepRecord& r : run.steps) max_m = std::max(max_m, r.error.position_m);
-  max_m = std::ceil(max_m);
+  double largest_m = limits.max_position_m * 2.0;
+  for (const StepRecord& r : run.steps) largest_m = std::max(largest_m, r.error.position_m);
+  // Four ticks of a round step: 0.5, 1, 2, 2.5, 5 times a power of ten.
+  const double decade = std::pow(10.0, std::floor(std::log10(largest_m / 4.0)));
+  double tick_m = decade;
+  for (const double f : {0.5, 1.0, 2.0, 2.5, 5.0, 10.0}) {
+    tick_m = f * decade;
+    if (4.0 * tick_m >= largest_m) break;
+  }
+  const double max_m = 4.0 * tick_m;
   const double max_deg = 180.0;
   const int n = static_cast<int>(run.steps.size());
   auto x_of = [&](int step) { return kLeft + plot_w * (n > 1 ? (step - 1.0) / (n - 1.0) : 0.5); };

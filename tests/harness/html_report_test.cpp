@@ -76,12 +76,12 @@ TEST(ErrorPlotSvg, HasOnePointPerStepOnBothCurves) {
 }
 
 TEST(ErrorPlotSvg, PlacesErrorsOnTheirAxes) {
-  // Plot area y from 15 (top) to 265 (bottom); the position axis reaches ceil(max(2, 11)) = 11 m,
-  // the heading axis 180 degrees.
+  // Plot area y from 15 (top) to 265 (bottom); the position axis reaches 20 m (four ticks of
+  // 5 m, the first round step that holds 11 m), the heading axis 180 degrees.
   const std::string svg = ErrorPlotSvg(ReportRun(12).runs[0]);
   const auto position = PolylinePoints(svg, "position");
   const auto heading = PolylinePoints(svg, "heading");
-  EXPECT_NEAR(position.front().second, 15.0, 0.05);  // 11 m at the top.
+  EXPECT_NEAR(position.front().second, 127.5, 0.05);  // 11 m.
   EXPECT_NEAR(position.back().second, 265.0, 0.05);  // 0 m at the bottom.
   EXPECT_NEAR(heading.front().second, 140.0, 0.05);  // 90 deg half-way.
   EXPECT_NEAR(position.front().first, 55.0, 0.05);

@@ -3,6 +3,8 @@
 import base64
 import html.parser
 import json
+import shutil
+import subprocess
 import struct
 
 import pytest
@@ -109,3 +111,19 @@ def test_error_plot_has_a_point_per_step(report):
     page, _, _ = report
     assert len(page.polylines["position"]) == 12
     assert len(page.polylines["heading"]) == 12
+
+
+@pytest.mark.skipif(shutil.which("chromium") is None, reason="chromium is not installed")
+def test_chromium_renders_the_page_without_console_errors(report, tmp_path):
+    _, _, out = report
+    shot = tmp_path / "report.png"
+    done = subprocess.run(
+        ["chromium", "--headless=new", "--no-sandbox", "--disable-gpu", "--hide-scrollbars",
+         "--enable-logging=stderr", "--window-size=1200,1900", f"--screenshot={shot}",
+         (out / "report.html").as_uri()],
+        capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, done.stderr
+    assert "CONSOLE" not in done.stderr and "Uncaught" not in done.stderr, done.stderr
+    png = shot.read_bytes()
+    assert struct.unpack(">II", png[16:24]) == (1200, 1900)
+    assert len(png) > 50_000, "a blank page compresses to a few kilobytes"
