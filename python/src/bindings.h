@@ -25,6 +25,7 @@ struct SceneHandle {
 struct SimulatorHandle {
   SceneHandle scene;
   std::unique_ptr<sim::Simulator> simulator;
+  double last_render_ms = 0.0;  // the C++ render of the last render() call, wall time.
 };
 
 // The scene's panorama camera with the Python keywords' overrides (None keeps the scene's).

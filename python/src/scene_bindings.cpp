@@ -1,3 +1,5 @@
+#include <chrono>
+
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
@@ -126,7 +128,11 @@ void BindScene(py::module_& m) {
             sim::RenderedFrame frame;
             {
               py::gil_scoped_release release;
+              const auto start = std::chrono::steady_clock::now();
               s.simulator->RenderInto(T_world_robot, camera, frame);
+              s.last_render_ms = std::chrono::duration<double, std::milli>(
+                                     std::chrono::steady_clock::now() - start)
+                                     .count();
             }
             return RenderToPython(std::move(frame));
           },
@@ -153,6 +159,10 @@ void BindScene(py::module_& m) {
           "Renders the scene's perspective camera on the robot at pose: rgb, range, class, "
           "instance, T_world_camera (4 x 4) and annotations. Raises InputError without one.")
       .def_property_readonly("scene", [](const SimulatorHandle& s) { return s.scene; })
+      .def_property_readonly(
+          "last_render_ms", [](const SimulatorHandle& s) { return s.last_render_ms; },
+          "Wall time of the last render() inside C++ (milliseconds), without the conversion "
+          "to Python.")
       .def_property_readonly(
           "landmarks",
           [](const SimulatorHandle& s) { return LandmarksToPython(s.simulator->object_map()); },
