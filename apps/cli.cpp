@@ -2,6 +2,9 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <deque>
 #include <map>
 #include <vector>
 
@@ -24,19 +27,40 @@ CLI::Validator NumberAbove(bool or_zero) {
       or_zero ? "NUMBER >= 0" : "NUMBER > 0");
 }
 
-// Digits only: CLI11 reads "-1" into an unsigned value as 2^64 - 1.
+// Digits only, and within 64 bits: CLI11 reads "-1" into an unsigned value as 2^64 - 1 and a
+// number beyond 2^64 - 1 as 2^64 - 1.
 const CLI::Validator kWholeNumber(
     [](std::string& text) -> std::string {
+      std::uint64_t value = 0;
+      const char* end = text.data() + text.size();
+      const auto [stop, error] = std::from_chars(text.data(), end, value);
+      if (!text.empty() && error == std::errc() && stop == end) return std::string();
       const bool digits = !text.empty() && std::all_of(text.begin(), text.end(),
                                                        [](char c) { return c >= '0' && c <= '9'; });
-      return digits ? std::string() : "expected a whole number >= 0, got " + text;
+      return digits ? "expected a whole number <= 18446744073709551615, got " + text
+                    : "expected a whole number >= 0, got " + text;
     },
     "UINT");
 
+// No flag means NaN; CLI11 would read "nan" into a double.
+const CLI::Validator kNotNan(
+    [](std::string& text) -> std::string {
+      double value = 0.0;
+      if (CLI::detail::lexical_cast(text, value) && std::isnan(value)) {
+        return "expected a number, got " + text;
+      }
+      return std::string();
+    },
+    "NUMBER");
+
 class CliOption : public FlagSet::Option {
  public:
-  explicit CliOption(CLI::Option* option) : option_(option) {}
-  Option* required() override { return Apply(option_->required()); }
+  CliOption(CLI::Option* option, FlagDescription* description)
+      : option_(option), description_(description) {}
+  Option* required() override {
+    if (description_ != nullptr) description_->required = true;
+    return Apply(option_->required());
+  }
   Option* check_positive() override { return Apply(option_->check(NumberAbove(false))); }
   Option* check_non_negative() override { return Apply(option_->check(NumberAbove(true))); }
   Option* capture_default_str() override { return Apply(option_->capture_default_str()); }
@@ -46,98 +70,115 @@ class CliOption : public FlagSet::Option {
  private:
   Option* Apply(CLI::Option*) { return this; }
   CLI::Option* option_;
+  FlagDescription* description_;  // in the registry, or nullptr.
 };
+
+// Where CliFlags record their declarations (DescribeFlags); a deque keeps pointers stable.
+using FlagRegistry = std::deque<FlagDescription>;
 
 // A subcommand's flags, backed by its CLI::App.
 class CliFlags : public FlagSet {
  public:
-  explicit CliFlags(CLI::App* app) : app_(app) {}
+  CliFlags(CLI::App* app, std::string command, FlagRegistry* registry)
+      : app_(app), command_(std::move(command)), registry_(registry) {}
   CLI::App* app() const { return app_; }
 
   Option* add_option(const std::string& name, std::string& value,
                      const std::string& help) override {
-    return Add(name, value, help);
+    return Add(name, value, help, FlagKind::kText);
   }
   Option* add_option(const std::string& name, std::optional<std::string>& value,
                      const std::string& help) override {
-    return Add(name, value, help);
+    return Add(name, value, help, FlagKind::kText);
   }
   Option* add_option(const std::string& name, int& value, const std::string& help) override {
-    return Add(name, value, help);
+    return Add(name, value, help, FlagKind::kInteger);
   }
   Option* add_option(const std::string& name, std::optional<int>& value,
                      const std::string& help) override {
-    return Add(name, value, help);
+    return Add(name, value, help, FlagKind::kInteger);
   }
   Option* add_option(const std::string& name, std::uint64_t& value,
                      const std::string& help) override {
-    Option* option = Add(name, value, help);
+    Option* option = Add(name, value, help, FlagKind::kUnsigned);
     options_.back()->cli()->check(kWholeNumber);
     return option;
   }
   Option* add_option(const std::string& name, double& value, const std::string& help) override {
-    return Add(name, value, help);
+    Option* option = Add(name, value, help, FlagKind::kNumber);
+    options_.back()->cli()->check(kNotNan);
+    return option;
   }
   Option* add_option(const std::string& name, std::optional<double>& value,
                      const std::string& help) override {
-    return Add(name, value, help);
+    Option* option = Add(name, value, help, FlagKind::kNumber);
+    options_.back()->cli()->check(kNotNan);
+    return option;
   }
   Option* add_option(const std::string& name, std::vector<std::string>& value,
                      const std::string& help) override {
-    return Add(name, value, help);
+    return Add(name, value, help, FlagKind::kTextList);
   }
   Option* add_option(const std::string& name, std::optional<std::vector<double>>& value,
                      const std::string& help) override {
-    return Add(name, value, help);
+    return Add(name, value, help, FlagKind::kNumberList);
   }
   void add_flag(const std::string& name, bool& value, const std::string& help) override {
     app_->add_flag(name, value, help);
+    Describe(name, FlagKind::kSwitch);
   }
   FlagSet* add_subcommand(const std::string& name, const std::string& description) override {
     app_->require_subcommand(1);
-    children_.push_back(std::make_unique<CliFlags>(app_->add_subcommand(name, description)));
-    return children_.back().get();
+    return AddChild(name, description);
   }
   FlagSet* add_optional_subcommand(const std::string& name,
                                    const std::string& description) override {
     app_->require_subcommand(0, 1);
-    children_.push_back(std::make_unique<CliFlags>(app_->add_subcommand(name, description)));
-    return children_.back().get();
+    return AddChild(name, description);
   }
   bool parsed() const override { return app_->parsed(); }
 
  private:
   template <typename T>
-  Option* Add(const std::string& name, T& value, const std::string& help) {
-    options_.push_back(std::make_unique<CliOption>(app_->add_option(name, value, help)));
+  Option* Add(const std::string& name, T& value, const std::string& help, FlagKind kind) {
+    options_.push_back(
+        std::make_unique<CliOption>(app_->add_option(name, value, help), Describe(name, kind)));
     return options_.back().get();
+  }
+  FlagDescription* Describe(const std::string& name, FlagKind kind) {
+    if (registry_ == nullptr) return nullptr;
+    registry_->push_back({.command = command_, .name = name, .kind = kind});
+    return &registry_->back();
+  }
+  FlagSet* AddChild(const std::string& name, const std::string& description) {
+    children_.push_back(std::make_unique<CliFlags>(app_->add_subcommand(name, description),
+                                                   command_ + " " + name, registry_));
+    return children_.back().get();
   }
 
   CLI::App* app_;
+  std::string command_;
+  FlagRegistry* registry_;
   std::vector<std::unique_ptr<CliOption>> options_;
   std::vector<std::unique_ptr<CliFlags>> children_;
 };
 
 class CliSubcommands : public Subcommands {
  public:
-  explicit CliSubcommands(CLI::App& app) : app_(app) {}
+  CliSubcommands(CLI::App& app, FlagRegistry* registry) : app_(app), registry_(registry) {}
   FlagSet* add_subcommand(const std::string& name, const std::string& description) override {
-    subcommands_.push_back(std::make_unique<CliFlags>(app_.add_subcommand(name, description)));
+    subcommands_.push_back(
+        std::make_unique<CliFlags>(app_.add_subcommand(name, description), name, registry_));
     return subcommands_.back().get();
   }
 
  private:
   CLI::App& app_;
+  FlagRegistry* registry_;
   std::vector<std::unique_ptr<CliFlags>> subcommands_;
 };
 
-}  // namespace
-
-int Run(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
-  CLI::App app{"semloc: simulation-backed tests for object-based robot localization"};
-  app.set_version_flag("--version", std::string("semloc ") + SEMLOC_VERSION);
-  app.require_subcommand(1);
-
+std::vector<std::unique_ptr<Command>> MakeCommands() {
   std::vector<std::unique_ptr<Command>> commands;
   commands.push_back(MakeValidateCommand());
   commands.push_back(MakeRenderCommand());
@@ -150,7 +191,18 @@ int Run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   commands.push_back(MakeSrEvalCommand());
   commands.push_back(MakeMultimodalCommand());
   commands.push_back(MakeStressCommand());
-  CliSubcommands declared(app);
+  return commands;
+}
+
+}  // namespace
+
+int Run(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
+  CLI::App app{"semloc: simulation-backed tests for object-based robot localization"};
+  app.set_version_flag("--version", std::string("semloc ") + SEMLOC_VERSION);
+  app.require_subcommand(1);
+
+  std::vector<std::unique_ptr<Command>> commands = MakeCommands();
+  CliSubcommands declared(app, nullptr);
   std::vector<CLI::App*> subcommands;
   for (const auto& command : commands) {
     subcommands.push_back(static_cast<CliFlags*>(command->Register(declared))->app());
@@ -181,6 +233,15 @@ int Run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
     return kExitFailure;
   }
   return kExitBadInput;
+}
+
+std::vector<FlagDescription> DescribeFlags() {
+  CLI::App app;
+  FlagRegistry registry;
+  CliSubcommands declared(app, &registry);
+  const std::vector<std::unique_ptr<Command>> commands = MakeCommands();
+  for (const auto& command : commands) command->Register(declared);
+  return {registry.begin(), registry.end()};
 }
 
 }  // namespace semloc::cli
