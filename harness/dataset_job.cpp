@@ -1,7 +1,5 @@
 #include "harness/dataset_job.h"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <chrono>
 #include <future>
@@ -13,6 +11,7 @@
 #include "core/dataset.h"
 #include "core/error.h"
 #include "depth/registration.h"
+#include "harness/internal/output_folder.h"
 #include "sim/degradation.h"
 #include "sim/episode.h"
 
@@ -71,26 +70,6 @@ std::vector<std::pair<std::string, double>> DegradationEntries(const Degradation
           {"lighting_variation", o.lighting_variation},
           {"lighting_cycles", static_cast<double>(o.lighting_cycles)}};
 }
-
-// Removes the temporary folder unless released (the run completed and renamed it).
-class PartialFolder {
- public:
-  explicit PartialFolder(fs::path path) : path_(std::move(path)) {}
-  ~PartialFolder() {
-    if (!released_) {
-      std::error_code ec;
-      fs::remove_all(path_, ec);
-    }
-  }
-  PartialFolder(const PartialFolder&) = delete;
-  PartialFolder& operator=(const PartialFolder&) = delete;
-  const fs::path& path() const { return path_; }
-  void Release() { released_ = true; }
-
- private:
-  fs::path path_;
-  bool released_ = false;
-};
 
 // The frame's tilting sweep registered into its camera image (depth/registration.h): z-depth at
 // the pixels points land on, NaN elsewhere. The sweep starts at the frame, as the image does.
@@ -204,10 +183,7 @@ DatasetJobSummary RunDatasetJob(const scenes::SceneDescription& scene, const fs:
   ThrowIfInvalid(meta.Validate());
 
   // The pid keeps concurrent shards writing into one parent folder apart.
-  PartialFolder partial(dir.parent_path() /
-                        (dir.filename().string() + ".partial-" + std::to_string(::getpid())));
-  fs::remove_all(partial.path());
-  fs::create_directories(partial.path());
+  internal::PartialFolder partial(dir);
   WriteDatasetCommonFiles(partial.path(), meta, scenes::SceneToYaml(settled), episode.object_map(),
                           episode.GroundTruth(), episode.OdometryLog());
 
@@ -253,21 +229,8 @@ DatasetJobSummary RunDatasetJob(const scenes::SceneDescription& scene, const fs:
   // meta.json last, then the rename: until both happened there is no dataset at `dir`.
   WriteDatasetMeta(partial.path(), meta);
   summary.bytes = FolderBytes(partial.path());
-  std::error_code ec;
-  if (fs::exists(dir, ec)) {
-    // Only reached when empty or forced: move the old folder aside first so that `dir` is
-    // never missing a dataset that was there unless the new one is complete.
-    const fs::path old =
-        dir.parent_path() / (dir.filename().string() + ".old-" + std::to_string(::getpid()));
-    fs::remove_all(old);
-    fs::rename(dir, old);
-    fs::rename(partial.path(), dir);
-    partial.Release();
-    fs::remove_all(old);
-  } else {
-    fs::rename(partial.path(), dir);
-    partial.Release();
-  }
+  // Refused at the start unless empty or forced; another writer may have got there since.
+  partial.Publish(dir, options.force, out.string());
 
   summary.dir = dir;
   summary.camera = meta.camera_sensor.has_value();

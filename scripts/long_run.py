@@ -12,7 +12,9 @@ goal holds to <= 5 %. Usage:
 
 import argparse
 import json
+import math
 import pathlib
+import re
 import subprocess
 import sys
 import tempfile
@@ -72,12 +74,18 @@ def main():
     station = ROOT / "scenes" / "station.yaml"
     results = []
     if args.only in (None, "dataset"):
-        # The station's path is 180 m long; frames 1.8 cm apart give 10,000 of them.
-        spacing = 180.0 / args.frames
+        # The station's path (178 m) with its frames close enough together for --frames of them;
+        # `--set trajectory=...` replaces the whole trajectory entry.
+        waypoints = json.loads(re.search(r"waypoints: (\[\[.*\]\])",
+                                         station.read_text()).group(1))
+        length = sum(math.dist(a, b) for a, b in zip(waypoints, waypoints[1:]))
+        spacing = 0.999 * length / args.frames
+        trajectory = (f"trajectory={{waypoints: {json.dumps(waypoints)}, speed: 1.0, "
+                      f"frame_spacing: {spacing:.6f}}}")
         results.append(measure("dataset", [
             args.semloc, "dataset", station, "--out", out / "dataset", "--force",
             "--frames", str(args.frames), "--width", "256", "--height", "64",
-            "--set", f"trajectory.frame_spacing_m={spacing:.6f}"]))
+            "--set", trajectory]))
     if args.only in (None, "run"):
         results.append(measure("run", [
             args.semloc, "run", station, "--detector", "soft", "--steps", str(args.steps),

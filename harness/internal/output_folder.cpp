@@ -1,0 +1,90 @@
+#include "harness/internal/output_folder.h"
+
+#include <fcntl.h>  // AT_FDCWD.
+#include <stdio.h>  // renameat2, RENAME_NOREPLACE, RENAME_EXCHANGE (glibc, _GNU_SOURCE).
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <stdexcept>
+#include <system_error>
+
+namespace semloc::harness::internal {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// errno of renameat2(from, to, flags), 0 on success.
+int Rename(const fs::path& from, const fs::path& to, unsigned flags) {
+  return ::renameat2(AT_FDCWD, from.c_str(), AT_FDCWD, to.c_str(), flags) == 0 ? 0 : errno;
+}
+
+[[noreturn]] void ThrowTaken(const std::string& shown) {
+  throw std::runtime_error("--out " + shown +
+                           ": another writer completed its output there while this one ran; "
+                           "it was left as it is and this run's output discarded");
+}
+
+[[noreturn]] void ThrowFailed(const std::string& shown, int error) {
+  throw std::runtime_error("--out " + shown +
+                           ": cannot move the finished output into place: " + std::strerror(error));
+}
+
+}  // namespace
+
+PartialFolder::PartialFolder(const fs::path& dir)
+    : path_(dir.parent_path() /
+            (dir.filename().string() + ".partial-" + std::to_string(::getpid()))) {
+  std::error_code ec;
+  fs::remove_all(path_, ec);
+  fs::create_directories(path_, ec);
+  if (ec || !fs::is_directory(path_)) {
+    throw std::runtime_error("cannot create " + path_.string() + ": " + ec.message());
+  }
+}
+
+PartialFolder::~PartialFolder() {
+  if (published_) return;
+  std::error_code ec;
+  fs::remove_all(path_, ec);
+}
+
+void PartialFolder::Publish(const fs::path& dir, bool replace, const std::string& shown) {
+  std::error_code ec;
+  const bool exists = fs::exists(dir, ec);
+  const bool empty = exists && fs::is_directory(dir, ec) && fs::is_empty(dir, ec);
+  if (!exists || empty) {
+    // NOREPLACE keeps a folder another writer created in the meantime; over an empty folder a
+    // plain rename fails with ENOTEMPTY or EEXIST once another writer has filled it.
+    int error = Rename(path_, dir, exists ? 0u : RENAME_NOREPLACE);
+    if (error == EINVAL && !exists) {
+      // A file system without renameat2's flags: check and rename, a narrow race instead.
+      error = fs::exists(dir, ec) ? EEXIST : Rename(path_, dir, 0u);
+    }
+    if (error == EEXIST || error == ENOTEMPTY) ThrowTaken(shown);
+    if (error != 0) ThrowFailed(shown, error);
+    published_ = true;
+    return;
+  }
+  if (!replace) ThrowTaken(shown);
+  int error = Rename(path_, dir, RENAME_EXCHANGE);
+  if (error == EINVAL) {
+    // Without RENAME_EXCHANGE: the old folder aside, the new one in, the old one removed; a
+    // writer killed between the two renames leaves the old folder under <dir>.old-<pid>.
+    const fs::path old = dir.parent_path() / (dir.filename().string() + ".old-" +
+                                              std::to_string(::getpid()));
+    fs::remove_all(old, ec);
+    error = Rename(dir, old, 0u);
+    if (error == 0) error = Rename(path_, dir, 0u);
+    if (error != 0) ThrowFailed(shown, error);
+    published_ = true;
+    fs::remove_all(old, ec);
+    return;
+  }
+  if (error != 0) ThrowFailed(shown, error);
+  published_ = true;
+  fs::remove_all(path_, ec);  // now the old folder's contents.
+}
+
+}  // namespace semloc::harness::internal
