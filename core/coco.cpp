@@ -1,6 +1,7 @@
 #include "core/coco.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -167,9 +168,11 @@ void CocoWriter::Write(const std::filesystem::path& path) const {
   j["images"] = std::move(images);
   j["annotations"] = std::move(annotations);
   j["categories"] = std::move(categories);
+  errno = 0;
   std::ofstream out(path);
   out << j.dump() << '\n';
-  if (!out) throw std::runtime_error("cannot write " + path.string());
+  out.close();
+  if (!out) throw std::runtime_error(CannotWrite(path.string(), errno));
 }
 
 }  // namespace semloc

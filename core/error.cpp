@@ -1,5 +1,6 @@
 #include "core/error.h"
 
+#include <cstring>
 #include <sstream>
 
 namespace semloc {
@@ -52,6 +53,10 @@ void ThrowIfInvalid(const std::string& violations, const std::string& context) {
     problems.push_back(Problem{.file = context, .expected = line});
   }
   throw InputError(std::move(problems));
+}
+
+std::string CannotWrite(const std::string& path, int error) {
+  return "cannot write " + path + (error != 0 ? ": " + std::string(std::strerror(error)) : "");
 }
 
 }  // namespace semloc

@@ -38,4 +38,8 @@ class InputError : public std::runtime_error {
 // options struct's Validate()), prefixed by `context` when it is not empty. No-op if empty.
 void ThrowIfInvalid(const std::string& violations, const std::string& context = "");
 
+// "cannot write PATH", with the system's reason when `error` (an errno value taken right after
+// the failed write) has one: "cannot write out/x.png: No space left on device".
+std::string CannotWrite(const std::string& path, int error);
+
 }  // namespace semloc

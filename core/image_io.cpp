@@ -1,5 +1,6 @@
 #include "core/image_io.h"
 
+#include <cerrno>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
@@ -12,12 +13,13 @@ namespace {
 
 void Write(const std::filesystem::path& path, const cv::Mat& mat, const std::vector<int>& params) {
   bool ok = false;
+  errno = 0;
   try {
     ok = cv::imwrite(path.string(), mat, params);
   } catch (const cv::Exception& e) {
     throw std::runtime_error("cannot write " + path.string() + ": " + e.what());
   }
-  if (!ok) throw std::runtime_error("cannot write " + path.string());
+  if (!ok) throw std::runtime_error(CannotWrite(path.string(), errno));
 }
 
 cv::Mat Read(const std::filesystem::path& path, int flags, int expected_type,

@@ -8,6 +8,7 @@
 #include <pcl/point_types.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -89,12 +90,13 @@ void WriteLaserScanPcd(const std::filesystem::path& path, const LaserScan& scan)
   }
   // PCL reports failures both through the return value and by throwing pcl::IOException.
   int result = -1;
+  errno = 0;
   try {
     result = pcl::io::savePCDFileBinary(path.string(), cloud);
   } catch (const std::exception& error) {
     throw std::runtime_error("cannot write " + path.string() + ": " + error.what());
   }
-  if (result != 0) throw std::runtime_error("cannot write " + path.string());
+  if (result != 0) throw std::runtime_error(CannotWrite(path.string(), errno));
 }
 
 namespace {

@@ -1,5 +1,6 @@
 #include "core/text_file.h"
 
+#include <cerrno>
 #include <fstream>
 #include <iterator>
 #include <stdexcept>
@@ -9,10 +10,11 @@
 namespace semloc {
 
 void WriteTextFile(const std::filesystem::path& path, const std::string& text) {
+  errno = 0;
   std::ofstream out(path, std::ios::binary);
   out << text;
   out.close();
-  if (!out) throw std::runtime_error("cannot write " + path.string());
+  if (!out) throw std::runtime_error(CannotWrite(path.string(), errno));
 }
 
 std::string ReadTextFile(const std::filesystem::path& path) {

@@ -89,7 +89,7 @@ def main():
     if args.only in (None, "run"):
         results.append(measure("run", [
             args.semloc, "run", station, "--detector", "soft", "--steps", str(args.steps),
-            "--width", "512", "--height", "128", "--particles", "2000", "--out", out / "run"]))
+            "--width", "1024", "--height", "256", "--particles", "2000", "--out", out / "run"]))
     failed = [r["job"] for r in results if r["growth_after_warmup"] > 0.05]
     sys.exit(f"memory grew more than 5 % after warm-up: {failed}" if failed else 0)
 

@@ -1,13 +1,15 @@
 #include "harness/internal/output_folder.h"
 
-#include <fcntl.h>  // AT_FDCWD.
-#include <stdio.h>  // renameat2, RENAME_NOREPLACE, RENAME_EXCHANGE (glibc, _GNU_SOURCE).
+#include <fcntl.h>   // AT_FDCWD.
+#include <signal.h>  // kill.
+#include <stdio.h>   // renameat2, RENAME_NOREPLACE, RENAME_EXCHANGE (glibc, _GNU_SOURCE).
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
 #include <stdexcept>
 #include <system_error>
+#include <vector>
 
 namespace semloc::harness::internal {
 
@@ -31,11 +33,33 @@ int Rename(const fs::path& from, const fs::path& to, unsigned flags) {
                            ": cannot move the finished output into place: " + std::strerror(error));
 }
 
+// Removes the `<dir>.partial-<pid>` folders of writers that are gone (killed, so their
+// destructors never ran); those of live processes are other writers' work in progress.
+void RemoveStalePartials(const fs::path& dir) {
+  const std::string prefix = dir.filename().string() + ".partial-";
+  std::vector<fs::path> stale;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(dir.parent_path(), ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind(prefix, 0) != 0) continue;
+    const std::string digits = name.substr(prefix.size());
+    if (digits.empty() || digits.size() > 9 ||
+        digits.find_first_not_of("0123456789") != std::string::npos) {
+      continue;
+    }
+    if (::kill(static_cast<pid_t>(std::stol(digits)), 0) != 0 && errno == ESRCH) {
+      stale.push_back(entry.path());
+    }
+  }
+  for (const fs::path& path : stale) fs::remove_all(path, ec);
+}
+
 }  // namespace
 
 PartialFolder::PartialFolder(const fs::path& dir)
     : path_(dir.parent_path() /
             (dir.filename().string() + ".partial-" + std::to_string(::getpid()))) {
+  RemoveStalePartials(dir);
   std::error_code ec;
   fs::remove_all(path_, ec);
   fs::create_directories(path_, ec);
@@ -72,8 +96,8 @@ void PartialFolder::Publish(const fs::path& dir, bool replace, const std::string
   if (error == EINVAL) {
     // Without RENAME_EXCHANGE: the old folder aside, the new one in, the old one removed; a
     // writer killed between the two renames leaves the old folder under <dir>.old-<pid>.
-    const fs::path old = dir.parent_path() / (dir.filename().string() + ".old-" +
-                                              std::to_string(::getpid()));
+    const fs::path old =
+        dir.parent_path() / (dir.filename().string() + ".old-" + std::to_string(::getpid()));
     fs::remove_all(old, ec);
     error = Rename(dir, old, 0u);
     if (error == 0) error = Rename(path_, dir, 0u);

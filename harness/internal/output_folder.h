@@ -10,7 +10,7 @@ namespace semloc::harness::internal {
 
 // A temporary sibling `<dir>.partial-<pid>` of the output folder, removed on destruction unless
 // Publish() moved it into place. A killed writer leaves it behind under that name, never at
-// `dir`.
+// `dir`; the next writer to the same `dir` removes those whose process is gone.
 class PartialFolder {
  public:
   // Creates the folder (empty). Throws std::runtime_error naming it if it cannot be created.

@@ -99,5 +99,16 @@ TEST_F(OutputFolderTest, AnUnpublishedFolderIsRemoved) {
   EXPECT_TRUE(Entries(root_).empty());
 }
 
+TEST_F(OutputFolderTest, RemovesTheFoldersOfWritersThatAreGoneButNotOfLiveOnes) {
+  // Pid 1 is alive (init); the largest pid Linux hands out is below 2^22.
+  fs::create_directories(root_ / "out.partial-99999999");
+  fs::create_directories(root_ / "out.partial-1");
+  fs::create_directories(root_ / "other.partial-99999999");
+  PartialFolder partial(dir_);
+  const std::set<std::string> expected = {"out.partial-1", "other.partial-99999999",
+                                          partial.path().filename().string()};
+  EXPECT_EQ(Entries(root_), expected);
+}
+
 }  // namespace
 }  // namespace semloc::harness::internal
