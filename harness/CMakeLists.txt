@@ -16,6 +16,7 @@ add_library(semloc_harness
   internal/loop_localizer.cpp internal/loop_localizer.h
   internal/multimodal_outputs.cpp internal/multimodal_outputs.h
   internal/output_folder.cpp internal/output_folder.h
+  internal/serial_worker.cpp internal/serial_worker.h
   internal/multimodal_pipeline.cpp internal/multimodal_pipeline.h
   internal/sr_metrics.cpp internal/sr_metrics.h
   internal/sr_pictures.cpp internal/sr_pictures.h

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <future>
 #include <limits>
+#include <memory>
 #include <sstream>
 #include <system_error>
 
@@ -12,6 +12,7 @@
 #include "core/error.h"
 #include "depth/registration.h"
 #include "harness/internal/output_folder.h"
+#include "harness/internal/serial_worker.h"
 #include "sim/degradation.h"
 #include "sim/episode.h"
 
@@ -195,19 +196,25 @@ DatasetJobSummary RunDatasetJob(const scenes::SceneDescription& scene, const fs:
   std::optional<CocoWriter> coco;
   if (options.coco)
     coco.emplace("semloc dataset of " + meta.scene_name, episode.object_map().class_names);
-  std::future<void> writing;
+  internal::SerialWorker writer;
+  bool in_flight = false;
   const auto written = [&] {
-    writing.get();
+    writer.Wait();
+    in_flight = false;
     ++summary.frames_written;
     if (options.progress) options.progress(summary.frames_written, to_write);
   };
   for (int i = options.shard_index; i < num_frames; i += options.shard_count) {
     Frame frame = episode.FrameAt(i + 1);
     if (meta.camera_laser_depth) AddLaserDepth(meta, frame);
-    if (writing.valid()) written();
+    if (in_flight) written();
     // The COCO objects are collected on the writing thread too, in frame order (one write is
     // in flight at a time).
-    writing = std::async(std::launch::async, [&partial, &meta, &coco, f = std::move(frame)] {
+    in_flight = true;
+    // std::function needs a copyable callable: the frame moves into a shared_ptr.
+    auto owned = std::make_shared<Frame>(std::move(frame));
+    writer.Run([&partial, &meta, &coco, owned] {
+      const Frame& f = *owned;
       WriteDatasetFrame(partial.path(), meta, f);
       if (!coco) return;
       const std::string stem = DatasetFrameStem(f.index);
@@ -219,7 +226,7 @@ DatasetJobSummary RunDatasetJob(const scenes::SceneDescription& scene, const fs:
       }
     });
   }
-  if (writing.valid()) written();
+  if (in_flight) written();
 
   if (coco) {
     coco->Write(partial.path() / "annotations" / "coco.json");

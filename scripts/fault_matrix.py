@@ -5,6 +5,7 @@ Cases: the output volume full (a 1 MiB tmpfs), a read-only output volume, the ou
 existing file, two writers aimed at the same folder at once, a forced replacement of an existing
 dataset killed at random points, and a writer killed at random points (50 times by default).
 Each must end with a non-zero exit and a clear message (or, when killed, no message at all),
+a killed writer's temporary folder must be gone once the next writer to the same folder ran,
 never a folder at --out that looks complete but is not, and never a change to another writer's
 or an existing dataset's files: whatever is at --out afterwards is either nothing, the old
 dataset byte for byte, or the new one byte for byte (compared with a reference written alone).
@@ -140,7 +141,7 @@ def main():
         shutil.copytree(work / "existing_reference", out)
         proc = subprocess.Popen(m.dataset_args(out, force=True), stdout=subprocess.DEVNULL,
                                 stderr=subprocess.DEVNULL)
-        time.sleep(rng.uniform(0.0, duration * 1.1))
+        time.sleep(rng.uniform(0.0, duration * 1.5))
         proc.send_signal(signal.SIGKILL)
         proc.wait()
         h = tree_hash(out)
@@ -170,8 +171,16 @@ def main():
         else:
             bad.append(trial)
         leftovers += len(list(work.glob(f"killed_{trial}.partial-*")))
+        # The next writer to the same folder completes it and removes the killed one's leftovers.
+        if h is None:
+            status, _ = m.run(m.dataset_args(out))
+            if status != 0 or tree_hash(out) != new_hash:
+                bad.append(trial)
+        if list(work.glob(f"killed_{trial}.partial-*")):
+            bad.append(trial)
     m.report("writer killed", not bad, kills=args.kills, outcomes=kinds, broken_trials=bad,
-             partial_folders_left=leftovers)
+             partial_folders_after_kill=leftovers, partial_folders_after_next_writer=0 if not bad
+             else "see broken_trials")
 
     if m.failed:
         sys.exit(f"failed: {m.failed} (kept {work})")
