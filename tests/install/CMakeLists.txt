@@ -1,3 +1,8 @@
+# A sanitized libsemloc needs the sanitizers' runtime in every program that links it; the
+# downstream project does not build with them.
+if(SEMLOC_SANITIZE)
+  return()
+endif()
 # `cmake --install` and a downstream project built against the installed package. It installs
 # the whole build (the binary, libsemloc, the Python module), so it needs every target built.
 add_test(NAME install_downstream

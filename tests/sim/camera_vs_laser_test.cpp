@@ -86,9 +86,14 @@ Agreement Compare(const RayCaster& caster, const Panorama& panorama, const Pose2
   return result;
 }
 
-void ExpectCameraAndLaserAgree(const std::string& scene_file) {
-  const scenes::SceneDescription scene =
+void ExpectCameraAndLaserAgree(const std::string& scene_file, int width = 0, int height = 0,
+                               double at_least = 0.99) {
+  scenes::SceneDescription scene =
       scenes::LoadScene(std::filesystem::path(SEMLOC_SOURCE_DIR) / "scenes" / scene_file);
+  if (width > 0) {
+    scene.sensors.panorama.width = width;
+    scene.sensors.panorama.height = height;
+  }
   SimulatorOptions options;
   options.compute_visible_fraction = false;  // not compared here.
   Simulator simulator(scene, options);
@@ -99,16 +104,18 @@ void ExpectCameraAndLaserAgree(const std::string& scene_file) {
   for (const Pose2& pose : poses) {
     const RenderedFrame frame = simulator.Render(pose, scene.sensors.panorama);
     const Agreement agreement = Compare(caster, frame.panorama, pose, simulator.camera_height());
-    ::testing::Test::RecordProperty(scene_file + " " + pose.ToString(),
+    ::testing::Test::RecordProperty(scene_file + " " + std::to_string(width) + " " +
+                                        pose.ToString(),
                                     std::to_string(agreement.Fraction()));
-    EXPECT_GE(agreement.Fraction(), 0.99)
+    EXPECT_GE(agreement.Fraction(), at_least)
         << scene_file << " at " << pose.ToString() << ": " << agreement.agree << " of "
         << agreement.rays << " rays agree; worst disagreement " << agreement.worst_disagreement_m
         << " m";
     std::printf(
-        "%s at %s: %.4f %% of %ld rays agree; of %ld disagreeing, %ld hit on one side only and "
-        "%ld sit at a depth edge\n",
-        scene_file.c_str(), pose.ToString().c_str(), 100.0 * agreement.Fraction(), agreement.rays,
+        "%s %d x %d at %s: %.4f %% of %ld rays agree; of %ld disagreeing, %ld hit on one side "
+        "only and %ld sit at a depth edge\n",
+        scene_file.c_str(), scene.sensors.panorama.width, scene.sensors.panorama.height,
+        pose.ToString().c_str(), 100.0 * agreement.Fraction(), agreement.rays,
         agreement.rays - agreement.agree, agreement.one_side_missed, agreement.at_depth_edge);
   }
 }
@@ -116,6 +123,15 @@ void ExpectCameraAndLaserAgree(const std::string& scene_file) {
 TEST(CameraVsLaser, RangesAgreeOnTheStation) { ExpectCameraAndLaserAgree("station.yaml"); }
 
 TEST(CameraVsLaser, RangesAgreeInTheOffice) { ExpectCameraAndLaserAgree("office.yaml"); }
+
+// Smaller panoramas: each pixel's footprint, and so the tolerance, grows with it, while the
+// renderer's atlas resampling errors grow in pixels too (docs/lasers.md has the figures).
+TEST(CameraVsLaser, RangesAgreeAtSmallerSizes) {
+  for (const char* scene : {"station.yaml", "office.yaml"}) {
+    ExpectCameraAndLaserAgree(scene, 1024, 256, 0.98);
+    ExpectCameraAndLaserAgree(scene, 512, 128, 0.97);
+  }
+}
 
 }  // namespace
 }  // namespace semloc::sim
