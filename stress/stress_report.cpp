@@ -10,6 +10,7 @@
 
 #include "core/error.h"
 #include "core/text_file.h"
+#include "harness/html_report.h"
 #include "stress/internal/pictures.h"
 #include "stress/run_metrics.h"
 #include "stress/stress_runner.h"
@@ -26,29 +27,6 @@ std::string Fixed(double value, int decimals) {
   out.precision(decimals);
   out << value;
   return out.str();
-}
-
-std::string XmlEscape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
 }
 
 ordered_json Maybe(const std::optional<double>& v) {
@@ -193,8 +171,8 @@ StressSummary WriteStressReport(const Suite& suite, const std::vector<ResultRow>
                       {"passed", g.passed()}});
     const std::string name =
         (g.params.empty() ? std::string("default") : g.params) + " / " + g.detector;
-    cases_xml << "    <testcase classname=\"" << XmlEscape(suite.name + "." + g.case_name)
-              << "\" name=\"" << XmlEscape(name) << "\">\n";
+    cases_xml << "    <testcase classname=\"" << harness::HtmlEscape(suite.name + "." + g.case_name)
+              << "\" name=\"" << harness::HtmlEscape(name) << "\">\n";
     if (!g.passed()) {
       ++failures;
       std::string detail = measured + "success rate " + Fixed(g.success_rate, 3) + " over " +
@@ -211,8 +189,8 @@ StressSummary WriteStressReport(const Suite& suite, const std::vector<ResultRow>
         if (!rerun.empty()) detail += "rerun (" + r.outcome + "): " + rerun + "\n";
       }
       std::string first_line = measured.substr(0, measured.find('\n'));
-      cases_xml << "      <failure message=\"" << XmlEscape(first_line)
-                << "\" type=\"expectation\">" << XmlEscape(detail) << "</failure>\n";
+      cases_xml << "      <failure message=\"" << harness::HtmlEscape(first_line)
+                << "\" type=\"expectation\">" << harness::HtmlEscape(detail) << "</failure>\n";
     }
     cases_xml << "    </testcase>\n";
   }
@@ -220,8 +198,8 @@ StressSummary WriteStressReport(const Suite& suite, const std::vector<ResultRow>
   junit << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
         << "<testsuites name=\"semloc-stress\" tests=\"" << summary.groups.size()
         << "\" failures=\"" << failures << "\">\n"
-        << "  <testsuite name=\"" << XmlEscape(suite.name) << "\" tests=\"" << summary.groups.size()
-        << "\" failures=\"" << failures << "\" errors=\"0\">\n"
+        << "  <testsuite name=\"" << harness::HtmlEscape(suite.name) << "\" tests=\""
+        << summary.groups.size() << "\" failures=\"" << failures << "\" errors=\"0\">\n"
         << cases_xml.str() << "  </testsuite>\n</testsuites>\n";
   WriteTextFile(out / "junit.xml", junit.str());
 
