@@ -74,7 +74,8 @@ TEST(CocoObjects, InAPerspectiveImageTheSameInstanceIsOneWideBox) {
 
 TEST(CocoObjects, PiecesOfOneInstanceShareOneBoxAwayFromTheSeam) {
   const Images im;
-  const CocoObject& o = CocoObjectsOf(im.instances, im.classes, true)[2];
+  const std::vector<CocoObject> objects = CocoObjectsOf(im.instances, im.classes, true);
+  const CocoObject& o = objects[2];
   EXPECT_EQ(std::vector<int>({o.x, o.y, o.width, o.height}), std::vector<int>({5, 3, 5, 1}));
   EXPECT_EQ(o.area, 2);
 }
