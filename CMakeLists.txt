@@ -48,6 +48,17 @@ endfunction()
 if(SEMLOC_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+  # GCC 12's flow-based warnings misread the sanitizers' instrumentation ("x" + std::string
+  # gives -Warray-bounds in libstdc++'s memmove); the sanitizers check those accesses at run
+  # time instead.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-array-bounds -Wno-stringop-overflow -Wno-restrict)
+  endif()
+endif()
+option(SEMLOC_SANITIZE_THREAD "Build with ThreadSanitizer (not with SEMLOC_SANITIZE)" OFF)
+if(SEMLOC_SANITIZE_THREAD)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 add_compile_options(-fno-semantic-interposition)
 add_compile_options(-Wall -Wextra -Wno-unused-parameter -Wno-missing-field-initializers)

@@ -9,6 +9,7 @@ semloc_add_test(harness_test
     loop_on_fake_frames_test.cpp
     office_clutter_test.cpp
     output_folder_test.cpp
+    serial_worker_test.cpp
   LIBS semloc::harness semloc::scenes semloc::sim semloc::localization semloc::core)
 # Rendering jobs: datasets (and `semloc dataset`), detect-eval on the station, the closed loop
 # live and on a replay, kidnapping, the grid localizer, visibility against the renderer.

@@ -1,6 +1,6 @@
 # A sanitized libsemloc needs the sanitizers' runtime in every program that links it; the
 # downstream project does not build with them.
-if(SEMLOC_SANITIZE)
+if(SEMLOC_SANITIZE OR SEMLOC_SANITIZE_THREAD)
   return()
 endif()
 # `cmake --install` and a downstream project built against the installed package. It installs
