@@ -59,6 +59,10 @@ option(SEMLOC_SANITIZE_THREAD "Build with ThreadSanitizer (not with SEMLOC_SANIT
 if(SEMLOC_SANITIZE_THREAD)
   add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
   add_link_options(-fsanitize=thread)
+  # The per-instruction-set clones are picked by ifunc resolvers, which the dynamic loader runs
+  # before ThreadSanitizer's runtime is up (an instrumented resolver crashes): one baseline
+  # version each instead (core/simd_clones.h, detection/internal/geometry.cpp).
+  add_compile_definitions(SEMLOC_SIMD_CLONES= SEMLOC_NO_FMA_CLONES=)
 endif()
 add_compile_options(-fno-semantic-interposition)
 add_compile_options(-Wall -Wextra -Wno-unused-parameter -Wno-missing-field-initializers)
