@@ -15,4 +15,5 @@ semloc_add_test(core_test
     pinhole_camera_test.cpp
     pose2_test.cpp
     random_test.cpp
+    text_file_test.cpp
   LIBS semloc::core)
