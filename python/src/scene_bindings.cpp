@@ -1,7 +1,7 @@
-#include <chrono>
-
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
+
+#include <chrono>
 
 #include "core/angles.h"
 #include "core/error.h"

@@ -82,8 +82,8 @@ TEST(ErrorPlotSvg, PlacesErrorsOnTheirAxes) {
   const auto position = PolylinePoints(svg, "position");
   const auto heading = PolylinePoints(svg, "heading");
   EXPECT_NEAR(position.front().second, 127.5, 0.05);  // 11 m.
-  EXPECT_NEAR(position.back().second, 265.0, 0.05);  // 0 m at the bottom.
-  EXPECT_NEAR(heading.front().second, 140.0, 0.05);  // 90 deg half-way.
+  EXPECT_NEAR(position.back().second, 265.0, 0.05);   // 0 m at the bottom.
+  EXPECT_NEAR(heading.front().second, 140.0, 0.05);   // 90 deg half-way.
   EXPECT_NEAR(position.front().first, 55.0, 0.05);
   EXPECT_NEAR(position.back().first, 845.0, 0.05);
 }

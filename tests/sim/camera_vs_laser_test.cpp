@@ -104,9 +104,9 @@ void ExpectCameraAndLaserAgree(const std::string& scene_file, int width = 0, int
   for (const Pose2& pose : poses) {
     const RenderedFrame frame = simulator.Render(pose, scene.sensors.panorama);
     const Agreement agreement = Compare(caster, frame.panorama, pose, simulator.camera_height());
-    ::testing::Test::RecordProperty(scene_file + " " + std::to_string(width) + " " +
-                                        pose.ToString(),
-                                    std::to_string(agreement.Fraction()));
+    ::testing::Test::RecordProperty(
+        scene_file + " " + std::to_string(width) + " " + pose.ToString(),
+        std::to_string(agreement.Fraction()));
     EXPECT_GE(agreement.Fraction(), at_least)
         << scene_file << " at " << pose.ToString() << ": " << agreement.agree << " of "
         << agreement.rays << " rays agree; worst disagreement " << agreement.worst_disagreement_m
