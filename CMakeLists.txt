@@ -64,6 +64,16 @@ if(SEMLOC_SANITIZE_THREAD)
   # version each instead (core/simd_clones.h, detection/internal/geometry.cpp).
   add_compile_definitions(SEMLOC_SIMD_CLONES= SEMLOC_NO_FMA_CLONES=)
 endif()
+# libFuzzer's coverage instrumentation everywhere; the fuzz targets link libFuzzer itself
+# (fuzz/CMakeLists.txt, scripts/fuzz). Use with SEMLOC_SANITIZE.
+option(SEMLOC_FUZZ "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
+if(SEMLOC_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SEMLOC_FUZZ=ON needs clang (CXX=clang++); "
+                        "CMAKE_CXX_COMPILER_ID is ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 add_compile_options(-fno-semantic-interposition)
 add_compile_options(-Wall -Wextra -Wno-unused-parameter -Wno-missing-field-initializers)
 
@@ -107,6 +117,7 @@ if(SEMLOC_BUILD_TESTS)
   include(GoogleTest)
   add_subdirectory(tests)
 endif()
+add_subdirectory(fuzz)
 
 if(SEMLOC_BUILD_BENCH)
   find_package(benchmark REQUIRED)

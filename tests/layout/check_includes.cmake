@@ -1,6 +1,6 @@
 # Checks that every #include "module/..." in a library module points down the floors
 # (core -> scenes / detection / depth / multimodal / localization -> sim -> harness -> stress ->
-# apps -> python, with
+# apps -> python, fuzz on the readers, with
 # recognition on detection) and that a module's
 # internal/ headers are included only by that module. Run by ctest as `layout_includes`:
 #   cmake -DROOT=<source dir> -P check_includes.cmake
@@ -18,10 +18,12 @@ set(allowed_stress core scenes detection recognition depth multimodal localizati
 set(allowed_apps core harness stress apps)
 # The Python module binds the simulator itself (semloc.Simulator), beside the command line.
 set(allowed_python core scenes detection localization sim harness apps python)
+# The fuzz targets call the readers they fuzz.
+set(allowed_fuzz core scenes stress fuzz)
 
 set(violations "")
 foreach(module core scenes detection recognition depth multimodal localization sim harness stress
-               apps python)
+               apps python fuzz)
   file(GLOB_RECURSE sources "${ROOT}/${module}/*.h" "${ROOT}/${module}/*.cpp")
   foreach(source IN LISTS sources)
     file(STRINGS "${source}" includes REGEX "^#include \"[a-z_]+/")
