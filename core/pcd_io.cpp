@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -101,56 +102,121 @@ void WriteLaserScanPcd(const std::filesystem::path& path, const LaserScan& scan)
 
 namespace {
 
-// Refuses a PCD whose header claims more than kMaxPcdPoints points, or more than the file's
-// size can hold, before PCL allocates for them. Parsed here because PCL's own readHeader already
-// sizes the cloud's data to the claimed count (it threw std::bad_alloc for two billion points).
-// A header that cannot be parsed is left to PCL's reader and its message.
-void CheckPcdHeaderSize(const std::filesystem::path& path) {
+// The first number of `words`, or nullopt; `words` fails on anything but digits.
+std::optional<std::uintmax_t> ReadCount(std::istringstream& words) {
+  std::string token;
+  if (!(words >> token) || token.empty() || token.size() > 19 ||
+      token.find_first_not_of("0123456789") != std::string::npos) {
+    return std::nullopt;
+  }
+  return std::stoull(token);
+}
+
+// Checks the header of a PCD file completely before PCL reads it, because PCL's reader trusts
+// the header (an empty file or one without a DATA line crashed it; a claim of two billion
+// points made it allocate them): every keyword known and in PCL's order, FIELDS/SIZE/TYPE/COUNT
+// of equal length with sizes 1, 2, 4 or 8 and types I, U or F, WIDTH x HEIGHT = POINTS at most
+// kMaxPcdPoints, and a body that can hold them (binary: every byte; compressed: its own size
+// header; ASCII: two characters a point). Throws InputError naming the file and every problem.
+void CheckPcdHeader(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) return;
-  std::uintmax_t width = 1, height = 1, points = 0, point_step = 0;
+  if (!in) throw InputError(FileProblem(path, "a readable PCD file (cannot open it)"));
+  const std::vector<std::string> kKeywords = {"VERSION", "FIELDS", "SIZE",      "TYPE",   "COUNT",
+                                              "WIDTH",   "HEIGHT", "VIEWPOINT", "POINTS", "DATA"};
+  std::vector<Problem> problems;
+  auto problem = [&](const std::string& what) { problems.push_back(FileProblem(path, what)); };
+  std::vector<std::string> fields, types;
   std::vector<std::uintmax_t> sizes, counts;
+  std::optional<std::uintmax_t> width, height, points;
   std::string data, line;
   std::uintmax_t header_bytes = 0;
-  for (int lines = 0; lines < 64 && std::getline(in, line); ++lines) {
+  std::size_t last_keyword = 0;
+  for (int lines = 0; data.empty() && lines < 64 && std::getline(in, line); ++lines) {
     header_bytes += line.size() + 1;
     std::istringstream words(line);
     std::string key;
-    words >> key;
-    std::uintmax_t value = 0;
-    if (key == "WIDTH") words >> width;
-    if (key == "HEIGHT") words >> height;
-    if (key == "POINTS") words >> points;
-    if (key == "SIZE") {
-      while (words >> value) sizes.push_back(value);
-    }
-    if (key == "COUNT") {
-      while (words >> value) counts.push_back(value);
-    }
-    if (key == "DATA") {
-      words >> data;
+    if (!(words >> key) || key[0] == '#') continue;
+    const auto known = std::find(kKeywords.begin(), kKeywords.end(), key);
+    if (known == kKeywords.end() ||
+        static_cast<std::size_t>(known - kKeywords.begin()) < last_keyword) {
+      problem(
+          "a PCD header line (VERSION, FIELDS, SIZE, TYPE, COUNT, WIDTH, HEIGHT, VIEWPOINT, "
+          "POINTS, DATA, in that order); line " +
+          std::to_string(lines + 1) + " starts `" + key.substr(0, 40) + "`");
       break;
     }
+    last_keyword = known - kKeywords.begin();
+    std::string word;
+    if (key == "FIELDS") {
+      while (words >> word) fields.push_back(word);
+    } else if (key == "TYPE") {
+      while (words >> word) types.push_back(word);
+    } else if (key == "SIZE" || key == "COUNT") {
+      std::vector<std::uintmax_t>& list = key == "SIZE" ? sizes : counts;
+      while (const auto value = ReadCount(words)) list.push_back(*value);
+    } else if (key == "WIDTH") {
+      width = ReadCount(words);
+    } else if (key == "HEIGHT") {
+      height = ReadCount(words);
+    } else if (key == "POINTS") {
+      points = ReadCount(words);
+    } else if (key == "DATA") {
+      words >> data;
+      if (data.empty()) data = "(none)";
+    }
   }
-  if (data.empty()) return;
-  for (size_t i = 0; i < sizes.size(); ++i)
-    point_step += sizes[i] * (i < counts.size() ? counts[i] : 1);
-  points = std::max(points, width * height);
+  if (!problems.empty()) throw InputError(std::move(problems));
+  if (data.empty()) problem("a PCD header ending in a DATA line within 64 lines");
+  if (data != "ascii" && data != "binary" && data != "binary_compressed" && !data.empty()) {
+    problem("DATA ascii, binary or binary_compressed; found `" + data.substr(0, 40) + "`");
+  }
+  if (fields.empty()) problem("a FIELDS line naming at least one field");
+  if (counts.empty()) counts.assign(fields.size(), 1);
+  if (sizes.size() != fields.size() || types.size() != fields.size() ||
+      counts.size() != fields.size()) {
+    problem("as many SIZE, TYPE and COUNT values as FIELDS (" + std::to_string(fields.size()) +
+            "); found " + std::to_string(sizes.size()) + ", " + std::to_string(types.size()) +
+            " and " + std::to_string(counts.size()));
+  }
+  std::uintmax_t point_step = 0;
+  for (std::size_t i = 0; i < sizes.size() && i < types.size() && i < counts.size(); ++i) {
+    const std::uintmax_t size = sizes[i];
+    if ((size != 1 && size != 2 && size != 4 && size != 8) ||
+        (types[i] != "I" && types[i] != "U" && types[i] != "F") || (types[i] == "F" && size < 4) ||
+        counts[i] < 1 || counts[i] > 1024) {
+      problem("field `" + fields[i].substr(0, 40) +
+              "`: SIZE 1, 2, 4 or 8 (4 or 8 for TYPE F), "
+              "TYPE I, U or F and COUNT 1 to 1024");
+    }
+    point_step += std::min<std::uintmax_t>(size, 8) * std::min<std::uintmax_t>(counts[i], 1024);
+  }
+  const auto limit = static_cast<std::uintmax_t>(kMaxPcdPoints);
+  if (!width || !height || !points) {
+    problem("WIDTH, HEIGHT and POINTS lines, each a whole number");
+  } else if (*width <= limit && *height <= limit && *width * *height != *points) {
+    problem("WIDTH x HEIGHT = POINTS; found " + std::to_string(*width) + " x " +
+            std::to_string(*height) + " and " + std::to_string(*points));
+  }
+  if (!problems.empty()) throw InputError(std::move(problems));
   std::error_code ec;
   const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
-  if (ec) return;
-  const std::uintmax_t body = bytes - std::min(bytes, header_bytes);
-  // Binary data holds point_step bytes a point, ASCII at least two characters a point;
-  // compressed data is bounded by the point limit alone.
-  const bool too_many = points > static_cast<std::uintmax_t>(kMaxPcdPoints) ||
-                        (data == "binary" && points * point_step > body) ||
-                        (data == "ascii" && points > body / 2);
-  if (too_many) {
+  const std::uintmax_t body = ec ? 0 : bytes - std::min(bytes, header_bytes);
+  bool fits = *points <= limit && *width <= limit && *height <= limit;
+  if (fits && data == "binary") fits = *points * point_step <= body;
+  if (fits && data == "ascii") fits = *points <= body / 2;
+  if (fits && data == "binary_compressed") {
+    std::uint32_t sizes_of_data[2] = {0, 0};  // compressed, uncompressed.
+    in.read(reinterpret_cast<char*>(sizes_of_data), sizeof(sizes_of_data));
+    fits = in.gcount() == sizeof(sizes_of_data) &&
+           sizes_of_data[0] <= body - sizeof(sizes_of_data) &&
+           sizes_of_data[1] == *points * point_step;
+  }
+  if (!fits) {
     throw InputError(FileProblem(path, "at most " + std::to_string(kMaxPcdPoints) +
                                            " points, and no more than the file holds: its header "
                                            "says " +
-                                           std::to_string(points) + " in " + std::to_string(bytes) +
-                                           " bytes"));
+                                           std::to_string(*points) + " in " +
+                                           std::to_string(bytes) + " bytes"));
   }
 }
 
@@ -161,7 +227,7 @@ LaserScan ReadLaserScanPcd(const std::filesystem::path& path) {
   pcl::PCDReader reader;
   int result = -1;
   try {
-    CheckPcdHeaderSize(path);
+    CheckPcdHeader(path);
     result = reader.read(path.string(), blob);
   } catch (const InputError&) {
     throw;
@@ -198,6 +264,13 @@ LaserScan ReadLaserScanPcd(const std::filesystem::path& path) {
       throw InputError(FileProblem(path, "status values 0-3 (point " + std::to_string(i) + ")"));
     }
     out.status = static_cast<LaserReturn>(in.status);
+  }
+  // What the file holds must be a scan the writer could have written: the rest of semloc relies
+  // on LaserScan's invariants (a point where its beam says).
+  const std::string violations = scan.Validate();
+  if (!violations.empty()) {
+    throw InputError(FileProblem(path, "a consistent laser scan; " +
+                                           violations.substr(0, violations.find('\n'))));
   }
   return scan;
 }

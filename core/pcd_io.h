@@ -27,8 +27,9 @@ void WriteLaserScanPcd(const std::filesystem::path& path, const LaserScan& scan)
 inline constexpr long kMaxPcdPoints = 10'000'000;
 
 // Reads a file written by WriteLaserScanPcd. Throws InputError naming the file if it cannot be
-// read, lacks one of the fields above, or its header claims more than kMaxPcdPoints points or
-// more than the file holds (checked before anything is allocated for them).
+// read, its header is malformed, lacks one of the fields above, or claims more than
+// kMaxPcdPoints points or more than the file holds (checked before anything is allocated for
+// them), or the points break LaserScan's invariants (LaserScan::Validate()).
 LaserScan ReadLaserScanPcd(const std::filesystem::path& path);
 
 }  // namespace semloc

@@ -143,44 +143,83 @@ bool IsRecoverable(const std::string& message) {
   return message.find("failed to locate material") != std::string::npos;
 }
 
-// Formats whose header declares element counts (OFF, ASCII PLY) make assimp reserve memory for
-// them before reading: assimp's own invalid/OutOfMemory.off claims 353 billion vertices and
-// keeps the importer busy for minutes. A count larger than the file's byte size cannot be
-// honest, so such files are rejected before assimp sees them.
+// A whole number of at most 18 digits, or -1.
+long long ParseCount(const std::string& word) {
+  if (word.empty() || word.size() > 18 || word.find_first_not_of("0123456789") != std::string::npos)
+    return -1;
+  return std::stoll(word);
+}
+
+// Checks a PLY header before assimp reads it: assimp's PLY reader reserves memory for the
+// counts it declares (its own invalid/OutOfMemory files keep it busy for minutes) and loops
+// without end on an element line without a count. The counts must be whole numbers no larger
+// than the file's byte size, and end_header come within kMaxPlyHeaderLines lines. Other lines
+// are left to assimp, which skips what it does not know (Blender writes a bare "Created by"
+// line).
+constexpr int kMaxPlyHeaderLines = 1000;
+std::optional<std::string> CheckPlyHeader(std::istream& in, long long size) {
+  std::string line;
+  for (int n = 0; n < kMaxPlyHeaderLines && std::getline(in, line); ++n) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    std::istringstream words(line);
+    std::string first, second, third;
+    words >> first >> second >> third;
+    if (n == 0) {
+      if (first != "ply" || !second.empty()) return "a PLY file starting with the line `ply`";
+    } else if (first == "end_header") {
+      return std::nullopt;
+    } else if (first == "format") {
+      if (second != "ascii" && second != "binary_little_endian" && second != "binary_big_endian")
+        return "a PLY format of ascii, binary_little_endian or binary_big_endian";
+    } else if (first == "element") {
+      const long long count = ParseCount(third);
+      if (second.empty() || count < 0) {
+        return "a PLY element line `element NAME COUNT` (line " + std::to_string(n + 1) + ")";
+      }
+      if (count > size) {
+        return "header declares " + std::to_string(count) + " elements but the file has only " +
+               std::to_string(size) + " bytes";
+      }
+    }
+  }
+  return "a PLY header ending in `end_header` within " + std::to_string(kMaxPlyHeaderLines) +
+         " lines";
+}
+
+// The same for OFF: the first line that is not the OFF keyword or a comment gives the counts
+// "vertices faces edges", whole numbers no larger than the file's byte size.
+std::optional<std::string> CheckOffHeader(std::istream& in, long long size) {
+  std::string line;
+  for (int n = 0; n < 64 && std::getline(in, line); ++n) {
+    std::istringstream words(line);
+    std::string first;
+    if (!(words >> first) || first[0] == '#' || first.find("OFF") != std::string::npos) continue;
+    words.clear();
+    words.str(line);
+    for (std::string word; words >> word;) {
+      if (word[0] == '#') break;
+      const long long count = ParseCount(word);
+      if (count < 0) return "OFF counts `vertices faces edges` as whole numbers";
+      if (count > size) {
+        return "header declares " + std::to_string(count) + " elements but the file has only " +
+               std::to_string(size) + " bytes";
+      }
+    }
+    return std::nullopt;
+  }
+  return "OFF counts `vertices faces edges` within 64 lines";
+}
+
+// Header checks for the formats whose header declares element counts (OFF, PLY); nullopt for
+// a header that is fine or a format without one.
 std::optional<std::string> CheckDeclaredCounts(const fs::path& path) {
   std::string extension = path.extension().string();
   std::transform(extension.begin(), extension.end(), extension.begin(), ::tolower);
   if (extension != ".off" && extension != ".ply") return std::nullopt;
   std::error_code ec;
-  const auto size = static_cast<double>(fs::file_size(path, ec));
+  const auto size = static_cast<long long>(fs::file_size(path, ec));
   std::ifstream in(path, std::ios::binary);
-  std::string line;
-  for (int n = 0; n < 64 && std::getline(in, line); ++n) {
-    std::istringstream words(line);
-    std::string first;
-    words >> first;
-    std::vector<double> counts;
-    if (extension == ".ply") {
-      if (first == "end_header") break;
-      std::string kind;
-      double count = 0;
-      if (first == "element" && (words >> kind >> count)) counts.push_back(count);
-    } else if (!first.empty() && first[0] != '#' && first.find("OFF") == std::string::npos) {
-      // The first line that is not the OFF keyword or a comment: "vertices faces edges".
-      words.clear();
-      words.str(line);
-      for (double count = 0; words >> count;) counts.push_back(count);
-      n = 64;
-    }
-    for (double count : counts) {
-      if (count > size) {
-        return "header declares " + std::to_string(static_cast<long long>(count)) +
-               " elements but the file has only " + std::to_string(static_cast<long long>(size)) +
-               " bytes";
-      }
-    }
-  }
-  return std::nullopt;
+  return extension == ".ply" ? CheckPlyHeader(in, size) : CheckOffHeader(in, size);
 }
 
 std::mutex& ImportMutex() {

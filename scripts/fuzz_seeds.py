@@ -120,7 +120,9 @@ def write_dict(target, words):
     folder.mkdir(exist_ok=True)
     lines = []
     for w in dict.fromkeys(words):
-        escaped = w.replace("\\", "\\\\").replace('"', '\\"').replace("\n", "\\n").replace("\t", "\\t")
+        # libFuzzer's dictionaries know \\, \" and \xAB escapes only.
+        escaped = "".join(c if 32 <= ord(c) < 127 and c not in '\\"' else f"\\x{ord(c):02X}"
+                          for c in w)
         lines.append(f'"{escaped}"')
     (folder / f"{target}.dict").write_text("".join(line + "\n" for line in lines))
 

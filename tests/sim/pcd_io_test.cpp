@@ -6,6 +6,7 @@
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -156,6 +157,74 @@ TEST(LaserScanPcd, RefusesAHeaderClaimingMorePointsThanTheFileHolds) {
     EXPECT_THAT(error.what(), HasSubstr("liar.pcd"));
     EXPECT_THAT(error.what(), HasSubstr("at most 10000000 points, and no more than the file "
                                         "holds: its header says"));
+  }
+}
+
+// The message ReadLaserScanPcd gives for a file holding `text`, or "" if it reads.
+std::string PcdError(const std::string& name, const std::string& text) {
+  const std::filesystem::path path = TempDir("header") / name;
+  std::ofstream(path, std::ios::binary) << text;
+  try {
+    ReadLaserScanPcd(path);
+  } catch (const InputError& error) {
+    return error.what();
+  }
+  return "";
+}
+
+// Found by fuzz/pcd_fuzzer: PCL's reader dereferenced a null pointer on an empty file.
+TEST(LaserScanPcd, RefusesAnEmptyFile) {
+  const std::string error = PcdError("empty.pcd", "");
+  EXPECT_THAT(error, HasSubstr("empty.pcd"));
+  EXPECT_THAT(error, HasSubstr("a PCD header ending in a DATA line within 64 lines"));
+}
+
+TEST(LaserScanPcd, RefusesAHeaderWithMismatchedFieldLists) {
+  const std::string error = PcdError("lists.pcd",
+                                     "VERSION 0.7\nFIELDS x y z\nSIZE 4 4\nTYPE F F F\nWIDTH 1\n"
+                                     "HEIGHT 1\nPOINTS 1\nDATA ascii\n1 2 3\n");
+  EXPECT_THAT(error, HasSubstr("as many SIZE, TYPE and COUNT values as FIELDS (3); found 2, 3 "
+                               "and 3"));
+}
+
+TEST(LaserScanPcd, RefusesPointsThatAreNotWidthTimesHeight) {
+  const std::string error = PcdError("points.pcd",
+                                     "FIELDS x\nSIZE 4\nTYPE F\nWIDTH 2\nHEIGHT 1\nPOINTS 3\n"
+                                     "DATA ascii\n1\n2\n3\n");
+  EXPECT_THAT(error, HasSubstr("WIDTH x HEIGHT = POINTS; found 2 x 1 and 3"));
+}
+
+TEST(LaserScanPcd, RefusesAHeaderLineOutOfOrder) {
+  const std::string error = PcdError("order.pcd", "FIELDS x\nWIDTH 1\nSIZE 4\nDATA ascii\n1\n");
+  EXPECT_THAT(error, HasSubstr("line 3 starts `SIZE`"));
+}
+
+// Found by fuzz/pcd_fuzzer: a flipped byte in a point's range was read back as a scan whose
+// point is not where its beam says.
+TEST(LaserScanPcd, RefusesAPointOffItsBeam) {
+  const std::filesystem::path path = TempDir("off_beam") / "scan.pcd";
+  WriteLaserScanPcd(path, MixedScan());
+  const LaserScan read = ReadLaserScanPcd(path);
+  int finite = -1;
+  for (std::size_t i = 0; i < read.points.size() && finite < 0; ++i) {
+    if (std::isfinite(read.points[i].range)) finite = static_cast<int>(i);
+  }
+  ASSERT_GE(finite, 0);
+  // Written unchecked: the writer refuses an inconsistent scan, so bypass it through PCL.
+  pcl::PCLPointCloud2 blob;
+  pcl::PCDReader reader;
+  ASSERT_EQ(reader.read(path.string(), blob), 0);
+  float* x = reinterpret_cast<float*>(blob.data.data() + finite * blob.point_step);
+  *x += 1.0f;
+  pcl::PCDWriter writer;
+  ASSERT_EQ(writer.writeBinary(path.string(), blob), 0);
+  try {
+    ReadLaserScanPcd(path);
+    FAIL() << "expected InputError";
+  } catch (const InputError& error) {
+    EXPECT_THAT(error.what(),
+                HasSubstr("a consistent laser scan; LaserScan: points[" + std::to_string(finite) +
+                          "].xyz is not origin + range * direction"));
   }
 }
 

@@ -1,0 +1,78 @@
+// Mesh files whose header assimp would trust (PLY, OFF) are checked before the import: a bad
+// header ends in an InputError naming the file, never in assimp looping or allocating for it.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "core/error.h"
+#include "scenes/mesh.h"
+
+namespace semloc::scenes {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+// The message LoadMeshAsset gives for a file `name` holding `text`, or "" if it loads.
+std::string MeshHeaderError(const std::string& name, const std::string& text) {
+  const fs::path dir = fs::temp_directory_path() / "semloc_mesh_header_test";
+  fs::create_directories(dir);
+  const fs::path path = dir / name;
+  std::ofstream(path, std::ios::binary) << text;
+  try {
+    LoadMeshAsset(MeshRef{.path = path});
+  } catch (const InputError& error) {
+    return error.what();
+  }
+  return "";
+}
+
+const char kTetraPly[] =
+    "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+    "property float z\nelement face 4\nproperty list uchar int vertex_indices\nend_header\n"
+    "0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
+
+TEST(MeshHeader, LoadsAWellFormedPly) { EXPECT_EQ(MeshHeaderError("tetra.ply", kTetraPly), ""); }
+
+// Found by fuzz/mesh_fuzzer: assimp's PLY reader never returned.
+TEST(MeshHeader, RefusesAPlyElementWithoutACount) {
+  std::string text = kTetraPly;
+  text.replace(text.find("element vertex 4"), 16, "element vertex\xff\xff");
+  const std::string error = MeshHeaderError("no_count.ply", text);
+  EXPECT_THAT(error, HasSubstr("no_count.ply"));
+  EXPECT_THAT(error, HasSubstr("a PLY element line `element NAME COUNT` (line 3)"));
+}
+
+TEST(MeshHeader, RefusesAPlyCountLargerThanTheFile) {
+  std::string text = kTetraPly;
+  text.replace(text.find("element face 4"), 14, "element face 4000000000");
+  EXPECT_THAT(MeshHeaderError("huge.ply", text),
+              HasSubstr("header declares 4000000000 elements but the file has only"));
+}
+
+TEST(MeshHeader, RefusesAPlyHeaderWithoutEndHeader) {
+  std::string text = kTetraPly;
+  text.resize(text.find("end_header"));
+  EXPECT_THAT(MeshHeaderError("unended.ply", text),
+              HasSubstr("a PLY header ending in `end_header` within 1000 lines"));
+}
+
+// Real files carry lines PLY does not define (Blender: "Created by ..."); assimp skips them.
+TEST(MeshHeader, LeavesUnknownPlyHeaderLinesToAssimp) {
+  std::string text = kTetraPly;
+  text.insert(text.find("element vertex"), "Created by hand\n");
+  EXPECT_EQ(MeshHeaderError("created_by.ply", text), "");
+}
+
+TEST(MeshHeader, RefusesOffCountsThatAreNotWholeNumbers) {
+  EXPECT_THAT(MeshHeaderError("bad.off", "OFF\n4 x 6\n0 0 0\n"),
+              HasSubstr("OFF counts `vertices faces edges` as whole numbers"));
+  EXPECT_THAT(MeshHeaderError("big.off", "OFF\n400000 4 6\n0 0 0\n"),
+              HasSubstr("header declares 400000 elements"));
+}
+
+}  // namespace
+}  // namespace semloc::scenes
