@@ -4,8 +4,10 @@
 #include <cctype>
 #include <cmath>
 #include <fstream>
+#include <iomanip>
 #include <iterator>
 #include <set>
+#include <sstream>
 #include <stdexcept>
 
 #include "core/error.h"
@@ -36,6 +38,16 @@ const std::vector<std::string> kExpectKeys = {
     "max_lost_rate",           "max_wrong_choice_rate",
     "max_world_ambiguous_rate"};
 constexpr int kMaxSweep = 10000;
+
+// The runs of one case (ExpandSuite), in floating point so a sweep bomb cannot overflow.
+double CaseRuns(const SuiteCase& c) {
+  double runs =
+      static_cast<double>(c.seeds.size()) * static_cast<double>(c.run.first_frames.size());
+  for (const TransformSpec& t : c.transforms) {
+    for (const SweptParam& p : t.params) runs *= static_cast<double>(p.values.size());
+  }
+  return runs;
+}
 
 bool IsName(const std::string& text) {
   if (text.empty()) return false;
@@ -79,6 +91,20 @@ class SuiteParser {
         }
         suite.cases.push_back(std::move(c));
       }
+    }
+    // Every swept list multiplies the runs: six lists of 59 values through YAML aliases would
+    // be 4e10 runs, which ExpandSuite would try to hold.
+    double total = 0.0;
+    for (const SuiteCase& c : suite.cases) total += CaseRuns(c);
+    if (total > static_cast<double>(kMaxSuiteRuns)) {
+      std::ostringstream what;
+      what << "expected at most " << kMaxSuiteRuns << " runs in a suite (the product of a case's swept "
+           << "values, seeds and first frames, summed over the cases); these cases make "
+           << std::setprecision(3) << total;
+      problems_.push_back(Problem{.file = cases->source.file,
+                                  .line = cases->source.line,
+                                  .key = cases->key_path,
+                                  .expected = what.str()});
     }
   }
 

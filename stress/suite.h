@@ -101,8 +101,12 @@ struct Suite {
   std::vector<SuiteCase> cases;
 };
 
+// The most runs a suite may expand to (ExpandSuite); LoadSuite refuses more.
+inline constexpr long kMaxSuiteRuns = 100'000;
+
 // Reads and validates a semloc-suite/1 file. Throws InputError listing every problem, each with
-// file, line, key, value and what was expected (unknown keys and transforms included).
+// file, line, key, value and what was expected (unknown keys and transforms included, and a
+// suite of more than kMaxSuiteRuns runs).
 Suite LoadSuite(const std::filesystem::path& path);
 
 // One run of a suite: a case, a combination of its swept values (its group), a seed and a

@@ -137,6 +137,28 @@ TEST(Suite, RefusesRepeatedCaseNames) {
   EXPECT_THAT(error, HasSubstr("twice.yaml:5: cases[1].name = a: expected a case name not used"));
 }
 
+// Swept lists multiply: six lists of 59 values shared through an alias would be 4.2e10 runs,
+// which ExpandSuite used to try to hold. Refused from the counts, at once.
+TEST(Suite, RefusesASweepBombFromTheRunCount) {
+  std::string values = "[1";
+  for (int i = 2; i < 60; ++i) values += ", " + std::to_string(i);
+  values += "]";
+  const std::string error = LoadError(
+      Write("sweep_bomb.yaml",
+            "format: semloc-suite/1\nname: t\ncases:\n  - name: a\n    scene: " + kStation +
+                "\n    transforms:\n"
+                "      - remove_landmarks: {count: &v " +
+                values +
+                "}\n"
+                "      - move_landmarks: {count: *v, distance_m: *v}\n"
+                "      - add_objects: {count: *v}\n"
+                "      - swap_landmarks: {count: *v}\n"
+                "      - crowd: {count: *v}\n"));
+  EXPECT_THAT(error, HasSubstr("sweep_bomb.yaml:4: cases: expected at most 100000 runs in a "
+                               "suite"));
+  EXPECT_THAT(error, HasSubstr("these cases make 4.22e+10"));
+}
+
 TEST(Suite, ReportsAnInvalidCaseNameOnceNotAsARepeat) {
   const std::string error = LoadError(Write("names.yaml",
                                             "format: semloc-suite/1\nname: t\ncases:\n"
