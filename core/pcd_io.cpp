@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <optional>
@@ -112,6 +113,29 @@ std::optional<std::uintmax_t> ReadCount(std::istringstream& words) {
   return std::stoull(token);
 }
 
+// PCL's header parser does not stop at DATA: it goes on reading lines (skipping empty ones and
+// comments) for as long as they start with a header keyword, so data whose bytes read as one
+// ("\nFIELDS ...") is parsed as header, with sizes taken from the point data (a fuzzed file made
+// it allocate 17 PB). Emulates that scan from the end of the header, to the first line that is
+// not empty, a comment or a keyword.
+bool DataLooksLikeHeader(std::ifstream& in, std::uintmax_t header_bytes) {
+  const char* const kKeywords[] = {"VERSION", "FIELDS", "COLUMNS",   "SIZE",   "TYPE", "COUNT",
+                                   "WIDTH",   "HEIGHT", "VIEWPOINT", "POINTS", "DATA"};
+  in.clear();
+  in.seekg(static_cast<std::streamoff>(header_bytes));
+  for (std::string line; std::getline(in, line);) {
+    const std::size_t start = line.find_first_not_of(" \t\r\n\v\f");
+    if (start == std::string::npos) continue;
+    if (line[start] == '#') continue;
+    for (const char* keyword : kKeywords) {
+      if (line.compare(start, std::strlen(keyword), keyword) == 0) return true;
+    }
+    break;
+  }
+  in.clear();
+  return false;
+}
+
 // Checks the header of a PCD file completely before PCL reads it, because PCL's reader trusts
 // the header (an empty file or one without a DATA line crashed it; a claim of two billion
 // points made it allocate them): every keyword known and in PCL's order, FIELDS/SIZE/TYPE/COUNT
@@ -179,7 +203,8 @@ void CheckPcdHeader(const std::filesystem::path& path) {
             " and " + std::to_string(counts.size()));
   }
   std::uintmax_t point_step = 0;
-  for (std::size_t i = 0; i < sizes.size() && i < types.size() && i < counts.size(); ++i) {
+  for (std::size_t i = 0;
+       i < fields.size() && i < sizes.size() && i < types.size() && i < counts.size(); ++i) {
     const std::uintmax_t size = sizes[i];
     if ((size != 1 && size != 2 && size != 4 && size != 8) ||
         (types[i] != "I" && types[i] != "U" && types[i] != "F") || (types[i] == "F" && size < 4) ||
@@ -210,6 +235,11 @@ void CheckPcdHeader(const std::filesystem::path& path) {
     fits = in.gcount() == sizeof(sizes_of_data) &&
            sizes_of_data[0] <= body - sizeof(sizes_of_data) &&
            sizes_of_data[1] == *points * point_step;
+  }
+  if (fits && DataLooksLikeHeader(in, header_bytes)) {
+    throw InputError(FileProblem(path,
+                                 "point data after the DATA line; a line of it reads as a "
+                                 "header keyword, which PCL's reader would parse as one"));
   }
   if (!fits) {
     throw InputError(FileProblem(path, "at most " + std::to_string(kMaxPcdPoints) +
@@ -269,8 +299,8 @@ LaserScan ReadLaserScanPcd(const std::filesystem::path& path) {
   // on LaserScan's invariants (a point where its beam says).
   const std::string violations = scan.Validate();
   if (!violations.empty()) {
-    throw InputError(FileProblem(path, "a consistent laser scan; " +
-                                           violations.substr(0, violations.find('\n'))));
+    throw InputError(FileProblem(
+        path, "a consistent laser scan; " + violations.substr(0, violations.find('\n'))));
   }
   return scan;
 }

@@ -94,8 +94,20 @@ ScratchFolder::~ScratchFolder() {
 }
 
 void ScratchFolder::Reset(const std::vector<InputFile>& files) {
-  std::filesystem::remove_all(input_);
-  std::filesystem::copy(template_, input_, std::filesystem::copy_options::recursive);
+  // libFuzzer's timers interrupt system calls, and std::filesystem gives up on EINTR rather
+  // than retrying: start over then.
+  for (int attempt = 0;; ++attempt) {
+    std::error_code error;
+    std::filesystem::remove_all(input_, error);
+    if (!error) {
+      std::filesystem::copy(template_, input_, std::filesystem::copy_options::recursive, error);
+    }
+    if (!error) break;
+    if (error != std::errc::interrupted || attempt == 100) {
+      throw std::filesystem::filesystem_error("cannot reset the scratch folder", template_, input_,
+                                              error);
+    }
+  }
   for (const InputFile& file : files) {
     const std::filesystem::path path = input_ / file.name;
     std::error_code error;

@@ -199,6 +199,15 @@ TEST(LaserScanPcd, RefusesAHeaderLineOutOfOrder) {
   EXPECT_THAT(error, HasSubstr("line 3 starts `SIZE`"));
 }
 
+// Found by fuzz/pcd_fuzzer: PCL's header parser reads on past DATA while lines start with a
+// keyword, so point data reading "FIELDS ..." became the header (and a 17 PB allocation).
+TEST(LaserScanPcd, RefusesDataThatReadsAsAHeaderLine) {
+  const std::string error = PcdError("keyword_data.pcd",
+                                     "FIELDS x\nSIZE 4\nTYPE F\nWIDTH 1\nHEIGHT 1\nPOINTS 1\n"
+                                     "DATA ascii\n\n# x\nFIELDS a b\n1\n");
+  EXPECT_THAT(error, HasSubstr("a line of it reads as a header keyword"));
+}
+
 // Found by fuzz/pcd_fuzzer: a flipped byte in a point's range was read back as a scan whose
 // point is not where its beam says.
 TEST(LaserScanPcd, RefusesAPointOffItsBeam) {
