@@ -25,6 +25,6 @@ endfunction()
 
 semloc_add_fuzzer(scene LIBS semloc::scenes semloc::core)
 semloc_add_fuzzer(suite LIBS semloc::stress semloc::core)
-semloc_add_fuzzer(dataset LIBS semloc::core)
-semloc_add_fuzzer(pcd LIBS semloc::core)
+semloc_add_fuzzer(dataset LIBS semloc::core pcl_common)
+semloc_add_fuzzer(pcd LIBS semloc::core pcl_common)
 semloc_add_fuzzer(mesh LIBS semloc::scenes semloc::core)

@@ -4,11 +4,19 @@
 // DatasetReader opens it and every frame is read, with its odometry.
 // Input: fuzz_input.h's multi-file format, all files named. Anything but semloc::InputError
 // escaping is a bug.
+#include <pcl/console/print.h>
+
 #include "core/dataset.h"
 #include "core/error.h"
 #include "fuzz/fuzz_input.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  // PCL prints a line for each file it cannot match; the reader's InputError says it already.
+  static const bool quiet = [] {
+    pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
+    return true;
+  }();
+  (void)quiet;
   static semloc::fuzz::ScratchFolder scratch(
       "dataset", {{semloc::fuzz::SourceDir() / "fuzz/data/dataset", ""}});
   const auto files = semloc::fuzz::SplitInput(data, size, "");

@@ -2,6 +2,8 @@
 // must be consistent (LaserScan::Validate()).
 // Input: the file's bytes (or fuzz_input.h's multi-file format). Anything but
 // semloc::InputError escaping is a bug.
+#include <pcl/console/print.h>
+
 #include <cstdlib>
 #include <iostream>
 
@@ -10,6 +12,12 @@
 #include "fuzz/fuzz_input.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  // PCL prints a line for each file it cannot match; the reader's InputError says it already.
+  static const bool quiet = [] {
+    pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
+    return true;
+  }();
+  (void)quiet;
   static semloc::fuzz::ScratchFolder scratch("pcd", {});
   const auto files = semloc::fuzz::SplitInput(data, size, "scan.pcd");
   if (!files) return -1;

@@ -1,6 +1,7 @@
 // Runs a fuzz target's LLVMFuzzerTestOneInput on every file given (folders: every file in
-// them but hidden ones, in name order), without libFuzzer: the regression tests of the corpora and crashers,
-// with any compiler. Exits 0 after the last input; a bug in the code under test aborts it.
+// them but hidden ones, in name order), without libFuzzer: the regression tests of the corpora and
+// crashers, with any compiler. Exits 0 after the last input; a bug in the code under test aborts
+// it.
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
