@@ -77,5 +77,58 @@ TEST(ImageIo, ReadingTheWrongKindOfImageSaysWhatWasExpected) {
   EXPECT_THROW(ReadU16Png(dir / "rgb.png"), InputError);
 }
 
+std::string ReadError(const fs::path& path, bool tiff) {
+  try {
+    if (tiff) {
+      ReadRangeTiff(path);
+    } else {
+      ReadRgbPng(path);
+    }
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// A 4 x 4 PNG whose IHDR is rewritten to claim 100,000 x 100,000 pixels: refused from the
+// header, before OpenCV would allocate 30 GB for it.
+TEST(ImageIo, RefusesAPngWhoseHeaderClaimsTooManyPixels) {
+  const fs::path path = TempDir() / "huge.png";
+  WriteRgbPng(path, ImageRgb8(4, 4, 3));
+  std::string bytes = Slurp(path);
+  for (int offset : {16, 20}) bytes.replace(offset, 4, std::string("\x00\x01\x86\xa0", 4));
+  std::ofstream(path, std::ios::binary) << bytes;
+  EXPECT_THAT(ReadError(path, false),
+              ::testing::HasSubstr("huge.png: an image of 1 to 67108864 pixels, at most 65535 a "
+                                   "side; its header says 100000 x 100000"));
+}
+
+TEST(ImageIo, RefusesATiffWhoseHeaderClaimsTooManyPixels) {
+  const fs::path path = TempDir() / "huge.tiff";
+  WriteRangeTiff(path, ImageF32(4, 4, 1));
+  std::string bytes = Slurp(path);
+  ASSERT_EQ(bytes.compare(0, 4, std::string("II*\0", 4)), 0);
+  const auto ifd = static_cast<std::size_t>(static_cast<unsigned char>(bytes[4]) |
+                                            static_cast<unsigned char>(bytes[5]) << 8);
+  const int entries = static_cast<unsigned char>(bytes[ifd]);
+  for (int i = 0; i < entries; ++i) {
+    const std::size_t entry = ifd + 2 + 12 * i;
+    const int tag = static_cast<unsigned char>(bytes[entry]) |
+                    static_cast<unsigned char>(bytes[entry + 1]) << 8;
+    if (tag == 257)
+      bytes.replace(entry + 2, 10, std::string("\x04\x00\x01\x00\x00\x00\x70\x11\x01\x00", 10));
+  }
+  std::ofstream(path, std::ios::binary) << bytes;
+  EXPECT_THAT(ReadError(path, true), ::testing::HasSubstr("its header says 4 x 70000"));
+}
+
+TEST(ImageIo, RefusesAFileThatIsNotAPng) {
+  const fs::path path = TempDir() / "text.png";
+  std::ofstream(path) << "not an image at all";
+  EXPECT_THAT(ReadError(path, false),
+              ::testing::HasSubstr("text.png: a PNG file (signature, then an IHDR chunk)"));
+  EXPECT_THAT(ReadError(path, true), ::testing::HasSubstr("a TIFF file"));
+}
+
 }  // namespace
 }  // namespace semloc
