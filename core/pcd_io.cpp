@@ -113,6 +113,12 @@ std::optional<std::uintmax_t> ReadCount(std::istringstream& words) {
   return std::stoull(token);
 }
 
+// What a checked header declares.
+struct PcdHeaderSize {
+  std::uintmax_t width = 0;
+  std::uintmax_t height = 0;
+};
+
 // PCL's header parser does not stop at DATA: it goes on reading lines (skipping empty ones and
 // comments) for as long as they start with a header keyword, so data whose bytes read as one
 // ("\nFIELDS ...") is parsed as header, with sizes taken from the point data (a fuzzed file made
@@ -141,8 +147,9 @@ bool DataLooksLikeHeader(std::ifstream& in, std::uintmax_t header_bytes) {
 // points made it allocate them): every keyword known and in PCL's order, FIELDS/SIZE/TYPE/COUNT
 // of equal length with sizes 1, 2, 4 or 8 and types I, U or F, WIDTH x HEIGHT = POINTS at most
 // kMaxPcdPoints, and a body that can hold them (binary: every byte; compressed: its own size
-// header; ASCII: two characters a point). Throws InputError naming the file and every problem.
-void CheckPcdHeader(const std::filesystem::path& path) {
+// header; ASCII: two characters a point). Returns the declared size. Throws InputError naming
+// the file and every problem.
+PcdHeaderSize CheckPcdHeader(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(FileProblem(path, "a readable PCD file (cannot open it)"));
   const std::vector<std::string> kKeywords = {"VERSION", "FIELDS", "SIZE",      "TYPE",   "COUNT",
@@ -248,6 +255,7 @@ void CheckPcdHeader(const std::filesystem::path& path) {
                                            std::to_string(*points) + " in " +
                                            std::to_string(bytes) + " bytes"));
   }
+  return {*width, *height};
 }
 
 }  // namespace
@@ -256,8 +264,9 @@ LaserScan ReadLaserScanPcd(const std::filesystem::path& path) {
   pcl::PCLPointCloud2 blob;
   pcl::PCDReader reader;
   int result = -1;
+  PcdHeaderSize header;
   try {
-    CheckPcdHeader(path);
+    header = CheckPcdHeader(path);
     result = reader.read(path.string(), blob);
   } catch (const InputError&) {
     throw;
@@ -272,8 +281,18 @@ LaserScan ReadLaserScanPcd(const std::filesystem::path& path) {
     if (!present) problems.push_back(FileProblem(path, "a PCD field `" + name + "`"));
   }
   if (!problems.empty()) throw InputError(std::move(problems));
+  // PCL's parser and the check above must agree on the size, or PCL's conversion indexes a
+  // cloud it sized differently (a header broken by 60 blank lines made PCL read 0 points and
+  // the conversion index the empty cloud).
+  if (blob.width != header.width || blob.height != header.height ||
+      blob.data.size() != static_cast<std::size_t>(blob.width) * blob.height * blob.point_step) {
+    throw InputError(FileProblem(
+        path, "a PCD header PCL reads as written: it declares " + std::to_string(header.width) +
+                  " x " + std::to_string(header.height) + " points, PCL read " +
+                  std::to_string(blob.width) + " x " + std::to_string(blob.height)));
+  }
   pcl::PointCloud<PcdLaserPoint> cloud;
-  pcl::fromPCLPointCloud2(blob, cloud);
+  if (!blob.data.empty()) pcl::fromPCLPointCloud2(blob, cloud);
 
   LaserScan scan;
   scan.width = static_cast<int>(cloud.width);
