@@ -69,7 +69,8 @@ class RunCommand : public Command {
         ->capture_default_str();
     sub->add_option("--seed", options_.seed, "seeds every random draw")->capture_default_str();
     sub->add_option("--dataset", dataset_, "replay a semloc-dataset/1 folder instead");
-    sub->add_option("--out", out_, "output folder (created)");
+    sub->add_option("--out", out_,
+                    "output folder (created; its files replaced whole, metrics.json last)");
     sub->add_option("--width", options_.width, "panorama width in pixels (default: scene)")
         ->check_positive();
     sub->add_option("--height", options_.height, "panorama height in pixels (default: scene)")
@@ -208,6 +209,12 @@ class RunCommand : public Command {
     };
     parse(harness::ParseDetectorKind, detector_, "--detector", detector_kind_);
     parse(harness::ParseLocalizerKind, localizer_, "--localizer", options_.localizer);
+    // Before the run, not after it: an --out that cannot be a folder is a bad flag.
+    std::error_code ec;
+    if (out_ && fs::exists(*out_, ec) && !fs::is_directory(*out_, ec)) {
+      problems.push_back(Problem{
+          .key = "--out", .value = *out_, .expected = "a folder to write into (this is a file)"});
+    }
     options_.detectors = {detector_kind_};
     if (soft_stretch_) {
       detection::ContrastStretch stretch;

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <optional>
 #include <sstream>
 
 #include "core/angles.h"
@@ -11,6 +12,7 @@
 #include "core/error.h"
 #include "core/text_file.h"
 #include "harness/html_report.h"
+#include "harness/internal/output_folder.h"
 #include "harness/report.h"
 
 namespace semloc::harness {
@@ -83,16 +85,11 @@ std::string ErrorsCsv(const DetectorRun& run) {
   return out.str();
 }
 
-void WriteClosedLoopOutputs(const ClosedLoopResult& result, int run_index, const fs::path& dir) {
+namespace {
+
+void WriteOutputFiles(const ClosedLoopResult& result, int run_index, const fs::path& dir) {
   const DetectorRun& run = result.runs.at(run_index);
-  std::error_code ec;
-  fs::create_directories(dir / "report", ec);
-  if (!fs::is_directory(dir / "report")) {
-    throw InputError(Problem{.key = "--out",
-                             .value = dir.string(),
-                             .expected = "expected a folder that can be created"});
-  }
-  WriteTextFile(dir / "metrics.json", MetricsJson(result, run_index));
+  fs::create_directories(dir / "report");
   WriteTextFile(dir / "errors.csv", ErrorsCsv(run));
   std::vector<StampedPose> truth, estimate;
   for (const StepRecord& r : run.steps) {
@@ -103,6 +100,32 @@ void WriteClosedLoopOutputs(const ClosedLoopResult& result, int run_index, const
   WriteTextFile(dir / "trajectory_est.txt", GroundTruthToTum(estimate, result.camera_height));
   WriteReport(result, run_index, dir / "report");
   WriteTextFile(dir / "report.html", RunReportHtml(result, run_index, dir / "report"));
+  WriteTextFile(dir / "metrics.json", MetricsJson(result, run_index));
+}
+
+}  // namespace
+
+void WriteClosedLoopOutputs(const ClosedLoopResult& result, int run_index, const fs::path& dir) {
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) {
+    throw InputError(Problem{.key = "--out",
+                             .value = dir.string(),
+                             .expected = "a folder to write into (this is a file)"});
+  }
+  std::optional<internal::PartialFolder> partial;
+  try {
+    partial.emplace(dir);
+  } catch (const std::runtime_error& e) {
+    throw InputError(Problem{.key = "--out",
+                             .value = dir.string(),
+                             .expected = std::string("a folder that can be created: ") + e.what()});
+  }
+  WriteOutputFiles(result, run_index, partial->path());
+  if (!fs::exists(dir, ec) || fs::is_empty(dir, ec)) {
+    partial->Publish(dir, /*replace=*/false, dir.string());
+  } else {
+    partial->MergeInto(dir, "metrics.json", dir.string());
+  }
 }
 
 }  // namespace semloc::harness

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Faults while `semloc dataset` writes, and what each leaves behind.
+"""Faults while `semloc dataset` and `semloc run --out` write, and what each leaves behind.
 
 Cases: the output volume full (a 1 MiB tmpfs), a read-only output volume, the output path an
 existing file, two writers aimed at the same folder at once, a forced replacement of an existing
@@ -9,10 +9,16 @@ a killed writer's temporary folder must be gone once the next writer to the same
 never a folder at --out that looks complete but is not, and never a change to another writer's
 or an existing dataset's files: whatever is at --out afterwards is either nothing, the old
 dataset byte for byte, or the new one byte for byte (compared with a reference written alone).
+`semloc run --out` shares its folder with the user's files: there the cases are the volume
+full, a read-only volume, the path an existing file, two runs into one folder at once, and a run
+killed at random points of its writing (into a new folder and into one holding a user's file and
+an earlier run's output); a folder with a metrics.json must hold one run's files whole, and the
+user's file must be untouched.
 The mounts need root; without it those cases are reported as skipped. Prints one JSON line per
 case and exits 1 if any case failed.
 
     scripts/fault_matrix.py [--semloc build/apps/semloc] [--kills 50] [--seed 1]
+                            [--only dataset|run]
 """
 
 import argparse
@@ -77,10 +83,18 @@ def main():
     parser.add_argument("--semloc", default=str(ROOT / "build" / "apps" / "semloc"))
     parser.add_argument("--kills", type=int, default=50)
     parser.add_argument("--seed", type=int, default=1)
+    parser.add_argument("--only", choices=["dataset", "run"])
     args = parser.parse_args()
     work = pathlib.Path(tempfile.mkdtemp(prefix="semloc-faults-"))
     m = Matrix(args.semloc, work)
     rng = random.Random(args.seed)
+    if args.only != "dataset":
+        run_matrix(m, work, rng, args.kills)
+    if args.only == "run":
+        if m.failed:
+            sys.exit(f"failed: {m.failed} (kept {work})")
+        shutil.rmtree(work)
+        return
 
     # References: the new dataset (seed 3) and an "existing" one (seed 4), each written alone.
     start = time.monotonic()
@@ -184,6 +198,113 @@ def main():
 
     if m.failed:
         sys.exit(f"failed: {m.failed} (kept {work})")
+    shutil.rmtree(work)
+
+
+RUN_DETERMINISTIC = ("errors.csv", "trajectory_gt.txt", "trajectory_est.txt")
+
+
+def run_args(semloc, out, seed):
+    return [semloc, "run", str(STATION), "--detector", "oracle", "--steps", "5",
+            "--particles", "500", "--seed", str(seed), "--out", str(out)]
+
+
+def run_files(folder):
+    """The files of a run's output that the same seed reproduces byte for byte (metrics.json
+    and report.html carry timings), by name."""
+    folder = pathlib.Path(folder)
+    return {name: (folder / name).read_bytes() for name in RUN_DETERMINISTIC
+            if (folder / name).exists()}
+
+
+def run_whole(folder, references):
+    """True if FOLDER has no metrics.json (incomplete, and says so), or a metrics.json whose
+    run's files are all there, each from that run."""
+    metrics = pathlib.Path(folder) / "metrics.json"
+    if not metrics.exists():
+        return True
+    seed = json.loads(metrics.read_text())["seed"]
+    return seed in references and run_files(folder) == references[seed]
+
+
+def run_matrix(m, work, rng, kills):
+    references, durations = {}, []
+    for seed in (3, 4):
+        start = time.monotonic()
+        status, _ = m.run(run_args(m.semloc, work / f"run_reference_{seed}", seed))
+        durations.append(time.monotonic() - start)
+        assert status == 0, "the reference run could not be written"
+        references[seed] = run_files(work / f"run_reference_{seed}")
+    duration = min(durations)
+    print(json.dumps({"run_reference_s": round(duration, 2)}), flush=True)
+
+    full = m.mount("run_full", "size=64k")
+    if full is None:
+        m.report("run: volume full", True, skipped="mount needs root")
+    else:
+        status, message = m.run(run_args(m.semloc, full / "out", 3))
+        left = sorted(p.name for p in full.iterdir())
+        m.report("run: volume full", status != 0 and not left, exit=status, message=message[0],
+                 left_behind=left)
+        m.unmount(full)
+
+    read_only = m.mount("run_read_only", "size=16m,ro")
+    if read_only is None:
+        m.report("run: read-only volume", True, skipped="mount needs root")
+    else:
+        status, message = m.run(run_args(m.semloc, read_only / "out", 3))
+        m.report("run: read-only volume", status != 0 and not any(read_only.iterdir()),
+                 exit=status, message=message[0])
+        m.unmount(read_only)
+
+    a_file = work / "run_a_file"
+    a_file.write_text("not a folder\n")
+    start = time.monotonic()
+    status, message = m.run(run_args(m.semloc, a_file, 3))
+    m.report("run: output path is a file", status == 2 and a_file.read_text() == "not a folder\n",
+             exit=status, message=message[0], seconds=round(time.monotonic() - start, 2))
+
+    # Two runs at once into one folder holding a user's file: they take turns, so the folder
+    # ends with one run's files whole and the user's file as it was.
+    bad = []
+    for trial in range(5):
+        out = work / f"run_together_{trial}"
+        out.mkdir()
+        (out / "notes.txt").write_text("mine\n")
+        procs = [subprocess.Popen(run_args(m.semloc, out, seed), stdout=subprocess.DEVNULL,
+                                  stderr=subprocess.DEVNULL) for seed in (3, 4)]
+        statuses = [p.wait() for p in procs]
+        if statuses != [0, 0] or not (out / "metrics.json").exists() or \
+                not run_whole(out, references) or (out / "notes.txt").read_text() != "mine\n":
+            bad.append(trial)
+    m.report("run: two runs, one folder", not bad, trials=5, broken_trials=bad)
+
+    # Killed at random points of the last fifth of a run (the writing comes at the end), into a
+    # new folder and into one holding a user's file and an earlier run's output (seed 4).
+    for kind in ("new folder", "shared folder"):
+        outcomes = {"nothing": 0, "incomplete": 0, "complete": 0}
+        bad = []
+        for trial in range(kills):
+            out = work / f"run_killed_{kind.split()[0]}_{trial}"
+            if kind == "shared folder":
+                shutil.copytree(work / "run_reference_4", out)
+                (out / "notes.txt").write_text("mine\n")
+            proc = subprocess.Popen(run_args(m.semloc, out, 3), stdout=subprocess.DEVNULL,
+                                    stderr=subprocess.DEVNULL)
+            time.sleep(rng.uniform(duration * 0.8, duration * 1.1))
+            proc.send_signal(signal.SIGKILL)
+            proc.wait()
+            if not out.exists():
+                outcomes["nothing"] += 1
+            elif (out / "metrics.json").exists():
+                outcomes["complete"] += 1
+            else:
+                outcomes["incomplete"] += 1
+            if not run_whole(out, references) or (kind == "shared folder" and
+                                                   (out / "notes.txt").read_text() != "mine\n"):
+                bad.append(trial)
+        m.report(f"run: killed, {kind}", not bad, kills=kills, outcomes=outcomes,
+                 broken_trials=bad)
     shutil.rmtree(work)
 
 

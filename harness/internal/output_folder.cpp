@@ -1,8 +1,9 @@
 #include "harness/internal/output_folder.h"
 
-#include <fcntl.h>   // AT_FDCWD.
-#include <signal.h>  // kill.
-#include <stdio.h>   // renameat2, RENAME_NOREPLACE, RENAME_EXCHANGE (glibc, _GNU_SOURCE).
+#include <fcntl.h>     // AT_FDCWD.
+#include <signal.h>    // kill.
+#include <stdio.h>     // renameat2, RENAME_NOREPLACE, RENAME_EXCHANGE (glibc, _GNU_SOURCE).
+#include <sys/file.h>  // flock.
 #include <unistd.h>
 
 #include <cerrno>
@@ -109,6 +110,42 @@ void PartialFolder::Publish(const fs::path& dir, bool replace, const std::string
   if (error != 0) ThrowFailed(shown, error);
   published_ = true;
   fs::remove_all(path_, ec);  // now the old folder's contents.
+}
+
+void PartialFolder::MergeInto(const fs::path& dir, const std::string& last,
+                              const std::string& shown) {
+  const int lock = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (lock < 0) ThrowFailed(shown, errno);
+  if (::flock(lock, LOCK_EX) != 0) {
+    const int error = errno;
+    ::close(lock);
+    ThrowFailed(shown, error);
+  }
+  std::error_code ec;
+  fs::remove(dir / last, ec);
+  // Replaces dir/name by path_/name; the old entry ends up in path_ and is removed with it.
+  auto move_in = [&](const std::string& name) {
+    const fs::path from = path_ / name, to = dir / name;
+    int error = fs::exists(fs::symlink_status(to, ec)) ? Rename(from, to, RENAME_EXCHANGE)
+                                                       : Rename(from, to, 0u);
+    if (error == EINVAL) {
+      fs::remove_all(to, ec);
+      error = Rename(from, to, 0u);
+    }
+    if (error != 0) {
+      ::close(lock);
+      ThrowFailed(shown, error);
+    }
+  };
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(path_, ec)) {
+    if (entry.path().filename() != last) names.push_back(entry.path().filename().string());
+  }
+  for (const std::string& name : names) move_in(name);
+  if (fs::exists(path_ / last, ec)) move_in(last);
+  ::close(lock);
+  published_ = true;
+  fs::remove_all(path_, ec);  // the replaced entries.
 }
 
 }  // namespace semloc::harness::internal

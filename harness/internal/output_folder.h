@@ -30,6 +30,15 @@ class PartialFolder {
   // its is changed) or a rename fails.
   void Publish(const std::filesystem::path& dir, bool replace, const std::string& shown);
 
+  // Moves each entry of the folder into the existing folder `dir`, which may hold other files
+  // that are left alone: an entry of the same name is replaced in one step (exchanged, then
+  // the old one removed). `last` (a file name) is removed from `dir` first and moved in last,
+  // so a writer killed on the way leaves `dir` without it: it marks the output complete.
+  // Writers merging into one folder take turns (an advisory lock on `dir`). Throws
+  // std::runtime_error naming `shown` if a move fails.
+  void MergeInto(const std::filesystem::path& dir, const std::string& last,
+                 const std::string& shown);
+
  private:
   std::filesystem::path path_;
   bool published_ = false;

@@ -91,6 +91,27 @@ TEST_F(OutputFolderTest, ReplacesAFullFolderWholeWhenAsked) {
   EXPECT_EQ(Entries(root_), std::set<std::string>{"out"});
 }
 
+// A run's outputs into a folder that holds a user's files too: those are kept, the run's own
+// replaced (a sub-folder as a whole), the marker moved in last.
+TEST_F(OutputFolderTest, MergesIntoAFolderKeepingOtherFiles) {
+  fs::create_directories(dir_ / "report");
+  WriteFile(dir_ / "notes.txt", "mine");
+  WriteFile(dir_ / "metrics.json", "old");
+  WriteFile(dir_ / "report" / "old.png", "old");
+  PartialFolder partial(dir_);
+  fs::create_directories(partial.path() / "report");
+  WriteFile(partial.path() / "report" / "new.png", "new");
+  WriteFile(partial.path() / "errors.csv", "new");
+  WriteFile(partial.path() / "metrics.json", "new");
+  partial.MergeInto(dir_, "metrics.json", "out");
+  EXPECT_EQ(Entries(dir_),
+            (std::set<std::string>{"errors.csv", "metrics.json", "notes.txt", "report"}));
+  EXPECT_EQ(Entries(dir_ / "report"), std::set<std::string>{"new.png"});
+  EXPECT_EQ(ReadFile(dir_ / "notes.txt"), "mine");
+  EXPECT_EQ(ReadFile(dir_ / "metrics.json"), "new");
+  EXPECT_EQ(Entries(root_), std::set<std::string>{"out"});
+}
+
 TEST_F(OutputFolderTest, AnUnpublishedFolderIsRemoved) {
   {
     PartialFolder partial(dir_);
