@@ -159,6 +159,7 @@ PcdHeaderSize CheckPcdHeader(const std::filesystem::path& path) {
   std::vector<std::string> fields, types;
   std::vector<std::uintmax_t> sizes, counts;
   std::optional<std::uintmax_t> width, height, points;
+  bool has_counts = false;
   std::string data, line;
   std::uintmax_t header_bytes = 0;
   std::size_t last_keyword = 0;
@@ -184,7 +185,16 @@ PcdHeaderSize CheckPcdHeader(const std::filesystem::path& path) {
       while (words >> word) types.push_back(word);
     } else if (key == "SIZE" || key == "COUNT") {
       std::vector<std::uintmax_t>& list = key == "SIZE" ? sizes : counts;
-      while (const auto value = ReadCount(words)) list.push_back(*value);
+      has_counts = has_counts || key == "COUNT";
+      for (std::string word; words >> word;) {
+        std::istringstream one(word);
+        const auto value = ReadCount(one);
+        if (!value) {
+          problem(key + " values that are whole numbers; found `" + word.substr(0, 40) + "`");
+          break;
+        }
+        list.push_back(*value);
+      }
     } else if (key == "WIDTH") {
       width = ReadCount(words);
     } else if (key == "HEIGHT") {
@@ -202,7 +212,7 @@ PcdHeaderSize CheckPcdHeader(const std::filesystem::path& path) {
     problem("DATA ascii, binary or binary_compressed; found `" + data.substr(0, 40) + "`");
   }
   if (fields.empty()) problem("a FIELDS line naming at least one field");
-  if (counts.empty()) counts.assign(fields.size(), 1);
+  if (!has_counts) counts.assign(fields.size(), 1);
   if (sizes.size() != fields.size() || types.size() != fields.size() ||
       counts.size() != fields.size()) {
     problem("as many SIZE, TYPE and COUNT values as FIELDS (" + std::to_string(fields.size()) +

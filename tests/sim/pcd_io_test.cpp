@@ -187,6 +187,16 @@ TEST(LaserScanPcd, RefusesAHeaderWithMismatchedFieldLists) {
                                "and 3"));
 }
 
+// Found by fuzz/pcd_fuzzer: a COUNT of -1 was read as no COUNT line (every count 1) while PCL
+// took it as written and read past the end of its buffer.
+TEST(LaserScanPcd, RefusesACountThatIsNotAWholeNumber) {
+  const std::string error =
+      PcdError("count.pcd",
+               "FIELDS x y\nSIZE 4 4\nTYPE F F\nCOUNT -1 1\nWIDTH 1\nHEIGHT 1\n"
+               "POINTS 1\nDATA ascii\n1 2\n");
+  EXPECT_THAT(error, HasSubstr("COUNT values that are whole numbers; found `-1`"));
+}
+
 TEST(LaserScanPcd, RefusesPointsThatAreNotWidthTimesHeight) {
   const std::string error = PcdError("points.pcd",
                                      "FIELDS x\nSIZE 4\nTYPE F\nWIDTH 2\nHEIGHT 1\nPOINTS 3\n"
