@@ -13,6 +13,7 @@ add_library(semloc_core
   image.h
   image_io.cpp image_io.h
   internal/dataset_json.cpp internal/dataset_json.h
+  internal/pcd_header.cpp internal/pcd_header.h
   internal/camera_json.h internal/image_checks.h internal/json_numbers.h
   labelled_bearing.h
   laser_model.cpp laser_model.h

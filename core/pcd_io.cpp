@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/internal/pcd_header.h"
 
 namespace semloc::internal {
 
@@ -101,182 +102,13 @@ void WriteLaserScanPcd(const std::filesystem::path& path, const LaserScan& scan)
   if (result != 0) throw std::runtime_error(CannotWrite(path.string(), errno));
 }
 
-namespace {
-
-// The first number of `words`, or nullopt; `words` fails on anything but digits.
-std::optional<std::uintmax_t> ReadCount(std::istringstream& words) {
-  std::string token;
-  if (!(words >> token) || token.empty() || token.size() > 19 ||
-      token.find_first_not_of("0123456789") != std::string::npos) {
-    return std::nullopt;
-  }
-  return std::stoull(token);
-}
-
-// What a checked header declares.
-struct PcdHeaderSize {
-  std::uintmax_t width = 0;
-  std::uintmax_t height = 0;
-};
-
-// PCL's header parser does not stop at DATA: it goes on reading lines (skipping empty ones and
-// comments) for as long as they start with a header keyword, so data whose bytes read as one
-// ("\nFIELDS ...") is parsed as header, with sizes taken from the point data (a fuzzed file made
-// it allocate 17 PB). Emulates that scan from the end of the header, to the first line that is
-// not empty, a comment or a keyword.
-bool DataLooksLikeHeader(std::ifstream& in, std::uintmax_t header_bytes) {
-  const char* const kKeywords[] = {"VERSION", "FIELDS", "COLUMNS",   "SIZE",   "TYPE", "COUNT",
-                                   "WIDTH",   "HEIGHT", "VIEWPOINT", "POINTS", "DATA"};
-  in.clear();
-  in.seekg(static_cast<std::streamoff>(header_bytes));
-  for (std::string line; std::getline(in, line);) {
-    const std::size_t start = line.find_first_not_of(" \t\r\n\v\f");
-    if (start == std::string::npos) continue;
-    if (line[start] == '#') continue;
-    for (const char* keyword : kKeywords) {
-      if (line.compare(start, std::strlen(keyword), keyword) == 0) return true;
-    }
-    break;
-  }
-  in.clear();
-  return false;
-}
-
-// Checks the header of a PCD file completely before PCL reads it, because PCL's reader trusts
-// the header (an empty file or one without a DATA line crashed it; a claim of two billion
-// points made it allocate them): every keyword known and in PCL's order, FIELDS/SIZE/TYPE/COUNT
-// of equal length with sizes 1, 2, 4 or 8 and types I, U or F, WIDTH x HEIGHT = POINTS at most
-// kMaxPcdPoints, and a body that can hold them (binary: every byte; compressed: its own size
-// header; ASCII: two characters a point). Returns the declared size. Throws InputError naming
-// the file and every problem.
-PcdHeaderSize CheckPcdHeader(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(FileProblem(path, "a readable PCD file (cannot open it)"));
-  const std::vector<std::string> kKeywords = {"VERSION", "FIELDS", "SIZE",      "TYPE",   "COUNT",
-                                              "WIDTH",   "HEIGHT", "VIEWPOINT", "POINTS", "DATA"};
-  std::vector<Problem> problems;
-  auto problem = [&](const std::string& what) { problems.push_back(FileProblem(path, what)); };
-  std::vector<std::string> fields, types;
-  std::vector<std::uintmax_t> sizes, counts;
-  std::optional<std::uintmax_t> width, height, points;
-  bool has_counts = false;
-  std::string data, line;
-  std::uintmax_t header_bytes = 0;
-  std::size_t last_keyword = 0;
-  for (int lines = 0; data.empty() && lines < 64 && std::getline(in, line); ++lines) {
-    header_bytes += line.size() + 1;
-    std::istringstream words(line);
-    std::string key;
-    if (!(words >> key) || key[0] == '#') continue;
-    const auto known = std::find(kKeywords.begin(), kKeywords.end(), key);
-    if (known == kKeywords.end() ||
-        static_cast<std::size_t>(known - kKeywords.begin()) < last_keyword) {
-      problem(
-          "a PCD header line (VERSION, FIELDS, SIZE, TYPE, COUNT, WIDTH, HEIGHT, VIEWPOINT, "
-          "POINTS, DATA, in that order); line " +
-          std::to_string(lines + 1) + " starts `" + key.substr(0, 40) + "`");
-      break;
-    }
-    last_keyword = known - kKeywords.begin();
-    std::string word;
-    if (key == "FIELDS") {
-      while (words >> word) fields.push_back(word);
-    } else if (key == "TYPE") {
-      while (words >> word) types.push_back(word);
-    } else if (key == "SIZE" || key == "COUNT") {
-      std::vector<std::uintmax_t>& list = key == "SIZE" ? sizes : counts;
-      has_counts = has_counts || key == "COUNT";
-      for (std::string word; words >> word;) {
-        std::istringstream one(word);
-        const auto value = ReadCount(one);
-        if (!value) {
-          problem(key + " values that are whole numbers; found `" + word.substr(0, 40) + "`");
-          break;
-        }
-        list.push_back(*value);
-      }
-    } else if (key == "WIDTH") {
-      width = ReadCount(words);
-    } else if (key == "HEIGHT") {
-      height = ReadCount(words);
-    } else if (key == "POINTS") {
-      points = ReadCount(words);
-    } else if (key == "DATA") {
-      words >> data;
-      if (data.empty()) data = "(none)";
-    }
-  }
-  if (!problems.empty()) throw InputError(std::move(problems));
-  if (data.empty()) problem("a PCD header ending in a DATA line within 64 lines");
-  if (data != "ascii" && data != "binary" && data != "binary_compressed" && !data.empty()) {
-    problem("DATA ascii, binary or binary_compressed; found `" + data.substr(0, 40) + "`");
-  }
-  if (fields.empty()) problem("a FIELDS line naming at least one field");
-  if (!has_counts) counts.assign(fields.size(), 1);
-  if (sizes.size() != fields.size() || types.size() != fields.size() ||
-      counts.size() != fields.size()) {
-    problem("as many SIZE, TYPE and COUNT values as FIELDS (" + std::to_string(fields.size()) +
-            "); found " + std::to_string(sizes.size()) + ", " + std::to_string(types.size()) +
-            " and " + std::to_string(counts.size()));
-  }
-  std::uintmax_t point_step = 0;
-  for (std::size_t i = 0;
-       i < fields.size() && i < sizes.size() && i < types.size() && i < counts.size(); ++i) {
-    const std::uintmax_t size = sizes[i];
-    if ((size != 1 && size != 2 && size != 4 && size != 8) ||
-        (types[i] != "I" && types[i] != "U" && types[i] != "F") || (types[i] == "F" && size < 4) ||
-        counts[i] < 1 || counts[i] > 1024) {
-      problem("field `" + fields[i].substr(0, 40) +
-              "`: SIZE 1, 2, 4 or 8 (4 or 8 for TYPE F), "
-              "TYPE I, U or F and COUNT 1 to 1024");
-    }
-    point_step += std::min<std::uintmax_t>(size, 8) * std::min<std::uintmax_t>(counts[i], 1024);
-  }
-  const auto limit = static_cast<std::uintmax_t>(kMaxPcdPoints);
-  if (!width || !height || !points) {
-    problem("WIDTH, HEIGHT and POINTS lines, each a whole number");
-  } else if (*width <= limit && *height <= limit && *width * *height != *points) {
-    problem("WIDTH x HEIGHT = POINTS; found " + std::to_string(*width) + " x " +
-            std::to_string(*height) + " and " + std::to_string(*points));
-  }
-  if (!problems.empty()) throw InputError(std::move(problems));
-  std::error_code ec;
-  const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
-  const std::uintmax_t body = ec ? 0 : bytes - std::min(bytes, header_bytes);
-  bool fits = *points <= limit && *width <= limit && *height <= limit;
-  if (fits && data == "binary") fits = *points * point_step <= body;
-  if (fits && data == "ascii") fits = *points <= body / 2;
-  if (fits && data == "binary_compressed") {
-    std::uint32_t sizes_of_data[2] = {0, 0};  // compressed, uncompressed.
-    in.read(reinterpret_cast<char*>(sizes_of_data), sizeof(sizes_of_data));
-    fits = in.gcount() == sizeof(sizes_of_data) &&
-           sizes_of_data[0] <= body - sizeof(sizes_of_data) &&
-           sizes_of_data[1] == *points * point_step;
-  }
-  if (fits && DataLooksLikeHeader(in, header_bytes)) {
-    throw InputError(FileProblem(path,
-                                 "point data after the DATA line; a line of it reads as a "
-                                 "header keyword, which PCL's reader would parse as one"));
-  }
-  if (!fits) {
-    throw InputError(FileProblem(path, "at most " + std::to_string(kMaxPcdPoints) +
-                                           " points, and no more than the file holds: its header "
-                                           "says " +
-                                           std::to_string(*points) + " in " +
-                                           std::to_string(bytes) + " bytes"));
-  }
-  return {*width, *height};
-}
-
-}  // namespace
-
 LaserScan ReadLaserScanPcd(const std::filesystem::path& path) {
   pcl::PCLPointCloud2 blob;
   pcl::PCDReader reader;
   int result = -1;
-  PcdHeaderSize header;
+  internal::PcdHeaderSize header;
   try {
-    header = CheckPcdHeader(path);
+    header = internal::CheckPcdHeader(path);
     result = reader.read(path.string(), blob);
   } catch (const InputError&) {
     throw;
