@@ -227,16 +227,30 @@ def run_whole(folder, references):
     return seed in references and run_files(folder) == references[seed]
 
 
+def start_writing(semloc, out, seed):
+    """Starts a run and returns (process, seconds until its output folder `<out>.partial-<pid>`
+    appeared, or None if it ended first): the writing starts there."""
+    proc = subprocess.Popen(run_args(semloc, out, seed), stdout=subprocess.DEVNULL,
+                            stderr=subprocess.DEVNULL)
+    start = time.monotonic()
+    while proc.poll() is None:
+        if list(out.parent.glob(out.name + ".partial-*")):
+            return proc, time.monotonic() - start
+        time.sleep(0.002)
+    return proc, None
+
+
 def run_matrix(m, work, rng, kills):
-    references, durations = {}, []
+    references, writing = {}, []
     for seed in (3, 4):
-        start = time.monotonic()
-        status, _ = m.run(run_args(m.semloc, work / f"run_reference_{seed}", seed))
-        durations.append(time.monotonic() - start)
-        assert status == 0, "the reference run could not be written"
-        references[seed] = run_files(work / f"run_reference_{seed}")
-    duration = min(durations)
-    print(json.dumps({"run_reference_s": round(duration, 2)}), flush=True)
+        out = work / f"run_reference_{seed}"
+        proc, _ = start_writing(m.semloc, out, seed)
+        started = time.monotonic()
+        assert proc.wait() == 0, "the reference run could not be written"
+        writing.append(time.monotonic() - started)
+        references[seed] = run_files(out)
+    write_s = max(writing)
+    print(json.dumps({"run_writing_s": round(write_s, 3)}), flush=True)
 
     full = m.mount("run_full", "size=64k")
     if full is None:
@@ -279,8 +293,8 @@ def run_matrix(m, work, rng, kills):
             bad.append(trial)
     m.report("run: two runs, one folder", not bad, trials=5, broken_trials=bad)
 
-    # Killed at random points of the last fifth of a run (the writing comes at the end), into a
-    # new folder and into one holding a user's file and an earlier run's output (seed 4).
+    # Killed at random points of its writing (from the moment its partial folder appears), into
+    # a new folder and into one holding a user's file and an earlier run's output (seed 4).
     for kind in ("new folder", "shared folder"):
         outcomes = {"nothing": 0, "incomplete": 0, "complete": 0}
         bad = []
@@ -289,9 +303,8 @@ def run_matrix(m, work, rng, kills):
             if kind == "shared folder":
                 shutil.copytree(work / "run_reference_4", out)
                 (out / "notes.txt").write_text("mine\n")
-            proc = subprocess.Popen(run_args(m.semloc, out, 3), stdout=subprocess.DEVNULL,
-                                    stderr=subprocess.DEVNULL)
-            time.sleep(rng.uniform(duration * 0.8, duration * 1.1))
+            proc, _ = start_writing(m.semloc, out, 3)
+            time.sleep(rng.uniform(0.0, write_s * 1.2))
             proc.send_signal(signal.SIGKILL)
             proc.wait()
             if not out.exists():
