@@ -1,4 +1,7 @@
+#include <unistd.h>
+
 #include <cmath>
+#include <cstring>
 #include <iomanip>
 
 #include "apps/cli.h"
@@ -14,6 +17,25 @@ namespace semloc::cli {
 namespace {
 
 namespace fs = std::filesystem;
+
+// Why `out` cannot become an output folder (a file, or under a folder this process cannot write
+// into: read-only, no permission), or nullopt.
+std::optional<std::string> UnwritableFolder(const fs::path& out) {
+  std::error_code ec;
+  if (fs::exists(out, ec) && !fs::is_directory(out, ec)) {
+    return "a folder to write into (this is a file)";
+  }
+  fs::path existing = fs::absolute(out, ec);
+  while (!fs::exists(existing, ec) && existing != existing.parent_path()) {
+    existing = existing.parent_path();
+  }
+  // The folder itself when it exists (its files are replaced), else the one it is made in.
+  if (::access(existing.c_str(), W_OK) != 0) {
+    return "a folder that can be written: " + existing.string() + " is not (" +
+           std::strerror(errno) + ")";
+  }
+  return std::nullopt;
+}
 
 // The options the flags set, by the names their Validate() uses.
 const std::map<std::string, std::string> kRunFlags = {
@@ -209,11 +231,12 @@ class RunCommand : public Command {
     };
     parse(harness::ParseDetectorKind, detector_, "--detector", detector_kind_);
     parse(harness::ParseLocalizerKind, localizer_, "--localizer", options_.localizer);
-    // Before the run, not after it: an --out that cannot be a folder is a bad flag.
-    std::error_code ec;
-    if (out_ && fs::exists(*out_, ec) && !fs::is_directory(*out_, ec)) {
-      problems.push_back(Problem{
-          .key = "--out", .value = *out_, .expected = "a folder to write into (this is a file)"});
+    // Before the run, not after it: an --out that cannot be a folder, or lies where nothing can
+    // be written, is a bad flag.
+    if (out_) {
+      if (std::optional<std::string> why = UnwritableFolder(*out_)) {
+        problems.push_back(Problem{.key = "--out", .value = *out_, .expected = *why});
+      }
     }
     options_.detectors = {detector_kind_};
     if (soft_stretch_) {

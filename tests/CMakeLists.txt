@@ -64,7 +64,7 @@ function(semloc_add_isa_bits_test name)
                    -P ${SEMLOC_SOURCE_DIR}/tests/support/isa_bits_compare.cmake)
 endfunction()
 
-foreach(module core scenes sim detection recognition depth multimodal localization harness stress apps
+foreach(module core scenes sim detection recognition depth multimodal localization harness stress apps fuzz
                python install)
   if(module STREQUAL "python" AND NOT SEMLOC_BUILD_PYTHON)
     continue()

@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -57,6 +58,19 @@ TEST(SemlocBadNumbers, EachExitsTwoNamingTheFlagAndWhatItExpects) {
     EXPECT_EQ(r.status, kExitBadInput) << args[0] << " " << args[2];
     EXPECT_THAT(r.err, HasSubstr(message)) << args[0] << " " << args[2];
   }
+}
+
+// An --out that cannot be written is a bad flag found before the run, not after it.
+TEST(SemlocRunBadInput, AnOutThatIsAFileExitsTwoBeforeRunning) {
+  const fs::path file = fs::temp_directory_path() / "semloc_run_out_is_a_file";
+  std::ofstream(file) << "mine\n";
+  const Result r = RunSemloc({"run", kStation, "--detector", "oracle", "--out", file.string()});
+  EXPECT_EQ(r.status, kExitBadInput);
+  EXPECT_THAT(r.err,
+              HasSubstr("--out = " + file.string() + ": a folder to write into (this is a file)"));
+  EXPECT_EQ(r.out, "") << "nothing was run";
+  std::ifstream in(file);
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), "mine\n");
 }
 
 TEST(SemlocRunBadInput, ReportsEveryBadFlagAtOnce) {
