@@ -109,6 +109,24 @@ LaserScan ReadLaserScanPcd(const std::filesystem::path& path) {
   internal::PcdHeaderSize header;
   try {
     header = internal::CheckPcdHeader(path);
+    // PCL's reader trusts its own parse of the header, which differs from the format in places
+    // (it stops early at some malformed lines, reads on past DATA at others) and then crashes on
+    // the body. Its header parse alone is safe: it must agree with the check before the body is
+    // read.
+    pcl::PCLPointCloud2 probe;
+    Eigen::Vector4f origin;
+    Eigen::Quaternionf orientation;
+    int version = 0, data_type = -1;
+    unsigned int data_offset = 0;
+    if (reader.readHeader(path.string(), probe, origin, orientation, version, data_type,
+                          data_offset) != 0 ||
+        probe.width != header.width || probe.height != header.height ||
+        data_type != header.data_type || data_offset != header.data_offset) {
+      throw InputError(FileProblem(
+          path, "a PCD header PCL reads as written: it declares " + std::to_string(header.width) +
+                    " x " + std::to_string(header.height) + " points, PCL reads " +
+                    std::to_string(probe.width) + " x " + std::to_string(probe.height)));
+    }
     result = reader.read(path.string(), blob);
   } catch (const InputError&) {
     throw;

@@ -210,11 +210,51 @@ std::optional<std::string> CheckOffHeader(std::istream& in, long long size) {
   return "OFF counts `vertices faces edges` within 64 lines";
 }
 
-// Header checks for the formats whose header declares element counts (OFF, PLY); nullopt for
-// a header that is fine or a format without one.
+// Checks that every index of an OBJ face, line or point refers to an element defined before it
+// (1-based, or negative from the last one): assimp 5.2's OBJ reader indexes its arrays with them
+// unchecked and crashed on a face index past the vertices.
+std::optional<std::string> CheckObjIndices(std::istream& in) {
+  long long counts[3] = {0, 0, 0};  // v, vt, vn so far.
+  std::string line;
+  for (long long n = 1; std::getline(in, line); ++n) {
+    std::istringstream words(line);
+    std::string first;
+    words >> first;
+    if (first == "v") ++counts[0];
+    if (first == "vt") ++counts[1];
+    if (first == "vn") ++counts[2];
+    if (first != "f" && first != "l" && first != "p") continue;
+    for (std::string corner; words >> corner;) {
+      std::istringstream parts(corner);
+      int kind = 0;
+      for (std::string part; kind < 3 && std::getline(parts, part, '/'); ++kind) {
+        if (part.empty()) continue;
+        long long index = 0;
+        const bool number = part.size() <= 18 &&
+                            part.find_first_not_of("-0123456789") == std::string::npos &&
+                            part.find('-', 1) == std::string::npos && part != "-";
+        if (number) index = std::stoll(part);
+        if (!number || index == 0 || index > counts[kind] || index < -counts[kind]) {
+          const char* const kKinds[] = {"vertices", "texture coordinates", "normals"};
+          return "OBJ indices that refer to elements defined before them; line " +
+                 std::to_string(n) + " has `" + part.substr(0, 20) + "` with " +
+                 std::to_string(counts[kind]) + " " + kKinds[kind] + " so far";
+        }
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+// Header checks for the formats whose header declares element counts (OFF, PLY) and the index
+// check of OBJ; nullopt for a file that passes or a format without one.
 std::optional<std::string> CheckDeclaredCounts(const fs::path& path) {
   std::string extension = path.extension().string();
   std::transform(extension.begin(), extension.end(), extension.begin(), ::tolower);
+  if (extension == ".obj") {
+    std::ifstream in(path, std::ios::binary);
+    return CheckObjIndices(in);
+  }
   if (extension != ".off" && extension != ".ply") return std::nullopt;
   std::error_code ec;
   const auto size = static_cast<long long>(fs::file_size(path, ec));

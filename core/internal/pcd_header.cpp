@@ -184,7 +184,12 @@ PcdHeaderSize CheckPcdHeader(const std::filesystem::path& path) {
                                            std::to_string(*h.points) + " in " +
                                            std::to_string(bytes) + " bytes"));
   }
-  return {*h.width, *h.height};
+  return {.width = *h.width,
+          .height = *h.height,
+          .data_offset = h.header_bytes,
+          .data_type = h.data == "ascii"    ? 0
+                       : h.data == "binary" ? 1
+                                            : 2};
 }
 
 }  // namespace semloc::internal

@@ -9,6 +9,8 @@ namespace semloc::internal {
 struct PcdHeaderSize {
   std::uintmax_t width = 0;
   std::uintmax_t height = 0;
+  std::uintmax_t data_offset = 0;  // bytes before the point data.
+  int data_type = 0;               // as PCL numbers it: 0 ascii, 1 binary, 2 binary_compressed.
 };
 
 // Checks the header of a PCD file completely before PCL reads it, because PCL's reader trusts

@@ -1,5 +1,6 @@
-// Mesh files whose header assimp would trust (PLY, OFF) are checked before the import: a bad
-// header ends in an InputError naming the file, never in assimp looping or allocating for it.
+// Mesh files whose header or indices assimp would trust (PLY, OFF, OBJ) are checked before the
+// import: a bad header ends in an InputError naming the file, never in assimp looping or allocating
+// for it.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -65,6 +66,25 @@ TEST(MeshHeader, LeavesUnknownPlyHeaderLinesToAssimp) {
   std::string text = kTetraPly;
   text.insert(text.find("element vertex"), "Created by hand\n");
   EXPECT_EQ(MeshHeaderError("created_by.ply", text), "");
+}
+
+const char kTriangleObj[] = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/1 3/1\nf -3 -2 -1\n";
+
+TEST(MeshHeader, LoadsAnObjWithPositiveAndNegativeIndices) {
+  EXPECT_EQ(MeshHeaderError("triangle.obj", kTriangleObj), "");
+}
+
+// Found by fuzz/mesh_fuzzer: assimp's OBJ reader crashed (SEGV) on a face index past the
+// vertices.
+TEST(MeshHeader, RefusesAnObjIndexPastTheElementsDefinedSoFar) {
+  std::string text = kTriangleObj;
+  text.replace(text.find("f 1/1 2/1 3/1"), 13, "f 1/1 2/1 33/");
+  EXPECT_THAT(MeshHeaderError("past.obj", text),
+              HasSubstr("past.obj: OBJ indices that refer to elements defined before them; line "
+                        "5 has `33` with 3 vertices so far"));
+  text = kTriangleObj;
+  text.replace(text.find("f 1/1"), 5, "f 1/2");
+  EXPECT_THAT(MeshHeaderError("uv.obj", text), HasSubstr("has `2` with 1 texture coordinates"));
 }
 
 TEST(MeshHeader, RefusesOffCountsThatAreNotWholeNumbers) {
