@@ -296,7 +296,7 @@ def run_matrix(m, work, rng, kills):
     # Killed at random points of its writing (from the moment its partial folder appears), into
     # a new folder and into one holding a user's file and an earlier run's output (seed 4).
     for kind in ("new folder", "shared folder"):
-        outcomes = {"nothing": 0, "incomplete": 0, "complete": 0}
+        outcomes = {"nothing": 0, "incomplete": 0, "earlier run whole": 0, "new run whole": 0}
         bad = []
         for trial in range(kills):
             out = work / f"run_killed_{kind.split()[0]}_{trial}"
@@ -310,7 +310,8 @@ def run_matrix(m, work, rng, kills):
             if not out.exists():
                 outcomes["nothing"] += 1
             elif (out / "metrics.json").exists():
-                outcomes["complete"] += 1
+                seed = json.loads((out / "metrics.json").read_text())["seed"]
+                outcomes["new run whole" if seed == 3 else "earlier run whole"] += 1
             else:
                 outcomes["incomplete"] += 1
             if not run_whole(out, references) or (kind == "shared folder" and
@@ -318,7 +319,6 @@ def run_matrix(m, work, rng, kills):
                 bad.append(trial)
         m.report(f"run: killed, {kind}", not bad, kills=kills, outcomes=outcomes,
                  broken_trials=bad)
-    shutil.rmtree(work)
 
 
 if __name__ == "__main__":
