@@ -77,6 +77,21 @@ class Matrix:
     def unmount(self, point):
         subprocess.run(["umount", str(point)], capture_output=True)
 
+    def volume_cases(self, prefix, full_size, make_args):
+        """The output volume full (a tmpfs of FULL_SIZE) and read-only: a non-zero exit and
+        nothing left on the volume. MAKE_ARGS(folder) is the command writing into FOLDER."""
+        for case, options in (("volume full", f"size={full_size}"),
+                              ("read-only volume", "size=16m,ro")):
+            point = self.mount(prefix.replace(": ", "_") + case.split()[0], options)
+            if point is None:
+                self.report(prefix + case, True, skipped="mount needs root")
+                continue
+            status, message = self.run(make_args(point))
+            left = sorted(p.name for p in point.iterdir())
+            self.report(prefix + case, status != 0 and not left, exit=status,
+                        message=message[0], left_behind=left)
+            self.unmount(point)
+
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -105,24 +120,7 @@ def main():
     new_hash, old_hash = tree_hash(work / "reference"), tree_hash(work / "existing_reference")
     print(json.dumps({"reference_s": round(duration, 2), "work": str(work)}), flush=True)
 
-    full = m.mount("full", "size=1m")
-    if full is None:
-        m.report("volume full", True, skipped="mount needs root")
-    else:
-        status, message = m.run(m.dataset_args(full / "ds"))
-        left = sorted(p.name for p in full.iterdir())
-        m.report("volume full", status != 0 and not left, exit=status, message=message[0],
-                 left_behind=left)
-        m.unmount(full)
-
-    read_only = m.mount("read_only", "size=16m,ro")
-    if read_only is None:
-        m.report("read-only volume", True, skipped="mount needs root")
-    else:
-        status, message = m.run(m.dataset_args(read_only / "ds"))
-        m.report("read-only volume", status != 0 and not any(read_only.iterdir()), exit=status,
-                 message=message[0])
-        m.unmount(read_only)
+    m.volume_cases("", "1m", lambda folder: m.dataset_args(folder / "ds"))
 
     a_file = work / "a_file"
     a_file.write_text("not a folder\n")
@@ -252,24 +250,7 @@ def run_matrix(m, work, rng, kills):
     write_s = max(writing)
     print(json.dumps({"run_writing_s": round(write_s, 3)}), flush=True)
 
-    full = m.mount("run_full", "size=64k")
-    if full is None:
-        m.report("run: volume full", True, skipped="mount needs root")
-    else:
-        status, message = m.run(run_args(m.semloc, full / "out", 3))
-        left = sorted(p.name for p in full.iterdir())
-        m.report("run: volume full", status != 0 and not left, exit=status, message=message[0],
-                 left_behind=left)
-        m.unmount(full)
-
-    read_only = m.mount("run_read_only", "size=16m,ro")
-    if read_only is None:
-        m.report("run: read-only volume", True, skipped="mount needs root")
-    else:
-        status, message = m.run(run_args(m.semloc, read_only / "out", 3))
-        m.report("run: read-only volume", status != 0 and not any(read_only.iterdir()),
-                 exit=status, message=message[0])
-        m.unmount(read_only)
+    m.volume_cases("run: ", "64k", lambda folder: run_args(m.semloc, folder / "out", 3))
 
     a_file = work / "run_a_file"
     a_file.write_text("not a folder\n")
