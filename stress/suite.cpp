@@ -98,7 +98,8 @@ class SuiteParser {
     for (const SuiteCase& c : suite.cases) total += CaseRuns(c);
     if (total > static_cast<double>(kMaxSuiteRuns)) {
       std::ostringstream what;
-      what << "expected at most " << kMaxSuiteRuns << " runs in a suite (the product of a case's swept "
+      what << "expected at most " << kMaxSuiteRuns
+           << " runs in a suite (the product of a case's swept "
            << "values, seeds and first frames, summed over the cases); these cases make "
            << std::setprecision(3) << total;
       problems_.push_back(Problem{.file = cases->source.file,
