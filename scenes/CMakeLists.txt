@@ -2,6 +2,7 @@ add_library(semloc_scenes
   mesh.cpp mesh.h
   scene.cpp scene.h
   field_reader.cpp field_reader.h
+  internal/mesh_checks.cpp internal/mesh_checks.h
   internal/scene_emitter.cpp
   internal/scene_parser.cpp internal/scene_parser.h
   internal/scene_parser_appearance.cpp

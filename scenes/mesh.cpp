@@ -18,6 +18,7 @@
 
 #include "core/error.h"
 #include "core/opencv_bridge.h"
+#include "scenes/internal/mesh_checks.h"
 
 namespace semloc::scenes {
 namespace {
@@ -143,125 +144,6 @@ bool IsRecoverable(const std::string& message) {
   return message.find("failed to locate material") != std::string::npos;
 }
 
-// A whole number of at most 18 digits, or -1.
-long long ParseCount(const std::string& word) {
-  if (word.empty() || word.size() > 18 || word.find_first_not_of("0123456789") != std::string::npos)
-    return -1;
-  return std::stoll(word);
-}
-
-// Checks a PLY header before assimp reads it: assimp's PLY reader reserves memory for the
-// counts it declares (its own invalid/OutOfMemory files keep it busy for minutes) and loops
-// without end on an element line without a count. The counts must be whole numbers no larger
-// than the file's byte size, and end_header come within kMaxPlyHeaderLines lines. Other lines
-// are left to assimp, which skips what it does not know (Blender writes a bare "Created by"
-// line).
-constexpr int kMaxPlyHeaderLines = 1000;
-std::optional<std::string> CheckPlyHeader(std::istream& in, long long size) {
-  std::string line;
-  for (int n = 0; n < kMaxPlyHeaderLines && std::getline(in, line); ++n) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    std::istringstream words(line);
-    std::string first, second, third;
-    words >> first >> second >> third;
-    if (n == 0) {
-      if (first != "ply" || !second.empty()) return "a PLY file starting with the line `ply`";
-    } else if (first == "end_header") {
-      return std::nullopt;
-    } else if (first == "format") {
-      if (second != "ascii" && second != "binary_little_endian" && second != "binary_big_endian")
-        return "a PLY format of ascii, binary_little_endian or binary_big_endian";
-    } else if (first == "element") {
-      const long long count = ParseCount(third);
-      if (second.empty() || count < 0) {
-        return "a PLY element line `element NAME COUNT` (line " + std::to_string(n + 1) + ")";
-      }
-      if (count > size) {
-        return "header declares " + std::to_string(count) + " elements but the file has only " +
-               std::to_string(size) + " bytes";
-      }
-    }
-  }
-  return "a PLY header ending in `end_header` within " + std::to_string(kMaxPlyHeaderLines) +
-         " lines";
-}
-
-// The same for OFF: the first line that is not the OFF keyword or a comment gives the counts
-// "vertices faces edges", whole numbers no larger than the file's byte size.
-std::optional<std::string> CheckOffHeader(std::istream& in, long long size) {
-  std::string line;
-  for (int n = 0; n < 64 && std::getline(in, line); ++n) {
-    std::istringstream words(line);
-    std::string first;
-    if (!(words >> first) || first[0] == '#' || first.find("OFF") != std::string::npos) continue;
-    words.clear();
-    words.str(line);
-    for (std::string word; words >> word;) {
-      if (word[0] == '#') break;
-      const long long count = ParseCount(word);
-      if (count < 0) return "OFF counts `vertices faces edges` as whole numbers";
-      if (count > size) {
-        return "header declares " + std::to_string(count) + " elements but the file has only " +
-               std::to_string(size) + " bytes";
-      }
-    }
-    return std::nullopt;
-  }
-  return "OFF counts `vertices faces edges` within 64 lines";
-}
-
-// Checks that every index of an OBJ face, line or point refers to an element defined before it
-// (1-based, or negative from the last one): assimp 5.2's OBJ reader indexes its arrays with them
-// unchecked and crashed on a face index past the vertices.
-std::optional<std::string> CheckObjIndices(std::istream& in) {
-  long long counts[3] = {0, 0, 0};  // v, vt, vn so far.
-  std::string line;
-  for (long long n = 1; std::getline(in, line); ++n) {
-    std::istringstream words(line);
-    std::string first;
-    words >> first;
-    if (first == "v") ++counts[0];
-    if (first == "vt") ++counts[1];
-    if (first == "vn") ++counts[2];
-    if (first != "f" && first != "l" && first != "p") continue;
-    for (std::string corner; words >> corner;) {
-      std::istringstream parts(corner);
-      int kind = 0;
-      for (std::string part; kind < 3 && std::getline(parts, part, '/'); ++kind) {
-        if (part.empty()) continue;
-        long long index = 0;
-        const bool number = part.size() <= 18 &&
-                            part.find_first_not_of("-0123456789") == std::string::npos &&
-                            part.find('-', 1) == std::string::npos && part != "-";
-        if (number) index = std::stoll(part);
-        if (!number || index == 0 || index > counts[kind] || index < -counts[kind]) {
-          const char* const kKinds[] = {"vertices", "texture coordinates", "normals"};
-          return "OBJ indices that refer to elements defined before them; line " +
-                 std::to_string(n) + " has `" + part.substr(0, 20) + "` with " +
-                 std::to_string(counts[kind]) + " " + kKinds[kind] + " so far";
-        }
-      }
-    }
-  }
-  return std::nullopt;
-}
-
-// Header checks for the formats whose header declares element counts (OFF, PLY) and the index
-// check of OBJ; nullopt for a file that passes or a format without one.
-std::optional<std::string> CheckDeclaredCounts(const fs::path& path) {
-  std::string extension = path.extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(), ::tolower);
-  if (extension == ".obj") {
-    std::ifstream in(path, std::ios::binary);
-    return CheckObjIndices(in);
-  }
-  if (extension != ".off" && extension != ".ply") return std::nullopt;
-  std::error_code ec;
-  const auto size = static_cast<long long>(fs::file_size(path, ec));
-  std::ifstream in(path, std::ios::binary);
-  return extension == ".ply" ? CheckPlyHeader(in, size) : CheckOffHeader(in, size);
-}
-
 std::mutex& ImportMutex() {
   static std::mutex mutex;
   return mutex;
@@ -317,7 +199,7 @@ MeshAsset LoadMeshAsset(const MeshRef& mesh) {
     throw MeshError(path, "mesh scale " + std::to_string(mesh.scale) + " must be finite and > 0");
   }
 
-  if (const auto problem = CheckDeclaredCounts(path)) throw MeshError(path, *problem);
+  if (auto problem = internal::CheckMeshFile(path)) throw InputError(std::move(*problem));
 
   const std::lock_guard<std::mutex> lock(ImportMutex());
   ImportLog log;

@@ -87,6 +87,57 @@ TEST(MeshHeader, RefusesAnObjIndexPastTheElementsDefinedSoFar) {
   EXPECT_THAT(MeshHeaderError("uv.obj", text), HasSubstr("has `2` with 1 texture coordinates"));
 }
 
+// Assimp ends a line at \r, \0 and \f too: a face behind a NUL in a comment is still checked.
+TEST(MeshHeader, ChecksAnObjStatementBehindANul) {
+  std::string text = kTriangleObj;
+  text.replace(text.find("f 1/1"), 5, std::string("# c\0f 1/2", 10));
+  EXPECT_THAT(MeshHeaderError("nul.obj", text),
+              HasSubstr("line 5 has `2` with 1 texture coordinates so far"));
+}
+
+// The message LoadMeshAsset gives for mesh.obj holding `obj` next to `mtl_name` holding `mtl`.
+std::string ObjWithMtlError(const std::string& obj, const std::string& mtl_name,
+                            const std::string& mtl) {
+  const fs::path dir = fs::temp_directory_path() / "semloc_mesh_header_test" / "mtl";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / mtl_name, std::ios::binary) << mtl;
+  std::ofstream(dir / "mesh.obj", std::ios::binary) << obj;
+  try {
+    LoadMeshAsset(MeshRef{.path = dir / "mesh.obj"});
+  } catch (const InputError& error) {
+    return error.what();
+  }
+  return "";
+}
+
+const char kObjWithMaterial[] = "mtllib mesh.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl a\nf 1 2 3\n";
+
+TEST(MeshHeader, LoadsAnObjWhoseMtlStartsWithComments) {
+  EXPECT_EQ(ObjWithMtlError(kObjWithMaterial, "mesh.mtl", "# by hand\n\nnewmtl a\n  Kd 1 0 0\n"),
+            "");
+}
+
+// Found by fuzz/mesh_fuzzer: assimp's MTL reader crashed (SEGV) on a texture statement before
+// the first material.
+TEST(MeshHeader, RefusesAnMtlStatementBeforeTheFirstNewmtl) {
+  const std::string error =
+      ObjWithMtlError(kObjWithMaterial, "mesh.mtl", "# c\nmap_Kd x.png\nnewmtl a\n");
+  EXPECT_THAT(error, HasSubstr("mesh.mtl:2: `map_Kd x.png`: MTL statements only after a `newmtl "
+                               "NAME` line that starts its line"));
+  // Assimp does not skip the blanks before a first-line `newmtl`: it crashed on this too.
+  EXPECT_THAT(ObjWithMtlError(kObjWithMaterial, "mesh.mtl", " newmtl a\nmap_Kd x.png\n"),
+              HasSubstr("mesh.mtl:1: ` newmtl a`"));
+}
+
+// Assimp falls back to the OBJ's own name with .mtl when the named library is missing.
+TEST(MeshHeader, ChecksTheMtlAssimpFallsBackTo) {
+  std::string obj = kObjWithMaterial;
+  obj.replace(obj.find("mesh.mtl"), 8, "gone.mtl");
+  EXPECT_THAT(ObjWithMtlError(obj, "mesh.mtl", "bump b.png\nnewmtl a\n"),
+              HasSubstr("mesh.mtl:1: `bump b.png`"));
+}
+
 TEST(MeshHeader, RefusesOffCountsThatAreNotWholeNumbers) {
   EXPECT_THAT(MeshHeaderError("bad.off", "OFF\n4 x 6\n0 0 0\n"),
               HasSubstr("OFF counts `vertices faces edges` as whole numbers"));
