@@ -9,6 +9,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "scene_test_util.h"
 #include "scenes/mesh.h"
 
 namespace semloc::scenes {
@@ -19,10 +20,9 @@ using ::testing::HasSubstr;
 
 // The message LoadMeshAsset gives for a file `name` holding `text`, or "" if it loads.
 std::string MeshHeaderError(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::temp_directory_path() / "semloc_mesh_header_test";
-  fs::create_directories(dir);
-  const fs::path path = dir / name;
-  std::ofstream(path, std::ios::binary) << text;
+  // A folder of the test's own: ctest runs tests side by side.
+  const test_util::TempDir dir;
+  const fs::path path = dir.Write(name, text);
   try {
     LoadMeshAsset(MeshRef{.path = path});
   } catch (const InputError& error) {
@@ -98,13 +98,11 @@ TEST(MeshHeader, ChecksAnObjStatementBehindANul) {
 // The message LoadMeshAsset gives for mesh.obj holding `obj` next to `mtl_name` holding `mtl`.
 std::string ObjWithMtlError(const std::string& obj, const std::string& mtl_name,
                             const std::string& mtl) {
-  const fs::path dir = fs::temp_directory_path() / "semloc_mesh_header_test" / "mtl";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  std::ofstream(dir / mtl_name, std::ios::binary) << mtl;
-  std::ofstream(dir / "mesh.obj", std::ios::binary) << obj;
+  const test_util::TempDir dir;
+  dir.Write(mtl_name, mtl);
+  const fs::path path = dir.Write("mesh.obj", obj);
   try {
-    LoadMeshAsset(MeshRef{.path = dir / "mesh.obj"});
+    LoadMeshAsset(MeshRef{.path = path});
   } catch (const InputError& error) {
     return error.what();
   }
