@@ -3,6 +3,7 @@
 // with bbox [x, y, width, height], area, iscrowd and RLE segmentation {size: [h, w], counts}
 // in column-major order from a run of zeros; categories) rather than from core/coco.cpp.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -22,7 +23,17 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-const fs::path kOut = fs::temp_directory_path() / "semloc_coco_dataset";
+// A folder per process: ctest runs the tests of this file side by side, each writing the
+// dataset once; removed at exit.
+struct ProcessFolder {
+  fs::path path = fs::temp_directory_path() / ("semloc_coco_dataset-" + std::to_string(getpid()));
+  ~ProcessFolder() {
+    std::error_code ignored;
+    fs::remove_all(path, ignored);
+  }
+};
+const ProcessFolder kFolder;
+const fs::path& kOut = kFolder.path;
 
 const DatasetJobSummary& Written() {
   static const DatasetJobSummary summary = [] {
