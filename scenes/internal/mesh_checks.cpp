@@ -117,8 +117,10 @@ std::optional<std::string> CheckOffHeader(std::istream& in, long long size) {
 }
 
 // The MTL files an OBJ's `mtllib` statements name, as assimp looks for them: the rest of the
-// statement relative to the OBJ's folder (assimp keeps trailing blanks; each word is tried too),
-// and the OBJ's own name with .mtl, which assimp falls back to. Only files that exist.
+// statement appended to the OBJ's folder as text (so `/x.mtl` is inside it; assimp keeps
+// trailing blanks; each word is tried too), and the OBJ's own name with .mtl, which assimp
+// falls back to. Also each name as a path of its own, in case assimp opens it so. Only files
+// that exist.
 std::vector<fs::path> MaterialLibraries(const fs::path& obj, const std::string& text) {
   std::vector<std::string> names;
   for (const Statement& statement : Statements(text)) {
@@ -138,7 +140,9 @@ std::vector<fs::path> MaterialLibraries(const fs::path& obj, const std::string& 
     }
   };
   for (const std::string& name : names) {
-    if (!name.empty()) add(obj.parent_path() / name);
+    if (name.empty()) continue;
+    add(fs::path(obj.parent_path().string() + "/" + name));
+    add(fs::path(name));
   }
   add(fs::path(obj).replace_extension(".mtl"));
   return libraries;
@@ -216,7 +220,7 @@ std::optional<Problem> CheckMeshFile(const fs::path& path) {
     for (const fs::path& library : MaterialLibraries(path, text)) {
       if (problem) break;
       if (auto in_library = CheckMtlStatements(ReadTextFile(library))) {
-        in_library->file = library.string();
+        in_library->file = library.lexically_normal().string();
         return in_library;
       }
     }

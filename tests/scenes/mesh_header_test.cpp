@@ -136,6 +136,14 @@ TEST(MeshHeader, ChecksTheMtlAssimpFallsBackTo) {
               HasSubstr("mesh.mtl:1: `bump b.png`"));
 }
 
+// Assimp appends the name to the OBJ's folder as text: `/lib/mesh.mtl` is inside it.
+TEST(MeshHeader, ChecksAnMtlNamedWithALeadingSlashInsideTheObjFolder) {
+  std::string obj = kObjWithMaterial;
+  obj.replace(obj.find("mesh.mtl"), 8, "/lib/mesh.mtl");
+  EXPECT_THAT(ObjWithMtlError(obj, "lib/mesh.mtl", "map_Kd x.png\nnewmtl a\n"),
+              HasSubstr("lib/mesh.mtl:1: `map_Kd x.png`"));
+}
+
 TEST(MeshHeader, RefusesOffCountsThatAreNotWholeNumbers) {
   EXPECT_THAT(MeshHeaderError("bad.off", "OFF\n4 x 6\n0 0 0\n"),
               HasSubstr("OFF counts `vertices faces edges` as whole numbers"));
