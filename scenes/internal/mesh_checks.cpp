@@ -119,8 +119,8 @@ std::optional<std::string> CheckOffHeader(std::istream& in, long long size) {
 // The MTL files an OBJ's `mtllib` statements name, as assimp looks for them: the rest of the
 // statement appended to the OBJ's folder as text (so `/x.mtl` is inside it; assimp keeps
 // trailing blanks; each word is tried too), and the OBJ's own name with .mtl, which assimp
-// falls back to. Also each name as a path of its own, in case assimp opens it so. Only files
-// that exist.
+// falls back to (assimp pushes the OBJ's folder, which semloc always names, so a name is never
+// read from the working directory). Only files that exist.
 std::vector<fs::path> MaterialLibraries(const fs::path& obj, const std::string& text) {
   std::vector<std::string> names;
   for (const Statement& statement : Statements(text)) {
@@ -142,7 +142,6 @@ std::vector<fs::path> MaterialLibraries(const fs::path& obj, const std::string& 
   for (const std::string& name : names) {
     if (name.empty()) continue;
     add(fs::path(obj.parent_path().string() + "/" + name));
-    add(fs::path(name));
   }
   add(fs::path(obj).replace_extension(".mtl"));
   return libraries;
