@@ -121,9 +121,10 @@ std::optional<std::string> CheckOffHeader(std::istream& in, long long size) {
 // trailing blanks; each word is tried too), and the OBJ's own name with .mtl, which assimp
 // falls back to (assimp pushes the OBJ's folder, which semloc always names, so a name is never
 // read from the working directory). Only files that exist.
-std::vector<fs::path> MaterialLibraries(const fs::path& obj, const std::string& text) {
+std::vector<fs::path> MaterialLibraries(const fs::path& obj,
+                                        const std::vector<Statement>& statements) {
   std::vector<std::string> names;
-  for (const Statement& statement : Statements(text)) {
+  for (const Statement& statement : statements) {
     const std::string_view rest = SkipBlanks(statement.text);
     if (rest.substr(0, 6) != "mtllib") continue;
     const std::string named(SkipBlanks(rest.substr(6)));
@@ -147,16 +148,14 @@ std::vector<fs::path> MaterialLibraries(const fs::path& obj, const std::string& 
   return libraries;
 }
 
-}  // namespace
-
 // Every index of an OBJ face, line or point must refer to an element defined before it
 // (1-based, or negative from the last one): assimp 5.2's OBJ reader indexes its arrays with
 // texture-coordinate and normal indices unchecked and crashed on one past the end. Elements are
 // counted only where assimp counts them (a keyword at the start of its line), indices checked
 // on every f, l or p line, so the check never passes what assimp would misread.
-std::optional<std::string> CheckObjIndices(const std::string& text) {
+std::optional<std::string> CheckObjIndices(const std::vector<Statement>& statements) {
   long long counts[3] = {0, 0, 0};  // v, vt, vn so far.
-  for (const Statement& statement : Statements(text)) {
+  for (const Statement& statement : statements) {
     std::istringstream words{std::string(statement.text)};
     std::string first;
     words >> first;
@@ -209,18 +208,22 @@ std::optional<Problem> CheckMtlStatements(const std::string& text) {
   return std::nullopt;
 }
 
+}  // namespace
+
 std::optional<Problem> CheckMeshFile(const fs::path& path) {
   std::string extension = path.extension().string();
   std::transform(extension.begin(), extension.end(), extension.begin(), ::tolower);
   std::optional<std::string> problem;
   if (extension == ".obj") {
     const std::string text = ReadTextFile(path);
-    problem = CheckObjIndices(text);
-    for (const fs::path& library : MaterialLibraries(path, text)) {
-      if (problem) break;
-      if (auto in_library = CheckMtlStatements(ReadTextFile(library))) {
-        in_library->file = library.lexically_normal().string();
-        return in_library;
+    const std::vector<Statement> statements = Statements(text);
+    problem = CheckObjIndices(statements);
+    if (!problem) {
+      for (const fs::path& library : MaterialLibraries(path, statements)) {
+        if (auto in_library = CheckMtlStatements(ReadTextFile(library))) {
+          in_library->file = library.lexically_normal().string();
+          return in_library;
+        }
       }
     }
   } else if (extension == ".off" || extension == ".ply") {

@@ -15,12 +15,4 @@ namespace semloc::scenes::internal {
 // the check reads is larger than kMaxTextFileBytes.
 std::optional<Problem> CheckMeshFile(const std::filesystem::path& path);
 
-// The OBJ checks on the text of one OBJ file: every face, line and point index refers to an
-// element defined before it. Exposed for the tests.
-std::optional<std::string> CheckObjIndices(const std::string& text);
-
-// The MTL check on the text of one MTL file: nothing but blank lines and comments comes before
-// the first `newmtl` line. The problem has a line but no file. Exposed for the tests.
-std::optional<Problem> CheckMtlStatements(const std::string& text);
-
 }  // namespace semloc::scenes::internal

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <string>
 
 #include "core/error.h"
@@ -18,10 +19,13 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-// The message LoadMeshAsset gives for a file `name` holding `text`, or "" if it loads.
-std::string MeshHeaderError(const std::string& name, const std::string& text) {
+// The message LoadMeshAsset gives for a file `name` holding `text`, with the files `beside` (name,
+// text) next to it, or "" if it loads.
+std::string MeshHeaderError(const std::string& name, const std::string& text,
+                            const std::map<std::string, std::string>& beside = {}) {
   // A folder of the test's own: ctest runs tests side by side.
   const test_util::TempDir dir;
+  for (const auto& [other, other_text] : beside) dir.Write(other, other_text);
   const fs::path path = dir.Write(name, text);
   try {
     LoadMeshAsset(MeshRef{.path = path});
@@ -98,15 +102,7 @@ TEST(MeshHeader, ChecksAnObjStatementBehindANul) {
 // The message LoadMeshAsset gives for mesh.obj holding `obj` next to `mtl_name` holding `mtl`.
 std::string ObjWithMtlError(const std::string& obj, const std::string& mtl_name,
                             const std::string& mtl) {
-  const test_util::TempDir dir;
-  dir.Write(mtl_name, mtl);
-  const fs::path path = dir.Write("mesh.obj", obj);
-  try {
-    LoadMeshAsset(MeshRef{.path = path});
-  } catch (const InputError& error) {
-    return error.what();
-  }
-  return "";
+  return MeshHeaderError("mesh.obj", obj, {{mtl_name, mtl}});
 }
 
 const char kObjWithMaterial[] = "mtllib mesh.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl a\nf 1 2 3\n";
