@@ -4,7 +4,7 @@ set(bench_libs_detection_bench semloc::detection semloc::detection_reference ope
 set(bench_libs_closed_loop_bench semloc::harness semloc::scenes opencv_core)
 set(bench_libs_degradation_bench semloc::sim opencv_core)
 set(bench_libs_depth_bench semloc::depth opencv_core)
-set(bench_libs_multimodal_bench semloc::multimodal semloc::depth opencv_core)
+set(bench_libs_multimodal_bench semloc::multimodal semloc::depth semloc::harness opencv_core)
 set(bench_libs_recognition_bench semloc::harness semloc::recognition semloc::sim opencv_core)
 foreach(bench_file IN ITEMS closed_loop_bench.cpp degradation_bench.cpp depth_bench.cpp detection_bench.cpp laser_bench.cpp localization_bench.cpp
                             multimodal_bench.cpp recognition_bench.cpp render_bench.cpp)

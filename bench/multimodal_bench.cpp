@@ -13,7 +13,9 @@
 // - multimodal_pass: the whole per-frame pass: MRF super-resolution of a sparse depth, normals,
 //   six detectors, 3D features and the logistic models of every candidate; goal <= 2 s.
 //
-//   build/bench/multimodal_bench [google-benchmark flags]
+//   build/bench/multimodal_bench [--detectors=DIR] [--views=N] [google-benchmark flags]
+//
+// With --views, the detect_* timings are per view (items_per_second is views per second).
 
 #include <benchmark/benchmark.h>
 
@@ -21,11 +23,14 @@
 #include <cmath>
 #include <opencv2/core.hpp>
 #include <random>
+#include <string>
 
 #include "core/camera_image.h"
 #include "core/process_tuning.h"
 #include "depth/normals.h"
 #include "depth/super_resolution.h"
+#include "harness/multimodal_views.h"
+#include "harness/scene_file.h"
 #include "multimodal/evaluation.h"
 #include "multimodal/features_3d.h"
 #include "multimodal/image_detector.h"
@@ -78,11 +83,44 @@ ImageDetector TrainDetector(const ImageRgb8& image, std::uint64_t seed) {
   return ImageDetector::Train(positives, negatives, options, rng);
 }
 
+// --detectors=DIR loads the six detectors `semloc multimodal train` wrote into DIR, and
+// --views=N searches N office clutter views (scenes 500 onwards of seed 1, never trained on)
+// instead of the synthetic image: the detectors and pictures of the evaluation.
+struct Config {
+  std::string detectors;
+  int views = 0;
+};
+Config& Flags() {
+  static Config config;
+  return config;
+}
+
 struct Fixture {
-  ImageRgb8 image = MakeImage();
+  std::vector<ImageRgb8> images;
   std::vector<ImageDetector> detectors;
   Fixture() {
-    for (std::uint64_t c = 0; c < 6; ++c) detectors.push_back(TrainDetector(image, 11 + c));
+    const Config& config = Flags();
+    if (config.views > 0) {
+      const harness::SceneFile file = harness::LoadSceneFile("scenes/office.yaml", {});
+      harness::MultimodalViewOptions options;
+      options.first_scene = 500;
+      options.views_per_scene = 5;
+      options.scenes = (config.views + 4) / 5;
+      harness::GenerateMultimodalViews(file.scene, options, [&](const harness::MultimodalView& v) {
+        if (static_cast<int>(images.size()) < config.views) images.push_back(v.image.rgb);
+      });
+    } else {
+      images.push_back(MakeImage());
+    }
+    if (!config.detectors.empty()) {
+      for (const char* name : {"mug", "cup", "monitor", "clock", "door_handle", "ski_boot"}) {
+        detectors.push_back(
+            ImageDetector::Load(config.detectors + "/detector_" + name + ".yml.gz"));
+      }
+    } else {
+      const ImageRgb8 synthetic = MakeImage();
+      for (std::uint64_t c = 0; c < 6; ++c) detectors.push_back(TrainDetector(synthetic, 11 + c));
+    }
   }
 };
 
@@ -92,7 +130,7 @@ const Fixture& Shared() {
 }
 
 void BM_Ncc(benchmark::State& state) {
-  const PatchChannels channels = MakePatchChannels(Shared().image);
+  const PatchChannels channels = MakePatchChannels(Shared().images[0]);
   const int side = static_cast<int>(state.range(0));
   ImageF32 patch(side, side, 1);
   for (int y = 0; y < side; ++y) {
@@ -104,25 +142,34 @@ void BM_Ncc(benchmark::State& state) {
 BENCHMARK(BM_Ncc)->Arg(4)->Arg(10)->Arg(16)->Unit(benchmark::kMillisecond);
 
 void BM_Responses(benchmark::State& state) {
-  const PatchChannels channels = MakePatchChannels(Shared().image);
+  const PatchChannels channels = MakePatchChannels(Shared().images[0]);
   const PatchDictionary& dictionary = Shared().detectors[0].dictionary();
   for (auto _ : state) benchmark::DoNotOptimize(PatchResponses(channels, dictionary));
   state.counters["patches"] = static_cast<double>(dictionary.patches.size());
 }
 BENCHMARK(BM_Responses)->Unit(benchmark::kMillisecond);
 
+// Per image, when there are several.
 void BM_DetectOneClass(benchmark::State& state) {
   const ImageDetector& detector = Shared().detectors[0];
-  for (auto _ : state) benchmark::DoNotOptimize(detector.Detect(Shared().image, -6.9));
+  for (auto _ : state) {
+    for (const ImageRgb8& image : Shared().images) {
+      benchmark::DoNotOptimize(detector.Detect(image, -6.9));
+    }
+  }
+  state.SetItemsProcessed(state.iterations() * Shared().images.size());
 }
 BENCHMARK(BM_DetectOneClass)->Unit(benchmark::kMillisecond);
 
 void BM_DetectSixClasses(benchmark::State& state) {
   for (auto _ : state) {
-    for (const ImageDetector& d : Shared().detectors) {
-      benchmark::DoNotOptimize(d.Detect(Shared().image, -6.9));
+    for (const ImageRgb8& image : Shared().images) {
+      for (const ImageDetector& d : Shared().detectors) {
+        benchmark::DoNotOptimize(d.Detect(image, -6.9));
+      }
     }
   }
+  state.SetItemsProcessed(state.iterations() * Shared().images.size());
 }
 BENCHMARK(BM_DetectSixClasses)->Unit(benchmark::kMillisecond);
 
@@ -130,8 +177,11 @@ void BM_DetectSixClassesShared(benchmark::State& state) {
   std::vector<const ImageDetector*> detectors;
   for (const ImageDetector& d : Shared().detectors) detectors.push_back(&d);
   for (auto _ : state) {
-    benchmark::DoNotOptimize(ImageDetector::DetectMany(detectors, Shared().image, -6.9));
+    for (const ImageRgb8& image : Shared().images) {
+      benchmark::DoNotOptimize(ImageDetector::DetectMany(detectors, image, -6.9));
+    }
   }
+  state.SetItemsProcessed(state.iterations() * Shared().images.size());
 }
 BENCHMARK(BM_DetectSixClassesShared)->Unit(benchmark::kMillisecond);
 
@@ -167,15 +217,15 @@ void BM_MultimodalPass(benchmark::State& state) {
   };
   for (auto _ : state) {
     auto t = std::chrono::steady_clock::now();
-    const depth::SuperResolutionResult dense = depth::SolveMrf(f.image, sparse, {});
+    const depth::SuperResolutionResult dense = depth::SolveMrf(f.images[0], sparse, {});
     sr_ms += ms_since(t);
     t = std::chrono::steady_clock::now();
     const SceneRepresentation scene =
-        depth::MakeSceneRepresentation(f.image, dense.depth_m, camera);
+        depth::MakeSceneRepresentation(f.images[0], dense.depth_m, camera);
     normals_ms += ms_since(t);
     t = std::chrono::steady_clock::now();
     std::vector<std::vector<Detection>> found =
-        ImageDetector::DetectMany(detectors, f.image, min_log_odds);
+        ImageDetector::DetectMany(detectors, f.images[0], min_log_odds);
     detect_ms += ms_since(t);
     t = std::chrono::steady_clock::now();
     candidates = 0;
@@ -202,6 +252,19 @@ BENCHMARK(BM_MultimodalPass)->Unit(benchmark::kMillisecond);
 }  // namespace semloc::multimodal
 
 int main(int argc, char** argv) {
+  // Our own flags first, then Google Benchmark's.
+  int kept = 1;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg.rfind("--detectors=", 0) == 0) {
+      semloc::multimodal::Flags().detectors = arg.substr(12);
+    } else if (arg.rfind("--views=", 0) == 0) {
+      semloc::multimodal::Flags().views = std::stoi(arg.substr(8));
+    } else {
+      argv[kept++] = argv[i];
+    }
+  }
+  argc = kept;
   semloc::KeepFreedMemoryForReuse();  // as the semloc command line does.
   cv::setNumThreads(1);               // the goals are per core.
   benchmark::Initialize(&argc, argv);

@@ -7,7 +7,7 @@ add_library(semloc_multimodal
   evaluation.cpp evaluation.h
   features_3d.cpp features_3d.h
   image_detector.cpp image_detector.h
-  internal/correlation.cpp internal/correlation.h
+  internal/correlation.cpp internal/correlation.h internal/grid_responses.h
   logistic.cpp logistic.h
   multimodal_detector.cpp multimodal_detector.h
   patch_features.cpp patch_features.h

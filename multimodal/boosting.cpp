@@ -1,6 +1,8 @@
 #include "multimodal/boosting.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <opencv2/core.hpp>
 #include <opencv2/ml.hpp>
 #include <set>
@@ -111,18 +113,68 @@ BoostedClassifier BoostedClassifier::Train(const Eigen::MatrixXf& features,
 }
 
 double BoostedClassifier::LogOdds(const float* features) const {
-  // As OpenCV's DTreesImpl::predictTrees for ordered variables without missing values.
   double sum = 0.0;
-  for (int root : impl_->roots) {
-    int n = root;
-    while (impl_->nodes[n].feature >= 0) {
-      const FlatNode& node = impl_->nodes[n];
-      const bool left = (features[node.feature] <= node.threshold) != node.inversed;
-      n = left ? node.left : node.right;
-    }
-    sum += impl_->nodes[n].value;
-  }
+  for (int t = 0; t < num_trees(); ++t) sum += TreeResponse(t, features);
   return 2.0 * sum;
+}
+
+int BoostedClassifier::num_trees() const { return static_cast<int>(impl_->roots.size()); }
+
+namespace {
+
+// As OpenCV's DTreesImpl::predictTrees for ordered variables without missing values; `feature`
+// maps a feature's index to the example's value.
+template <class Feature>
+double Walk(const std::vector<FlatNode>& nodes, int root, const Feature& feature) {
+  int n = root;
+  while (nodes[n].feature >= 0) {
+    const FlatNode& node = nodes[n];
+    const bool left = (feature(node.feature) <= node.threshold) != node.inversed;
+    n = left ? node.left : node.right;
+  }
+  return nodes[n].value;
+}
+
+// The nodes of the tree under `root`, depth first.
+std::vector<int> TreeNodes(const std::vector<FlatNode>& nodes, int root) {
+  std::vector<int> out, stack{root};
+  while (!stack.empty()) {
+    const int n = stack.back();
+    stack.pop_back();
+    out.push_back(n);
+    if (nodes[n].feature >= 0) {
+      stack.push_back(nodes[n].right);
+      stack.push_back(nodes[n].left);
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+double BoostedClassifier::TreeResponse(int tree, const float* features) const {
+  return Walk(impl_->nodes, impl_->roots[tree], [features](int f) { return features[f]; });
+}
+
+double BoostedClassifier::TreeResponse(int tree, const float* const* columns, long index) const {
+  return Walk(impl_->nodes, impl_->roots[tree],
+              [columns, index](int f) { return columns[f][index]; });
+}
+
+std::vector<int> BoostedClassifier::TreeFeatures(int tree) const {
+  std::set<int> used;
+  for (int n : TreeNodes(impl_->nodes, impl_->roots[tree])) {
+    if (impl_->nodes[n].feature >= 0) used.insert(impl_->nodes[n].feature);
+  }
+  return {used.begin(), used.end()};
+}
+
+double BoostedClassifier::MaxTreeResponse(int tree) const {
+  double most = -std::numeric_limits<double>::infinity();
+  for (int n : TreeNodes(impl_->nodes, impl_->roots[tree])) {
+    if (impl_->nodes[n].feature < 0) most = std::max(most, impl_->nodes[n].value);
+  }
+  return most;
 }
 
 double BoostedClassifier::ReferenceLogOdds(const float* features) const {

@@ -59,6 +59,20 @@ class BoostedClassifier {
   // to after the first stage.
   std::vector<int> UsedFeatures() const;
 
+  // The weak trees one at a time, for evaluation in stages (a window can be dropped once its
+  // partial sum plus the most the remaining trees can add is below a threshold).
+  // LogOdds(x) = 2 * sum over t < num_trees() of TreeResponse(t, x), summed in that order.
+  int num_trees() const;
+  // The features tree `tree` tests, ascending; `tree` in [0, num_trees()).
+  std::vector<int> TreeFeatures(int tree) const;
+  // The leaf value tree `tree` gives the example (half log-odds units).
+  double TreeResponse(int tree, const float* features) const;
+  // The same for an example stored one array per feature: its feature f is columns[f][index].
+  // Only the tree's own features are read.
+  double TreeResponse(int tree, const float* const* columns, long index) const;
+  // The largest leaf value of tree `tree`: no example gets more from it.
+  double MaxTreeResponse(int tree) const;
+
  private:
   explicit BoostedClassifier(std::unique_ptr<Impl> impl, int num_features);
   std::unique_ptr<Impl> impl_;

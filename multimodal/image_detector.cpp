@@ -10,6 +10,7 @@
 #include "core/error.h"
 #include "core/opencv_bridge.h"
 #include "core/validation.h"
+#include "multimodal/internal/grid_responses.h"
 
 namespace semloc::multimodal {
 namespace {
@@ -96,11 +97,32 @@ std::string ImageDetectorOptions::Validate() const {
   return v + boost.Validate();
 }
 
+struct ImageDetector::Scratch {
+  std::vector<float> columns;  // num_columns_ arrays of the level's windows, raster order.
+  std::vector<const float*> column_of_feature;
+  std::vector<double> partial;  // each window's sum of the trees so far.
+  std::vector<int> alive;       // the windows still in play, ascending.
+  std::vector<unsigned char> marked;
+};
+
 ImageDetector::ImageDetector(PatchDictionary dictionary, BoostedClassifier classifier,
                              ImageDetectorOptions options)
     : dictionary_(std::move(dictionary)),
       classifier_(std::move(classifier)),
-      options_(std::move(options)) {}
+      options_(std::move(options)) {
+  const int trees = classifier_.num_trees();
+  column_of_.assign(dictionary_.patches.size(), -1);
+  first_tested_.resize(trees);
+  bound_.assign(trees + 1, 0.0);
+  for (int t = 0; t < trees; ++t) {
+    for (int f : classifier_.TreeFeatures(t)) {
+      if (column_of_[f] >= 0) continue;
+      column_of_[f] = num_columns_++;
+      first_tested_[t].push_back(f);
+    }
+  }
+  for (int t = trees - 1; t >= 0; --t) bound_[t] = bound_[t + 1] + classifier_.MaxTreeResponse(t);
+}
 
 ImageDetector ImageDetector::Train(const std::vector<ImageRgb8>& positives,
                                    const std::vector<ImageRgb8>& negatives,
@@ -176,27 +198,95 @@ double ImageDetector::LogOdds(const ImageRgb8& window) const {
   return classifier_.LogOdds(features.data());
 }
 
+void ImageDetector::ComputeColumn(int feature, WindowStatistics& statistics, int nx, int ny,
+                                  Scratch& scratch) const {
+  const PatchFeature& f = dictionary_.patches[feature];
+  const long n = static_cast<long>(nx) * ny;
+  float* column = scratch.columns.data() + column_of_[feature] * n;
+  const int stride = options_.stride_px, mask = dictionary_.mask_size;
+  const std::vector<int>& alive = scratch.alive;
+  // Half the windows or more in play: one block costs less than many small ones.
+  if (2 * static_cast<long>(alive.size()) >= n) {
+    internal::GridResponses(f, mask, statistics, {stride, 0, 0, nx, ny}, column, 1, nx);
+    return;
+  }
+  // Else bands of kBandRows grid rows, and in each the runs of columns some window in play
+  // holds, runs less than kGap apart joined: the mask's reach makes each block 3 px wider on
+  // either side than its windows, so tiny blocks would mostly compute their margins.
+  constexpr int kBandRows = 8, kGap = 8;
+  std::vector<unsigned char>& marked = scratch.marked;
+  marked.assign(nx, 0);
+  size_t p = 0;
+  for (int band = 0; band < ny && p < alive.size(); band += kBandRows) {
+    const int band_end = std::min(ny, band + kBandRows);
+    int j0 = ny, j1 = -1;
+    for (; p < alive.size() && alive[p] < band_end * nx; ++p) {
+      marked[alive[p] % nx] = 1;
+      j0 = std::min(j0, alive[p] / nx);
+      j1 = std::max(j1, alive[p] / nx);
+    }
+    for (int i = 0; i < nx;) {
+      if (!marked[i]) {
+        ++i;
+        continue;
+      }
+      int last = i;
+      for (int k = i + 1; k < nx && k <= last + kGap; ++k) {
+        if (marked[k]) last = k;
+      }
+      internal::GridResponses(f, mask, statistics, {stride, i, j0, last + 1, j1 + 1}, column, 1,
+                              nx);
+      std::fill(marked.begin() + i, marked.begin() + last + 1, 0);
+      i = last + 1;
+    }
+  }
+}
+
 void ImageDetector::DetectLevel(const PatchChannels& channels, WindowStatistics& statistics,
-                                double scale, double min_log_odds,
+                                double scale, double min_log_odds, Scratch& scratch,
                                 std::vector<Detection>& out) const {
   const int ww = dictionary_.window_width, wh = dictionary_.window_height;
   const int level_w = channels.intensity.width, level_h = channels.intensity.height;
   if (level_w < ww || level_h < wh) return;
-  const std::vector<ImageF32> responses = PatchResponses(channels, dictionary_, &statistics);
-  const int out_w = level_w - ww + 1, out_h = level_h - wh + 1;
-  std::vector<float> features(responses.size());
-  for (int y = 0; y < out_h; y += options_.stride_px) {
-    for (int x = 0; x < out_w; x += options_.stride_px) {
-      for (size_t f = 0; f < responses.size(); ++f) features[f] = responses[f].at(x, y);
-      const double score = classifier_.LogOdds(features.data());
-      if (score < min_log_odds) continue;
-      Detection d;
-      d.box = {static_cast<int>(std::lround(x * scale)), static_cast<int>(std::lround(y * scale)),
-               static_cast<int>(std::lround((x + ww) * scale)) - 1,
-               static_cast<int>(std::lround((y + wh) * scale)) - 1};
-      d.score = score;
-      out.push_back(d);
+  const int stride = options_.stride_px;
+  const int nx = (level_w - ww) / stride + 1, ny = (level_h - wh) / stride + 1;
+  const long n = static_cast<long>(nx) * ny;
+  if (scratch.columns.size() < static_cast<size_t>(num_columns_ * n)) {
+    scratch.columns.resize(num_columns_ * n);
+  }
+  scratch.column_of_feature.assign(dictionary_.patches.size(), nullptr);
+  for (size_t f = 0; f < column_of_.size(); ++f) {
+    if (column_of_[f] >= 0)
+      scratch.column_of_feature[f] = scratch.columns.data() + column_of_[f] * n;
+  }
+  std::vector<double>& partial = scratch.partial;
+  std::vector<int>& alive = scratch.alive;
+  partial.assign(n, 0.0);
+  alive.resize(n);
+  for (long w = 0; w < n; ++w) alive[w] = static_cast<int>(w);
+  // A window whose sum plus bound_[t + 1] is below min_log_odds / 2 cannot reach min_log_odds;
+  // the margin keeps rounding in that sum from dropping a window that does.
+  constexpr double kMargin = 1e-9;
+  for (int t = 0; t < classifier_.num_trees() && !alive.empty(); ++t) {
+    for (int f : first_tested_[t]) ComputeColumn(f, statistics, nx, ny, scratch);
+    const double keep_above = 0.5 * min_log_odds - bound_[t + 1] - kMargin;
+    size_t kept = 0;
+    for (const int w : alive) {
+      partial[w] += classifier_.TreeResponse(t, scratch.column_of_feature.data(), w);
+      if (partial[w] >= keep_above) alive[kept++] = w;
     }
+    alive.resize(kept);
+  }
+  for (const int w : alive) {
+    const double score = 2.0 * partial[w];
+    if (score < min_log_odds) continue;
+    const int x = (w % nx) * stride, y = (w / nx) * stride;
+    Detection d;
+    d.box = {static_cast<int>(std::lround(x * scale)), static_cast<int>(std::lround(y * scale)),
+             static_cast<int>(std::lround((x + ww) * scale)) - 1,
+             static_cast<int>(std::lround((y + wh) * scale)) - 1};
+    d.score = score;
+    out.push_back(d);
   }
 }
 
@@ -221,11 +311,12 @@ std::vector<std::vector<Detection>> ImageDetector::DetectMany(
   }
   cv::Mat level = cv_bridge::AsMat(image).clone();
   double scale = 1.0;  // image pixels per level pixel.
+  Scratch scratch;
   while (level.cols >= min_w && level.rows >= min_h) {
     const PatchChannels channels = MakePatchChannels(cv_bridge::FromMat<std::uint8_t>(level));
     WindowStatistics statistics(channels);
     for (size_t i = 0; i < detectors.size(); ++i) {
-      detectors[i]->DetectLevel(channels, statistics, scale, min_log_odds, detections[i]);
+      detectors[i]->DetectLevel(channels, statistics, scale, min_log_odds, scratch, detections[i]);
     }
     scale *= step;
     const cv::Size next(static_cast<int>(std::lround(image.width / scale)),

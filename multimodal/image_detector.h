@@ -52,7 +52,11 @@ class ImageDetector {
   // f^2d (eq. 4) of one window of the training size, with its context (as Train's windows).
   double LogOdds(const ImageRgb8& window) const;
   // Every window position at every scale with f^2d >= min_log_odds, as boxes in the image's
-  // pixels with score f^2d (image index 0), not suppressed.
+  // pixels with score f^2d (image index 0), not suppressed, in raster order per level. The trees
+  // are summed one at a time over the windows still in play, and a window leaves once its sum
+  // plus the most the remaining trees can give is below min_log_odds; a patch's responses are
+  // computed only where windows still in play read them. The scores are LogOdds' own, bit for
+  // bit: the search skips only windows that could not reach min_log_odds.
   std::vector<Detection> Detect(const ImageRgb8& image, double min_log_odds) const;
   // Detect for several detectors on one image, sharing each pyramid level's channels and window
   // statistics: result[i] is detectors[i]->Detect(image, min_log_odds). The detectors must share
@@ -62,6 +66,7 @@ class ImageDetector {
       double min_log_odds);
 
   const PatchDictionary& dictionary() const { return dictionary_; }
+  const BoostedClassifier& classifier() const { return classifier_; }
 
   // Writes the detector (options, dictionary, trees) as an OpenCV FileStorage file (.yml or
   // .yml.gz). Throws std::runtime_error if it cannot be written.
@@ -70,14 +75,25 @@ class ImageDetector {
   static ImageDetector Load(const std::string& path);
 
  private:
+  struct Scratch;  // the search's buffers, reused over the levels of one image.
   ImageDetector(PatchDictionary dictionary, BoostedClassifier classifier,
                 ImageDetectorOptions options);
   // The windows of one pyramid level (image pixels per level pixel: scale) into `out`.
   void DetectLevel(const PatchChannels& channels, WindowStatistics& statistics, double scale,
-                   double min_log_odds, std::vector<Detection>& out) const;
+                   double min_log_odds, Scratch& scratch, std::vector<Detection>& out) const;
+  // Fills the column of dictionary entry `feature` for (at least) the windows in `alive`.
+  void ComputeColumn(int feature, WindowStatistics& statistics, int nx, int ny,
+                     Scratch& scratch) const;
   PatchDictionary dictionary_;
   BoostedClassifier classifier_;
   ImageDetectorOptions options_;
+  // The search's plan, from the trees: the dictionary entries each tree is the first to test,
+  // each entry's column in the scratch (-1: no tree tests it) and bound_[t], the most trees
+  // t, t + 1, ... can add to a window's sum.
+  std::vector<std::vector<int>> first_tested_;
+  std::vector<int> column_of_;
+  int num_columns_ = 0;
+  std::vector<double> bound_;
 };
 
 }  // namespace semloc::multimodal

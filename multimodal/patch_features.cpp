@@ -9,7 +9,9 @@
 
 #include "core/error.h"
 #include "core/opencv_bridge.h"
+#include "core/simd_clones.h"
 #include "multimodal/internal/correlation.h"
+#include "multimodal/internal/grid_responses.h"
 
 namespace semloc::multimodal {
 
@@ -46,6 +48,26 @@ PatchChannels MakePatchChannels(const ImageRgb8& rgb) {
   return {cv_bridge::FromMat<float>(intensity), cv_bridge::FromMat<float>(magnitude)};
 }
 
+namespace {
+
+// One row of WindowStatistics' inverse norms of w x h windows from the integral image's rows
+// above (s0, q0) and below (s1, q1) the windows. Without branches, so that it vectorises; the
+// square root and the division round the same in every instruction set.
+SEMLOC_SIMD_CLONES
+void InverseNormRow(const double* s0, const double* s1, const double* q0, const double* q1, int w,
+                    int h, int out_w, float* row) {
+  const double n = static_cast<double>(w) * h;
+  for (int x = 0; x < out_w; ++x) {
+    const double sum = s1[x + w] - s1[x] - s0[x + w] + s0[x];
+    const double sqsum = q1[x + w] - q1[x] - q0[x + w] + q0[x];
+    const double scatter = sqsum - sum * sum / n;  // sum (I - mean)^2 = n variance.
+    const float inverse = static_cast<float>(1.0 / std::sqrt(std::max(scatter, 1e-300)));
+    row[x] = scatter < 1e-6 * n ? 0.0f : inverse;
+  }
+}
+
+}  // namespace
+
 // Sums of every window from the integral images of each channel; per window size the factor
 // 1 / sqrt(sum (I - mean)^2) that normalizes the correlation, 0 where the window is flat.
 struct WindowStatistics::Impl {
@@ -62,17 +84,9 @@ struct WindowStatistics::Impl {
     if (found != c.inverse_norms.end()) return found->second;
     const int out_w = c.sum.cols - w, out_h = c.sum.rows - h;
     cv::Mat inverse(out_h, out_w, CV_32F);
-    const double n = static_cast<double>(w) * h;
     for (int y = 0; y < out_h; ++y) {
-      const double *s0 = c.sum.ptr<double>(y), *s1 = c.sum.ptr<double>(y + h);
-      const double *q0 = c.sqsum.ptr<double>(y), *q1 = c.sqsum.ptr<double>(y + h);
-      float* row = inverse.ptr<float>(y);
-      for (int x = 0; x < out_w; ++x) {
-        const double sum = s1[x + w] - s1[x] - s0[x + w] + s0[x];
-        const double sqsum = q1[x + w] - q1[x] - q0[x + w] + q0[x];
-        const double scatter = sqsum - sum * sum / n;  // sum (I - mean)^2 = n variance.
-        row[x] = scatter < 1e-6 * n ? 0.0f : static_cast<float>(1.0 / std::sqrt(scatter));
-      }
+      InverseNormRow(c.sum.ptr<double>(y), c.sum.ptr<double>(y + h), c.sqsum.ptr<double>(y),
+                     c.sqsum.ptr<double>(y + h), w, h, out_w, inverse.ptr<float>(y));
     }
     return c.inverse_norms.emplace(key, std::move(inverse)).first->second;
   }
@@ -126,9 +140,10 @@ cv::Mat Ncc(PatchChannel channel, const cv::Mat& templ, WindowStatistics::Impl& 
     float* row = ncc.ptr<float>(y);
     const float* inv = inverse.ptr<float>(y);
     // Rounding can leave |NCC| a hair above 1.
-    for (int x = 0; x < ncc.cols; ++x) row[x] = std::clamp(row[x] * inv[x] * scale, -1.0f, 1.0f);
     if (absolute) {
-      for (int x = 0; x < ncc.cols; ++x) row[x] = std::abs(row[x]);
+      for (int x = 0; x < ncc.cols; ++x) row[x] = std::min(std::abs(row[x] * inv[x] * scale), 1.0f);
+    } else {
+      for (int x = 0; x < ncc.cols; ++x) row[x] = std::clamp(row[x] * inv[x] * scale, -1.0f, 1.0f);
     }
   }
   return ncc;
@@ -148,6 +163,50 @@ ImageF32 NormalizedCrossCorrelation(const ImageF32& image, const ImageF32& patch
       Ncc(PatchChannel::kIntensity, cv_bridge::AsMat(patch), statistics.impl()));
 }
 
+namespace internal {
+
+void GridResponses(const PatchFeature& feature, int mask_size, WindowStatistics& statistics,
+                   const GridBlock& block, float* out, long window_step, long row_step) {
+  const cv::Mat& whole = statistics.impl().channels[0].source;
+  const int map_w = whole.cols - feature.patch.width + 1;
+  const int map_h = whole.rows - feature.patch.height + 1;
+  // v^f at window (x, y) is the max of |NCC| over the mask around the patch's place in that
+  // window, (x + offset_x, y + offset_y), always inside the map; outside the map NCC counts as
+  // 0. Only the placements within the mask's reach of the block's places are computed.
+  const int reach = mask_size / 2;
+  const int x0 = block.i0 * block.stride + feature.offset_x;
+  const int y0 = block.j0 * block.stride + feature.offset_y;
+  const int x1 = (block.i1 - 1) * block.stride + feature.offset_x;
+  const int y1 = (block.j1 - 1) * block.stride + feature.offset_y;
+  cv::Rect needed =
+      cv::Rect(x0 - reach, y0 - reach, x1 - x0 + 2 * reach + 1, y1 - y0 + 2 * reach + 1) &
+      cv::Rect(0, 0, map_w, map_h);
+  // The correlation sums 64 placements of a row at the cost of 8 (internal::Correlate): a
+  // narrower crop is widened within the map, which changes no value.
+  if (needed.width < 64) {
+    const int wide = std::min(64, map_w);
+    needed.x = std::clamp(needed.x - (wide - needed.width) / 2, 0, map_w - wide);
+    needed.width = std::max(needed.width, wide);
+    needed.width = std::min(needed.width, map_w - needed.x);
+  }
+  const cv::Mat ncc = Ncc(feature.channel, cv_bridge::AsMat(feature.patch), statistics.impl(),
+                          needed, /*absolute=*/true);
+  // max over the mask = a grey dilation of |NCC|. Where the crop ends inside the map, no
+  // window reads within the mask's reach of its edge; where it is the map's edge, the
+  // border's 0 is the map's outside.
+  const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(mask_size, mask_size));
+  cv::Mat spread;
+  cv::dilate(ncc, spread, kernel, cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, cv::Scalar(0));
+  for (int j = block.j0; j < block.j1; ++j) {
+    const float* row = spread.ptr<float>(j * block.stride + feature.offset_y - needed.y) +
+                       feature.offset_x - needed.x;
+    float* dst = out + j * row_step;
+    for (int i = block.i0; i < block.i1; ++i) dst[i * window_step] = row[i * block.stride];
+  }
+}
+
+}  // namespace internal
+
 std::vector<ImageF32> PatchResponses(const PatchChannels& channels,
                                      const PatchDictionary& dictionary,
                                      WindowStatistics* statistics) {
@@ -160,41 +219,17 @@ std::vector<ImageF32> PatchResponses(const PatchChannels& channels,
   }
   const int out_w = width - dictionary.window_width + 1;
   const int out_h = height - dictionary.window_height + 1;
-  const cv::Mat kernel = cv::getStructuringElement(
-      cv::MORPH_RECT, cv::Size(dictionary.mask_size, dictionary.mask_size));
   std::unique_ptr<WindowStatistics> own;
   if (statistics == nullptr) {
     own = std::make_unique<WindowStatistics>(channels);
     statistics = own.get();
   }
   std::vector<ImageF32> responses;
-  const int reach = dictionary.mask_size / 2;
+  const internal::GridBlock every{.stride = 1, .i0 = 0, .j0 = 0, .i1 = out_w, .j1 = out_h};
   for (const PatchFeature& f : dictionary.patches) {
-    // v^f at window (x, y) is the max of |NCC| over the mask around the patch's place in that
-    // window, (x + offset_x, y + offset_y); outside the map NCC counts as 0. Only the placements
-    // within the mask's reach of those places are computed: the rest of the map is never read.
-    const int map_w = width - f.patch.width + 1, map_h = height - f.patch.height + 1;
-    const cv::Rect needed =
-        cv::Rect(f.offset_x - reach, f.offset_y - reach, out_w + 2 * reach, out_h + 2 * reach) &
-        cv::Rect(0, 0, map_w, map_h);
     ImageF32 response(out_w, out_h, 1, 0.0f);
-    if (needed.empty()) {
-      responses.push_back(std::move(response));
-      continue;
-    }
-    const cv::Mat ncc =
-        Ncc(f.channel, cv_bridge::AsMat(f.patch), statistics->impl(), needed, /*absolute=*/true);
-    // max over the mask = a grey dilation of |NCC|. Where the crop ends inside the map, no
-    // window reads within the mask's reach of its edge; where it is the map's edge, the
-    // border's 0 is the map's outside.
-    cv::Mat spread;
-    cv::dilate(ncc, spread, kernel, cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, cv::Scalar(0));
-    // Windows whose place is past the map stay 0.
-    cv::Mat dst = cv_bridge::AsMat(response);
-    const int x0 = f.offset_x - needed.x, y0 = f.offset_y - needed.y;
-    const int w = std::min(out_w, spread.cols - x0);
-    const int h = std::min(out_h, spread.rows - y0);
-    if (w > 0 && h > 0) spread(cv::Rect(x0, y0, w, h)).copyTo(dst(cv::Rect(0, 0, w, h)));
+    internal::GridResponses(f, dictionary.mask_size, *statistics, every, response.data.data(), 1,
+                            out_w);
     responses.push_back(std::move(response));
   }
   return responses;

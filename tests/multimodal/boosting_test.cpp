@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <random>
+#include <set>
 
 #include "core/error.h"
 
@@ -83,6 +84,38 @@ TEST(BoostedClassifier, UsedFeaturesAreThoseTheSplitsTest) {
   const std::vector<int> used = classifier.UsedFeatures();
   EXPECT_THAT(used, ::testing::Contains(0));
   EXPECT_THAT(used, ::testing::Contains(1));
+}
+
+TEST(BoostedClassifier, TreeByTreeSumsToTheLogOddsWithinEachTreesBound) {
+  const Toy train = Xor(2000, 7), test = Xor(300, 8);
+  const BoostedClassifier classifier = BoostedClassifier::Train(train.features, train.labels);
+  ASSERT_EQ(classifier.num_trees(), 50);
+  // Column storage: feature f of example i is columns[f][i].
+  std::vector<std::vector<float>> columns(3, std::vector<float>(test.features.rows()));
+  for (Eigen::Index i = 0; i < test.features.rows(); ++i) {
+    for (int f = 0; f < 3; ++f) columns[f][i] = test.features(i, f);
+  }
+  const float* column_pointers[3] = {columns[0].data(), columns[1].data(), columns[2].data()};
+  std::set<int> tested;
+  for (int t = 0; t < classifier.num_trees(); ++t) {
+    for (int f : classifier.TreeFeatures(t)) tested.insert(f);
+  }
+  EXPECT_EQ(std::vector<int>(tested.begin(), tested.end()), classifier.UsedFeatures());
+  int above_bound = 0, unequal_sums = 0, unequal_columns = 0;
+  for (Eigen::Index i = 0; i < test.features.rows(); ++i) {
+    const Eigen::RowVector3f row = test.features.row(i);
+    double sum = 0.0;
+    for (int t = 0; t < classifier.num_trees(); ++t) {
+      const double response = classifier.TreeResponse(t, row.data());
+      above_bound += response > classifier.MaxTreeResponse(t);
+      unequal_columns += classifier.TreeResponse(t, column_pointers, i) != response;
+      sum += response;
+    }
+    unequal_sums += 2.0 * sum != classifier.LogOdds(row.data());
+  }
+  EXPECT_EQ(above_bound, 0);
+  EXPECT_EQ(unequal_sums, 0);  // the same bits: LogOdds sums in tree order too.
+  EXPECT_EQ(unequal_columns, 0);
 }
 
 TEST(BoostedClassifier, RefusesOneClassSetsAndBadOptions) {

@@ -141,6 +141,51 @@ TEST(ImageDetector, DetectManyGivesEachDetectorsOwnDetections) {
   }
 }
 
+// The search drops windows early and computes responses only where windows still in play read
+// them; what it returns must be every window at or above the threshold, scored as the dense
+// responses score it, bit for bit. Compared on the full-resolution level, whose boxes are the
+// only ones of exactly the window's size.
+TEST(ImageDetector, DetectReturnsEveryWindowAboveTheThresholdWithItsDenseScore) {
+  const Trained t = Train();
+  std::mt19937_64 rng(21);
+  const ImageRgb8 image = Scene(200, 150, 130, 60, 11.0, rng);
+  const PatchDictionary& dictionary = t.detector.dictionary();
+  const std::vector<ImageF32> responses = PatchResponses(MakePatchChannels(image), dictionary);
+  const int stride = ImageDetectorOptions().stride_px;
+  std::vector<float> features(responses.size());
+  for (const double threshold : {-4.0, 0.0, 4.0}) {
+    std::vector<Detection> expected;
+    int windows = 0;
+    for (int y = 0; y < responses[0].height; y += stride) {
+      for (int x = 0; x < responses[0].width; x += stride) {
+        for (size_t f = 0; f < responses.size(); ++f) features[f] = responses[f].at(x, y);
+        const double score = t.detector.classifier().LogOdds(features.data());
+        ++windows;
+        if (score < threshold) continue;
+        Detection d;
+        d.box = {x, y, x + dictionary.window_width - 1, y + dictionary.window_height - 1};
+        d.score = score;
+        expected.push_back(d);
+      }
+    }
+    std::vector<Detection> found;
+    for (const Detection& d : t.detector.Detect(image, threshold)) {
+      if (d.box.u1 - d.box.u0 + 1 == dictionary.window_width &&
+          d.box.v1 - d.box.v0 + 1 == dictionary.window_height) {
+        found.push_back(d);
+      }
+    }
+    ASSERT_EQ(found.size(), expected.size()) << threshold;
+    // Few windows pass, so the search had most of them to drop.
+    EXPECT_LT(found.size(), windows / 4u) << threshold;
+    for (size_t i = 0; i < found.size(); ++i) {
+      EXPECT_EQ(found[i].box.u0, expected[i].box.u0) << threshold << " " << i;
+      EXPECT_EQ(found[i].box.v0, expected[i].box.v0) << threshold << " " << i;
+      EXPECT_EQ(found[i].score, expected[i].score) << threshold << " " << i;
+    }
+  }
+}
+
 TEST(ImageDetector, RefusesWindowsOfMixedSizes) {
   std::mt19937_64 rng(1);
   const std::vector<ImageRgb8> positives = {ImageRgb8(40, 40, 3), ImageRgb8(38, 40, 3)};
