@@ -19,6 +19,7 @@ struct SharedFlags {
   int views = 420;
   int views_per_scene = 10;
   std::vector<std::string> classes;
+  std::string search = "exact";
   harness::MultimodalEvalOptions options;
 
   void Register(FlagSet* sub, bool folds) {
@@ -42,6 +43,10 @@ struct SharedFlags {
         ->capture_default_str();
     sub->add_option("--negatives", options.negatives,
                     "negative training windows per class (seed 002: 20,000)")
+        ->capture_default_str();
+    sub->add_option("--search", search,
+                    "exact | cascade: how the image-only detectors search a view (cascade: "
+                    "drops windows by the training positives' rejection trace, faster)")
         ->capture_default_str();
     sub->add_option("--classes", classes,
                     "only these of mug,cup,monitor,clock,door_handle,ski_boot (default: all)")
@@ -68,6 +73,12 @@ struct SharedFlags {
                           .value = std::to_string(views),
                           .expected = "expected a multiple of --views-per-scene (" +
                                       std::to_string(views_per_scene) + ")"});
+    }
+    if (search == "exact" || search == "cascade") {
+      options.search =
+          search == "exact" ? multimodal::DetectSearch::kExact : multimodal::DetectSearch::kCascade;
+    } else {
+      problems.push_back({.key = "--search", .value = search, .expected = "expected exact or cascade"});
     }
     options.scene = scene.empty() ? DefaultOffice() : std::filesystem::path(scene);
     options.out = out;

@@ -209,6 +209,7 @@ MultimodalEvalSummary RunMultimodalEval(const MultimodalEvalOptions& options) {
   MultimodalEvalSummary summary;
   summary.scene_name = file.scene.name;
   summary.folds = options.folds;
+  summary.search = options.search == multimodal::DetectSearch::kCascade ? "cascade" : "exact";
   summary.scenes = options.views.scenes;
   for (const std::string& n : internal::ClassNames(options)) {
     summary.classes.push_back({.class_name = n});

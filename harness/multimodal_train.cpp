@@ -58,6 +58,7 @@ MultimodalTrainSummary RunMultimodalTrain(const MultimodalEvalOptions& options) 
   j["scene"] = file.scene.name;
   j["seed"] = options.views.seed;
   j["views"] = summary.views;
+  j["search"] = options.search == multimodal::DetectSearch::kCascade ? "cascade" : "exact";
   j["detector_views"] = summary.detector_views;
   j["min_probability"] = options.min_probability;
   j["classes"] = std::move(classes);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <opencv2/core/persistence.hpp>
 #include <opencv2/imgproc.hpp>
 #include <utility>
@@ -65,6 +66,25 @@ Eigen::MatrixXf WindowFeatures(const std::vector<const PatchChannels*>& windows,
   return features;
 }
 
+// The rejection trace of DetectSearch::kCascade from the positives' responses (one row each).
+std::vector<double> RejectionTrace(const BoostedClassifier& classifier,
+                                   const Eigen::MatrixXf& positives) {
+  const int trees = classifier.num_trees();
+  std::vector<double> trace(trees, std::numeric_limits<double>::infinity());
+  std::vector<double> partial(trees);
+  bool any = false;
+  for (Eigen::Index i = 0; i < positives.rows(); ++i) {
+    const Eigen::RowVectorXf row = positives.row(i);
+    double sum = 0.0;
+    for (int t = 0; t < trees; ++t) partial[t] = sum += classifier.TreeResponse(t, row.data());
+    if (2.0 * sum < kRejectionMinLogOdds) continue;
+    any = true;
+    for (int t = 0; t < trees; ++t) trace[t] = std::min(trace[t], partial[t]);
+  }
+  if (!any) trace.assign(trees, -std::numeric_limits<double>::infinity());
+  return trace;
+}
+
 void CheckWindows(const std::vector<ImageRgb8>& windows, const char* what, int width, int height) {
   for (size_t i = 0; i < windows.size(); ++i) {
     if (windows[i].width != width || windows[i].height != height || windows[i].channels != 3) {
@@ -106,10 +126,11 @@ struct ImageDetector::Scratch {
 };
 
 ImageDetector::ImageDetector(PatchDictionary dictionary, BoostedClassifier classifier,
-                             ImageDetectorOptions options)
+                             ImageDetectorOptions options, std::vector<double> rejection_trace)
     : dictionary_(std::move(dictionary)),
       classifier_(std::move(classifier)),
-      options_(std::move(options)) {
+      options_(std::move(options)),
+      rejection_trace_(std::move(rejection_trace)) {
   const int trees = classifier_.num_trees();
   column_of_.assign(dictionary_.patches.size(), -1);
   first_tested_.resize(trees);
@@ -185,9 +206,10 @@ ImageDetector ImageDetector::Train(const std::vector<ImageRgb8>& positives,
     windows.push_back(&n);
     labels.push_back(0);
   }
-  BoostedClassifier stage2 =
-      BoostedClassifier::Train(WindowFeatures(windows, trimmed, m), labels, options.boost);
-  return ImageDetector(std::move(trimmed), std::move(stage2), options);
+  const Eigen::MatrixXf features = WindowFeatures(windows, trimmed, m);
+  BoostedClassifier stage2 = BoostedClassifier::Train(features, labels, options.boost);
+  std::vector<double> trace = RejectionTrace(stage2, features.topRows(pos.size()));
+  return ImageDetector(std::move(trimmed), std::move(stage2), options, std::move(trace));
 }
 
 double ImageDetector::LogOdds(const ImageRgb8& window) const {
@@ -243,8 +265,8 @@ void ImageDetector::ComputeColumn(int feature, WindowStatistics& statistics, int
 }
 
 void ImageDetector::DetectLevel(const PatchChannels& channels, WindowStatistics& statistics,
-                                double scale, double min_log_odds, Scratch& scratch,
-                                std::vector<Detection>& out) const {
+                                double scale, double min_log_odds, DetectSearch search,
+                                Scratch& scratch, std::vector<Detection>& out) const {
   const int ww = dictionary_.window_width, wh = dictionary_.window_height;
   const int level_w = channels.intensity.width, level_h = channels.intensity.height;
   if (level_w < ww || level_h < wh) return;
@@ -269,7 +291,8 @@ void ImageDetector::DetectLevel(const PatchChannels& channels, WindowStatistics&
   constexpr double kMargin = 1e-9;
   for (int t = 0; t < classifier_.num_trees() && !alive.empty(); ++t) {
     for (int f : first_tested_[t]) ComputeColumn(f, statistics, nx, ny, scratch);
-    const double keep_above = 0.5 * min_log_odds - bound_[t + 1] - kMargin;
+    double keep_above = 0.5 * min_log_odds - bound_[t + 1] - kMargin;
+    if (search == DetectSearch::kCascade) keep_above = std::max(keep_above, rejection_trace_[t]);
     size_t kept = 0;
     for (const int w : alive) {
       partial[w] += classifier_.TreeResponse(t, scratch.column_of_feature.data(), w);
@@ -290,13 +313,14 @@ void ImageDetector::DetectLevel(const PatchChannels& channels, WindowStatistics&
   }
 }
 
-std::vector<Detection> ImageDetector::Detect(const ImageRgb8& image, double min_log_odds) const {
-  return DetectMany({this}, image, min_log_odds)[0];
+std::vector<Detection> ImageDetector::Detect(const ImageRgb8& image, double min_log_odds,
+                                             DetectSearch search) const {
+  return DetectMany({this}, image, min_log_odds, search)[0];
 }
 
 std::vector<std::vector<Detection>> ImageDetector::DetectMany(
-    const std::vector<const ImageDetector*>& detectors, const ImageRgb8& image,
-    double min_log_odds) {
+    const std::vector<const ImageDetector*>& detectors, const ImageRgb8& image, double min_log_odds,
+    DetectSearch search) {
   std::vector<std::vector<Detection>> detections(detectors.size());
   if (detectors.empty()) return detections;
   const double step = detectors[0]->options_.scale_step;
@@ -305,6 +329,11 @@ std::vector<std::vector<Detection>> ImageDetector::DetectMany(
     if (d->options_.scale_step != step) {
       throw InputError("ImageDetector::DetectMany: scale steps " + std::to_string(step) + " and " +
                        std::to_string(d->options_.scale_step) + "; expected one");
+    }
+    if (search == DetectSearch::kCascade && d->rejection_trace_.empty()) {
+      throw InputError(
+          "ImageDetector::DetectMany: the cascade search needs the detector's rejection trace; "
+          "this one was read from a file written without it (train it again)");
     }
     min_w = std::min(min_w, d->dictionary_.window_width);
     min_h = std::min(min_h, d->dictionary_.window_height);
@@ -316,7 +345,8 @@ std::vector<std::vector<Detection>> ImageDetector::DetectMany(
     const PatchChannels channels = MakePatchChannels(cv_bridge::FromMat<std::uint8_t>(level));
     WindowStatistics statistics(channels);
     for (size_t i = 0; i < detectors.size(); ++i) {
-      detectors[i]->DetectLevel(channels, statistics, scale, min_log_odds, scratch, detections[i]);
+      detectors[i]->DetectLevel(channels, statistics, scale, min_log_odds, search, scratch,
+                                detections[i]);
     }
     scale *= step;
     const cv::Size next(static_cast<int>(std::lround(image.width / scale)),
@@ -348,6 +378,10 @@ void ImageDetector::Save(const std::string& path) const {
      << "{";
   classifier_.Write(fs);
   fs << "}";
+  if (!rejection_trace_.empty()) {
+    // FileStorage writes doubles in full precision; -infinity as -.Inf.
+    fs << "rejection_trace" << rejection_trace_;
+  }
   fs.release();
 }
 
@@ -393,7 +427,16 @@ ImageDetector ImageDetector::Load(const std::string& path) {
   }
   BoostedClassifier classifier =
       BoostedClassifier::Read(fs["classifier"], static_cast<int>(dictionary.patches.size()), path);
-  return ImageDetector(std::move(dictionary), std::move(classifier), options);
+  std::vector<double> trace;
+  if (!fs["rejection_trace"].empty()) {
+    fs["rejection_trace"] >> trace;
+    if (static_cast<int>(trace.size()) != classifier.num_trees()) {
+      throw InputError(path + ": rejection_trace has " + std::to_string(trace.size()) +
+                       " values; expected one per tree (" + std::to_string(classifier.num_trees()) +
+                       ")");
+    }
+  }
+  return ImageDetector(std::move(dictionary), std::move(classifier), options, std::move(trace));
 }
 
 }  // namespace semloc::multimodal

@@ -36,6 +36,21 @@ struct ImageDetectorOptions {
   std::string Validate() const;
 };
 
+// How Detect drops windows before their last tree.
+enum class DetectSearch {
+  // Only windows whose sum plus the most the remaining trees can give is below the threshold:
+  // the same detections as summing every tree over every window.
+  kExact,
+  // Also, after tree t, windows whose sum is below the least sum after tree t of the training
+  // positives the whole classifier scores at or above kRejectionMinLogOdds (the rejection
+  // trace; Zhang and Viola 2007's "direct backward pruning"). Faster; a window that would
+  // score above the threshold can be dropped. For thresholds >= kRejectionMinLogOdds.
+  kCascade,
+};
+
+// The positives the rejection trace keeps: f^2d >= log(0.001 / 0.999), seed 002's candidates.
+inline constexpr double kRejectionMinLogOdds = -6.906754778648554;
+
 // A trained image-only detector for one class: its patch dictionary and boosted classifier over
 // the dictionary's responses in a window of the training size.
 class ImageDetector {
@@ -56,17 +71,23 @@ class ImageDetector {
   // are summed one at a time over the windows still in play, and a window leaves once its sum
   // plus the most the remaining trees can give is below min_log_odds; a patch's responses are
   // computed only where windows still in play read them. The scores are LogOdds' own, bit for
-  // bit: the search skips only windows that could not reach min_log_odds.
-  std::vector<Detection> Detect(const ImageRgb8& image, double min_log_odds) const;
+  // bit: the search skips only windows that could not reach min_log_odds. kCascade drops more
+  // (DetectSearch) and throws InputError if the detector has no rejection trace.
+  std::vector<Detection> Detect(const ImageRgb8& image, double min_log_odds,
+                                DetectSearch search = DetectSearch::kExact) const;
   // Detect for several detectors on one image, sharing each pyramid level's channels and window
   // statistics: result[i] is detectors[i]->Detect(image, min_log_odds). The detectors must share
   // scale_step (throws InputError otherwise).
   static std::vector<std::vector<Detection>> DetectMany(
       const std::vector<const ImageDetector*>& detectors, const ImageRgb8& image,
-      double min_log_odds);
+      double min_log_odds, DetectSearch search = DetectSearch::kExact);
 
   const PatchDictionary& dictionary() const { return dictionary_; }
   const BoostedClassifier& classifier() const { return classifier_; }
+  // After tree t, the least sum of trees 0 .. t (half log-odds) of the training positives with
+  // f^2d >= kRejectionMinLogOdds; -infinity where none is. Empty for a detector read from a
+  // file written without it.
+  const std::vector<double>& rejection_trace() const { return rejection_trace_; }
 
   // Writes the detector (options, dictionary, trees) as an OpenCV FileStorage file (.yml or
   // .yml.gz). Throws std::runtime_error if it cannot be written.
@@ -77,10 +98,11 @@ class ImageDetector {
  private:
   struct Scratch;  // the search's buffers, reused over the levels of one image.
   ImageDetector(PatchDictionary dictionary, BoostedClassifier classifier,
-                ImageDetectorOptions options);
+                ImageDetectorOptions options, std::vector<double> rejection_trace);
   // The windows of one pyramid level (image pixels per level pixel: scale) into `out`.
   void DetectLevel(const PatchChannels& channels, WindowStatistics& statistics, double scale,
-                   double min_log_odds, Scratch& scratch, std::vector<Detection>& out) const;
+                   double min_log_odds, DetectSearch search, Scratch& scratch,
+                   std::vector<Detection>& out) const;
   // Fills the column of dictionary entry `feature` for (at least) the windows in `alive`.
   void ComputeColumn(int feature, WindowStatistics& statistics, int nx, int ny,
                      Scratch& scratch) const;
@@ -94,6 +116,7 @@ class ImageDetector {
   std::vector<int> column_of_;
   int num_columns_ = 0;
   std::vector<double> bound_;
+  std::vector<double> rejection_trace_;
 };
 
 }  // namespace semloc::multimodal

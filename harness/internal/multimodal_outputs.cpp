@@ -158,6 +158,7 @@ std::string SummaryJson(const MultimodalEvalSummary& s) {
   j["scenes"] = s.scenes;
   j["detector_views"] = s.detector_views;
   j["folds"] = s.folds;
+  j["search"] = s.search;
   j["fallback_models"] = s.fallback_models;
   nlohmann::ordered_json classes = nlohmann::ordered_json::array();
   for (const MultimodalClassSummary& c : s.classes) {

@@ -54,6 +54,15 @@ TEST(MultimodalBadInput, AnUnknownClassExitsTwoNamingIt) {
   EXPECT_THAT(r.err, HasSubstr("--classes = mug: listed twice"));
 }
 
+TEST(MultimodalBadInput, AnUnknownSearchExitsTwoNamingIt) {
+  std::filesystem::remove_all(OutDir());
+  const auto r =
+      RunSemloc({"multimodal", "eval", "--out", OutDir().string(), "--search", "greedy"});
+  EXPECT_EQ(r.status, cli::kExitBadInput);
+  EXPECT_THAT(r.err, HasSubstr("--search = greedy: expected exact or cascade"));
+  EXPECT_FALSE(std::filesystem::exists(OutDir()));
+}
+
 TEST(MultimodalBadInput, ASceneWithoutCameraOrTiltingLaserExitsTwoNamingTheKeys) {
   std::filesystem::remove_all(OutDir());
   const auto r = RunSemloc({"multimodal", "eval", kStationScene, "--out", OutDir().string()});

@@ -2,12 +2,17 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <limits>
 #include <random>
+#include <string>
+#include <utility>
 
 #include "core/error.h"
 
@@ -36,7 +41,7 @@ ImageRgb8 Scene(int width, int height, double cx, double cy, double r, std::mt19
 
 struct Trained {
   ImageDetector detector;
-  std::vector<ImageRgb8> held_positives, held_negatives;
+  std::vector<ImageRgb8> held_positives, held_negatives, positives;
 };
 
 Trained Train() {
@@ -69,7 +74,8 @@ Trained Train() {
   options.first_stage_negatives = 150;
   options.first_stage_rounds = 20;
   options.boost.rounds = 30;
-  return {ImageDetector::Train(positives, negatives, options, rng), held_positives, held_negatives};
+  ImageDetector detector = ImageDetector::Train(positives, negatives, options, rng);
+  return {std::move(detector), held_positives, held_negatives, positives};
 }
 
 TEST(ImageDetector, SeparatesHeldOutWindowsAndTrimsItsDictionary) {
@@ -184,6 +190,92 @@ TEST(ImageDetector, DetectReturnsEveryWindowAboveTheThresholdWithItsDenseScore) 
       EXPECT_EQ(found[i].score, expected[i].score) << threshold << " " << i;
     }
   }
+}
+
+// What the cascade drops on views, and what that costs, is measured in docs/multimodal.md.
+TEST(ImageDetector, CascadeReturnsSomeOfTheExactDetectionsWithTheirScoresAndFindsTheObject) {
+  const Trained t = Train();
+  std::mt19937_64 rng(23);
+  // The ring, and around it rings too small and too large: the negatives' kinds.
+  ImageRgb8 image = Scene(200, 120, 60, 60, 11.0, rng);
+  for (const auto& [cx, r] : {std::pair{120.0, 6.0}, std::pair{160.0, 20.0}}) {
+    const ImageRgb8 other = Scene(200, 120, cx, 60, r, rng);
+    for (int v = 0; v < 120; ++v) {
+      for (int u = static_cast<int>(cx - 25); u < std::min(200, static_cast<int>(cx + 25)); ++u) {
+        for (int c = 0; c < 3; ++c) image.at(u, v, c) = other.at(u, v, c);
+      }
+    }
+  }
+  const std::vector<Detection> exact = t.detector.Detect(image, kRejectionMinLogOdds);
+  const std::vector<Detection> cascade =
+      t.detector.Detect(image, kRejectionMinLogOdds, DetectSearch::kCascade);
+  ASSERT_FALSE(cascade.empty());
+  EXPECT_LE(cascade.size(), exact.size());
+  int unmatched = 0;
+  for (const Detection& c : cascade) {
+    unmatched += std::none_of(exact.begin(), exact.end(), [&](const Detection& e) {
+      return e.box.u0 == c.box.u0 && e.box.v0 == c.box.v0 && e.box.u1 == c.box.u1 &&
+             e.box.v1 == c.box.v1 && e.score == c.score;
+    });
+  }
+  EXPECT_EQ(unmatched, 0);
+  const std::vector<Detection> best = NonMaximumSuppression(cascade, 0.3);
+  const PixelBox truth{44, 44, 75, 75};
+  EXPECT_GT(Overlap(best[0].box, truth), 0.5);
+}
+
+// The trace is, after each tree, the least partial sum of the training positives the whole
+// classifier keeps.
+TEST(ImageDetector, TheRejectionTraceIsTheLeastSumOfTheKeptTrainingPositives) {
+  const Trained t = Train();
+  const std::vector<double>& trace = t.detector.rejection_trace();
+  const BoostedClassifier& classifier = t.detector.classifier();
+  ASSERT_EQ(static_cast<int>(trace.size()), classifier.num_trees());
+  std::vector<double> least(trace.size(), std::numeric_limits<double>::infinity());
+  int kept = 0;
+  for (const ImageRgb8& w : t.positives) {
+    const std::vector<ImageF32> responses =
+        PatchResponses(MakePatchChannels(w), t.detector.dictionary());
+    std::vector<float> features;
+    for (const ImageF32& r : responses) features.push_back(r.at(4, 4));
+    if (classifier.LogOdds(features.data()) < kRejectionMinLogOdds) continue;
+    ++kept;
+    double sum = 0.0;
+    for (int k = 0; k < classifier.num_trees(); ++k) {
+      sum += classifier.TreeResponse(k, features.data());
+      least[k] = std::min(least[k], sum);
+    }
+  }
+  EXPECT_GT(kept, 50);
+  EXPECT_EQ(least, trace);
+}
+
+TEST(ImageDetector, SavedAndLoadedKeepsTheRejectionTraceAndOlderFilesRefuseTheCascade) {
+  const Trained t = Train();
+  // Per process: ctest runs tests side by side.
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("semloc_image_detector_trace_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "detector.yml").string();
+  t.detector.Save(path);
+  const ImageDetector loaded = ImageDetector::Load(path);
+  EXPECT_EQ(loaded.rejection_trace(), t.detector.rejection_trace());
+  // The same file without the trace (the last key), as files written before it.
+  std::ifstream in(path);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const size_t at = text.find("rejection_trace");
+  ASSERT_NE(at, std::string::npos);
+  const std::string older = (dir / "older.yml").string();
+  std::ofstream(older) << text.substr(0, at);
+  const ImageDetector old = ImageDetector::Load(older);
+  EXPECT_TRUE(old.rejection_trace().empty());
+  std::mt19937_64 rng(3);
+  const ImageRgb8 image = Scene(60, 60, 30, 30, 11.0, rng);
+  EXPECT_EQ(old.Detect(image, 0.0).size(), t.detector.Detect(image, 0.0).size());
+  EXPECT_THAT([&] { old.Detect(image, 0.0, DetectSearch::kCascade); },
+              ::testing::ThrowsMessage<InputError>(
+                  ::testing::HasSubstr("the cascade search needs the detector's rejection trace")));
+  std::filesystem::remove_all(dir);
 }
 
 TEST(ImageDetector, RefusesWindowsOfMixedSizes) {
