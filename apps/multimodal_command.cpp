@@ -48,6 +48,10 @@ struct SharedFlags {
                     "exact | cascade: how the image-only detectors search a view (cascade: "
                     "drops windows by the training positives' rejection trace, faster)")
         ->capture_default_str();
+    sub->add_option("--cascade-slack", options.cascade_slack,
+                    "with --search cascade: how far below the rejection trace a window may fall "
+                    "and stay, log-odds")
+        ->capture_default_str();
     sub->add_option("--classes", classes,
                     "only these of mug,cup,monitor,clock,door_handle,ski_boot (default: all)")
         ->delimiter(',');
@@ -61,6 +65,7 @@ struct SharedFlags {
         {"MultimodalEvalOptions.folds", "--folds"},
         {"MultimodalEvalOptions.detector_scenes", "--detector-scenes"},
         {"MultimodalEvalOptions.negatives", "--negatives"},
+        {"MultimodalEvalOptions.cascade_slack", "--cascade-slack"},
         {"MultimodalEvalOptions.classes", "--classes"},
         {"MultimodalViewOptions.views_per_scene", "--views-per-scene"},
         {"MultimodalViewOptions.scenes", "--views"}};
@@ -78,7 +83,8 @@ struct SharedFlags {
       options.search =
           search == "exact" ? multimodal::DetectSearch::kExact : multimodal::DetectSearch::kCascade;
     } else {
-      problems.push_back({.key = "--search", .value = search, .expected = "expected exact or cascade"});
+      problems.push_back(
+          {.key = "--search", .value = search, .expected = "expected exact or cascade"});
     }
     options.scene = scene.empty() ? DefaultOffice() : std::filesystem::path(scene);
     options.out = out;

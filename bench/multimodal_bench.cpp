@@ -9,9 +9,10 @@
 // - detect_one_class / detect_six_classes: the sliding window over the pyramid;
 //   detect_six_classes_shared: DetectMany, the six sharing each level's channels and window
 //   statistics; goal: six classes <= 1 s per 640 x 480 frame (seed 002: 10-20 s per frame per
-//   class);
+//   class); detect_six_classes_cascade: the same with DetectSearch::kCascade;
 // - multimodal_pass: the whole per-frame pass: MRF super-resolution of a sparse depth, normals,
-//   six detectors, 3D features and the logistic models of every candidate; goal <= 2 s.
+//   six detectors, 3D features and the logistic models of every candidate; goal <= 2 s;
+//   /0 with the exact search, /1 with the cascade.
 //
 //   build/bench/multimodal_bench [--detectors=DIR] [--views=N] [google-benchmark flags]
 //
@@ -185,12 +186,46 @@ void BM_DetectSixClassesShared(benchmark::State& state) {
 }
 BENCHMARK(BM_DetectSixClassesShared)->Unit(benchmark::kMillisecond);
 
+// DetectMany with the cascade search (the rejection trace); the counters give both searches'
+// detections per view (the cascade's are some of the exact search's).
+void BM_DetectSixClassesCascade(benchmark::State& state) {
+  const double slack = static_cast<double>(state.range(0));  // log-odds.
+  std::vector<const ImageDetector*> detectors;
+  for (const ImageDetector& d : Shared().detectors) detectors.push_back(&d);
+  for (auto _ : state) {
+    for (const ImageRgb8& image : Shared().images) {
+      benchmark::DoNotOptimize(
+          ImageDetector::DetectMany(detectors, image, -6.9, DetectSearch::kCascade, slack));
+    }
+  }
+  size_t exact = 0, cascade = 0;
+  for (const ImageRgb8& image : Shared().images) {
+    for (const auto& found : ImageDetector::DetectMany(detectors, image, -6.9)) {
+      exact += found.size();
+    }
+    for (const auto& found :
+         ImageDetector::DetectMany(detectors, image, -6.9, DetectSearch::kCascade, slack)) {
+      cascade += found.size();
+    }
+  }
+  state.SetItemsProcessed(state.iterations() * Shared().images.size());
+  state.counters["exact_detections"] = static_cast<double>(exact) / Shared().images.size();
+  state.counters["cascade_detections"] = static_cast<double>(cascade) / Shared().images.size();
+}
+BENCHMARK(BM_DetectSixClassesCascade)
+    ->Arg(0)
+    ->Arg(2)
+    ->Arg(4)
+    ->Arg(8)
+    ->Unit(benchmark::kMillisecond);
+
 // The whole per-frame pass on a synthetic frame: a slanted wall and a floor measured on every
 // third row and column (about the tilting laser's density in the camera image), super-resolved
 // by the MRF (default options, cold start) into the scene representation with normals; the
 // six detectors over the image; the 17 3D features and a logistic model for every candidate
 // with P > 0.001 after suppression at IoU 0.5.
 void BM_MultimodalPass(benchmark::State& state) {
+  const DetectSearch search = state.range(0) == 0 ? DetectSearch::kExact : DetectSearch::kCascade;
   const Fixture& f = Shared();
   const PinholeCamera camera = PinholeCamera::FromFieldOfView(kWidth, kHeight, 60.0 * M_PI / 180);
   depth::SparseDepth sparse;
@@ -225,7 +260,7 @@ void BM_MultimodalPass(benchmark::State& state) {
     normals_ms += ms_since(t);
     t = std::chrono::steady_clock::now();
     std::vector<std::vector<Detection>> found =
-        ImageDetector::DetectMany(detectors, f.images[0], min_log_odds);
+        ImageDetector::DetectMany(detectors, f.images[0], min_log_odds, search);
     detect_ms += ms_since(t);
     t = std::chrono::steady_clock::now();
     candidates = 0;
@@ -246,7 +281,7 @@ void BM_MultimodalPass(benchmark::State& state) {
   state.counters["features_ms"] = features_ms / n;
   state.counters["candidates"] = static_cast<double>(candidates);
 }
-BENCHMARK(BM_MultimodalPass)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MultimodalPass)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace semloc::multimodal
@@ -265,8 +300,10 @@ int main(int argc, char** argv) {
     }
   }
   argc = kept;
-  semloc::KeepFreedMemoryForReuse();  // as the semloc command line does.
-  cv::setNumThreads(1);               // the goals are per core.
+  semloc::KeepFreedMemoryForReuse();
+  semloc::multimodal::Shared();  // trained, loaded or rendered before any timing.  // as the semloc
+                                 // command line does.
+  cv::setNumThreads(1);          // the goals are per core.
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();

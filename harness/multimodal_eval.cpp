@@ -174,6 +174,7 @@ std::string MultimodalEvalOptions::Validate() const {
   RequireFinite(v, folds >= 2 && folds <= views.scenes, p, "folds", folds,
                 ">= 2 and <= the evaluated scenes (" + std::to_string(views.scenes) + ")");
   RequireFinite(v, negatives >= 1, p, "negatives", negatives, ">= 1");
+  RequireFinite(v, cascade_slack >= 0.0, p, "cascade_slack", cascade_slack, ">= 0");
   RequireFinite(v, min_probability > 0.0 && min_probability < 1.0, p, "min_probability",
                 min_probability, "in (0, 1)");
   RequireFinite(v, candidate_overlap > 0.0 && candidate_overlap <= 1.0, p, "candidate_overlap",
@@ -210,6 +211,7 @@ MultimodalEvalSummary RunMultimodalEval(const MultimodalEvalOptions& options) {
   summary.scene_name = file.scene.name;
   summary.folds = options.folds;
   summary.search = options.search == multimodal::DetectSearch::kCascade ? "cascade" : "exact";
+  summary.cascade_slack = options.cascade_slack;
   summary.scenes = options.views.scenes;
   for (const std::string& n : internal::ClassNames(options)) {
     summary.classes.push_back({.class_name = n});

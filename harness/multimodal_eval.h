@@ -36,6 +36,7 @@ struct MultimodalEvalOptions {
   // How the detectors search each view (multimodal::DetectSearch): kExact finds every window
   // above min_probability; kCascade drops windows by the rejection trace, faster.
   multimodal::DetectSearch search = multimodal::DetectSearch::kExact;
+  double cascade_slack = 0.0;  // kCascade's slack below the trace, log-odds, >= 0.
   // Candidates: image-only windows with P > min_probability (seed 002: 0.001), suppressed at
   // candidate_overlap (IoU) by f^2d; each model's detections are suppressed again at
   // nms_overlap by its own score before scoring.
@@ -88,7 +89,8 @@ struct MultimodalClassSummary {
 struct MultimodalEvalSummary {
   std::string scene_name;
   int views = 0, scenes = 0, detector_views = 0, folds = 0;
-  std::string search;  // "exact" or "cascade".
+  std::string search;          // "exact" or "cascade".
+  double cascade_slack = 0.0;  // log-odds, with "cascade".
   std::vector<MultimodalClassSummary> classes;
   std::vector<MaxF1Row> rows;        // feature sets in Fig. 9's order, classes within.
   double super_resolution_ms = 0.0;  // mean per view (MRF and normals).

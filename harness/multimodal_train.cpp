@@ -59,6 +59,9 @@ MultimodalTrainSummary RunMultimodalTrain(const MultimodalEvalOptions& options) 
   j["seed"] = options.views.seed;
   j["views"] = summary.views;
   j["search"] = options.search == multimodal::DetectSearch::kCascade ? "cascade" : "exact";
+  if (options.search == multimodal::DetectSearch::kCascade) {
+    j["cascade_slack"] = options.cascade_slack;
+  }
   j["detector_views"] = summary.detector_views;
   j["min_probability"] = options.min_probability;
   j["classes"] = std::move(classes);

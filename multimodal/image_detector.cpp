@@ -266,7 +266,8 @@ void ImageDetector::ComputeColumn(int feature, WindowStatistics& statistics, int
 
 void ImageDetector::DetectLevel(const PatchChannels& channels, WindowStatistics& statistics,
                                 double scale, double min_log_odds, DetectSearch search,
-                                Scratch& scratch, std::vector<Detection>& out) const {
+                                double cascade_slack, Scratch& scratch,
+                                std::vector<Detection>& out) const {
   const int ww = dictionary_.window_width, wh = dictionary_.window_height;
   const int level_w = channels.intensity.width, level_h = channels.intensity.height;
   if (level_w < ww || level_h < wh) return;
@@ -292,7 +293,9 @@ void ImageDetector::DetectLevel(const PatchChannels& channels, WindowStatistics&
   for (int t = 0; t < classifier_.num_trees() && !alive.empty(); ++t) {
     for (int f : first_tested_[t]) ComputeColumn(f, statistics, nx, ny, scratch);
     double keep_above = 0.5 * min_log_odds - bound_[t + 1] - kMargin;
-    if (search == DetectSearch::kCascade) keep_above = std::max(keep_above, rejection_trace_[t]);
+    if (search == DetectSearch::kCascade) {
+      keep_above = std::max(keep_above, rejection_trace_[t] - 0.5 * cascade_slack);
+    }
     size_t kept = 0;
     for (const int w : alive) {
       partial[w] += classifier_.TreeResponse(t, scratch.column_of_feature.data(), w);
@@ -314,13 +317,17 @@ void ImageDetector::DetectLevel(const PatchChannels& channels, WindowStatistics&
 }
 
 std::vector<Detection> ImageDetector::Detect(const ImageRgb8& image, double min_log_odds,
-                                             DetectSearch search) const {
-  return DetectMany({this}, image, min_log_odds, search)[0];
+                                             DetectSearch search, double cascade_slack) const {
+  return DetectMany({this}, image, min_log_odds, search, cascade_slack)[0];
 }
 
 std::vector<std::vector<Detection>> ImageDetector::DetectMany(
     const std::vector<const ImageDetector*>& detectors, const ImageRgb8& image, double min_log_odds,
-    DetectSearch search) {
+    DetectSearch search, double cascade_slack) {
+  if (!(cascade_slack >= 0.0)) {
+    throw InputError("ImageDetector::DetectMany: cascade_slack = " + std::to_string(cascade_slack) +
+                     ": must be >= 0");
+  }
   std::vector<std::vector<Detection>> detections(detectors.size());
   if (detectors.empty()) return detections;
   const double step = detectors[0]->options_.scale_step;
@@ -345,8 +352,8 @@ std::vector<std::vector<Detection>> ImageDetector::DetectMany(
     const PatchChannels channels = MakePatchChannels(cv_bridge::FromMat<std::uint8_t>(level));
     WindowStatistics statistics(channels);
     for (size_t i = 0; i < detectors.size(); ++i) {
-      detectors[i]->DetectLevel(channels, statistics, scale, min_log_odds, search, scratch,
-                                detections[i]);
+      detectors[i]->DetectLevel(channels, statistics, scale, min_log_odds, search, cascade_slack,
+                                scratch, detections[i]);
     }
     scale *= step;
     const cv::Size next(static_cast<int>(std::lround(image.width / scale)),

@@ -72,15 +72,17 @@ class ImageDetector {
   // plus the most the remaining trees can give is below min_log_odds; a patch's responses are
   // computed only where windows still in play read them. The scores are LogOdds' own, bit for
   // bit: the search skips only windows that could not reach min_log_odds. kCascade drops more
-  // (DetectSearch) and throws InputError if the detector has no rejection trace.
+  // (DetectSearch): windows more than cascade_slack (log-odds, >= 0) below the rejection trace
+  // (as f^2d, twice the trace); throws InputError if the detector has no rejection trace.
   std::vector<Detection> Detect(const ImageRgb8& image, double min_log_odds,
-                                DetectSearch search = DetectSearch::kExact) const;
+                                DetectSearch search = DetectSearch::kExact,
+                                double cascade_slack = 0.0) const;
   // Detect for several detectors on one image, sharing each pyramid level's channels and window
   // statistics: result[i] is detectors[i]->Detect(image, min_log_odds). The detectors must share
   // scale_step (throws InputError otherwise).
   static std::vector<std::vector<Detection>> DetectMany(
       const std::vector<const ImageDetector*>& detectors, const ImageRgb8& image,
-      double min_log_odds, DetectSearch search = DetectSearch::kExact);
+      double min_log_odds, DetectSearch search = DetectSearch::kExact, double cascade_slack = 0.0);
 
   const PatchDictionary& dictionary() const { return dictionary_; }
   const BoostedClassifier& classifier() const { return classifier_; }
@@ -101,7 +103,7 @@ class ImageDetector {
                 ImageDetectorOptions options, std::vector<double> rejection_trace);
   // The windows of one pyramid level (image pixels per level pixel: scale) into `out`.
   void DetectLevel(const PatchChannels& channels, WindowStatistics& statistics, double scale,
-                   double min_log_odds, DetectSearch search, Scratch& scratch,
+                   double min_log_odds, DetectSearch search, double cascade_slack, Scratch& scratch,
                    std::vector<Detection>& out) const;
   // Fills the column of dictionary entry `feature` for (at least) the windows in `alive`.
   void ComputeColumn(int feature, WindowStatistics& statistics, int nx, int ny,

@@ -139,7 +139,8 @@ EvaluatedView EvaluateView(const MultimodalView& view, const std::vector<ImageDe
   cv::parallel_for_(cv::Range(0, n), [&](const cv::Range& r) {
     for (int c = r.start; c < r.end; ++c) {
       const auto t = Clock::now();
-      detections[c] = detectors[c].Detect(view.image.rgb, min_log_odds, options.search);
+      detections[c] =
+          detectors[c].Detect(view.image.rgb, min_log_odds, options.search, options.cascade_slack);
       class_ms[c] = MsSince(t);
     }
   });

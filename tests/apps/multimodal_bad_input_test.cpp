@@ -54,12 +54,13 @@ TEST(MultimodalBadInput, AnUnknownClassExitsTwoNamingIt) {
   EXPECT_THAT(r.err, HasSubstr("--classes = mug: listed twice"));
 }
 
-TEST(MultimodalBadInput, AnUnknownSearchExitsTwoNamingIt) {
+TEST(MultimodalBadInput, AnUnknownSearchAndANegativeSlackExitTwoNamingThem) {
   std::filesystem::remove_all(OutDir());
-  const auto r =
-      RunSemloc({"multimodal", "eval", "--out", OutDir().string(), "--search", "greedy"});
+  const auto r = RunSemloc({"multimodal", "eval", "--out", OutDir().string(), "--search", "greedy",
+                            "--cascade-slack", "-1"});
   EXPECT_EQ(r.status, cli::kExitBadInput);
   EXPECT_THAT(r.err, HasSubstr("--search = greedy: expected exact or cascade"));
+  EXPECT_THAT(r.err, HasSubstr("--cascade-slack = -1: must be >= 0"));
   EXPECT_FALSE(std::filesystem::exists(OutDir()));
 }
 

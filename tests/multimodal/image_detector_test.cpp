@@ -222,6 +222,11 @@ TEST(ImageDetector, CascadeReturnsSomeOfTheExactDetectionsWithTheirScoresAndFind
   const std::vector<Detection> best = NonMaximumSuppression(cascade, 0.3);
   const PixelBox truth{44, 44, 75, 75};
   EXPECT_GT(Overlap(best[0].box, truth), 0.5);
+  // A slack keeps more, never fewer; a negative one is refused.
+  EXPECT_GE(t.detector.Detect(image, kRejectionMinLogOdds, DetectSearch::kCascade, 8.0).size(),
+            cascade.size());
+  EXPECT_THAT([&] { t.detector.Detect(image, 0.0, DetectSearch::kCascade, -1.0); },
+              ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("cascade_slack = -1")));
 }
 
 // The trace is, after each tree, the least partial sum of the training positives the whole
