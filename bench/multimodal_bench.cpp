@@ -12,7 +12,7 @@
 //   class); detect_six_classes_cascade: the same with DetectSearch::kCascade;
 // - multimodal_pass: the whole per-frame pass: MRF super-resolution of a sparse depth, normals,
 //   six detectors, 3D features and the logistic models of every candidate; goal <= 2 s;
-//   /0 with the exact search, /1 with the cascade.
+//   /0 with the exact search, /1 with the cascade at a slack of 8 (log-odds).
 //
 //   build/bench/multimodal_bench [--detectors=DIR] [--views=N] [google-benchmark flags]
 //
@@ -260,7 +260,7 @@ void BM_MultimodalPass(benchmark::State& state) {
     normals_ms += ms_since(t);
     t = std::chrono::steady_clock::now();
     std::vector<std::vector<Detection>> found =
-        ImageDetector::DetectMany(detectors, f.images[0], min_log_odds, search);
+        ImageDetector::DetectMany(detectors, f.images[0], min_log_odds, search, 8.0);
     detect_ms += ms_since(t);
     t = std::chrono::steady_clock::now();
     candidates = 0;
