@@ -324,9 +324,10 @@ std::vector<Detection> ImageDetector::Detect(const ImageRgb8& image, double min_
 std::vector<std::vector<Detection>> ImageDetector::DetectMany(
     const std::vector<const ImageDetector*>& detectors, const ImageRgb8& image, double min_log_odds,
     DetectSearch search, double cascade_slack) {
-  if (!(cascade_slack >= 0.0)) {
+  if (!(cascade_slack >= 0.0) || std::isnan(min_log_odds)) {
     throw InputError("ImageDetector::DetectMany: cascade_slack = " + std::to_string(cascade_slack) +
-                     ": must be >= 0");
+                     ", min_log_odds = " + std::to_string(min_log_odds) +
+                     ": expected a slack >= 0 and a threshold that is a number");
   }
   std::vector<std::vector<Detection>> detections(detectors.size());
   if (detectors.empty()) return detections;

@@ -73,7 +73,8 @@ class ImageDetector {
   // computed only where windows still in play read them. The scores are LogOdds' own, bit for
   // bit: the search skips only windows that could not reach min_log_odds. kCascade drops more
   // (DetectSearch): windows more than cascade_slack (log-odds, >= 0) below the rejection trace
-  // (as f^2d, twice the trace); throws InputError if the detector has no rejection trace.
+  // (as f^2d, twice the trace); throws InputError if the detector has no rejection trace, for a
+  // negative slack or a NaN threshold.
   std::vector<Detection> Detect(const ImageRgb8& image, double min_log_odds,
                                 DetectSearch search = DetectSearch::kExact,
                                 double cascade_slack = 0.0) const;
