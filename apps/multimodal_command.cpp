@@ -45,11 +45,14 @@ struct SharedFlags {
                     "negative training windows per class (seed 002: 20,000)")
         ->capture_default_str();
     sub->add_option("--search", search,
-                    "exact | cascade: how the image-only detectors search a view (cascade: "
-                    "drops windows by the training positives' rejection trace, faster)")
+                    "exact | cascade | calibrated: how the image-only detectors search a view "
+                    "(cascade: drops windows by the training positives' rejection trace, "
+                    "fastest; calibrated: by a trace lowered to the windows found on objects in "
+                    "the detector views)")
         ->capture_default_str();
     sub->add_option("--cascade-slack", options.cascade_slack,
-                    "with --search cascade: how far below the rejection trace a window may fall "
+                    "with --search cascade or calibrated: how far below the rejection trace a "
+                    "window may fall "
                     "and stay, log-odds")
         ->capture_default_str();
     sub->add_option("--classes", classes,
@@ -79,12 +82,14 @@ struct SharedFlags {
                           .expected = "expected a multiple of --views-per-scene (" +
                                       std::to_string(views_per_scene) + ")"});
     }
-    if (search == "exact" || search == "cascade") {
+    if (search == "exact" || search == "cascade" || search == "calibrated") {
       options.search =
           search == "exact" ? multimodal::DetectSearch::kExact : multimodal::DetectSearch::kCascade;
+      options.calibrate_trace = search == "calibrated";
     } else {
-      problems.push_back(
-          {.key = "--search", .value = search, .expected = "expected exact or cascade"});
+      problems.push_back({.key = "--search",
+                          .value = search,
+                          .expected = "expected exact, cascade or calibrated"});
     }
     options.scene = scene.empty() ? DefaultOffice() : std::filesystem::path(scene);
     options.out = out;

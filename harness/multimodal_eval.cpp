@@ -210,7 +210,9 @@ MultimodalEvalSummary RunMultimodalEval(const MultimodalEvalOptions& options) {
   MultimodalEvalSummary summary;
   summary.scene_name = file.scene.name;
   summary.folds = options.folds;
-  summary.search = options.search == multimodal::DetectSearch::kCascade ? "cascade" : "exact";
+  summary.search = options.search != multimodal::DetectSearch::kCascade ? "exact"
+                   : options.calibrate_trace                            ? "calibrated"
+                                                                        : "cascade";
   summary.cascade_slack = options.cascade_slack;
   summary.scenes = options.views.scenes;
   for (const std::string& n : internal::ClassNames(options)) {

@@ -37,6 +37,9 @@ struct MultimodalEvalOptions {
   // above min_probability; kCascade drops windows by the rejection trace, faster.
   multimodal::DetectSearch search = multimodal::DetectSearch::kExact;
   double cascade_slack = 0.0;  // kCascade's slack below the trace, log-odds, >= 0.
+  // With kCascade: the trace lowered to the windows the exact search finds on objects in the
+  // detector views (slower than the training positives' trace, and keeps their detections).
+  bool calibrate_trace = false;
   // Candidates: image-only windows with P > min_probability (seed 002: 0.001), suppressed at
   // candidate_overlap (IoU) by f^2d; each model's detections are suppressed again at
   // nms_overlap by its own score before scoring.

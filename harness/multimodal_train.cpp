@@ -58,7 +58,9 @@ MultimodalTrainSummary RunMultimodalTrain(const MultimodalEvalOptions& options) 
   j["scene"] = file.scene.name;
   j["seed"] = options.views.seed;
   j["views"] = summary.views;
-  j["search"] = options.search == multimodal::DetectSearch::kCascade ? "cascade" : "exact";
+  j["search"] = options.search != multimodal::DetectSearch::kCascade ? "exact"
+                : options.calibrate_trace                            ? "calibrated"
+                                                                     : "cascade";
   if (options.search == multimodal::DetectSearch::kCascade) {
     j["cascade_slack"] = options.cascade_slack;
   }

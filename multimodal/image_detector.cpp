@@ -212,6 +212,43 @@ ImageDetector ImageDetector::Train(const std::vector<ImageRgb8>& positives,
   return ImageDetector(std::move(trimmed), std::move(stage2), options, std::move(trace));
 }
 
+std::vector<double> LeastPartialSums(const std::vector<std::vector<double>>& partial_sums) {
+  if (partial_sums.empty()) return {};
+  std::vector<double> least = partial_sums[0];
+  for (const std::vector<double>& p : partial_sums) {
+    if (p.size() != least.size()) {
+      throw InputError("LeastPartialSums: sums of " + std::to_string(p.size()) + " and " +
+                       std::to_string(least.size()) + " trees; expected one length");
+    }
+    for (size_t t = 0; t < p.size(); ++t) least[t] = std::min(least[t], p[t]);
+  }
+  return least;
+}
+
+std::vector<double> ImageDetector::PartialSums(const ImageRgb8& window) const {
+  const std::vector<ImageF32> responses = PatchResponses(MakePatchChannels(window), dictionary_);
+  std::vector<float> features(responses.size());
+  const int m = options_.context_px;
+  for (size_t f = 0; f < responses.size(); ++f) features[f] = responses[f].at(m, m);
+  std::vector<double> sums(classifier_.num_trees());
+  double sum = 0.0;
+  for (int t = 0; t < classifier_.num_trees(); ++t) {
+    sums[t] = sum += classifier_.TreeResponse(t, features.data());
+  }
+  return sums;
+}
+
+void ImageDetector::SetRejectionTrace(std::vector<double> trace) {
+  const bool has_nan =
+      std::any_of(trace.begin(), trace.end(), [](double v) { return std::isnan(v); });
+  if (static_cast<int>(trace.size()) != classifier_.num_trees() || has_nan) {
+    throw InputError("ImageDetector::SetRejectionTrace: " + std::to_string(trace.size()) +
+                     " values" + (has_nan ? " with NaN" : "") + "; expected one number per tree (" +
+                     std::to_string(classifier_.num_trees()) + ")");
+  }
+  rejection_trace_ = std::move(trace);
+}
+
 double ImageDetector::LogOdds(const ImageRgb8& window) const {
   const std::vector<ImageF32> responses = PatchResponses(MakePatchChannels(window), dictionary_);
   std::vector<float> features(responses.size());

@@ -51,6 +51,10 @@ enum class DetectSearch {
 // The positives the rejection trace keeps: f^2d >= log(0.001 / 0.999), seed 002's candidates.
 inline constexpr double kRejectionMinLogOdds = -6.906754778648554;
 
+// The least value after each tree over several windows' PartialSums (all of one length), or
+// empty when there are none: a rejection trace from windows chosen by the caller.
+std::vector<double> LeastPartialSums(const std::vector<std::vector<double>>& partial_sums);
+
 // A trained image-only detector for one class: its patch dictionary and boosted classifier over
 // the dictionary's responses in a window of the training size.
 class ImageDetector {
@@ -66,6 +70,13 @@ class ImageDetector {
 
   // f^2d (eq. 4) of one window of the training size, with its context (as Train's windows).
   double LogOdds(const ImageRgb8& window) const;
+  // The same window's sums of trees 0 .. t for every tree t (half log-odds; the last is
+  // LogOdds / 2): what the rejection trace is made of.
+  std::vector<double> PartialSums(const ImageRgb8& window) const;
+  // Replaces the rejection trace (one value per tree, as rejection_trace()), e.g. with the
+  // LeastPartialSums of windows the search finds on objects in views. Throws
+  // InputError for a trace of another length or with NaN.
+  void SetRejectionTrace(std::vector<double> trace);
   // Every window position at every scale with f^2d >= min_log_odds, as boxes in the image's
   // pixels with score f^2d (image index 0), not suppressed, in raster order per level. The trees
   // are summed one at a time over the windows still in play, and a window leaves once its sum

@@ -80,6 +80,19 @@ void WindowSize(double aspect, int window_px, int& width, int& height) {
   }
 }
 
+std::vector<PixelBox> PositiveBoxes(const CameraAnnotations& annotations,
+                                    const std::string& class_name,
+                                    const WindowCutOptions& options) {
+  std::vector<PixelBox> boxes;
+  for (const CameraLandmarkAnnotation& l : annotations.landmarks) {
+    if (l.class_name != class_name || l.visible_fraction < options.min_visible_fraction) continue;
+    const PixelBox box{l.box[0], l.box[1], l.box[2], l.box[3]};
+    if (std::min(box.u1 - box.u0 + 1, box.v1 - box.v0 + 1) < options.min_box_px) continue;
+    boxes.push_back(box);
+  }
+  return boxes;
+}
+
 std::vector<ImageRgb8> CutPositives(const CameraImage& image, const CameraAnnotations& annotations,
                                     const std::string& class_name, double aspect,
                                     const WindowCutOptions& options) {
@@ -87,10 +100,7 @@ std::vector<ImageRgb8> CutPositives(const CameraImage& image, const CameraAnnota
   int width = 0, height = 0;
   WindowSize(aspect, options.window_px, width, height);
   std::vector<ImageRgb8> positives;
-  for (const CameraLandmarkAnnotation& l : annotations.landmarks) {
-    if (l.class_name != class_name || l.visible_fraction < options.min_visible_fraction) continue;
-    const PixelBox box{l.box[0], l.box[1], l.box[2], l.box[3]};
-    if (std::min(box.u1 - box.u0 + 1, box.v1 - box.v0 + 1) < options.min_box_px) continue;
+  for (const PixelBox& box : PositiveBoxes(annotations, class_name, options)) {
     positives.push_back(
         CutAndScale(image, WithAspect(box, aspect), width, height, options.context_px));
   }

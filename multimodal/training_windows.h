@@ -35,6 +35,10 @@ struct WindowCutOptions {
 // window_px, the other scaled, rounded.
 void WindowSize(double aspect, int window_px, int& width, int& height);
 
+// The labelled boxes of `class_name` that qualify as positives (min_visible_fraction visible,
+// min_box_px on the smaller side), in the annotations' order.
+std::vector<PixelBox> PositiveBoxes(const CameraAnnotations& annotations,
+                                    const std::string& class_name, const WindowCutOptions& options);
 // Positives of `class_name` in one image: each qualifying box, grown to the class's aspect around
 // its centre and by the context, cut (clamped to the image) and resized to the window size plus
 // the context (OpenCV INTER_AREA).

@@ -159,7 +159,7 @@ std::string SummaryJson(const MultimodalEvalSummary& s) {
   j["detector_views"] = s.detector_views;
   j["folds"] = s.folds;
   j["search"] = s.search;
-  if (s.search == "cascade") j["cascade_slack"] = Number(s.cascade_slack);
+  if (s.search != "exact") j["cascade_slack"] = Number(s.cascade_slack);
   j["fallback_models"] = s.fallback_models;
   nlohmann::ordered_json classes = nlohmann::ordered_json::array();
   for (const MultimodalClassSummary& c : s.classes) {

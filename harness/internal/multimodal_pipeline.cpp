@@ -76,6 +76,33 @@ ImageRgb8 Mirrored(const ImageRgb8& window) {
 }
 
 // Cuts the class's training windows from the detector views and trains its detector.
+// The cascade's rejection trace lowered to the windows the search meets on objects: over up to
+// 40 detector views showing the class, every window the exact search keeps that overlaps a
+// positive box by more than 50 % (IoU), cut as the detector sees it. The training positives
+// alone, cut around their boxes, give a trace that drops most door handles and ski boots
+// (docs/multimodal.md, "Speed").
+std::vector<double> CalibratedTrace(const std::vector<DetectorView>& views,
+                                    const ImageDetector& detector, const std::string& name,
+                                    double aspect, const MultimodalEvalOptions& options) {
+  constexpr int kViews = 40;
+  std::vector<std::vector<double>> sums{detector.rejection_trace()};
+  int used = 0;
+  for (const DetectorView& v : views) {
+    const std::vector<PixelBox> boxes =
+        multimodal::PositiveBoxes(v.annotations, name, options.windows);
+    if (boxes.empty()) continue;
+    if (used++ == kViews) break;
+    for (const Detection& d : detector.Detect(v.image.rgb, multimodal::kRejectionMinLogOdds)) {
+      double overlap = 0.0;
+      for (const PixelBox& b : boxes) overlap = std::max(overlap, multimodal::Overlap(d.box, b));
+      if (overlap <= 0.5) continue;
+      sums.push_back(
+          detector.PartialSums(multimodal::CutWindow(v.image, d.box, aspect, options.windows)));
+    }
+  }
+  return multimodal::LeastPartialSums(sums);
+}
+
 ImageDetector TrainClass(const std::vector<DetectorView>& views, int class_index,
                          const MultimodalEvalOptions& options, MultimodalClassSummary& summary) {
   const std::string& name = summary.class_name;
@@ -109,6 +136,9 @@ ImageDetector TrainClass(const std::vector<DetectorView>& views, int class_index
   std::mt19937_64 train_rng(
       DeriveSeed(options.views.seed, kDetectorStream, static_cast<std::uint64_t>(class_index)));
   ImageDetector detector = ImageDetector::Train(positives, negatives, options.detector, train_rng);
+  if (options.search == multimodal::DetectSearch::kCascade && options.calibrate_trace) {
+    detector.SetRejectionTrace(CalibratedTrace(views, detector, name, summary.aspect, options));
+  }
   summary.train_s = MsSince(start) / 1e3;
   summary.dictionary_patches = static_cast<int>(detector.dictionary().patches.size());
   return detector;

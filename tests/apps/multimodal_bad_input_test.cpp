@@ -59,7 +59,7 @@ TEST(MultimodalBadInput, AnUnknownSearchAndANegativeSlackExitTwoNamingThem) {
   const auto r = RunSemloc({"multimodal", "eval", "--out", OutDir().string(), "--search", "greedy",
                             "--cascade-slack", "-1"});
   EXPECT_EQ(r.status, cli::kExitBadInput);
-  EXPECT_THAT(r.err, HasSubstr("--search = greedy: expected exact or cascade"));
+  EXPECT_THAT(r.err, HasSubstr("--search = greedy: expected exact, cascade or calibrated"));
   EXPECT_THAT(r.err, HasSubstr("--cascade-slack = -1: must be >= 0"));
   EXPECT_FALSE(std::filesystem::exists(OutDir()));
 }

@@ -255,6 +255,33 @@ TEST(ImageDetector, TheRejectionTraceIsTheLeastSumOfTheKeptTrainingPositives) {
   EXPECT_EQ(least, trace);
 }
 
+TEST(ImageDetector, PartialSumsEndAtHalfTheLogOddsAndSetTheTraceTheyAreTakenFrom) {
+  Trained t = Train();
+  std::vector<std::vector<double>> sums;
+  for (const ImageRgb8& w : t.held_positives) {
+    sums.push_back(t.detector.PartialSums(w));
+    EXPECT_EQ(2.0 * sums.back().back(), t.detector.LogOdds(w));
+  }
+  const std::vector<double> least = LeastPartialSums(sums);
+  ASSERT_EQ(least.size(), sums[0].size());
+  for (size_t k = 0; k < least.size(); ++k) {
+    double expected = sums[0][k];
+    for (const std::vector<double>& s : sums) expected = std::min(expected, s[k]);
+    EXPECT_EQ(least[k], expected);
+  }
+  t.detector.SetRejectionTrace(least);
+  EXPECT_EQ(t.detector.rejection_trace(), least);
+  EXPECT_TRUE(LeastPartialSums({}).empty());
+  EXPECT_THAT(
+      [&] {
+        LeastPartialSums({{1.0, 2.0}, {1.0}});
+      },
+      ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("expected one length")));
+  EXPECT_THAT([&] { t.detector.SetRejectionTrace({1.0}); },
+              ::testing::ThrowsMessage<InputError>(
+                  ::testing::HasSubstr("1 values; expected one number per tree (30)")));
+}
+
 TEST(ImageDetector, SavedAndLoadedKeepsTheRejectionTraceAndOlderFilesRefuseTheCascade) {
   const Trained t = Train();
   // Per process: ctest runs tests side by side.

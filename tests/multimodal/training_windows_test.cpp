@@ -56,6 +56,18 @@ TEST(CutPositives, ScalesEachWellVisibleBoxToTheWindow) {
   EXPECT_TRUE(CutPositives(f.image, f.annotations, "cup", 1.0, {}).empty());
 }
 
+TEST(PositiveBoxes, AreTheWellVisibleBoxesOfTheClassLargeEnough) {
+  Fixture f;
+  const std::vector<PixelBox> boxes = PositiveBoxes(f.annotations, "mug", {});
+  ASSERT_EQ(boxes.size(), 1u);
+  EXPECT_EQ(boxes[0].u0, 50);
+  EXPECT_EQ(boxes[0].v1, 49);
+  WindowCutOptions large;
+  large.min_box_px = 21;  // the mug is 20 px tall.
+  EXPECT_TRUE(PositiveBoxes(f.annotations, "mug", large).empty());
+  EXPECT_TRUE(PositiveBoxes(f.annotations, "cup", {}).empty());
+}
+
 TEST(CutWindow, CutsABoxAsCutPositivesCutsTheSameBox) {
   const Fixture f;
   const ImageRgb8 window = CutWindow(f.image, {50, 30, 89, 49}, 2.0, {});
