@@ -202,6 +202,11 @@ std::string MultimodalEvalOptions::Validate() const {
          mrf.Validate() + normals.Validate();
 }
 
+std::string SearchName(const MultimodalEvalOptions& options) {
+  if (options.search != multimodal::DetectSearch::kCascade) return "exact";
+  return options.calibrate_trace ? "calibrated" : "cascade";
+}
+
 MultimodalEvalSummary RunMultimodalEval(const MultimodalEvalOptions& options) {
   ThrowIfInvalid(options.Validate());
   const auto start = internal::Clock::now();
@@ -210,9 +215,7 @@ MultimodalEvalSummary RunMultimodalEval(const MultimodalEvalOptions& options) {
   MultimodalEvalSummary summary;
   summary.scene_name = file.scene.name;
   summary.folds = options.folds;
-  summary.search = options.search != multimodal::DetectSearch::kCascade ? "exact"
-                   : options.calibrate_trace                            ? "calibrated"
-                                                                        : "cascade";
+  summary.search = SearchName(options);
   summary.cascade_slack = options.cascade_slack;
   summary.scenes = options.views.scenes;
   for (const std::string& n : internal::ClassNames(options)) {

@@ -89,11 +89,15 @@ struct MultimodalClassSummary {
   double detect_ms = 0.0;      // mean per evaluated view.
 };
 
+// The --search the options stand for: "exact", "cascade" or "calibrated" (kCascade with
+// calibrate_trace).
+std::string SearchName(const MultimodalEvalOptions& options);
+
 struct MultimodalEvalSummary {
   std::string scene_name;
   int views = 0, scenes = 0, detector_views = 0, folds = 0;
-  std::string search;          // "exact" or "cascade".
-  double cascade_slack = 0.0;  // log-odds, with "cascade".
+  std::string search;          // SearchName of the options.
+  double cascade_slack = 0.0;  // log-odds, with "cascade" or "calibrated".
   std::vector<MultimodalClassSummary> classes;
   std::vector<MaxF1Row> rows;        // feature sets in Fig. 9's order, classes within.
   double super_resolution_ms = 0.0;  // mean per view (MRF and normals).

@@ -58,12 +58,8 @@ MultimodalTrainSummary RunMultimodalTrain(const MultimodalEvalOptions& options) 
   j["scene"] = file.scene.name;
   j["seed"] = options.views.seed;
   j["views"] = summary.views;
-  j["search"] = options.search != multimodal::DetectSearch::kCascade ? "exact"
-                : options.calibrate_trace                            ? "calibrated"
-                                                                     : "cascade";
-  if (options.search == multimodal::DetectSearch::kCascade) {
-    j["cascade_slack"] = options.cascade_slack;
-  }
+  j["search"] = SearchName(options);
+  if (j["search"] != "exact") j["cascade_slack"] = options.cascade_slack;
   j["detector_views"] = summary.detector_views;
   j["min_probability"] = options.min_probability;
   j["classes"] = std::move(classes);

@@ -161,6 +161,13 @@ double BoostedClassifier::TreeResponse(int tree, const float* const* columns, lo
               [columns, index](int f) { return columns[f][index]; });
 }
 
+std::vector<double> BoostedClassifier::PartialSums(const float* features) const {
+  std::vector<double> sums(num_trees());
+  double sum = 0.0;
+  for (int t = 0; t < num_trees(); ++t) sums[t] = sum += TreeResponse(t, features);
+  return sums;
+}
+
 std::vector<int> BoostedClassifier::TreeFeatures(int tree) const {
   std::set<int> used;
   for (int n : TreeNodes(impl_->nodes, impl_->roots[tree])) {

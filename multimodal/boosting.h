@@ -70,6 +70,8 @@ class BoostedClassifier {
   // The same for an example stored one array per feature: its feature f is columns[f][index].
   // Only the tree's own features are read.
   double TreeResponse(int tree, const float* const* columns, long index) const;
+  // The sums of trees 0 .. t for every tree t, in LogOdds' order (the last is LogOdds / 2).
+  std::vector<double> PartialSums(const float* features) const;
   // The largest leaf value of tree `tree`: no example gets more from it.
   double MaxTreeResponse(int tree) const;
 

@@ -69,20 +69,16 @@ Eigen::MatrixXf WindowFeatures(const std::vector<const PatchChannels*>& windows,
 // The rejection trace of DetectSearch::kCascade from the positives' responses (one row each).
 std::vector<double> RejectionTrace(const BoostedClassifier& classifier,
                                    const Eigen::MatrixXf& positives) {
-  const int trees = classifier.num_trees();
-  std::vector<double> trace(trees, std::numeric_limits<double>::infinity());
-  std::vector<double> partial(trees);
-  bool any = false;
+  std::vector<std::vector<double>> kept;
   for (Eigen::Index i = 0; i < positives.rows(); ++i) {
     const Eigen::RowVectorXf row = positives.row(i);
-    double sum = 0.0;
-    for (int t = 0; t < trees; ++t) partial[t] = sum += classifier.TreeResponse(t, row.data());
-    if (2.0 * sum < kRejectionMinLogOdds) continue;
-    any = true;
-    for (int t = 0; t < trees; ++t) trace[t] = std::min(trace[t], partial[t]);
+    std::vector<double> sums = classifier.PartialSums(row.data());
+    if (2.0 * sums.back() >= kRejectionMinLogOdds) kept.push_back(std::move(sums));
   }
-  if (!any) trace.assign(trees, -std::numeric_limits<double>::infinity());
-  return trace;
+  if (kept.empty()) {
+    return std::vector<double>(classifier.num_trees(), -std::numeric_limits<double>::infinity());
+  }
+  return LeastPartialSums(kept);
 }
 
 void CheckWindows(const std::vector<ImageRgb8>& windows, const char* what, int width, int height) {
@@ -225,17 +221,16 @@ std::vector<double> LeastPartialSums(const std::vector<std::vector<double>>& par
   return least;
 }
 
-std::vector<double> ImageDetector::PartialSums(const ImageRgb8& window) const {
+std::vector<float> ImageDetector::WindowResponses(const ImageRgb8& window) const {
   const std::vector<ImageF32> responses = PatchResponses(MakePatchChannels(window), dictionary_);
   std::vector<float> features(responses.size());
   const int m = options_.context_px;
   for (size_t f = 0; f < responses.size(); ++f) features[f] = responses[f].at(m, m);
-  std::vector<double> sums(classifier_.num_trees());
-  double sum = 0.0;
-  for (int t = 0; t < classifier_.num_trees(); ++t) {
-    sums[t] = sum += classifier_.TreeResponse(t, features.data());
-  }
-  return sums;
+  return features;
+}
+
+std::vector<double> ImageDetector::PartialSums(const ImageRgb8& window) const {
+  return classifier_.PartialSums(WindowResponses(window).data());
 }
 
 void ImageDetector::SetRejectionTrace(std::vector<double> trace) {
@@ -250,11 +245,7 @@ void ImageDetector::SetRejectionTrace(std::vector<double> trace) {
 }
 
 double ImageDetector::LogOdds(const ImageRgb8& window) const {
-  const std::vector<ImageF32> responses = PatchResponses(MakePatchChannels(window), dictionary_);
-  std::vector<float> features(responses.size());
-  const int m = options_.context_px;
-  for (size_t f = 0; f < responses.size(); ++f) features[f] = responses[f].at(m, m);
-  return classifier_.LogOdds(features.data());
+  return classifier_.LogOdds(WindowResponses(window).data());
 }
 
 void ImageDetector::ComputeColumn(int feature, WindowStatistics& statistics, int nx, int ny,

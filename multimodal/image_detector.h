@@ -117,6 +117,8 @@ class ImageDetector {
   void DetectLevel(const PatchChannels& channels, WindowStatistics& statistics, double scale,
                    double min_log_odds, DetectSearch search, double cascade_slack, Scratch& scratch,
                    std::vector<Detection>& out) const;
+  // The dictionary's responses of one window with its context (as Train's windows).
+  std::vector<float> WindowResponses(const ImageRgb8& window) const;
   // Fills the column of dictionary entry `feature` for (at least) the windows in `alive`.
   void ComputeColumn(int feature, WindowStatistics& statistics, int nx, int ny,
                      Scratch& scratch) const;

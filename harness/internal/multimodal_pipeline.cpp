@@ -75,7 +75,6 @@ ImageRgb8 Mirrored(const ImageRgb8& window) {
   return out;
 }
 
-// Cuts the class's training windows from the detector views and trains its detector.
 // The cascade's rejection trace lowered to the windows the search meets on objects: over up to
 // 40 detector views showing the class, every window the exact search keeps that overlaps a
 // positive box by more than 50 % (IoU), cut as the detector sees it. The training positives
@@ -103,6 +102,7 @@ std::vector<double> CalibratedTrace(const std::vector<DetectorView>& views,
   return multimodal::LeastPartialSums(sums);
 }
 
+// Cuts the class's training windows from the detector views and trains its detector.
 ImageDetector TrainClass(const std::vector<DetectorView>& views, int class_index,
                          const MultimodalEvalOptions& options, MultimodalClassSummary& summary) {
   const std::string& name = summary.class_name;
